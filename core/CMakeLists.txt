@@ -1,0 +1,26 @@
+# gazelab_core: everything that computes or drives hardware. No Qt: testable headless.
+add_library(gazelab_core STATIC
+  util/clock.cc
+  util/random.cc
+  geometry/pose.cc
+  camera/camera_model.cc
+  camera/kinect_disparity_model.cc
+  config/key_value_file.cc
+  config/lab_config.cc
+  devices/baxter_kinematics.cc
+  devices/sim/sim_devices.cc
+  sim/participant.cc
+  sim/scene.cc
+  sim/renderer.cc
+  sim/sim_lab.cc
+  recording/session_writer.cc
+  recording/session_reader.cc
+  recording/sim_recorder.cc
+)
+target_include_directories(gazelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(gazelab_core PUBLIC GAZELAB_RESOURCE_DIR="${GAZELAB_RESOURCE_DIR}")
+target_compile_options(gazelab_core PRIVATE -Wall -Wextra)
+target_link_libraries(gazelab_core
+  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads
+  PRIVATE PkgConfig::KDL PkgConfig::URDFDOM)
+set_target_properties(gazelab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

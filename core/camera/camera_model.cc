@@ -1,0 +1,39 @@
+#include "camera/camera_model.h"
+
+namespace gazelab {
+
+Eigen::Vector2d CameraModel::distortNormalized(const Eigen::Vector2d& xn) const {
+  const double x = xn.x(), y = xn.y();
+  const double r2 = x * x + y * y;
+  const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
+  const double xd = x * radial + 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x);
+  const double yd = y * radial + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y;
+  return {fx * xd + cx, fy * yd + cy};
+}
+
+std::optional<Eigen::Vector2d> CameraModel::project(const Eigen::Vector3d& p) const {
+  if (p.z() <= 1e-9) return std::nullopt;
+  return distortNormalized({p.x() / p.z(), p.y() / p.z()});
+}
+
+Eigen::Vector2d CameraModel::undistortPixel(const Eigen::Vector2d& pixel) const {
+  const Eigen::Vector2d xd((pixel.x() - cx) / fx, (pixel.y() - cy) / fy);
+  if (!hasDistortion()) return xd;
+  // Newton-free fixed point as in OpenCV's undistortPoints; converges for moderate distortion.
+  Eigen::Vector2d x = xd;
+  for (int i = 0; i < 20; ++i) {
+    const double r2 = x.squaredNorm();
+    const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
+    const double dx = 2.0 * p1 * x.x() * x.y() + p2 * (r2 + 2.0 * x.x() * x.x());
+    const double dy = p1 * (r2 + 2.0 * x.y() * x.y()) + 2.0 * p2 * x.x() * x.y();
+    x = Eigen::Vector2d((xd.x() - dx) / radial, (xd.y() - dy) / radial);
+  }
+  return x;
+}
+
+Eigen::Vector3d CameraModel::pixelRay(const Eigen::Vector2d& pixel) const {
+  const Eigen::Vector2d xn = undistortPixel(pixel);
+  return Eigen::Vector3d(xn.x(), xn.y(), 1.0).normalized();
+}
+
+}  // namespace gazelab

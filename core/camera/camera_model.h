@@ -1,0 +1,27 @@
+#pragma once
+// Pinhole camera with OpenCV's radial-tangential distortion (k1, k2, p1, p2, k3), which is
+// Herrera's colour model (seed 001 Eq. 38-42) with his k3, k4 as OpenCV's p1, p2.
+#include <Eigen/Core>
+#include <optional>
+
+namespace gazelab {
+
+struct CameraModel {
+  int width = 640;
+  int height = 480;
+  double fx = 525.0, fy = 525.0, cx = 319.5, cy = 239.5;
+  double k1 = 0, k2 = 0, p1 = 0, p2 = 0, k3 = 0;
+
+  // Normalised undistorted (x/z, y/z) -> pixel, applying distortion.
+  Eigen::Vector2d distortNormalized(const Eigen::Vector2d& xn) const;
+  // Camera-frame point -> pixel; nothing when the point is behind the camera.
+  std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& p_camera) const;
+  // Pixel -> normalised undistorted coordinates (iterative inverse of the distortion).
+  Eigen::Vector2d undistortPixel(const Eigen::Vector2d& pixel) const;
+  // Unit ray direction in the camera frame through a pixel.
+  Eigen::Vector3d pixelRay(const Eigen::Vector2d& pixel) const;
+
+  bool hasDistortion() const { return k1 != 0 || k2 != 0 || p1 != 0 || p2 != 0 || k3 != 0; }
+};
+
+}  // namespace gazelab

@@ -1,0 +1,199 @@
+#include "config/lab_config.h"
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "config/key_value_file.h"
+
+#ifndef GAZELAB_RESOURCE_DIR
+#define GAZELAB_RESOURCE_DIR "resources"
+#endif
+
+namespace gazelab {
+
+namespace {
+
+Rgb readColor(SectionReader& r, const std::string& key, std::optional<Rgb> fallback) {
+  std::optional<Eigen::Vector3d> fb;
+  if (fallback) fb = Eigen::Vector3d(fallback->r, fallback->g, fallback->b);
+  const Eigen::Vector3d c = r.vec3(key, fb);
+  if ((c.array() < 0).any() || (c.array() > 255).any()) r.fail(key, "colour components must lie within [0, 255]");
+  return {c.x(), c.y(), c.z()};
+}
+
+void readCamera(SectionReader& r, const std::string& prefix, CameraModel& cam) {
+  const Eigen::Vector2d size = r.vec2(prefix + "size", Eigen::Vector2d(cam.width, cam.height));
+  cam.width = static_cast<int>(size.x());
+  cam.height = static_cast<int>(size.y());
+  if (cam.width < 16 || cam.height < 16 || cam.width > 4096 || cam.height > 4096) r.fail(prefix + "size", "image size must lie within 16..4096");
+  const Eigen::VectorXd f = r.numbers(prefix + "intrinsics", 4, Eigen::Vector4d(cam.fx, cam.fy, cam.cx, cam.cy));
+  cam.fx = f(0); cam.fy = f(1); cam.cx = f(2); cam.cy = f(3);
+  if (cam.fx <= 0 || cam.fy <= 0) r.fail(prefix + "intrinsics", "focal lengths must be positive");
+  Eigen::VectorXd dist0(5);
+  dist0 << cam.k1, cam.k2, cam.p1, cam.p2, cam.k3;
+  const Eigen::VectorXd d = r.numbers(prefix + "distortion", 5, dist0);
+  cam.k1 = d(0); cam.k2 = d(1); cam.p1 = d(2); cam.p2 = d(3); cam.k3 = d(4);
+}
+
+ZoomPolynomial readZoom(SectionReader& r, const std::string& key) {
+  ZoomPolynomial p;
+  p.k = r.numbers(key, 6);
+  return p;
+}
+
+}  // namespace
+
+std::string resourceDirectory() {
+  if (const char* env = std::getenv("GAZELAB_RESOURCES"); env && *env) return env;
+  return GAZELAB_RESOURCE_DIR;
+}
+
+std::string defaultLabFilePath() { return resourceDirectory() + "/labs/default.lab"; }
+
+namespace {
+
+LabConfig fromDocument(const KeyValueDocument& doc) {
+  const std::string& path = doc.fileName();
+  LabConfig lab;
+  std::vector<FileIssue> issues;
+  lab.source_file = path;
+
+  static const std::vector<std::string> kKnown = {"lab", "room", "table", "marker", "object", "spot", "screen",
+                                                  "distractor", "robot", "kinect", "active_head", "participant"};
+  static const std::vector<std::string> kSingle = {"lab", "room", "table", "screen", "distractor", "robot",
+                                                   "kinect", "active_head", "participant"};
+  std::map<std::string, int> count;
+  for (const Section& s : doc.sections()) {
+    if (std::find(kKnown.begin(), kKnown.end(), s.type) == kKnown.end()) {
+      issues.push_back({path, s.line, "[" + s.label() + "]", "unknown section"});
+      continue;
+    }
+    const bool single = std::find(kSingle.begin(), kSingle.end(), s.type) != kSingle.end();
+    if (single && !s.name.empty()) issues.push_back({path, s.line, "[" + s.label() + "]", "this section takes no name"});
+    if (!single && s.name.empty()) issues.push_back({path, s.line, "[" + s.type + "]", "this section needs a name, as [" + s.type + " NAME]"});
+    if (++count[s.type] > 1 && single) issues.push_back({path, s.line, "[" + s.type + "]", "section given twice"});
+    if (!s.name.empty()) {
+      for (const Section& o : doc.sections())
+        if (&o != &s && o.type == s.type && o.name == s.name && o.line < s.line)
+          issues.push_back({path, s.line, "[" + s.label() + "]", "name used twice"});
+    }
+
+    SectionReader r(doc, s, issues);
+    if (s.type == "lab") {
+      lab.name = r.text("name");
+    } else if (s.type == "room") {
+      lab.floor_z = r.number("floor_z", lab.floor_z, -3.0, 0.0);
+      lab.room_size = r.vec2("size", lab.room_size);
+      if ((lab.room_size.array() < 2.0).any()) r.fail("size", "the room must be at least 2 m each way");
+      lab.wall_color = readColor(r, "wall_color", lab.wall_color);
+      lab.floor_color = readColor(r, "floor_color", lab.floor_color);
+    } else if (s.type == "table") {
+      lab.table_center = r.vec3("center");
+      lab.table_size = r.vec2("size");
+      if ((lab.table_size.array() <= 0).any()) r.fail("size", "table size must be positive");
+      lab.table_color = readColor(r, "color", lab.table_color);
+    } else if (s.type == "marker") {
+      TableMarker m;
+      m.name = s.name;
+      m.position = r.vec3("position");
+      m.radius = r.number("radius", 0.02, 0.002, 0.2);
+      m.color = readColor(r, "color", Rgb{20, 20, 20});
+      lab.markers.push_back(m);
+    } else if (s.type == "object") {
+      SceneObject o;
+      o.name = s.name;
+      o.shape = r.word("shape", {"cube", "box", "cylinder", "ball"});
+      o.position = r.vec3("position");
+      o.size = r.vec3("size");
+      if ((o.size.array() <= 0).any()) r.fail("size", "object size must be positive");
+      o.color = readColor(r, "color", std::nullopt);
+      lab.objects.push_back(o);
+    } else if (s.type == "spot") {
+      NamedPoint p;
+      p.name = s.name;
+      const Eigen::Vector2d xy = r.vec2("position");
+      p.position = Eigen::Vector3d(xy.x(), xy.y(), lab.floor_z);
+      lab.floor_spots.push_back(p);
+    } else if (s.type == "screen") {
+      lab.screen_center = r.vec3("center");
+      lab.screen_size = r.vec2("size");
+      lab.screen_yaw = r.number("yaw", lab.screen_yaw, -7.0, 7.0);
+    } else if (s.type == "distractor") {
+      lab.distractor_center = r.vec3("center");
+      lab.distractor_size = r.vec2("size");
+      lab.distractor_color = readColor(r, "color", lab.distractor_color);
+    } else if (s.type == "robot") {
+      lab.robot_urdf = r.text("urdf", lab.robot_urdf);
+      lab.hand_marker_offset = r.vec3("hand_marker_offset", lab.hand_marker_offset);
+    } else if (s.type == "kinect") {
+      KinectConfig& k = lab.kinect;
+      k.position = r.vec3("position");
+      k.look_at = r.vec3("look_at");
+      readCamera(r, "color_", k.color);
+      readCamera(r, "depth_", k.depth);
+      k.depth_to_color_translation = r.vec3("depth_to_color", k.depth_to_color_translation);
+      const Eigen::VectorXd c = r.numbers("disparity_c0_c1", 2, Eigen::Vector2d(k.disparity.c0, k.disparity.c1));
+      k.disparity.c0 = c(0);
+      k.disparity.c1 = c(1);
+      if (k.disparity.c1 >= 0) r.fail("disparity_c0_c1", "c1 must be negative (depth grows with raw disparity)");
+      const Eigen::VectorXd a = r.numbers("disparity_alpha", 2, Eigen::Vector2d(k.disparity.alpha0, k.disparity.alpha1));
+      k.disparity.alpha0 = a(0);
+      k.disparity.alpha1 = a(1);
+      k.noise_disparity = r.number("noise_disparity", k.noise_disparity, 0.0, 10.0);
+      k.pattern_amplitude = r.number("pattern_amplitude", k.pattern_amplitude, 0.0, 20.0);
+      k.intrinsics_spread = r.number("intrinsics_spread", k.intrinsics_spread, 0.0, 0.2);
+      k.frame_rate = r.number("frame_rate", k.frame_rate, 1.0, 120.0);
+      if (k.color.width != 640 || k.color.height != 480 || k.depth.width != 640 || k.depth.height != 480)
+        r.fail("color_size", "a Kinect v1 gives 640x480 colour and depth");
+    } else if (s.type == "active_head") {
+      ActiveHeadConfig& h = lab.active_head;
+      h.position = r.vec3("position");
+      h.yaw = r.number("yaw", h.yaw, -7.0, 7.0);
+      h.baseline = r.number("baseline", h.baseline, 0.02, 1.0);
+      const Eigen::Vector2d size = r.vec2("image_size", Eigen::Vector2d(h.width, h.height));
+      h.width = static_cast<int>(size.x());
+      h.height = static_cast<int>(size.y());
+      h.pan_limits = r.range("pan_limits", h.pan_limits, -3.2, 3.2);
+      h.tilt_limits = r.range("tilt_limits", h.tilt_limits, -1.6, 1.6);
+      h.vergence_limits = r.range("vergence_limits", h.vergence_limits, -1.6, 1.6);
+      h.max_velocity = r.number("max_velocity", h.max_velocity, 0.01, 20.0);
+      h.max_acceleration = r.number("max_acceleration", h.max_acceleration, 0.01, 200.0);
+      h.fx = readZoom(r, "zoom_fx");
+      h.fy = readZoom(r, "zoom_fy");
+      h.ox = readZoom(r, "zoom_ox");
+      h.oy = readZoom(r, "zoom_oy");
+      h.k1 = readZoom(r, "zoom_k1");
+      h.k2 = readZoom(r, "zoom_k2");
+      h.k3 = readZoom(r, "zoom_k3");
+      h.lens_spread = r.number("lens_spread", h.lens_spread, 0.0, 0.2);
+    } else if (s.type == "participant") {
+      ParticipantConfig& p = lab.participant;
+      p.mode = r.word("mode", {"seated", "walking"}, p.mode);
+      p.seat = r.vec2("seat", p.seat);
+      p.seat_eye_height = r.number("seat_eye_height", p.seat_eye_height, -0.5, 1.5);
+      p.bias_deg = r.range("bias_deg", p.bias_deg, 0.0, 30.0);
+      p.alpha_pan = r.range("alpha_pan", p.alpha_pan, 0.0, 1.0);
+      p.alpha_tilt = r.range("alpha_tilt", p.alpha_tilt, 0.0, 1.0);
+      p.dwell_s = r.range("dwell_s", p.dwell_s, 0.1, 60.0);
+    }
+    r.finish();
+  }
+  for (const char* required : {"lab", "table", "kinect", "active_head"})
+    if (!count[required]) issues.push_back({path, 0, std::string("[") + required + "]", "missing required section"});
+  if (lab.markers.size() != 5 && count["table"])
+    issues.push_back({path, 0, "[marker]", "the protocols need exactly 5 table markers, found " + std::to_string(lab.markers.size())});
+  if (lab.participant.mode == "walking" && lab.floor_spots.empty())
+    issues.push_back({path, 0, "[spot]", "a walking participant needs at least one floor spot"});
+  if (!issues.empty()) throw FileError(std::move(issues));
+  return lab;
+}
+
+}  // namespace
+
+LabConfig LabConfig::load(const std::string& path) { return fromDocument(KeyValueDocument::load(path)); }
+
+LabConfig LabConfig::parse(const std::string& text, const std::string& file_name) {
+  return fromDocument(KeyValueDocument::parse(text, file_name));
+}
+
+}  // namespace gazelab

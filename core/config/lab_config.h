@@ -1,0 +1,121 @@
+#pragma once
+// The lab file: where everything in the lab is, and the nominal (factory) parameters of every
+// device. The simulated lab draws each device's true parameters around these nominal values,
+// so an estimator that starts from the nominal values does not start at the answer.
+// Format and every key: docs/lab-file.md.
+#include <map>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "camera/camera_model.h"
+#include "camera/kinect_disparity_model.h"
+
+namespace gazelab {
+
+struct Rgb {
+  double r = 0, g = 0, b = 0;  // 0-255
+};
+
+struct NamedPoint {
+  std::string name;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+};
+
+struct TableMarker : NamedPoint {
+  double radius = 0.02;
+  Rgb color;
+};
+
+struct SceneObject : NamedPoint {
+  std::string shape;  // cube, box, cylinder, ball
+  Eigen::Vector3d size = Eigen::Vector3d::Constant(0.06);  // full extents; ball: diameter in x
+  Rgb color;
+};
+
+struct KinectConfig {
+  Eigen::Vector3d position{0.15, 0.0, 0.35};
+  Eigen::Vector3d look_at{1.6, 0.0, 0.25};
+  CameraModel color;
+  CameraModel depth;
+  Eigen::Vector3d depth_to_color_translation{-0.025, 0.0, 0.0};
+  KinectDisparityModel disparity;
+  double noise_disparity = 0.5;          // disparity units, one sigma
+  double pattern_amplitude = 2.0;        // Ddelta peak, disparity units
+  double intrinsics_spread = 0.01;       // relative spread of the true intrinsics around nominal
+  double frame_rate = 30.0;
+};
+
+// Seed 000 Eq. 1: p = K0 + K1 z + K2 f + K3 z^2 + K4 f^2 + K5 z f, zoom and focus in [0, 1].
+struct ZoomPolynomial {
+  Eigen::Matrix<double, 6, 1> k = Eigen::Matrix<double, 6, 1>::Zero();
+  double operator()(double zoom, double focus) const {
+    return k(0) + k(1) * zoom + k(2) * focus + k(3) * zoom * zoom + k(4) * focus * focus + k(5) * zoom * focus;
+  }
+};
+
+struct ActiveHeadConfig {
+  Eigen::Vector3d position{0.45, 0.0, 0.05};
+  double yaw = 0.0;       // rad, pan zero direction in the lab
+  double baseline = 0.30; // m between the vergence axes
+  int width = 320, height = 240;
+  Eigen::Vector2d pan_limits{-2.0, 2.0}, tilt_limits{-0.6, 0.6}, vergence_limits{-0.5, 0.5};  // rad
+  double max_velocity = 3.0;      // rad/s, every joint
+  double max_acceleration = 20.0; // rad/s^2, every joint
+  ZoomPolynomial fx, fy, ox, oy, k1, k2, k3;
+  double lens_spread = 0.01;      // relative spread of the true lens polynomials around nominal
+};
+
+struct ParticipantConfig {
+  std::string mode = "seated";  // seated or walking
+  Eigen::Vector2d seat{1.55, 0.0};
+  double seat_eye_height = 0.28; // eye height above the lab origin when seated, m
+  Eigen::Vector2d bias_deg{2.0, 6.0};   // magnitude range of the personal gaze bias
+  Eigen::Vector2d alpha_pan{0.5, 0.7};  // head share of a pan gaze shift (seed 001 §1)
+  Eigen::Vector2d alpha_tilt{0.3, 0.5};
+  Eigen::Vector2d dwell_s{0.8, 3.0};    // time on one target in free viewing
+};
+
+struct LabConfig {
+  std::string source_file;
+  std::string name;
+  double floor_z = -0.93;
+  Eigen::Vector2d room_size{6.0, 5.0};
+  Rgb wall_color{170, 180, 190}, floor_color{90, 95, 100};
+
+  Eigen::Vector3d table_center{0.85, 0.0, -0.18};  // centre of the table top
+  Eigen::Vector2d table_size{0.8, 1.0};            // along x, along y
+  Rgb table_color{235, 235, 230};
+
+  std::vector<TableMarker> markers;
+  std::vector<SceneObject> objects;
+  std::vector<NamedPoint> floor_spots;
+
+  Eigen::Vector3d screen_center{0.0, 1.1, 0.3};
+  Eigen::Vector2d screen_size{0.9, 0.55};
+  double screen_yaw = -1.5708;  // rad, direction the screen faces
+
+  Eigen::Vector3d distractor_center{-0.6, -1.2, 0.2};
+  Eigen::Vector2d distractor_size{0.35, 0.45};
+  Rgb distractor_color{214, 160, 128};
+
+  Eigen::Vector3d robot_base{0, 0, 0};  // the lab frame is the robot's base frame
+  std::string robot_urdf = "baxter/baxter_arms.urdf";
+  Eigen::Vector3d hand_marker_offset{0.0, 0.0, 0.06};
+
+  KinectConfig kinect;
+  ActiveHeadConfig active_head;
+  ParticipantConfig participant;
+
+  // Reads and validates a lab file; every problem found is thrown together as a FileError.
+  static LabConfig load(const std::string& path);
+  static LabConfig parse(const std::string& text, const std::string& file_name);
+};
+
+// The lab file shipped in resources/labs/default.lab (the simulated lab a fresh machine runs).
+std::string defaultLabFilePath();
+// resources/ of the source tree, or GAZELAB_RESOURCES when set.
+std::string resourceDirectory();
+
+}  // namespace gazelab

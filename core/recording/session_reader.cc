@@ -1,0 +1,110 @@
+#include "recording/session_reader.h"
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+
+namespace gazelab {
+
+namespace fs = std::filesystem;
+
+int CsvTable::column(const std::string& name) const {
+  for (size_t i = 0; i < columns.size(); ++i)
+    if (columns[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+CsvTable readCsv(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  CsvTable table;
+  std::vector<std::string> row;
+  std::string field;
+  bool quoted = false, any = false;
+  int line = 1;
+  size_t i = 0;
+  for (; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"') {
+        if (i + 1 < text.size() && text[i + 1] == '"') {
+          field += '"';
+          ++i;
+        } else {
+          quoted = false;
+        }
+      } else {
+        if (c == '\n') ++line;
+        field += c;
+      }
+      continue;
+    }
+    if (c == '"') {
+      quoted = true;
+      any = true;
+    } else if (c == ',') {
+      row.push_back(field);
+      field.clear();
+    } else if (c == '\n') {
+      row.push_back(field);
+      field.clear();
+      if (table.columns.empty()) table.columns = row;
+      else if (row.size() != table.columns.size())
+        throw std::runtime_error(path + ":" + std::to_string(line) + ": " + std::to_string(row.size()) + " fields for " + std::to_string(table.columns.size()) + " columns");
+      else table.rows.push_back(row);
+      row.clear();
+      ++line;
+      any = false;
+    } else if (c != '\r') {
+      field += c;
+      any = true;
+    }
+  }
+  if (any || !field.empty() || !row.empty()) table.truncated = true;  // a line cut short by a crash
+  if (table.columns.empty()) throw std::runtime_error(path + ": no header line");
+  return table;
+}
+
+SessionReader::SessionReader(const std::string& directory) : dir_(directory) {
+  const fs::path meta = fs::path(directory) / "session.json";
+  std::ifstream in(meta);
+  if (!in) throw std::runtime_error(meta.string() + ": not a GazeLab session (no session.json)");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  static const std::regex kv("\"([a-z_]+)\"\\s*:\\s*(\"((?:[^\"\\\\]|\\\\.)*)\"|(-?[0-9.eE+-]+))");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), kv); it != std::sregex_iterator(); ++it)
+    meta_[(*it)[1]] = (*it)[3].matched ? (*it)[3].str() : (*it)[4].str();
+  if (meta_["format"] != "gazelab-session") throw std::runtime_error(meta.string() + ": field 'format' is not gazelab-session");
+  kinect_ = stream("streams/kinect.csv");
+}
+
+std::string SessionReader::metadata(const std::string& key) const {
+  auto it = meta_.find(key);
+  return it == meta_.end() ? std::string() : it->second;
+}
+
+CsvTable SessionReader::stream(const std::string& relative_path) const { return readCsv((fs::path(dir_) / relative_path).string()); }
+
+RgbdFrame SessionReader::kinectFrame(std::size_t i) const {
+  if (i >= kinect_.rows.size()) throw std::out_of_range("kinect frame " + std::to_string(i) + " of " + std::to_string(kinect_.rows.size()));
+  const auto& row = kinect_.rows[i];
+  RgbdFrame f;
+  f.stamp = std::stoll(row[static_cast<size_t>(kinect_.column("t_ns"))]);
+  f.index = std::stoll(row[static_cast<size_t>(kinect_.column("index"))]);
+  const std::string cpath = (fs::path(dir_) / row[static_cast<size_t>(kinect_.column("color"))]).string();
+  const std::string dpath = (fs::path(dir_) / row[static_cast<size_t>(kinect_.column("disparity"))]).string();
+  f.color = cv::imread(cpath, cv::IMREAD_COLOR);
+  if (f.color.empty()) throw std::runtime_error(cpath + ": unreadable colour frame");
+  f.disparity = cv::imread(dpath, cv::IMREAD_UNCHANGED);
+  if (f.disparity.empty() || f.disparity.type() != CV_16UC1) throw std::runtime_error(dpath + ": unreadable or not 16-bit disparity");
+  return f;
+}
+
+}  // namespace gazelab

@@ -1,0 +1,39 @@
+#pragma once
+// Reads a session folder back (for replay, analysis and tests). Tolerates what a crash leaves:
+// a CSV whose last line was cut short, a session.json still saying "recording".
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "devices/samples.h"
+
+namespace gazelab {
+
+struct CsvTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+  int column(const std::string& name) const;  // -1 when absent
+  bool truncated = false;  // the last line was incomplete and was dropped
+};
+
+// Parses CSV as SessionWriter writes it (RFC 4180 quoting); throws naming the file and line.
+CsvTable readCsv(const std::string& path);
+
+class SessionReader {
+ public:
+  explicit SessionReader(const std::string& directory);  // throws std::runtime_error naming what is missing
+
+  const std::string& directory() const { return dir_; }
+  std::string metadata(const std::string& key) const;  // a top-level string or number of session.json
+  CsvTable stream(const std::string& relative_path) const;
+  std::size_t kinectFrameCount() const { return kinect_.rows.size(); }
+  RgbdFrame kinectFrame(std::size_t i) const;  // throws naming the file when unreadable
+
+ private:
+  std::string dir_;
+  std::map<std::string, std::string> meta_;
+  CsvTable kinect_;
+};
+
+}  // namespace gazelab

@@ -1,0 +1,37 @@
+#pragma once
+// Records a session of the simulated lab: steps the lab at the Kinect's frame rate, grabs every
+// device as a real pipeline would, and writes device streams, events and (apart, under truth/)
+// the ground truth. Long work in the COLMAP way: a progress callback and a stop check.
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "config/lab_config.h"
+
+namespace gazelab {
+
+struct SimRecordOptions {
+  double seconds = 10.0;
+  std::uint64_t seed = 1;
+  std::string out_dir;
+  std::string participant = "P00";
+  bool head_cameras = true;  // also record the active head's two cameras (every 2nd frame)
+  std::string color_format = "jpg";
+};
+
+struct SimRecordSummary {
+  std::int64_t kinect_frames = 0;
+  std::int64_t head_frames = 0;
+  std::int64_t events = 0;
+  double sim_seconds = 0;
+  double wall_seconds = 0;
+  std::string status;
+  double mean_saccade_amplitude_deg = 0;
+  int saccades = 0;
+};
+
+SimRecordSummary recordSimSession(const LabConfig& lab, const SimRecordOptions& options,
+                                  const std::function<void(double fraction)>& progress = {},
+                                  const std::function<bool()>& should_stop = {});
+
+}  // namespace gazelab

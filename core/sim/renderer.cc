@@ -1,0 +1,309 @@
+#include "sim/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace gazelab {
+
+namespace {
+
+// Per-frame geometry of the participant in the head frame, computed once per render.
+struct ParticipantGeometry {
+  Pose head, head_inv;
+  Eigen::Vector3d eye[2];      // eyeball centres, head frame
+  Eigen::Vector3d optical[2];  // optical axes, head frame
+  Pose torso;
+  Eigen::Vector3d neck_center;
+  Primitive torso_box, neck;
+  double cos_iris = 0, cos_pupil = 0;
+  const ParticipantTraits* t = nullptr;
+  const ParticipantState* s = nullptr;
+};
+
+ParticipantGeometry makeGeometry(const ParticipantTraits& t, const ParticipantState& s) {
+  ParticipantGeometry g;
+  g.t = &t;
+  g.s = &s;
+  g.head = s.headPose();
+  g.head_inv = g.head.inverse();
+  for (int i = 0; i < 2; ++i) {
+    g.eye[i] = g.head_inv * s.eyeCenter(t, i);
+    g.optical[i] = g.head_inv.linear() * s.opticalAxis(t, i);
+  }
+  g.cos_iris = std::cos(std::asin(t.iris_radius / t.eyeball_radius));
+  g.cos_pupil = std::cos(std::asin(t.pupil_radius / t.eyeball_radius));
+  g.neck_center = s.head_position - Eigen::Vector3d(0, 0, t.head_semi_axes.z() + 0.02);
+  const double body_yaw = s.head_pan - 0.3 * wrapAngle(s.head_pan - kPi);  // the body turns less than the head
+  g.torso = poseFromXyzRpy(s.head_position - Eigen::Vector3d(0, 0, t.head_semi_axes.z() + 0.07 + 0.30), {0, 0, body_yaw});
+  g.torso_box = Primitive::make(Primitive::Kind::Box, g.torso, {0.11, 0.20, 0.30}, t.shirt);
+  g.neck = Primitive::make(Primitive::Kind::Cylinder, poseFromXyzRpy(g.neck_center, {0, 0, 0}), {0.05, 0.05, 0.06},
+                           Rgb{t.skin.r * 0.7, t.skin.g * 0.7, t.skin.b * 0.7});
+  return g;
+}
+
+// The head with its features, and the neck (skin in the chin's shadow); the torso is apart.
+bool hitParticipantGeometry(const ParticipantGeometry& g, const Ray& ray, Hit& hit) {
+  const ParticipantTraits& t = *g.t;
+  bool any = false;
+  if (intersect(g.neck, ray, hit)) {
+    hit.primitive = nullptr;
+    any = true;
+  }
+  // Head ellipsoid, in the head frame.
+  const Eigen::Vector3d o = g.head_inv * ray.origin;
+  const Eigen::Vector3d d = g.head_inv.linear() * ray.direction;
+  const Eigen::Vector3d& a = t.head_semi_axes;
+  const Eigen::Vector3d os = o.cwiseQuotient(a), ds = d.cwiseQuotient(a);
+  const double A = ds.squaredNorm(), B = 2 * os.dot(ds), C = os.squaredNorm() - 1;
+  const double disc = B * B - 4 * A * C;
+  if (disc < 0) return any;
+  const double th = (-B - std::sqrt(disc)) / (2 * A);
+  if (th <= 1e-6 || th >= hit.t) return any;
+  const Eigen::Vector3d p = o + th * d;
+  Eigen::Vector3d n_local = p.cwiseQuotient(a.cwiseProduct(a)).normalized();
+  Eigen::Vector3d color = toBgr(t.skin);
+  double t_hit = th;
+
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Vector3d& c = g.eye[i];
+    const double dy = p.y() - c.y(), dz = p.z() - c.z();
+    const double upper = -0.0045 + 0.0105 * g.s->eyelid;  // upper eyelid falls in a blink
+    const double half_width = 0.0145;
+    const double lower = -0.0048;
+    // Almond-shaped opening: narrower towards the corners.
+    const double taper = 1.0 - (dy / half_width) * (dy / half_width);
+    if (p.x() > 0 && std::abs(dy) < half_width && dz < upper * taper && dz > lower * taper) {
+      // Through the opening onto the eyeball.
+      const Eigen::Vector3d oc = o - c;
+      const double b = oc.dot(d), cc = oc.squaredNorm() - t.eyeball_radius * t.eyeball_radius;
+      const double de = b * b - cc;
+      if (de >= 0) {
+        const double te = -b - std::sqrt(de);
+        if (te > 1e-6 && te < hit.t) {
+          t_hit = te;
+          const Eigen::Vector3d w = (o + te * d - c).normalized();
+          n_local = w;
+          const double cos_t = w.dot(g.optical[i]);
+          if (cos_t > g.cos_pupil) color = Eigen::Vector3d(0.03, 0.03, 0.03);
+          else if (cos_t > g.cos_iris) {
+            const double s = (cos_t - g.cos_iris) / (g.cos_pupil - g.cos_iris);  // 0 at the limbus
+            color = toBgr(t.iris) * (0.55 + 0.45 * std::min(1.0, 3.0 * s));
+          } else {
+            color = Eigen::Vector3d(0.86, 0.88, 0.93);
+          }
+          break;
+        }
+      }
+      color = toBgr(t.skin) * 0.3;  // socket seen past the eyeball's edge
+      break;
+    }
+    // Eyebrows.
+    if (p.x() > 0 && std::abs(dy) < 0.019 && dz > 0.013 && dz < 0.019 - 0.004 * std::abs(dy) / 0.019) color = toBgr(t.hair) * 0.9;
+  }
+  if (p.x() > 0 && std::abs(p.y()) < 0.022 && p.z() > -0.060 + 0.012 * (p.y() / 0.022) * (p.y() / 0.022) && p.z() < -0.048)
+    color = toBgr(t.lips);
+  if (p.z() > 0.062 - 0.5 * std::min(0.0, p.x() - 0.03) || (p.x() < -0.02 && p.z() > -0.04)) color = toBgr(t.hair);
+
+  hit.t = t_hit;
+  hit.normal = g.head.linear() * n_local;
+  if (hit.normal.dot(ray.direction) > 0) hit.normal = -hit.normal;
+  hit.color = color;
+  hit.primitive = nullptr;
+  return true;
+}
+
+inline cv::Vec3b shadeToBgr(const Hit& h, const Lighting& light) {
+  const double s = light.shade(h.normal);
+  cv::Vec3b out;
+  for (int c = 0; c < 3; ++c) out[c] = cv::saturate_cast<uchar>(255.0 * h.color(c) * s * light.tint(c));
+  return out;
+}
+
+}  // namespace
+
+bool intersectParticipant(const ParticipantTraits& traits, const ParticipantState& state, const Ray& ray, Hit& hit) {
+  const ParticipantGeometry g = makeGeometry(traits, state);
+  bool any = intersect(g.torso_box, ray, hit);
+  if (any) hit.primitive = nullptr;
+  return hitParticipantGeometry(g, ray, hit) || any;
+}
+
+ViewRenderer::ViewRenderer(const CameraModel& model) : model_(model) {
+  rays_.resize(static_cast<size_t>(model.width) * model.height);
+  col_min_.assign(static_cast<size_t>(model.width), 1e30);
+  col_max_.assign(static_cast<size_t>(model.width), -1e30);
+  row_min_.assign(static_cast<size_t>(model.height), 1e30);
+  row_max_.assign(static_cast<size_t>(model.height), -1e30);
+  for (int v = 0; v < model.height; ++v)
+    for (int u = 0; u < model.width; ++u) {
+      const Eigen::Vector3d r = model.pixelRay({u, v});
+      rays_[static_cast<size_t>(v) * model.width + u] = r;
+      // Half a pixel of slack on each side: a box edge inside a pixel still claims it.
+      const double sx = 0.5 / model.fx * 1.5, sy = 0.5 / model.fy * 1.5;
+      const size_t su = static_cast<size_t>(u), sv = static_cast<size_t>(v);
+      col_min_[su] = std::min(col_min_[su], r.x() / r.z() - sx);
+      col_max_[su] = std::max(col_max_[su], r.x() / r.z() + sx);
+      row_min_[sv] = std::min(row_min_[sv], r.y() / r.z() - sy);
+      row_max_[sv] = std::max(row_max_[sv], r.y() / r.z() + sy);
+    }
+}
+
+void ViewRenderer::setPose(const Pose& camera_to_lab) {
+  if (!camera_to_lab.isApprox(pose_, 1e-12)) cache_valid_ = false;
+  pose_ = camera_to_lab;
+}
+
+void ViewRenderer::cacheStatic(const std::vector<Primitive>& scene, const Lighting& light) {
+  static_color_.create(model_.height, model_.width, CV_8UC3);
+  static_range_.create(model_.height, model_.width, CV_32F);
+  const Eigen::Matrix3d R = pose_.linear();
+  Ray ray;
+  ray.origin = pose_.translation();
+  for (int v = 0; v < model_.height; ++v) {
+    auto* crow = static_color_.ptr<cv::Vec3b>(v);
+    auto* rrow = static_range_.ptr<float>(v);
+    for (int u = 0; u < model_.width; ++u) {
+      ray.direction = R * rays_[static_cast<size_t>(v) * model_.width + u];
+      Hit hit;
+      for (const auto& p : scene) intersect(p, ray, hit);
+      if (hit.t < 1e29) {
+        crow[u] = shadeToBgr(hit, light);
+        rrow[u] = static_cast<float>(hit.t);
+      } else {
+        crow[u] = cv::Vec3b(0, 0, 0);
+        rrow[u] = 0.f;
+      }
+    }
+  }
+  cache_valid_ = true;
+}
+
+cv::Rect ViewRenderer::projectBox(const Pose& box_to_lab, const Eigen::Vector3d& half) const {
+  constexpr double kNear = 0.02;
+  const Pose to_cam = pose_.inverse() * box_to_lab;
+  Eigen::Vector3d c[8];
+  for (int i = 0; i < 8; ++i)
+    c[i] = to_cam * Eigen::Vector3d((i & 1 ? 1 : -1) * half.x(), (i & 2 ? 1 : -1) * half.y(), (i & 4 ? 1 : -1) * half.z());
+  double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30;
+  auto add = [&](const Eigen::Vector3d& p) {
+    x0 = std::min(x0, p.x() / p.z()); x1 = std::max(x1, p.x() / p.z());
+    y0 = std::min(y0, p.y() / p.z()); y1 = std::max(y1, p.y() / p.z());
+  };
+  for (int i = 0; i < 8; ++i) {
+    if (c[i].z() >= kNear) add(c[i]);
+    for (int bit : {1, 2, 4}) {  // edges crossing the near plane contribute their crossing point
+      const int j = i ^ bit;
+      if (j < i) continue;
+      if ((c[i].z() - kNear) * (c[j].z() - kNear) < 0) {
+        const double t = (kNear - c[i].z()) / (c[j].z() - c[i].z());
+        add(c[i] + t * (c[j] - c[i]));
+      }
+    }
+  }
+  if (x0 > x1) return {};
+  int u0 = model_.width, u1 = -1, v0 = model_.height, v1 = -1;
+  for (int u = 0; u < model_.width; ++u)
+    if (col_max_[static_cast<size_t>(u)] >= x0 && col_min_[static_cast<size_t>(u)] <= x1) { u0 = std::min(u0, u); u1 = u; }
+  for (int v = 0; v < model_.height; ++v)
+    if (row_max_[static_cast<size_t>(v)] >= y0 && row_min_[static_cast<size_t>(v)] <= y1) { v0 = std::min(v0, v); v1 = v; }
+  if (u1 < u0 || v1 < v0) return {};
+  return cv::Rect(u0, v0, u1 - u0 + 1, v1 - v0 + 1);
+}
+
+void ViewRenderer::render(const std::vector<Primitive>& static_scene, const DynamicScene& dyn, const Lighting& light,
+                          cv::Mat* color, cv::Mat* depth_z) {
+  if (!cache_valid_) cacheStatic(static_scene, light);
+  cv::Mat range;
+  if (color) static_color_.copyTo(*color);
+  static_range_.copyTo(range);
+
+  ParticipantGeometry geom;
+  const bool person = dyn.participant && dyn.traits;
+  if (person) geom = makeGeometry(*dyn.traits, *dyn.participant);
+
+  // Regions to cast again: each moving thing's projected bounding sphere.
+  struct Region {
+    cv::Rect box;
+    int part;  // -1 participant head+neck, -2 torso, else index into parts
+  };
+  std::vector<Region> regions;
+  if (person) {
+    const Pose head_box = poseFromXyzRpy(dyn.participant->head_position - Eigen::Vector3d(0, 0, 0.05), {0, 0, 0});
+    regions.push_back({projectBox(head_box, {0.15, 0.15, 0.21}), -1});
+    regions.push_back({projectBox(geom.torso, {0.115, 0.205, 0.305}), -2});
+  }
+  for (size_t i = 0; i < dyn.parts.size(); ++i) {
+    const Primitive& p = dyn.parts[i];
+    const Eigen::Vector3d half = p.kind == Primitive::Kind::Rect ? Eigen::Vector3d(p.half.x(), p.half.y(), 1e-3) : p.half;
+    regions.push_back({projectBox(p.pose, half * 1.01), static_cast<int>(i)});
+  }
+
+  const Eigen::Matrix3d R = pose_.linear();
+  Ray ray;
+  ray.origin = pose_.translation();
+  static const bool debug = std::getenv("GAZELAB_DEBUG_REGIONS") != nullptr;
+  for (const Region& reg : regions) {
+    if (debug) std::fprintf(stderr, "region part %d: %d x %d at %d,%d\n", reg.part, reg.box.width, reg.box.height, reg.box.x, reg.box.y);
+    if (reg.box.empty()) continue;
+    const bool board = reg.part >= 0 && dyn.parts[static_cast<size_t>(reg.part)].cols > 0 && dyn.antialias_boards && color;
+    for (int v = reg.box.y; v < reg.box.y + reg.box.height; ++v) {
+      float* rrow = range.ptr<float>(v);
+      for (int u = reg.box.x; u < reg.box.x + reg.box.width; ++u) {
+        ray.direction = R * rays_[static_cast<size_t>(v) * model_.width + u];
+        Hit hit;
+        hit.t = rrow[u] > 0 ? rrow[u] : 1e30;
+        bool got = false;
+        if (reg.part == -1) {
+          got = hitParticipantGeometry(geom, ray, hit);
+        } else if (reg.part == -2) {
+          got = intersect(geom.torso_box, ray, hit);
+          if (got) hit.primitive = nullptr;
+        } else {
+          got = intersect(dyn.parts[static_cast<size_t>(reg.part)], ray, hit);
+        }
+        if (!got) continue;
+        rrow[u] = static_cast<float>(hit.t);
+        if (!color) continue;
+        if (board) {
+          // 3x3 supersampling: the corners of a board must land with sub-pixel accuracy.
+          const Primitive& part = dyn.parts[static_cast<size_t>(reg.part)];
+          Eigen::Vector3d acc = Eigen::Vector3d::Zero();
+          int n = 0;
+          for (int sy = -1; sy <= 1; ++sy)
+            for (int sx = -1; sx <= 1; ++sx) {
+              // Sub-pixel rays interpolated from the neighbours' (the distortion is smooth).
+              const size_t i0 = static_cast<size_t>(v) * model_.width + u;
+              const size_t iu = u + 1 < model_.width ? i0 + 1 : i0 - 1, iv = v + 1 < model_.height ? i0 + model_.width : i0 - model_.width;
+              const double fu = (u + 1 < model_.width ? 1.0 : -1.0) * sx / 3.0, fv = (v + 1 < model_.height ? 1.0 : -1.0) * sy / 3.0;
+              const Eigen::Vector3d r = rays_[i0] + fu * (rays_[iu] - rays_[i0]) + fv * (rays_[iv] - rays_[i0]);
+              Ray sub{ray.origin, R * r.normalized()};
+              Hit sh;
+              if (intersect(part, sub, sh)) {
+                acc += sh.color * light.shade(sh.normal);
+                ++n;
+              } else {
+                acc += Eigen::Vector3d(color->at<cv::Vec3b>(v, u)[0], color->at<cv::Vec3b>(v, u)[1], color->at<cv::Vec3b>(v, u)[2]) / 255.0;
+                ++n;
+              }
+            }
+          acc /= n;
+          for (int c = 0; c < 3; ++c) color->at<cv::Vec3b>(v, u)[c] = cv::saturate_cast<uchar>(255.0 * acc(c) * light.tint(c));
+        } else {
+          color->at<cv::Vec3b>(v, u) = shadeToBgr(hit, light);
+        }
+      }
+    }
+  }
+  if (depth_z) {
+    depth_z->create(model_.height, model_.width, CV_32F);
+    for (int v = 0; v < model_.height; ++v) {
+      const float* r = range.ptr<float>(v);
+      float* z = depth_z->ptr<float>(v);
+      for (int u = 0; u < model_.width; ++u) z[u] = r[u] * static_cast<float>(rays_[static_cast<size_t>(v) * model_.width + u].z());
+    }
+  }
+}
+
+}  // namespace gazelab

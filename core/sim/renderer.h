@@ -1,0 +1,58 @@
+#pragma once
+// Ray-casting renderer of the simulated lab for one camera. The static lab is rendered once
+// per camera pose and cached; each frame only the regions where something moves (the
+// participant, the robot's arms, a posed checkerboard) are cast again, which keeps a 640x480
+// colour + depth frame within a few milliseconds.
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "camera/camera_model.h"
+#include "sim/participant.h"
+#include "sim/scene.h"
+
+namespace gazelab {
+
+// Everything that moves, for one frame.
+struct DynamicScene {
+  const ParticipantTraits* traits = nullptr;
+  const ParticipantState* participant = nullptr;  // nullptr: nobody in the lab
+  std::vector<Primitive> parts;                   // robot links, hand markers, boards
+  bool antialias_boards = true;                   // 3x3 supersampling on checkerboards
+};
+
+class ViewRenderer {
+ public:
+  explicit ViewRenderer(const CameraModel& model);
+
+  const CameraModel& model() const { return model_; }
+  const Pose& pose() const { return pose_; }
+  // Moving the camera drops the static cache; it is rebuilt on the next render.
+  void setPose(const Pose& camera_to_lab);
+
+  // colour: CV_8UC3 BGR; depth_z: CV_32F metres along the optical axis (0 where nothing).
+  // Either may be null. The static scene must be the same on every call (it is cached).
+  void render(const std::vector<Primitive>& static_scene, const DynamicScene& dynamic, const Lighting& light,
+              cv::Mat* color, cv::Mat* depth_z);
+
+  // Pixel box that an oriented box (local -> lab pose, half extents) may cover, clipped to the
+  // image; conservative under lens distortion and for boxes that reach behind the camera.
+  cv::Rect projectBox(const Pose& box_to_lab, const Eigen::Vector3d& half) const;
+
+ private:
+  void cacheStatic(const std::vector<Primitive>& scene, const Lighting& light);
+
+  CameraModel model_;
+  Pose pose_ = Pose::Identity();
+  std::vector<Eigen::Vector3d> rays_;  // unit rays, camera frame, one per pixel
+  // Range of normalised x of each column and of normalised y of each row (for projectBox).
+  std::vector<double> col_min_, col_max_, row_min_, row_max_;
+  bool cache_valid_ = false;
+  cv::Mat static_color_;  // CV_8UC3
+  cv::Mat static_range_;  // CV_32F, distance along the ray
+};
+
+// Ray against the participant's head (with eyes, brows, lips, hair), neck and torso.
+bool intersectParticipant(const ParticipantTraits& traits, const ParticipantState& state, const Ray& ray, Hit& hit);
+
+}  // namespace gazelab

@@ -1,0 +1,442 @@
+#include "sim/sim_lab.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/core.hpp>
+
+#include "devices/sim/sim_devices.h"
+#include "sim/sim_lab_internal.h"
+
+namespace gazelab {
+
+namespace {
+
+constexpr double kDt = 0.001;  // the lab's integration step
+
+Primitive segment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, const Rgb& color, std::string name) {
+  const Eigen::Vector3d d = b - a;
+  Pose p = Pose::Identity();
+  p.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d.normalized()).toRotationMatrix();
+  p.translation() = 0.5 * (a + b);
+  return Primitive::make(Primitive::Kind::Cylinder, p, {radius, radius, 0.5 * d.norm()}, color, std::move(name));
+}
+
+// Disparity distortion pattern Ddelta(u, v): smooth, strongest towards the corners, drawn per device.
+cv::Mat drawDisparityPattern(int w, int h, double amplitude, Random& rng) {
+  cv::Mat m(h, w, CV_32F);
+  const double px = rng.uniform(0, 2 * kPi), py = rng.uniform(0, 2 * kPi), fx = rng.uniform(0.8, 1.6);
+  const double ax = rng.uniform(-0.2, 0.2), ay = rng.uniform(-0.2, 0.2);
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      const double x = (u - w / 2.0) / (w / 2.0) + ax, y = (v - h / 2.0) / (h / 2.0) + ay;
+      const double r2 = x * x + y * y;
+      m.at<float>(v, u) = static_cast<float>(amplitude * (0.7 * r2 - 0.35 + 0.3 * std::sin(fx * kPi * x + px) * std::cos(kPi * y + py)));
+    }
+  return m;
+}
+
+CameraModel perturb(const CameraModel& nominal, double spread, Random& rng) {
+  CameraModel c = nominal;
+  c.fx *= 1.0 + rng.normal(0, spread);
+  c.fy = c.fx * (nominal.fy / nominal.fx) * (1.0 + rng.normal(0, spread * 0.1));
+  c.cx += rng.normal(0, spread * 200);
+  c.cy += rng.normal(0, spread * 200);
+  c.k1 += rng.normal(0, spread * 2);
+  c.k2 += rng.normal(0, spread * 3);
+  c.p1 += rng.normal(0, spread * 0.05);
+  c.p2 += rng.normal(0, spread * 0.05);
+  c.k3 += rng.normal(0, spread * 2);
+  return c;
+}
+
+ZoomPolynomial perturb(const ZoomPolynomial& p, double spread, Random& rng) {
+  ZoomPolynomial out = p;
+  const double scale = std::max(std::abs(p.k(0)), 1e-3);
+  for (int i = 0; i < 6; ++i) out.k(i) += rng.normal(0, spread) * (i == 0 ? scale : 0.3 * std::abs(p.k(i)) + 0.05 * scale);
+  return out;
+}
+
+}  // namespace
+
+void SimLab::RobotSim::step(const BaxterKinematics& kin, double dt) {
+  if (stopped) return;
+  for (int a = 0; a < 2; ++a) {
+    const JointLimits& lim = kin.limits(static_cast<Arm>(a));
+    for (int j = 0; j < 7; ++j) {
+      const double vmax = lim.velocity[j] * speed_ratio[a];
+      const double err = target[a][j] - q[a][j];
+      // Proportional approach, saturated at the speed limit: smooth arrival, bounded speed.
+      const double v = std::clamp(4.0 * err, -vmax, vmax);
+      q[a][j] = std::clamp(q[a][j] + v * dt, lim.lower[j], lim.upper[j]);
+    }
+  }
+  const double herr = head_target - head_pan;
+  head_pan += std::clamp(4.0 * herr, -2.0 * head_speed, 2.0 * head_speed) * dt;
+}
+
+bool SimLab::RobotSim::moving() const {
+  for (int a = 0; a < 2; ++a)
+    for (int j = 0; j < 7; ++j)
+      if (std::abs(target[a][j] - q[a][j]) > 1e-3) return !stopped;
+  return !stopped && std::abs(head_target - head_pan) > 1e-3;
+}
+
+void SimLab::HeadSim::step(const ActiveHeadConfig& cfg, double dt) {
+  const Eigen::Vector2d lim[4] = {cfg.pan_limits, cfg.tilt_limits, cfg.vergence_limits, cfg.vergence_limits};
+  for (int j = 0; j < 4; ++j) {
+    const double want = stopping ? 0.0 : std::clamp(v_cmd[j], -cfg.max_velocity, cfg.max_velocity);
+    const double dv = std::clamp(want - v[j], -cfg.max_acceleration * dt, cfg.max_acceleration * dt);
+    v[j] += dv;
+    // Stop at a joint limit: braking distance at the acceleration limit.
+    const double brake = v[j] * v[j] / (2 * cfg.max_acceleration);
+    if ((v[j] > 0 && q[j] + brake >= lim[j].y()) || (v[j] < 0 && q[j] - brake <= lim[j].x()))
+      v[j] -= std::copysign(std::min(std::abs(v[j]), cfg.max_acceleration * dt), v[j]);
+    q[j] = std::clamp(q[j] + v[j] * dt, lim[j].x(), lim[j].y());
+  }
+}
+
+SimLab::SimLab(const LabConfig& lab, std::uint64_t seed) : lab_(lab), seed_(seed), rng_(Random(seed).derive("lab")), noise_rng_(Random(seed).derive("render.noise")) {
+  std::string urdf = lab.robot_urdf;
+  if (!urdf.empty() && urdf.front() != '/') urdf = resourceDirectory() + "/" + urdf;
+  kinematics_ = std::make_unique<BaxterKinematics>(urdf);
+  static_scene_ = buildStaticScene(lab);
+
+  Random root(seed);
+  Random light_rng = root.derive("lighting");
+  lighting_.direction = Eigen::Vector3d(light_rng.uniform(-0.6, 0.2), light_rng.uniform(-0.5, 0.5), -1.0);
+  lighting_.ambient = light_rng.uniform(0.35, 0.5);
+  lighting_.diffuse = light_rng.uniform(0.5, 0.7);
+  lighting_.tint = Eigen::Vector3d(light_rng.uniform(0.94, 1.06), 1.0, light_rng.uniform(0.94, 1.06));
+
+  Random person_rng = root.derive("participant");
+  const ParticipantTraits traits = ParticipantTraits::draw(lab.participant, person_rng);
+  robot_sim_ = std::make_unique<RobotSim>();
+  head_sim_ = std::make_unique<HeadSim>();
+  participant_ = std::make_unique<Participant>(lab.participant, traits, *targetPoint("robot_face"), root.derive("participant.motion"));
+
+  // The Kinect's true parameters, drawn around the lab file's nominal ones.
+  Random kin_rng = root.derive("kinect");
+  const KinectConfig& kc = lab.kinect;
+  kinect_truth_.color = perturb(kc.color, kc.intrinsics_spread, kin_rng);
+  kinect_truth_.depth = perturb(kc.depth, kc.intrinsics_spread, kin_rng);
+  kinect_truth_.depth_to_color = poseFromXyzRpy(
+      kc.depth_to_color_translation + Eigen::Vector3d(kin_rng.normal(0, 0.002), kin_rng.normal(0, 0.002), kin_rng.normal(0, 0.002)),
+      Eigen::Vector3d(kin_rng.normal(0, 0.004), kin_rng.normal(0, 0.004), kin_rng.normal(0, 0.004)));
+  kinect_truth_.disparity = kc.disparity;
+  kinect_truth_.disparity.c0 *= 1.0 + kin_rng.normal(0, 0.005);
+  kinect_truth_.disparity.c1 *= 1.0 + kin_rng.normal(0, 0.005);
+  kinect_truth_.disparity.alpha0 += kin_rng.normal(0, 0.05);
+  kinect_truth_.disparity.alpha1 *= 1.0 + kin_rng.normal(0, 0.05);
+  kinect_truth_.disparity.distortion = drawDisparityPattern(kc.depth.width, kc.depth.height, kc.pattern_amplitude, kin_rng);
+  kinect_truth_.noise_disparity = kc.noise_disparity;
+  kinect_truth_.color_to_lab = cameraLookAt(kc.position, kc.look_at);
+
+  Random head_rng = root.derive("active_head");
+  const ActiveHeadConfig& hc = lab.active_head;
+  for (int i = 0; i < 2; ++i) {
+    head_truth_.fx[i] = perturb(hc.fx, hc.lens_spread, head_rng);
+    head_truth_.fy[i] = perturb(hc.fy, hc.lens_spread, head_rng);
+    head_truth_.ox[i] = perturb(hc.ox, hc.lens_spread, head_rng);
+    head_truth_.oy[i] = perturb(hc.oy, hc.lens_spread, head_rng);
+    head_truth_.k1[i] = perturb(hc.k1, hc.lens_spread, head_rng);
+    head_truth_.k2[i] = perturb(hc.k2, hc.lens_spread, head_rng);
+    head_truth_.k3[i] = perturb(hc.k3, hc.lens_spread, head_rng);
+  }
+  // The active head starts looking at the seat.
+  const Eigen::Vector3d to_seat = Eigen::Vector3d(lab.participant.seat.x(), lab.participant.seat.y(), lab.participant.seat_eye_height) - hc.position;
+  head_sim_->q[0] = std::clamp(wrapAngle(std::atan2(to_seat.y(), to_seat.x()) - hc.yaw), hc.pan_limits.x(), hc.pan_limits.y());
+  head_sim_->q[1] = std::clamp(std::atan2(to_seat.z(), to_seat.head<2>().norm()), hc.tilt_limits.x(), hc.tilt_limits.y());
+  const double verge = std::atan2(hc.baseline / 2, to_seat.norm());
+  head_sim_->q[2] = std::clamp(-verge, hc.vergence_limits.x(), hc.vergence_limits.y());
+  head_sim_->q[3] = std::clamp(verge, hc.vergence_limits.x(), hc.vergence_limits.y());
+
+  kinect_color_view_ = std::make_unique<ViewRenderer>(kinect_truth_.color);
+  kinect_depth_view_ = std::make_unique<ViewRenderer>(kinect_truth_.depth);
+  CameraModel robot_cam;
+  robot_cam.width = 320;
+  robot_cam.height = 200;
+  robot_cam.fx = robot_cam.fy = 203.0;
+  robot_cam.cx = 159.5;
+  robot_cam.cy = 99.5;
+  robot_view_ = std::make_unique<ViewRenderer>(robot_cam);
+  for (int i = 0; i < 2; ++i) head_view_[i] = std::make_unique<ViewRenderer>(activeHeadCameraModel(i));
+
+  Random noise_rng = root.derive("kinect.noise");
+  const int pad = 64;
+  color_noise_.create(kc.color.height + pad, kc.color.width + pad, CV_16SC3);
+  disparity_noise_.create(kc.depth.height + pad, kc.depth.width + pad, CV_32F);
+  for (int v = 0; v < color_noise_.rows; ++v)
+    for (int u = 0; u < color_noise_.cols; ++u) {
+      auto& px = color_noise_.at<cv::Vec3s>(v, u);
+      for (int c = 0; c < 3; ++c) px[c] = static_cast<short>(std::lround(noise_rng.normal(0, 2.5)));
+      disparity_noise_.at<float>(v, u) = static_cast<float>(noise_rng.normal(0, kc.noise_disparity));
+    }
+
+  kinect_device_ = std::make_unique<SimKinect>(*this);
+  robot_device_ = std::make_unique<SimBaxter>(*this);
+  head_device_ = std::make_unique<SimActiveHead>(*this);
+}
+
+SimLab::~SimLab() = default;
+
+RgbdCamera& SimLab::kinect() { return *kinect_device_; }
+Robot& SimLab::robot() { return *robot_device_; }
+ActiveHead& SimLab::activeHead() { return *head_device_; }
+
+std::optional<Eigen::Vector3d> SimLab::targetPoint(const std::string& target) const {
+  if (target == "robot_face") return kinematics_->screenPose(robot_sim_ ? robot_sim_->head_pan : 0.0).translation();
+  if (target == "left_hand" || target == "right_hand") {
+    const Arm arm = target == "left_hand" ? Arm::Left : Arm::Right;
+    const ArmJoints q = robot_sim_ ? robot_sim_->q[static_cast<int>(arm)] : kBaxterNeutral;
+    return kinematics_->forward(arm, q) * lab_.hand_marker_offset;
+  }
+  if (target == "screen") return lab_.screen_center;
+  const auto colon = target.find(':');
+  if (colon != std::string::npos) {
+    const std::string kind = target.substr(0, colon), name = target.substr(colon + 1);
+    if (kind == "marker")
+      for (const auto& m : lab_.markers)
+        if (m.name == name) return m.position;
+    if (kind == "object")
+      for (const auto& o : lab_.objects)
+        if (o.name == name) return o.position + Eigen::Vector3d(0, 0, o.size.z() * 0.25);
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> SimLab::targetNames() const {
+  std::vector<std::string> names = {"robot_face", "left_hand", "right_hand", "screen"};
+  for (const auto& m : lab_.markers) names.push_back("marker:" + m.name);
+  for (const auto& o : lab_.objects) names.push_back("object:" + o.name);
+  return names;
+}
+
+void SimLab::setGazeGoal(const std::string& target) {
+  if (targetPoint(target)) goal_ = target;
+}
+
+void SimLab::walkTo(const std::string& spot) {
+  for (const auto& s : lab_.floor_spots)
+    if (s.name == spot) participant_->walkTo(s.position.head<2>());
+}
+
+void SimLab::setKinectTiltTarget(double deg) { tilt_target_deg_ = std::clamp(deg, -27.0, 27.0); }
+
+void SimLab::freeViewingStep() {
+  const double t = toSeconds(now_);
+  if (t >= next_goal_change_) {
+    const ParticipantConfig& pc = lab_.participant;
+    next_goal_change_ = t + rng_.uniform(pc.dwell_s.x(), pc.dwell_s.y());
+    const double r = rng_.uniform(0, 1);
+    std::string next;
+    if (r < 0.3) next = "robot_face";
+    else if (r < 0.55) next = robot_sim_->moving() ? (rng_.bernoulli(0.5) ? "left_hand" : "right_hand") : "robot_face";
+    else if (r < 0.75) next = "marker:" + lab_.markers[static_cast<size_t>(rng_.uniformInt(0, static_cast<int>(lab_.markers.size()) - 1))].name;
+    else if (r < 0.9 && !lab_.objects.empty()) next = "object:" + lab_.objects[static_cast<size_t>(rng_.uniformInt(0, static_cast<int>(lab_.objects.size()) - 1))].name;
+    else next = "screen";
+    if (next == goal_) next = "robot_face";
+    goal_ = next;
+    if (lab_.participant.mode == "walking" && !lab_.floor_spots.empty() && rng_.bernoulli(0.15))
+      participant_->walkTo(lab_.floor_spots[static_cast<size_t>(rng_.uniformInt(0, static_cast<int>(lab_.floor_spots.size()) - 1))].position.head<2>());
+  }
+  if (t >= next_reach_ && !robot_sim_->stopped) {
+    next_reach_ = t + rng_.uniform(3.0, 6.0);
+    const Arm arm = rng_.bernoulli(0.5) ? Arm::Left : Arm::Right;
+    const double side = arm == Arm::Left ? 1.0 : -1.0;
+    const Eigen::Vector3d point(rng_.uniform(0.55, 0.85), side * rng_.uniform(0.05, 0.45), rng_.uniform(-0.05, 0.35));
+    robot().moveArmTo(arm, point, 0.3);
+  }
+}
+
+void SimLab::stepOnce(double dt) {
+  now_ += fromSeconds(dt);
+  if (free_viewing_) freeViewingStep();
+  robot_sim_->step(*kinematics_, dt);
+  head_sim_->step(lab_.active_head, dt);
+  tilt_deg_ += std::clamp(tilt_target_deg_ - tilt_deg_, -15.0 * dt, 15.0 * dt);
+  GazeGoal goal{goal_, *targetPoint(goal_)};
+  participant_->step(dt, goal);
+}
+
+void SimLab::step(double seconds) {
+  const int n = std::max(1, static_cast<int>(std::lround(seconds / kDt)));
+  for (int i = 0; i < n; ++i) stepOnce(kDt);
+}
+
+GroundTruth SimLab::groundTruth() const {
+  const ParticipantState& s = participant_->state();
+  GroundTruth gt;
+  gt.stamp = now_;
+  gt.head_pose = s.headPose();
+  gt.gaze = s.gazeRay(participant_->traits());
+  gt.target = s.target;
+  gt.goal = goal_;
+  gt.event = s.event;
+  gt.eyelid = s.eyelid;
+  // The face box: the head ellipsoid's silhouette, sampled on its surface.
+  const Pose cam_inv = kinectColorPose().inverse();
+  const Eigen::Vector3d& a = participant_->traits().head_semi_axes;
+  double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+  for (int i = 0; i < 24; ++i)
+    for (int j = 1; j < 12; ++j) {
+      const double th = kPi * j / 12.0, ph = 2 * kPi * i / 24.0;
+      const Eigen::Vector3d p = gt.head_pose * Eigen::Vector3d(a.x() * std::sin(th) * std::cos(ph), a.y() * std::sin(th) * std::sin(ph), a.z() * std::cos(th));
+      if (auto px = kinect_truth_.color.project(cam_inv * p)) {
+        x0 = std::min(x0, px->x()); y0 = std::min(y0, px->y());
+        x1 = std::max(x1, px->x()); y1 = std::max(y1, px->y());
+      }
+    }
+  const cv::Rect2d img(0, 0, kinect_truth_.color.width, kinect_truth_.color.height);
+  if (x1 > x0) gt.face_box = cv::Rect2d(x0, y0, x1 - x0, y1 - y0) & img;
+  return gt;
+}
+
+Pose SimLab::kinectColorPose() const {
+  // The tilt motor turns the camera about its own x axis (positive tilts it up).
+  Pose tilt = Pose::Identity();
+  tilt.linear() = Eigen::AngleAxisd(deg2rad(-tilt_deg_), Eigen::Vector3d::UnitX()).toRotationMatrix();
+  return kinect_truth_.color_to_lab * tilt;
+}
+
+std::vector<Primitive> SimLab::robotParts() const {
+  std::vector<Primitive> parts;
+  const Rgb arm_color{128, 26, 26};
+  for (Arm arm : {Arm::Left, Arm::Right}) {
+    const ArmJoints& q = robot_sim_->q[static_cast<int>(arm)];
+    const auto pts = kinematics_->jointPositions(arm, q);
+    for (size_t i = 0; i + 1 < pts.size(); ++i)
+      if ((pts[i + 1] - pts[i]).norm() > 0.03) parts.push_back(segment(pts[i], pts[i + 1], i < 3 ? 0.06 : 0.045, arm_color, std::string(armName(arm)) + "_arm"));
+    // The hand marker: a 4x4 checkerboard of 15 mm squares, facing along the gripper.
+    const Pose hand = kinematics_->forward(arm, q);
+    Primitive marker = Primitive::make(Primitive::Kind::Rect, hand * poseFromXyzRpy(lab_.hand_marker_offset, {0, 0, 0}), {0.036, 0.036, 0}, {240, 240, 240}, std::string(armName(arm)) + "_marker");
+    marker.cols = marker.rows = 4;
+    marker.square = 0.015;
+    parts.push_back(marker);
+  }
+  // Baxter's head: the face screen turns with the head pan.
+  const Pose screen = kinematics_->screenPose(robot_sim_->head_pan);
+  parts.push_back(Primitive::make(Primitive::Kind::Box, screen, {0.11, 0.08, 0.02}, {70, 20, 20}, "robot_head"));
+  return parts;
+}
+
+DynamicScene SimLab::dynamicScene() const {
+  DynamicScene d;
+  d.traits = &participant_->traits();
+  d.participant = &participant_->state();
+  d.parts = robotParts();
+  if (board_) {
+    Primitive b = Primitive::make(Primitive::Kind::Rect, board_->pose, {(board_->cols + 1) * board_->square / 2, (board_->rows + 1) * board_->square / 2, 0}, {235, 235, 235}, "board");
+    b.cols = board_->cols;
+    b.rows = board_->rows;
+    b.square = board_->square;
+    d.parts.push_back(b);
+  }
+  return d;
+}
+
+void SimLab::renderKinect(RgbdFrame& out) {
+  out.stamp = now_;
+  out.index = kinect_frames_++;
+  const DynamicScene dyn = dynamicScene();
+  const Pose color_pose = kinectColorPose();
+  kinect_color_view_->setPose(color_pose);
+  kinect_color_view_->render(static_scene_, dyn, lighting_, &out.color, nullptr);
+  const int pad = 64;
+  const cv::Rect cwin(noise_rng_.uniformInt(0, pad - 1), noise_rng_.uniformInt(0, pad - 1), out.color.cols, out.color.rows);
+  cv::add(out.color, color_noise_(cwin), out.color, cv::noArray(), CV_8UC3);
+
+  // Depth: true depth along the depth camera's axis, then Herrera's forward model and noise.
+  const Pose depth_pose = color_pose * kinect_truth_.depth_to_color;
+  kinect_depth_view_->setPose(depth_pose);
+  cv::Mat z;
+  kinect_depth_view_->render(static_scene_, DynamicScene{dyn.traits, dyn.participant, dyn.parts, false}, lighting_, nullptr, &z);
+  const KinectDisparityModel& model = kinect_truth_.disparity;
+  auto rawFromDepth = [&](float depth, int u, int v) -> float {
+    if (depth < 0.4f || depth > 8.0f) return -1.f;
+    return static_cast<float>(model.rawFromCorrected(model.correctedFromDepth(depth), u, v));
+  };
+  if (static_disparity_.empty() || !static_disparity_pose_.isApprox(depth_pose, 1e-12)) {
+    // Cache the static lab's disparity (no one in it) for this pose.
+    cv::Mat z_static;
+    kinect_depth_view_->render(static_scene_, DynamicScene{}, lighting_, nullptr, &z_static);
+    static_disparity_.create(z.rows, z.cols, CV_32F);
+    for (int v = 0; v < z.rows; ++v)
+      for (int u = 0; u < z.cols; ++u) static_disparity_.at<float>(v, u) = rawFromDepth(z_static.at<float>(v, u), u, v);
+    static_disparity_pose_ = depth_pose;
+    static_depth_ = z_static;
+  }
+  const cv::Rect dwin(noise_rng_.uniformInt(0, pad - 1), noise_rng_.uniformInt(0, pad - 1), z.cols, z.rows);
+  out.disparity.create(z.rows, z.cols, CV_16UC1);
+  for (int v = 0; v < z.rows; ++v) {
+    const float* zr = z.ptr<float>(v);
+    const float* zs = static_depth_.ptr<float>(v);
+    const float* sd = static_disparity_.ptr<float>(v);
+    const float* nr = disparity_noise_.ptr<float>(v + dwin.y) + dwin.x;
+    std::uint16_t* dr = out.disparity.ptr<std::uint16_t>(v);
+    for (int u = 0; u < z.cols; ++u) {
+      const float d = zr[u] == zs[u] ? sd[u] : rawFromDepth(zr[u], u, v);
+      const float noisy = d + nr[u];
+      dr[u] = (d < 0.f || noisy < 0.f || noisy > 2046.f) ? KinectDisparityModel::kInvalid : static_cast<std::uint16_t>(std::lround(noisy));
+    }
+  }
+}
+
+cv::Mat SimLab::renderTrueDepth() {
+  const DynamicScene dyn = dynamicScene();
+  kinect_depth_view_->setPose(kinectColorPose() * kinect_truth_.depth_to_color);
+  cv::Mat z;
+  kinect_depth_view_->render(static_scene_, DynamicScene{dyn.traits, dyn.participant, dyn.parts, false}, lighting_, nullptr, &z);
+  return z;
+}
+
+CameraModel SimLab::activeHeadCameraModel(int i) const {
+  const ActiveHeadConfig& hc = lab_.active_head;
+  const double z = head_sim_->zoom[i], f = head_sim_->focus[i];
+  CameraModel m;
+  m.width = hc.width;
+  m.height = hc.height;
+  m.fx = head_truth_.fx[i](z, f);
+  m.fy = head_truth_.fy[i](z, f);
+  m.cx = head_truth_.ox[i](z, f);
+  m.cy = head_truth_.oy[i](z, f);
+  m.k1 = head_truth_.k1[i](z, f);
+  m.k2 = head_truth_.k2[i](z, f);
+  m.k3 = head_truth_.k3[i](z, f);
+  return m;
+}
+
+Pose SimLab::activeHeadCameraPose(int i) const {
+  const ActiveHeadConfig& hc = lab_.active_head;
+  const auto& q = head_sim_->q;
+  // Base -> pan (about z) -> tilt (about y, positive up) -> camera on the baseline -> vergence (about z).
+  const Pose base = poseFromXyzRpy(hc.position, {0, 0, hc.yaw});
+  const Pose pan = poseFromXyzRpy({0, 0, 0}, {0, 0, q[0]});
+  const Pose tilt = poseFromXyzRpy({0, 0, 0}, {0, -q[1], 0});
+  const double side = i == 0 ? 1.0 : -1.0;  // left camera on +y
+  const Pose mount = poseFromXyzRpy({0, side * hc.baseline / 2, 0}, {0, 0, q[2 + i]});
+  Pose optical = Pose::Identity();  // x forward, y left, z up  ->  OpenCV z forward, x right, y down
+  optical.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  return base * pan * tilt * mount * optical;
+}
+
+void SimLab::renderHeadCamera(int which, ImageFrame& out) {
+  out.stamp = now_;
+  out.index = head_frames_[which]++;
+  const CameraModel m = activeHeadCameraModel(which);
+  const CameraModel& cur = head_view_[which]->model();
+  if (m.fx != cur.fx || m.fy != cur.fy || m.cx != cur.cx || m.cy != cur.cy || m.k1 != cur.k1)
+    head_view_[which] = std::make_unique<ViewRenderer>(m);  // the zoom moved: new rays
+  head_view_[which]->setPose(activeHeadCameraPose(which));
+  head_view_[which]->render(static_scene_, dynamicScene(), lighting_, &out.image, nullptr);
+  const cv::Rect win(noise_rng_.uniformInt(0, 63), noise_rng_.uniformInt(0, 63), out.image.cols, out.image.rows);
+  cv::add(out.image, color_noise_(win), out.image, cv::noArray(), CV_8UC3);
+}
+
+void SimLab::renderRobotCamera(ImageFrame& out) {
+  out.stamp = now_;
+  out.index = robot_frames_++;
+  robot_view_->setPose(kinematics_->headCameraPose(robot_sim_->head_pan));
+  robot_view_->render(static_scene_, dynamicScene(), lighting_, &out.image, nullptr);
+}
+
+}  // namespace gazelab

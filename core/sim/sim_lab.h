@@ -1,0 +1,149 @@
+#pragma once
+// The simulated lab: a virtual participant, Kinect, Baxter and active head in the lab of a lab
+// file, stepped on one clock, with ground truth. Estimators only ever see the device interfaces
+// (devices/sim/); ground truth is for tests and evaluation.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "config/lab_config.h"
+#include "devices/active_head.h"
+#include "devices/baxter_kinematics.h"
+#include "devices/rgbd_camera.h"
+#include "devices/robot.h"
+#include "devices/samples.h"
+#include "sim/participant.h"
+#include "sim/renderer.h"
+#include "sim/scene.h"
+#include "util/random.h"
+
+namespace gazelab {
+
+struct GroundTruth {
+  TimestampNs stamp = 0;
+  Pose head_pose = Pose::Identity();
+  Ray gaze;
+  std::string target;   // what the participant looks at; "" in flight
+  std::string goal;     // what they were asked to, or chose to, look at
+  GazeEvent event = GazeEvent::Fixation;
+  double eyelid = 1.0;
+  cv::Rect2d face_box;  // head's image box in the Kinect colour image (empty if out of view)
+};
+
+// The true parameters the simulator drew for the Kinect (what calibration must recover).
+struct KinectTruth {
+  CameraModel color, depth;
+  Pose color_to_lab = Pose::Identity();
+  Pose depth_to_color = Pose::Identity();
+  KinectDisparityModel disparity;
+  double noise_disparity = 0.5;
+};
+
+struct ActiveHeadTruth {
+  ZoomPolynomial fx[2], fy[2], ox[2], oy[2], k1[2], k2[2], k3[2];
+};
+
+// A posed checkerboard for calibration captures.
+struct BoardPlacement {
+  int cols = 10, rows = 7;  // squares (9x6 inner corners)
+  double square = 0.025;
+  Pose pose = Pose::Identity();  // board centre; the board lies in its local xy-plane
+};
+
+class SimLab {
+ public:
+  SimLab(const LabConfig& lab, std::uint64_t seed);
+  ~SimLab();
+
+  const LabConfig& config() const { return lab_; }
+  std::uint64_t seed() const { return seed_; }
+  TimestampNs now() const { return now_; }
+
+  // Advances the world by `seconds` in 1 ms steps.
+  void step(double seconds);
+
+  // Free viewing (the default): the participant chooses targets and the robot reaches around.
+  // A sequencer turns it off and sets goals itself.
+  void setFreeViewing(bool on) { free_viewing_ = on; }
+  void setGazeGoal(const std::string& target);  // "robot_face", "left_hand", "marker:m1", ...
+  std::optional<Eigen::Vector3d> targetPoint(const std::string& target) const;
+  std::vector<std::string> targetNames() const;
+  void walkTo(const std::string& spot);
+  void setBoard(std::optional<BoardPlacement> board) { board_ = board; }
+
+  GroundTruth groundTruth() const;
+  const KinectTruth& kinectTruth() const { return kinect_truth_; }
+  const ActiveHeadTruth& activeHeadTruth() const { return head_truth_; }
+  const ParticipantTraits& participantTraits() const { return participant_->traits(); }
+  const ParticipantState& participantState() const { return participant_->state(); }
+  const Participant& participant() const { return *participant_; }
+  const BaxterKinematics& kinematics() const { return *kinematics_; }
+
+  // Devices (owned by the lab; valid while it lives).
+  RgbdCamera& kinect();
+  Robot& robot();
+  ActiveHead& activeHead();
+
+  // Rendering, used by the simulated devices.
+  void renderKinect(RgbdFrame& out);
+  void renderHeadCamera(int which, ImageFrame& out);   // active head: 0 left, 1 right
+  void renderRobotCamera(ImageFrame& out);
+  Pose kinectColorPose() const;
+  // Ground truth for tests: the depth camera's noise-free depth (metres along its axis).
+  cv::Mat renderTrueDepth();
+  Pose activeHeadCameraPose(int which) const;
+  CameraModel activeHeadCameraModel(int which) const;  // true model at the current zoom/focus
+
+  // Robot and head internals, driven by the device adapters.
+  struct RobotSim;
+  struct HeadSim;
+  RobotSim& robotSim() { return *robot_sim_; }
+  HeadSim& headSim() { return *head_sim_; }
+  double kinectTilt() const { return tilt_deg_; }
+  void setKinectTiltTarget(double deg);
+
+ private:
+  void stepOnce(double dt);
+  void freeViewingStep();
+  DynamicScene dynamicScene() const;
+  std::vector<Primitive> robotParts() const;
+
+  LabConfig lab_;
+  std::uint64_t seed_;
+  Random rng_;
+  Random noise_rng_;  // per-frame noise windows; apart from rng_ so rendering never changes behaviour
+  TimestampNs now_ = 0;
+  std::vector<Primitive> static_scene_;
+  Lighting lighting_;
+  std::unique_ptr<BaxterKinematics> kinematics_;
+  std::unique_ptr<Participant> participant_;
+  std::unique_ptr<RobotSim> robot_sim_;
+  std::unique_ptr<HeadSim> head_sim_;
+  KinectTruth kinect_truth_;
+  ActiveHeadTruth head_truth_;
+  std::optional<BoardPlacement> board_;
+
+  bool free_viewing_ = true;
+  std::string goal_ = "robot_face";
+  double next_goal_change_ = 1.0;
+  double next_reach_ = 2.0;
+  double tilt_deg_ = 0, tilt_target_deg_ = 0;
+
+  std::unique_ptr<ViewRenderer> kinect_color_view_, kinect_depth_view_, robot_view_;
+  std::unique_ptr<ViewRenderer> head_view_[2];
+  cv::Mat color_noise_;      // CV_16SC3, larger than a frame; a random window per frame
+  cv::Mat disparity_noise_;  // CV_32F
+  cv::Mat static_disparity_; // CV_32F raw disparity of the static lab
+  cv::Mat static_depth_;     // CV_32F depth of the static lab
+  Pose static_disparity_pose_ = Pose::Identity();
+  std::int64_t kinect_frames_ = 0, head_frames_[2] = {0, 0}, robot_frames_ = 0;
+
+  std::unique_ptr<RgbdCamera> kinect_device_;
+  std::unique_ptr<Robot> robot_device_;
+  std::unique_ptr<ActiveHead> head_device_;
+};
+
+}  // namespace gazelab

@@ -1,0 +1,70 @@
+#include "camera/kinect_disparity_model.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "devices/rgbd_camera.h"
+#include "sim/sim_lab.h"
+
+namespace gazelab {
+namespace {
+
+TEST(KinectDisparityModel, ForwardAndBackwardModelsInvert) {
+  KinectDisparityModel m;
+  m.distortion = cv::Mat(480, 640, CV_32F, cv::Scalar(3.0f));
+  for (double z : {0.6, 1.0, 1.5, 2.5, 4.0}) {
+    const double d = m.rawFromCorrected(m.correctedFromDepth(z), 100, 100);
+    EXPECT_NEAR(m.depthFromRaw(d, 100, 100), z, 1e-9 * z);
+    EXPECT_NE(d, m.correctedFromDepth(z));  // the pattern really shifts the raw reading
+  }
+}
+
+// The simulated Kinect's raw disparity, read back through Herrera's backward model with the
+// device's true parameters, gives the true depth within the noise the simulator injected.
+TEST(KinectDisparityModel, SimulatedDisparityInvertsToTrueDepthWithinNoise) {
+  const LabConfig lab = LabConfig::load(defaultLabFilePath());
+  for (std::uint64_t seed : {1u, 2u}) {
+    SimLab sim(lab, seed);
+    sim.step(0.7);
+    const RgbdFrame f = *sim.kinect().grab();
+    const cv::Mat z = sim.renderTrueDepth();
+    const KinectTruth& truth = sim.kinectTruth();
+    double sum = 0, sum2 = 0;
+    int n = 0, far_off = 0;
+    for (int v = 0; v < z.rows; v += 2)
+      for (int u = 0; u < z.cols; u += 2) {
+        const std::uint16_t d = f.disparity.at<std::uint16_t>(v, u);
+        const double zt = z.at<float>(v, u);
+        if (d == KinectDisparityModel::kInvalid || zt < 0.5 || zt > 6.0) continue;
+        const double zm = truth.disparity.depthFromRaw(d, u, v);
+        // Compare in disparity units, where the Kinect's noise is homogeneous.
+        const double e = truth.disparity.correctedFromDepth(zm) - truth.disparity.correctedFromDepth(zt);
+        sum += e;
+        sum2 += e * e;
+        ++n;
+        if (std::abs(e) > 6 * truth.noise_disparity + 1) ++far_off;
+      }
+    ASSERT_GT(n, 50000);
+    const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+    // Injected: Gaussian sigma plus rounding to whole disparity units.
+    const double expected = std::sqrt(truth.noise_disparity * truth.noise_disparity + 1.0 / 12.0);
+    EXPECT_NEAR(mean, 0.0, 0.05) << "seed " << seed;
+    EXPECT_NEAR(sd, expected, 0.1 * expected) << "seed " << seed;
+    EXPECT_LT(far_off, n / 1000) << "seed " << seed;
+    // Without the spatial correction the same readings are measurably worse.
+    double sum_nc2 = 0;
+    for (int v = 0; v < z.rows; v += 2)
+      for (int u = 0; u < z.cols; u += 2) {
+        const std::uint16_t d = f.disparity.at<std::uint16_t>(v, u);
+        const double zt = z.at<float>(v, u);
+        if (d == KinectDisparityModel::kInvalid || zt < 0.5 || zt > 6.0) continue;
+        const double e = d - truth.disparity.correctedFromDepth(zt);
+        sum_nc2 += e * e;
+      }
+    EXPECT_GT(std::sqrt(sum_nc2 / n), 1.2 * sd);
+  }
+}
+
+}  // namespace
+}  // namespace gazelab

@@ -1,0 +1,103 @@
+#include "config/lab_config.h"
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "config/key_value_file.h"
+
+namespace gazelab {
+namespace {
+
+std::string defaultLabText() {
+  std::ifstream in(defaultLabFilePath());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The lab text with the first line matching `pattern` replaced (or removed when empty).
+std::string edit(const std::string& text, const std::string& pattern, const std::string& replacement) {
+  return std::regex_replace(text, std::regex(pattern), replacement, std::regex_constants::format_first_only);
+}
+
+int lineOf(const std::string& text, const std::string& needle) {
+  const auto pos = text.find(needle);
+  return pos == std::string::npos ? -1 : 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
+}
+
+FileError refuse(const std::string& text) {
+  try {
+    LabConfig::parse(text, "bad.lab");
+  } catch (const FileError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "the lab file was accepted";
+  return FileError({});
+}
+
+TEST(LabConfig, DefaultLabLoads) {
+  const LabConfig lab = LabConfig::load(defaultLabFilePath());
+  EXPECT_EQ(lab.markers.size(), 5u);
+  EXPECT_EQ(lab.objects.size(), 3u);
+  EXPECT_EQ(lab.floor_spots.size(), 5u);
+  EXPECT_NEAR(lab.kinect.color.fx, 525.0, 1e-9);
+  EXPECT_NEAR(lab.active_head.fx(0.0, 0.0), 300.0, 1e-9);
+  EXPECT_EQ(lab.participant.mode, "seated");
+}
+
+TEST(LabConfig, UnknownKeyIsRefusedWithFileLineAndField) {
+  std::string text = edit(defaultLabText(), "size = 0.80 1.00", "size = 0.80 1.00\nlegs = 4");
+  const int line = lineOf(text, "legs = 4");
+  const FileError e = refuse(text);
+  ASSERT_EQ(e.issues().size(), 1u);
+  EXPECT_EQ(e.issues()[0].file, "bad.lab");
+  EXPECT_EQ(e.issues()[0].line, line);
+  EXPECT_EQ(e.issues()[0].field, "[table] legs");
+  EXPECT_NE(std::string(e.what()).find("bad.lab:" + std::to_string(line) + ": [table] legs: unknown key"), std::string::npos) << e.what();
+}
+
+TEST(LabConfig, MissingFieldIsRefused) {
+  const std::string text = edit(defaultLabText(), "center = 0.85 0.0 -0.18\n", "");
+  const FileError e = refuse(text);
+  ASSERT_EQ(e.issues().size(), 1u);
+  EXPECT_EQ(e.issues()[0].field, "[table] center");
+  EXPECT_EQ(e.issues()[0].line, lineOf(text, "[table]"));
+  EXPECT_NE(e.issues()[0].message.find("missing"), std::string::npos);
+}
+
+TEST(LabConfig, BadValuesAreRefusedEachWithItsLine) {
+  std::string text = edit(defaultLabText(), "noise_disparity = 0.5", "noise_disparity = lots");
+  text = edit(text, "mode = seated", "mode = lying");
+  text = edit(text, "bias_deg = 2.0 6.0", "bias_deg = 6.0 2.0");
+  text = edit(text, "color_intrinsics = 525.0 525.0 319.5 239.5", "color_intrinsics = 525.0 525.0 319.5");
+  const FileError e = refuse(text);
+  ASSERT_EQ(e.issues().size(), 4u) << e.what();
+  const std::string all = e.what();
+  EXPECT_NE(all.find(":" + std::to_string(lineOf(text, "noise_disparity")) + ": [kinect] noise_disparity: 'lots' is not a number"), std::string::npos) << all;
+  EXPECT_NE(all.find("[participant] mode: 'lying' is not one of: seated, walking"), std::string::npos) << all;
+  EXPECT_NE(all.find("[participant] bias_deg: range's low end is above its high end"), std::string::npos) << all;
+  EXPECT_NE(all.find("[kinect] color_intrinsics: expected 4 numbers, got 3"), std::string::npos) << all;
+}
+
+TEST(LabConfig, StructuralProblemsAreRefused) {
+  EXPECT_NE(std::string(refuse(defaultLabText() + "\n[teapot]\nspout = 1\n").what()).find("[teapot]: unknown section"), std::string::npos);
+  EXPECT_NE(std::string(refuse(edit(defaultLabText(), "\\[marker m5\\]", "[marker m4]")).what()).find("name used twice"), std::string::npos);
+  EXPECT_NE(std::string(refuse(edit(defaultLabText(), "\\[marker m5\\]\nposition = 1.15 -0.38 -0.179\n", "")).what()).find("exactly 5 table markers"), std::string::npos);
+  EXPECT_NE(std::string(refuse("[lab]\nname = x\nthis line has no equals sign\n").what()).find("bad.lab:3: expected 'key = value'"), std::string::npos);
+  EXPECT_NE(std::string(refuse(edit(defaultLabText(), "\\[kinect\\]", "[kinect")).what()).find("closing ']'"), std::string::npos);
+}
+
+TEST(LabConfig, MissingFileIsNamed) {
+  try {
+    LabConfig::load("/nonexistent/lab.lab");
+    FAIL() << "accepted a missing file";
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/lab.lab: cannot open file"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace gazelab
