@@ -10,7 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(GAZELAB_BUILD_TESTS "Build the GoogleTest and QtTest suites" ON)
-option(GAZELAB_BUILD_UI "Build the Qt 6 workstation (gazelab) and its UI library" OFF)
+option(GAZELAB_BUILD_UI "Build the Qt 6 workstation (gazelab) and its UI library" ON)
 option(GAZELAB_WITH_ROS "Build the Baxter ROS 1 backend when roscpp is found" ON)
 option(GAZELAB_WITH_FREENECT "Build the libfreenect Kinect backend when libfreenect is found" ON)
 

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 namespace gazelab {
 
@@ -243,9 +241,7 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
   const Eigen::Matrix3d R = pose_.linear();
   Ray ray;
   ray.origin = pose_.translation();
-  static const bool debug = std::getenv("GAZELAB_DEBUG_REGIONS") != nullptr;
   for (const Region& reg : regions) {
-    if (debug) std::fprintf(stderr, "region part %d: %d x %d at %d,%d\n", reg.part, reg.box.width, reg.box.height, reg.box.x, reg.box.y);
     if (reg.box.empty()) continue;
     const bool board = reg.part >= 0 && dyn.parts[static_cast<size_t>(reg.part)].cols > 0 && dyn.antialias_boards && color;
     for (int v = reg.box.y; v < reg.box.y + reg.box.height; ++v) {

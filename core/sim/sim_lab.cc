@@ -435,7 +435,8 @@ void SimLab::renderHeadCamera(int which, ImageFrame& out) {
 void SimLab::renderRobotCamera(ImageFrame& out) {
   out.stamp = now_;
   out.index = robot_frames_++;
-  robot_view_->setPose(kinematics_->headCameraPose(robot_sim_->head_pan));
+  // The URDF's head_camera frame has image "up" along +y; turn it to OpenCV's (y down).
+  robot_view_->setPose(kinematics_->headCameraPose(robot_sim_->head_pan) * poseFromXyzRpy({0, 0, 0}, {0, 0, kPi}));
   robot_view_->render(static_scene_, dynamicScene(), lighting_, &out.image, nullptr);
 }
 

@@ -1,0 +1,6 @@
+find_package(Qt6 REQUIRED COMPONENTS Test)
+set(CMAKE_AUTOMOC ON)
+add_executable(gazelab_ui_main_window_test main_window_test.cc)
+target_link_libraries(gazelab_ui_main_window_test PRIVATE gazelab_ui Qt6::Test)
+add_test(NAME ui.MainWindow COMMAND gazelab_ui_main_window_test)
+set_tests_properties(ui.MainWindow PROPERTIES TIMEOUT 300)

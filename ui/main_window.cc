@@ -1,0 +1,127 @@
+#include "main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTableWidget>
+#include <QTimer>
+
+#include "config/lab_config.h"
+#include "lab/lab_runner.h"
+#include "views/image_view.h"
+#include "views/scene_view.h"
+
+namespace gazelab {
+
+MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent) : QMainWindow(parent) {
+  setWindowTitle(tr("GazeLab — %1").arg(QString::fromStdString(lab.name)));
+  setObjectName("MainWindow");
+  runner_ = std::make_unique<LabRunner>(lab, seed);
+
+  scene_ = new SceneView(lab, this);
+  setCentralWidget(scene_);
+
+  kinect_ = new ImageView(tr("Kinect colour: waiting for frames"));
+  depth_ = new ImageView(tr("Kinect depth: waiting for frames"));
+  head_left_ = new ImageView(tr("Active head, left camera"));
+  head_right_ = new ImageView(tr("Active head, right camera"));
+  robot_cam_ = new ImageView(tr("Baxter's head camera"));
+  QMenu* view_menu = nullptr;
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+  view_menu = menuBar()->addMenu(tr("&View"));
+  const std::pair<QDockWidget*, int> docks[] = {
+      {addImageDock(tr("Kinect colour"), "dock_kinect_color", kinect_, Qt::LeftDockWidgetArea), 0},
+      {addImageDock(tr("Kinect depth"), "dock_kinect_depth", depth_, Qt::LeftDockWidgetArea), 0},
+      {addImageDock(tr("Active head left"), "dock_head_left", head_left_, Qt::RightDockWidgetArea), 0},
+      {addImageDock(tr("Active head right"), "dock_head_right", head_right_, Qt::RightDockWidgetArea), 0},
+      {addImageDock(tr("Baxter head camera"), "dock_robot_camera", robot_cam_, Qt::RightDockWidgetArea), 0},
+  };
+  status_ = new QTableWidget(0, 4);
+  status_->setHorizontalHeaderLabels({tr("Device"), tr("Connected"), tr("Fault"), tr("Rate (Hz)")});
+  status_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+  status_->verticalHeader()->hide();
+  status_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  auto* status_dock = new QDockWidget(tr("Devices"), this);
+  status_dock->setObjectName("dock_devices");
+  status_dock->setWidget(status_);
+  addDockWidget(Qt::BottomDockWidgetArea, status_dock);
+  for (const auto& d : docks) view_menu->addAction(d.first->toggleViewAction());
+  view_menu->addAction(status_dock->toggleViewAction());
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About GazeLab"), this, [this] {
+    QMessageBox::about(this, tr("About GazeLab"),
+                       tr("GazeLab: a workstation for gaze experiments in human-robot interaction.\n"
+                          "Running on the simulated lab."));
+  });
+  clock_label_ = new QLabel(this);
+  statusBar()->addPermanentWidget(clock_label_);
+  statusBar()->showMessage(tr("Simulated lab, seed %1").arg(seed));
+
+  resize(1500, 950);
+  QSettings settings;
+  restoreGeometry(settings.value("main_window/geometry").toByteArray());
+  restoreState(settings.value("main_window/state").toByteArray());
+
+  timer_ = new QTimer(this);
+  connect(timer_, &QTimer::timeout, this, &MainWindow::refresh);
+  timer_->start(40);
+  runner_->start();
+}
+
+MainWindow::~MainWindow() { runner_->stop(); }
+
+QDockWidget* MainWindow::addImageDock(const QString& title, const QString& name, ImageView* view, Qt::DockWidgetArea area) {
+  auto* dock = new QDockWidget(title, this);
+  dock->setObjectName(name);
+  dock->setWidget(view);
+  addDockWidget(area, dock);
+  return dock;
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  QSettings settings;
+  settings.setValue("main_window/geometry", saveGeometry());
+  settings.setValue("main_window/state", saveState());
+  runner_->stop();
+  e->accept();
+}
+
+void MainWindow::refresh() {
+  const LabSnapshot s = runner_->snapshot();
+  if (s.frame == last_frame_ || s.kinect_color.isNull()) return;
+  last_frame_ = s.frame;
+  ++frames_shown_;
+  kinect_->setImage(s.kinect_color);
+  depth_->setImage(s.kinect_depth);
+  head_left_->setImage(s.head_left);
+  head_right_->setImage(s.head_right);
+  robot_cam_->setImage(s.robot_camera);
+  scene_->showSnapshot(s);
+  status_->setRowCount(static_cast<int>(s.devices.size()));
+  for (int i = 0; i < static_cast<int>(s.devices.size()); ++i) {
+    const DeviceStatus& d = s.devices[static_cast<size_t>(i)];
+    const QString cells[4] = {QString::fromStdString(d.name), d.connected ? tr("yes") : tr("no"),
+                              d.fault ? QString::fromStdString(d.message) : (d.message.empty() ? tr("none") : QString::fromStdString(d.message)),
+                              QString::number(d.frame_rate, 'f', 1)};
+    for (int c = 0; c < 4; ++c) {
+      auto* item = status_->item(i, c);
+      if (!item) status_->setItem(i, c, item = new QTableWidgetItem);
+      item->setText(cells[c]);
+    }
+  }
+  clock_label_->setText(tr("lab time %1 s · frame %2 · looking at: %3")
+                            .arg(s.sim_time, 0, 'f', 1)
+                            .arg(s.frame)
+                            .arg(s.target.empty() ? tr("(in flight)") : QString::fromStdString(s.target)));
+}
+
+}  // namespace gazelab

@@ -1,0 +1,48 @@
+#pragma once
+// The workstation's main window: live camera views and device status in docks around the 3D
+// view of the lab, updated from the lab runner at display rate.
+#include <QMainWindow>
+#include <memory>
+
+class QTableWidget;
+class QLabel;
+class QTimer;
+
+namespace gazelab {
+
+class ImageView;
+class LabRunner;
+class SceneView;
+struct LabConfig;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  ImageView* kinectView() const { return kinect_; }
+  ImageView* depthView() const { return depth_; }
+  ImageView* headLeftView() const { return head_left_; }
+  ImageView* headRightView() const { return head_right_; }
+  ImageView* robotCameraView() const { return robot_cam_; }
+  SceneView* sceneView() const { return scene_; }
+  std::int64_t framesShown() const { return frames_shown_; }
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+
+ private:
+  void refresh();
+  QDockWidget* addImageDock(const QString& title, const QString& name, ImageView* view, Qt::DockWidgetArea area);
+
+  std::unique_ptr<LabRunner> runner_;
+  SceneView* scene_ = nullptr;
+  ImageView *kinect_, *depth_, *head_left_, *head_right_, *robot_cam_;
+  QTableWidget* status_ = nullptr;
+  QLabel* clock_label_ = nullptr;
+  QTimer* timer_ = nullptr;
+  std::int64_t last_frame_ = -1, frames_shown_ = 0;
+};
+
+}  // namespace gazelab
