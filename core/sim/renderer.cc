@@ -213,9 +213,9 @@ cv::Rect ViewRenderer::projectBox(const Pose& box_to_lab, const Eigen::Vector3d&
 void ViewRenderer::render(const std::vector<Primitive>& static_scene, const DynamicScene& dyn, const Lighting& light,
                           cv::Mat* color, cv::Mat* depth_z) {
   if (!cache_valid_) cacheStatic(static_scene, light);
-  cv::Mat range;
   if (color) static_color_.copyTo(*color);
-  static_range_.copyTo(range);
+  static_range_.copyTo(range_);
+  cv::Mat& range = range_;
 
   ParticipantGeometry geom;
   const bool person = dyn.participant && dyn.traits;

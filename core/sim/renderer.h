@@ -50,6 +50,7 @@ class ViewRenderer {
   bool cache_valid_ = false;
   cv::Mat static_color_;  // CV_8UC3
   cv::Mat static_range_;  // CV_32F, distance along the ray
+  cv::Mat range_;         // this frame's ranges; kept between frames to avoid page faults
 };
 
 // Ray against the participant's head (with eyes, brows, lips, hair), neck and torso.

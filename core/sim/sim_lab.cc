@@ -348,7 +348,7 @@ void SimLab::renderKinect(RgbdFrame& out) {
   // Depth: true depth along the depth camera's axis, then Herrera's forward model and noise.
   const Pose depth_pose = color_pose * kinect_truth_.depth_to_color;
   kinect_depth_view_->setPose(depth_pose);
-  cv::Mat z;
+  cv::Mat& z = depth_z_;
   kinect_depth_view_->render(static_scene_, DynamicScene{dyn.traits, dyn.participant, dyn.parts, false}, lighting_, nullptr, &z);
   const KinectDisparityModel& model = kinect_truth_.disparity;
   auto rawFromDepth = [&](float depth, int u, int v) -> float {

@@ -138,6 +138,7 @@ class SimLab {
   cv::Mat disparity_noise_;  // CV_32F
   cv::Mat static_disparity_; // CV_32F raw disparity of the static lab
   cv::Mat static_depth_;     // CV_32F depth of the static lab
+  cv::Mat depth_z_;          // this frame's depth, reused between frames
   Pose static_disparity_pose_ = Pose::Identity();
   std::int64_t kinect_frames_ = 0, head_frames_[2] = {0, 0}, robot_frames_ = 0;
 
