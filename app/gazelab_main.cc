@@ -5,7 +5,6 @@
 #include <QTimer>
 #include <cstdio>
 
-#include "config/key_value_file.h"
 #include "config/lab_config.h"
 #include "main_window.h"
 

@@ -33,17 +33,16 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
   head_left_ = new ImageView(tr("Active head, left camera"));
   head_right_ = new ImageView(tr("Active head, right camera"));
   robot_cam_ = new ImageView(tr("Baxter's head camera"));
-  QMenu* view_menu = nullptr;
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
-  view_menu = menuBar()->addMenu(tr("&View"));
-  const std::pair<QDockWidget*, int> docks[] = {
-      {addImageDock(tr("Kinect colour"), "dock_kinect_color", kinect_, Qt::LeftDockWidgetArea), 0},
-      {addImageDock(tr("Kinect depth"), "dock_kinect_depth", depth_, Qt::LeftDockWidgetArea), 0},
-      {addImageDock(tr("Active head left"), "dock_head_left", head_left_, Qt::RightDockWidgetArea), 0},
-      {addImageDock(tr("Active head right"), "dock_head_right", head_right_, Qt::RightDockWidgetArea), 0},
-      {addImageDock(tr("Baxter head camera"), "dock_robot_camera", robot_cam_, Qt::RightDockWidgetArea), 0},
+  QMenu* view_menu = menuBar()->addMenu(tr("&View"));
+  QDockWidget* const docks[] = {
+      addImageDock(tr("Kinect colour"), "dock_kinect_color", kinect_, Qt::LeftDockWidgetArea),
+      addImageDock(tr("Kinect depth"), "dock_kinect_depth", depth_, Qt::LeftDockWidgetArea),
+      addImageDock(tr("Active head left"), "dock_head_left", head_left_, Qt::RightDockWidgetArea),
+      addImageDock(tr("Active head right"), "dock_head_right", head_right_, Qt::RightDockWidgetArea),
+      addImageDock(tr("Baxter head camera"), "dock_robot_camera", robot_cam_, Qt::RightDockWidgetArea),
   };
   status_ = new QTableWidget(0, 4);
   status_->setHorizontalHeaderLabels({tr("Device"), tr("Connected"), tr("Fault"), tr("Rate (Hz)")});
@@ -54,7 +53,7 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
   status_dock->setObjectName("dock_devices");
   status_dock->setWidget(status_);
   addDockWidget(Qt::BottomDockWidgetArea, status_dock);
-  for (const auto& d : docks) view_menu->addAction(d.first->toggleViewAction());
+  for (QDockWidget* d : docks) view_menu->addAction(d->toggleViewAction());
   view_menu->addAction(status_dock->toggleViewAction());
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About GazeLab"), this, [this] {

@@ -35,6 +35,24 @@ void readCamera(SectionReader& r, const std::string& prefix, CameraModel& cam) {
   cam.k1 = d(0); cam.k2 = d(1); cam.p1 = d(2); cam.p2 = d(3); cam.k3 = d(4);
 }
 
+}  // namespace
+
+CameraModel ZoomLens::at(double zoom, double focus, int width, int height) const {
+  CameraModel m;
+  m.width = width;
+  m.height = height;
+  m.fx = fx(zoom, focus);
+  m.fy = fy(zoom, focus);
+  m.cx = ox(zoom, focus);
+  m.cy = oy(zoom, focus);
+  m.k1 = k1(zoom, focus);
+  m.k2 = k2(zoom, focus);
+  m.k3 = k3(zoom, focus);
+  return m;
+}
+
+namespace {
+
 ZoomPolynomial readZoom(SectionReader& r, const std::string& key) {
   ZoomPolynomial p;
   p.k = r.numbers(key, 6);
@@ -158,13 +176,13 @@ LabConfig fromDocument(const KeyValueDocument& doc) {
       h.vergence_limits = r.range("vergence_limits", h.vergence_limits, -1.6, 1.6);
       h.max_velocity = r.number("max_velocity", h.max_velocity, 0.01, 20.0);
       h.max_acceleration = r.number("max_acceleration", h.max_acceleration, 0.01, 200.0);
-      h.fx = readZoom(r, "zoom_fx");
-      h.fy = readZoom(r, "zoom_fy");
-      h.ox = readZoom(r, "zoom_ox");
-      h.oy = readZoom(r, "zoom_oy");
-      h.k1 = readZoom(r, "zoom_k1");
-      h.k2 = readZoom(r, "zoom_k2");
-      h.k3 = readZoom(r, "zoom_k3");
+      h.lens.fx = readZoom(r, "zoom_fx");
+      h.lens.fy = readZoom(r, "zoom_fy");
+      h.lens.ox = readZoom(r, "zoom_ox");
+      h.lens.oy = readZoom(r, "zoom_oy");
+      h.lens.k1 = readZoom(r, "zoom_k1");
+      h.lens.k2 = readZoom(r, "zoom_k2");
+      h.lens.k3 = readZoom(r, "zoom_k3");
       h.lens_spread = r.number("lens_spread", h.lens_spread, 0.0, 0.2);
     } else if (s.type == "participant") {
       ParticipantConfig& p = lab.participant;

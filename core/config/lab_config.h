@@ -55,6 +55,12 @@ struct ZoomPolynomial {
   }
 };
 
+// One zoom lens: every intrinsic of the camera model as a polynomial in zoom and focus.
+struct ZoomLens {
+  ZoomPolynomial fx, fy, ox, oy, k1, k2, k3;
+  CameraModel at(double zoom, double focus, int width, int height) const;
+};
+
 struct ActiveHeadConfig {
   Eigen::Vector3d position{0.45, 0.0, 0.05};
   double yaw = 0.0;       // rad, pan zero direction in the lab
@@ -63,7 +69,7 @@ struct ActiveHeadConfig {
   Eigen::Vector2d pan_limits{-2.0, 2.0}, tilt_limits{-0.6, 0.6}, vergence_limits{-0.5, 0.5};  // rad
   double max_velocity = 3.0;      // rad/s, every joint
   double max_acceleration = 20.0; // rad/s^2, every joint
-  ZoomPolynomial fx, fy, ox, oy, k1, k2, k3;
+  ZoomLens lens;                  // nominal lens of both cameras
   double lens_spread = 0.01;      // relative spread of the true lens polynomials around nominal
 };
 

@@ -215,7 +215,6 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
   if (!cache_valid_) cacheStatic(static_scene, light);
   if (color) static_color_.copyTo(*color);
   static_range_.copyTo(range_);
-  cv::Mat& range = range_;
 
   ParticipantGeometry geom;
   const bool person = dyn.participant && dyn.traits;
@@ -245,7 +244,7 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
     if (reg.box.empty()) continue;
     const bool board = reg.part >= 0 && dyn.parts[static_cast<size_t>(reg.part)].cols > 0 && dyn.antialias_boards && color;
     for (int v = reg.box.y; v < reg.box.y + reg.box.height; ++v) {
-      float* rrow = range.ptr<float>(v);
+      float* rrow = range_.ptr<float>(v);
       for (int u = reg.box.x; u < reg.box.x + reg.box.width; ++u) {
         ray.direction = R * rays_[static_cast<size_t>(v) * model_.width + u];
         Hit hit;
@@ -295,7 +294,7 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
   if (depth_z) {
     depth_z->create(model_.height, model_.width, CV_32F);
     for (int v = 0; v < model_.height; ++v) {
-      const float* r = range.ptr<float>(v);
+      const float* r = range_.ptr<float>(v);
       float* z = depth_z->ptr<float>(v);
       for (int u = 0; u < model_.width; ++u) z[u] = r[u] * static_cast<float>(rays_[static_cast<size_t>(v) * model_.width + u].z());
     }

@@ -56,7 +56,29 @@ ZoomPolynomial perturb(const ZoomPolynomial& p, double spread, Random& rng) {
   return out;
 }
 
+ZoomLens perturb(const ZoomLens& l, double spread, Random& rng) {
+  ZoomLens out;
+  out.fx = perturb(l.fx, spread, rng);
+  out.fy = perturb(l.fy, spread, rng);
+  out.ox = perturb(l.ox, spread, rng);
+  out.oy = perturb(l.oy, spread, rng);
+  out.k1 = perturb(l.k1, spread, rng);
+  out.k2 = perturb(l.k2, spread, rng);
+  out.k3 = perturb(l.k3, spread, rng);
+  return out;
+}
+
 }  // namespace
+
+CameraModel baxterHeadCameraModel() {
+  CameraModel m;
+  m.width = 320;
+  m.height = 200;
+  m.fx = m.fy = 203.0;
+  m.cx = 159.5;
+  m.cy = 99.5;
+  return m;
+}
 
 void SimLab::RobotSim::step(const BaxterKinematics& kin, double dt) {
   if (stopped) return;
@@ -133,15 +155,7 @@ SimLab::SimLab(const LabConfig& lab, std::uint64_t seed) : lab_(lab), seed_(seed
 
   Random head_rng = root.derive("active_head");
   const ActiveHeadConfig& hc = lab.active_head;
-  for (int i = 0; i < 2; ++i) {
-    head_truth_.fx[i] = perturb(hc.fx, hc.lens_spread, head_rng);
-    head_truth_.fy[i] = perturb(hc.fy, hc.lens_spread, head_rng);
-    head_truth_.ox[i] = perturb(hc.ox, hc.lens_spread, head_rng);
-    head_truth_.oy[i] = perturb(hc.oy, hc.lens_spread, head_rng);
-    head_truth_.k1[i] = perturb(hc.k1, hc.lens_spread, head_rng);
-    head_truth_.k2[i] = perturb(hc.k2, hc.lens_spread, head_rng);
-    head_truth_.k3[i] = perturb(hc.k3, hc.lens_spread, head_rng);
-  }
+  for (int i = 0; i < 2; ++i) head_truth_.lens[i] = perturb(hc.lens, hc.lens_spread, head_rng);
   // The active head starts looking at the seat.
   const Eigen::Vector3d to_seat = Eigen::Vector3d(lab.participant.seat.x(), lab.participant.seat.y(), lab.participant.seat_eye_height) - hc.position;
   head_sim_->q[0] = std::clamp(wrapAngle(std::atan2(to_seat.y(), to_seat.x()) - hc.yaw), hc.pan_limits.x(), hc.pan_limits.y());
@@ -152,13 +166,7 @@ SimLab::SimLab(const LabConfig& lab, std::uint64_t seed) : lab_(lab), seed_(seed
 
   kinect_color_view_ = std::make_unique<ViewRenderer>(kinect_truth_.color);
   kinect_depth_view_ = std::make_unique<ViewRenderer>(kinect_truth_.depth);
-  CameraModel robot_cam;
-  robot_cam.width = 320;
-  robot_cam.height = 200;
-  robot_cam.fx = robot_cam.fy = 203.0;
-  robot_cam.cx = 159.5;
-  robot_cam.cy = 99.5;
-  robot_view_ = std::make_unique<ViewRenderer>(robot_cam);
+  robot_view_ = std::make_unique<ViewRenderer>(baxterHeadCameraModel());
   for (int i = 0; i < 2; ++i) head_view_[i] = std::make_unique<ViewRenderer>(activeHeadCameraModel(i));
 
   Random noise_rng = root.derive("kinect.noise");
@@ -391,18 +399,7 @@ cv::Mat SimLab::renderTrueDepth() {
 
 CameraModel SimLab::activeHeadCameraModel(int i) const {
   const ActiveHeadConfig& hc = lab_.active_head;
-  const double z = head_sim_->zoom[i], f = head_sim_->focus[i];
-  CameraModel m;
-  m.width = hc.width;
-  m.height = hc.height;
-  m.fx = head_truth_.fx[i](z, f);
-  m.fy = head_truth_.fy[i](z, f);
-  m.cx = head_truth_.ox[i](z, f);
-  m.cy = head_truth_.oy[i](z, f);
-  m.k1 = head_truth_.k1[i](z, f);
-  m.k2 = head_truth_.k2[i](z, f);
-  m.k3 = head_truth_.k3[i](z, f);
-  return m;
+  return head_truth_.lens[i].at(head_sim_->zoom[i], head_sim_->focus[i], hc.width, hc.height);
 }
 
 Pose SimLab::activeHeadCameraPose(int i) const {

@@ -43,8 +43,11 @@ struct KinectTruth {
 };
 
 struct ActiveHeadTruth {
-  ZoomPolynomial fx[2], fy[2], ox[2], oy[2], k1[2], k2[2], k3[2];
+  ZoomLens lens[2];  // left, right
 };
+
+// Baxter's head camera as the simulator renders it (half of the real 640x400 mode).
+CameraModel baxterHeadCameraModel();
 
 // A posed checkerboard for calibration captures.
 struct BoardPlacement {

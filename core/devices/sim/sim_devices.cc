@@ -39,30 +39,11 @@ std::optional<ImageFrame> SimCamera::grab() {
 }
 
 CameraModel SimCamera::nominalModel() const {
-  if (which_ == Which::RobotHead) {
-    CameraModel m;
-    m.width = 320;
-    m.height = 200;
-    m.fx = m.fy = 203.0;
-    m.cx = 159.5;
-    m.cy = 99.5;
-    return m;
-  }
+  if (which_ == Which::RobotHead) return baxterHeadCameraModel();
   // The nominal lens at the current zoom and focus, from the lab file's polynomials.
   const ActiveHeadConfig& hc = lab_.config().active_head;
   const int i = which_ == Which::HeadLeft ? 0 : 1;
-  const double z = lab_.headSim().zoom[i], f = lab_.headSim().focus[i];
-  CameraModel m;
-  m.width = hc.width;
-  m.height = hc.height;
-  m.fx = hc.fx(z, f);
-  m.fy = hc.fy(z, f);
-  m.cx = hc.ox(z, f);
-  m.cy = hc.oy(z, f);
-  m.k1 = hc.k1(z, f);
-  m.k2 = hc.k2(z, f);
-  m.k3 = hc.k3(z, f);
-  return m;
+  return hc.lens.at(lab_.headSim().zoom[i], lab_.headSim().focus[i], hc.width, hc.height);
 }
 
 SimBaxter::SimBaxter(SimLab& lab) : lab_(lab), camera_(lab, SimCamera::Which::RobotHead) {}

@@ -44,7 +44,7 @@ TEST(LabConfig, DefaultLabLoads) {
   EXPECT_EQ(lab.objects.size(), 3u);
   EXPECT_EQ(lab.floor_spots.size(), 5u);
   EXPECT_NEAR(lab.kinect.color.fx, 525.0, 1e-9);
-  EXPECT_NEAR(lab.active_head.fx(0.0, 0.0), 300.0, 1e-9);
+  EXPECT_NEAR(lab.active_head.lens.fx(0.0, 0.0), 300.0, 1e-9);
   EXPECT_EQ(lab.participant.mode, "seated");
 }
 
