@@ -1,4 +1,5 @@
 // gazelab-cli: the headless workstation. Verbs: sim, check-lab, bench, demo.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -7,6 +8,8 @@
 #include <map>
 #include <string>
 #include <vector>
+
+#include <opencv2/core/utility.hpp>
 
 #include "config/key_value_file.h"
 #include "config/lab_config.h"
@@ -129,34 +132,51 @@ int cmdCheckLab(const Args& a) {
 
 int cmdBench(const Args& a) {
   if (a.has("help")) {
-    std::puts("usage: gazelab-cli bench [--frames N] [--seed S]\n  times the simulated lab: step + Kinect RGB + disparity at 640x480 on one thread.");
+    std::puts("usage: gazelab-cli bench [--frames N] [--repeats R] [--seed S]\n"
+              "  times the simulated lab: step + Kinect RGB + disparity at 640x480 on one thread. The same\n"
+              "  seeded sequence of N frames is replayed R times and the median replay is reported, so that\n"
+              "  a busy machine shows in the spread, not in the figure.");
     return 0;
   }
-  const int frames = static_cast<int>(number(a, "frames", 600));
+  const int frames = static_cast<int>(number(a, "frames", 300));
+  const int repeats = std::max(1, static_cast<int>(number(a, "repeats", 5)));
+  cv::setNumThreads(0);  // one core: OpenCV's own worker threads would share the work
   const LabConfig lab = loadLab(a);
-  SimLab sim(lab, static_cast<std::uint64_t>(number(a, "seed", 1)));
   const double period = 1.0 / lab.kinect.frame_rate;
-  // Warm-up: the static lab's render caches are built on the first frame.
-  sim.step(period);
-  sim.kinect().grab();
-  double render_s = 0, step_s = 0;
+  struct Replay {
+    double step_s = 0, render_s = 0;
+    double total() const { return step_s + render_s; }
+  };
+  std::vector<Replay> replays;
   long long checksum = 0;
-  for (int i = 0; i < frames; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
+  for (int r = 0; r < repeats; ++r) {
+    SimLab sim(lab, static_cast<std::uint64_t>(number(a, "seed", 1)));
+    // Warm-up: the static lab's render caches are built on the first frame.
     sim.step(period);
-    const auto t1 = std::chrono::steady_clock::now();
-    auto f = sim.kinect().grab();
-    const auto t2 = std::chrono::steady_clock::now();
-    step_s += std::chrono::duration<double>(t1 - t0).count();
-    render_s += std::chrono::duration<double>(t2 - t1).count();
-    checksum += f->disparity.at<std::uint16_t>(240, 320);
+    sim.kinect().grab();
+    Replay rep;
+    checksum = 0;
+    for (int i = 0; i < frames; ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      sim.step(period);
+      const auto t1 = std::chrono::steady_clock::now();
+      auto f = sim.kinect().grab();
+      const auto t2 = std::chrono::steady_clock::now();
+      rep.step_s += std::chrono::duration<double>(t1 - t0).count();
+      rep.render_s += std::chrono::duration<double>(t2 - t1).count();
+      checksum += f->disparity.at<std::uint16_t>(240, 320);
+    }
+    replays.push_back(rep);
   }
-  const double total = step_s + render_s;
-  const double fps = frames / total;
-  std::printf("simulated lab benchmark (one thread, %d frames, checksum %lld)\n", frames, checksum);
-  std::printf("  lab step (1/30 s of dynamics)   %7.3f ms/frame\n", 1e3 * step_s / frames);
-  std::printf("  Kinect RGB + disparity 640x480  %7.3f ms/frame\n", 1e3 * render_s / frames);
-  std::printf("  total                           %7.3f ms/frame = %.1f frames/s\n", 1e3 * total / frames, fps);
+  std::sort(replays.begin(), replays.end(), [](const Replay& x, const Replay& y) { return x.total() < y.total(); });
+  const Replay& median = replays[replays.size() / 2];
+  const double ms = [&](double s) { return 1e3 * s / frames; }(median.total());
+  const double fps = 1e3 / ms;
+  std::printf("simulated lab benchmark (one thread, %d frames x %d replays, checksum %lld)\n", frames, repeats, checksum);
+  std::printf("  lab step (1/30 s of dynamics)   %7.3f ms/frame\n", 1e3 * median.step_s / frames);
+  std::printf("  Kinect RGB + disparity 640x480  %7.3f ms/frame\n", 1e3 * median.render_s / frames);
+  std::printf("  total (median replay)           %7.3f ms/frame = %.1f frames/s   [best %.3f, worst %.3f ms/frame]\n", ms, fps,
+              1e3 * replays.front().total() / frames, 1e3 * replays.back().total() / frames);
   std::printf("  ratio to the 120 frames/s floor  %.2fx (%s)\n", fps / 120.0, fps >= 120.0 ? "meets the floor" : "BELOW the floor");
   return 0;
 }

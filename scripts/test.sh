@@ -7,4 +7,4 @@ here="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$here/build"
 # QtTests need a display: run everything under a private Xvfb.
 xvfb-run -a -s "-screen 0 1600x1000x24" ctest --output-on-failure -j"$(nproc)" --timeout 900
-"$here/build/app/gazelab-cli" bench --frames 300
+"$here/build/app/gazelab-cli" bench

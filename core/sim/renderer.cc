@@ -41,17 +41,22 @@ ParticipantGeometry makeGeometry(const ParticipantTraits& t, const ParticipantSt
   return g;
 }
 
+// A ray in the head's and the neck's frames: one origin per frame, a direction per pixel.
+struct ParticipantRay {
+  Eigen::Vector3d o_head, d_head, o_neck, d_neck;
+};
+
 // The head with its features, and the neck (skin in the chin's shadow); the torso is apart.
-bool hitParticipantGeometry(const ParticipantGeometry& g, const Ray& ray, Hit& hit) {
+bool hitParticipantGeometry(const ParticipantGeometry& g, const ParticipantRay& r, Hit& hit) {
   const ParticipantTraits& t = *g.t;
   bool any = false;
-  if (intersect(g.neck, ray, hit)) {
+  if (intersectLocal(g.neck, r.o_neck, r.d_neck, hit)) {
     hit.primitive = nullptr;
     any = true;
   }
   // Head ellipsoid, in the head frame.
-  const Eigen::Vector3d o = g.head_inv * ray.origin;
-  const Eigen::Vector3d d = g.head_inv.linear() * ray.direction;
+  const Eigen::Vector3d& o = r.o_head;
+  const Eigen::Vector3d& d = r.d_head;
   const Eigen::Vector3d& a = t.head_semi_axes;
   const Eigen::Vector3d os = o.cwiseQuotient(a), ds = d.cwiseQuotient(a);
   const double A = ds.squaredNorm(), B = 2 * os.dot(ds), C = os.squaredNorm() - 1;
@@ -105,8 +110,8 @@ bool hitParticipantGeometry(const ParticipantGeometry& g, const Ray& ray, Hit& h
   if (p.z() > 0.062 - 0.5 * std::min(0.0, p.x() - 0.03) || (p.x() < -0.02 && p.z() > -0.04)) color = toBgr(t.hair);
 
   hit.t = t_hit;
+  if (n_local.dot(d) > 0) n_local = -n_local;  // face the ray
   hit.normal = g.head.linear() * n_local;
-  if (hit.normal.dot(ray.direction) > 0) hit.normal = -hit.normal;
   hit.color = color;
   hit.primitive = nullptr;
   return true;
@@ -125,7 +130,9 @@ bool intersectParticipant(const ParticipantTraits& traits, const ParticipantStat
   const ParticipantGeometry g = makeGeometry(traits, state);
   bool any = intersect(g.torso_box, ray, hit);
   if (any) hit.primitive = nullptr;
-  return hitParticipantGeometry(g, ray, hit) || any;
+  const ParticipantRay r{g.head_inv * ray.origin, g.head_inv.linear() * ray.direction, g.neck.inverse * ray.origin,
+                         g.neck.inverse.linear() * ray.direction};
+  return hitParticipantGeometry(g, r, hit) || any;
 }
 
 ViewRenderer::ViewRenderer(const CameraModel& model) : model_(model) {
@@ -175,6 +182,10 @@ void ViewRenderer::cacheStatic(const std::vector<Primitive>& scene, const Lighti
       }
     }
   }
+  static_z_.create(model_.height, model_.width, CV_32F);
+  for (int v = 0; v < model_.height; ++v)
+    for (int u = 0; u < model_.width; ++u)
+      static_z_.at<float>(v, u) = static_range_.at<float>(v, u) * static_cast<float>(rays_[static_cast<size_t>(v) * model_.width + u].z());
   cache_valid_ = true;
 }
 
@@ -227,8 +238,12 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
   };
   std::vector<Region> regions;
   if (person) {
-    const Pose head_box = poseFromXyzRpy(dyn.participant->head_position - Eigen::Vector3d(0, 0, 0.05), {0, 0, 0});
-    regions.push_back({projectBox(head_box, {0.15, 0.15, 0.21}), -1});
+    // The head ellipsoid in any orientation stays within its largest semi-axis of its centre;
+    // the neck hangs below it (to the neck cylinder's bottom).
+    const double r = dyn.traits->head_semi_axes.maxCoeff() + 0.005;
+    const double top = r, bottom = geom.neck.pose.translation().z() - geom.neck.half.z() - dyn.participant->head_position.z() - 0.005;
+    const Pose head_box = poseFromXyzRpy(dyn.participant->head_position + Eigen::Vector3d(0, 0, 0.5 * (top + bottom)), {0, 0, 0});
+    regions.push_back({projectBox(head_box, {std::max(r, geom.neck.half.x()), std::max(r, geom.neck.half.y()), 0.5 * (top - bottom)}), -1});
     regions.push_back({projectBox(geom.torso, {0.115, 0.205, 0.305}), -2});
   }
   for (size_t i = 0; i < dyn.parts.size(); ++i) {
@@ -243,27 +258,39 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
   for (const Region& reg : regions) {
     if (reg.box.empty()) continue;
     const bool board = reg.part >= 0 && dyn.parts[static_cast<size_t>(reg.part)].cols > 0 && dyn.antialias_boards && color;
+    // Rays of one region share an origin: move it, and the camera's rotation, into the frame of
+    // what the region holds once, so each pixel costs one 3x3 product per frame it is tested in.
+    const Primitive& part = reg.part >= 0 ? dyn.parts[static_cast<size_t>(reg.part)] : geom.torso_box;
+    const Eigen::Vector3d o_part = part.inverse * ray.origin;
+    const Eigen::Matrix3d M_part = part.inverse.linear() * R;
+    ParticipantRay pr;
+    Eigen::Matrix3d M_head = Eigen::Matrix3d::Identity(), M_neck = Eigen::Matrix3d::Identity();
+    if (reg.part == -1) {
+      pr.o_head = geom.head_inv * ray.origin;
+      pr.o_neck = geom.neck.inverse * ray.origin;
+      M_head = geom.head_inv.linear() * R;
+      M_neck = geom.neck.inverse.linear() * R;
+    }
     for (int v = reg.box.y; v < reg.box.y + reg.box.height; ++v) {
       float* rrow = range_.ptr<float>(v);
       for (int u = reg.box.x; u < reg.box.x + reg.box.width; ++u) {
-        ray.direction = R * rays_[static_cast<size_t>(v) * model_.width + u];
+        const Eigen::Vector3d& ray_cam = rays_[static_cast<size_t>(v) * model_.width + u];
         Hit hit;
         hit.t = rrow[u] > 0 ? rrow[u] : 1e30;
         bool got = false;
         if (reg.part == -1) {
-          got = hitParticipantGeometry(geom, ray, hit);
-        } else if (reg.part == -2) {
-          got = intersect(geom.torso_box, ray, hit);
-          if (got) hit.primitive = nullptr;
+          pr.d_head = M_head * ray_cam;
+          pr.d_neck = M_neck * ray_cam;
+          got = hitParticipantGeometry(geom, pr, hit);
         } else {
-          got = intersect(dyn.parts[static_cast<size_t>(reg.part)], ray, hit);
+          got = intersectLocal(part, o_part, M_part * ray_cam, hit);
+          if (got && reg.part == -2) hit.primitive = nullptr;
         }
         if (!got) continue;
         rrow[u] = static_cast<float>(hit.t);
         if (!color) continue;
         if (board) {
           // 3x3 supersampling: the corners of a board must land with sub-pixel accuracy.
-          const Primitive& part = dyn.parts[static_cast<size_t>(reg.part)];
           Eigen::Vector3d acc = Eigen::Vector3d::Zero();
           int n = 0;
           for (int sy = -1; sy <= 1; ++sy)
@@ -291,13 +318,18 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
       }
     }
   }
+  last_regions_.clear();
+  for (const Region& reg : regions)
+    if (!reg.box.empty()) last_regions_.push_back(reg.box);
   if (depth_z) {
-    depth_z->create(model_.height, model_.width, CV_32F);
-    for (int v = 0; v < model_.height; ++v) {
-      const float* r = range_.ptr<float>(v);
-      float* z = depth_z->ptr<float>(v);
-      for (int u = 0; u < model_.width; ++u) z[u] = r[u] * static_cast<float>(rays_[static_cast<size_t>(v) * model_.width + u].z());
-    }
+    // Depth is the static lab's except where something moved.
+    static_z_.copyTo(*depth_z);
+    for (const cv::Rect& box : last_regions_)
+      for (int v = box.y; v < box.y + box.height; ++v) {
+        const float* r = range_.ptr<float>(v);
+        float* z = depth_z->ptr<float>(v);
+        for (int u = box.x; u < box.x + box.width; ++u) z[u] = r[u] * static_cast<float>(rays_[static_cast<size_t>(v) * model_.width + u].z());
+      }
   }
 }
 

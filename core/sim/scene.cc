@@ -34,9 +34,11 @@ bool solveQuadratic(double a, double b, double c, double& t0, double& t1) {
 }  // namespace
 
 bool intersect(const Primitive& p, const Ray& ray, Hit& hit) {
+  return intersectLocal(p, p.inverse * ray.origin, p.inverse.linear() * ray.direction, hit);
+}
+
+bool intersectLocal(const Primitive& p, const Eigen::Vector3d& o, const Eigen::Vector3d& d, Hit& hit) {
   constexpr double kEps = 1e-6;
-  const Eigen::Vector3d o = p.inverse * ray.origin;
-  const Eigen::Vector3d d = p.inverse.linear() * ray.direction;
   double t = -1;
   Eigen::Vector3d n_local = Eigen::Vector3d::UnitZ();
   Eigen::Vector3d local_hit;
@@ -49,7 +51,8 @@ bool intersect(const Primitive& p, const Ray& ray, Hit& hit) {
           if (std::abs(o(i)) > p.half(i)) return false;
           continue;
         }
-        double t1 = (-p.half(i) - o(i)) / d(i), t2 = (p.half(i) - o(i)) / d(i);
+        const double inv = 1.0 / d(i);
+        double t1 = (-p.half(i) - o(i)) * inv, t2 = (p.half(i) - o(i)) * inv;
         if (t1 > t2) std::swap(t1, t2);
         if (t1 > tmin) {
           tmin = t1;
@@ -78,7 +81,10 @@ bool intersect(const Primitive& p, const Ray& ray, Hit& hit) {
       const double r = p.half.x(), h = p.half.z();
       double best = 1e30;
       double t0, t1;
-      if (solveQuadratic(d.x() * d.x() + d.y() * d.y(), 2 * (o.x() * d.x() + o.y() * d.y()), o.x() * o.x() + o.y() * o.y() - r * r, t0, t1)) {
+      const double qa = d.x() * d.x() + d.y() * d.y(), qb = 2 * (o.x() * d.x() + o.y() * d.y()), qc = o.x() * o.x() + o.y() * o.y() - r * r;
+      // A ray that misses the infinite cylinder misses its caps too (most rays of a region).
+      if (qa > 1e-12 && qb * qb - 4 * qa * qc < 0) return false;
+      if (solveQuadratic(qa, qb, qc, t0, t1)) {
         for (double tc : {t0, t1}) {
           if (tc > kEps && tc < best && std::abs(o.z() + tc * d.z()) <= h) {
             best = tc;
@@ -113,9 +119,8 @@ bool intersect(const Primitive& p, const Ray& ray, Hit& hit) {
   }
   if (t >= hit.t) return false;
   hit.t = t;
-  Eigen::Vector3d n = p.pose.linear() * n_local;
-  if (n.dot(ray.direction) > 0) n = -n;
-  hit.normal = n;
+  if (n_local.dot(d) > 0) n_local = -n_local;  // face the ray (a rotation keeps the sign)
+  hit.normal = p.pose.linear() * n_local;
   hit.primitive = &p;
   hit.color = p.color;
   if (p.kind == Primitive::Kind::Rect && p.cols > 0) {

@@ -38,13 +38,16 @@ struct Hit {
 
 // Nearest hit of the ray with a primitive closer than hit.t; updates hit and returns true.
 bool intersect(const Primitive& p, const Ray& ray, Hit& hit);
+// The same with the ray already in the primitive's frame (origin o, direction d, both local),
+// for callers that cast many rays from one origin and hoist the transform out of their loop.
+bool intersectLocal(const Primitive& p, const Eigen::Vector3d& o, const Eigen::Vector3d& d, Hit& hit);
 
 struct Lighting {
-  Eigen::Vector3d direction{-0.3, 0.2, -1.0};  // towards which the light travels
+  Eigen::Vector3d direction = Eigen::Vector3d(-0.3, 0.2, -1.0).normalized();  // unit, towards which the light travels
   double ambient = 0.45, diffuse = 0.6;
   Eigen::Vector3d tint{1.0, 1.0, 1.0};  // BGR white balance
   double shade(const Eigen::Vector3d& normal) const {
-    return ambient + diffuse * std::max(0.0, -normal.dot(direction.normalized()));
+    return ambient + diffuse * std::max(0.0, -normal.dot(direction));
   }
 };
 

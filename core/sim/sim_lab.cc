@@ -125,7 +125,7 @@ SimLab::SimLab(const LabConfig& lab, std::uint64_t seed) : lab_(lab), seed_(seed
 
   Random root(seed);
   Random light_rng = root.derive("lighting");
-  lighting_.direction = Eigen::Vector3d(light_rng.uniform(-0.6, 0.2), light_rng.uniform(-0.5, 0.5), -1.0);
+  lighting_.direction = Eigen::Vector3d(light_rng.uniform(-0.6, 0.2), light_rng.uniform(-0.5, 0.5), -1.0).normalized();
   lighting_.ambient = light_rng.uniform(0.35, 0.5);
   lighting_.diffuse = light_rng.uniform(0.5, 0.7);
   lighting_.tint = Eigen::Vector3d(light_rng.uniform(0.94, 1.06), 1.0, light_rng.uniform(0.94, 1.06));
@@ -171,12 +171,18 @@ SimLab::SimLab(const LabConfig& lab, std::uint64_t seed) : lab_(lab), seed_(seed
 
   Random noise_rng = root.derive("kinect.noise");
   const int pad = 64;
-  color_noise_.create(kc.color.height + pad, kc.color.width + pad, CV_16SC3);
+  color_noise_up_.create(kc.color.height + pad, kc.color.width + pad, CV_8UC3);
+  color_noise_down_.create(kc.color.height + pad, kc.color.width + pad, CV_8UC3);
   disparity_noise_.create(kc.depth.height + pad, kc.depth.width + pad, CV_32F);
-  for (int v = 0; v < color_noise_.rows; ++v)
-    for (int u = 0; u < color_noise_.cols; ++u) {
-      auto& px = color_noise_.at<cv::Vec3s>(v, u);
-      for (int c = 0; c < 3; ++c) px[c] = static_cast<short>(std::lround(noise_rng.normal(0, 2.5)));
+  for (int v = 0; v < color_noise_up_.rows; ++v)
+    for (int u = 0; u < color_noise_up_.cols; ++u) {
+      auto& up = color_noise_up_.at<cv::Vec3b>(v, u);
+      auto& down = color_noise_down_.at<cv::Vec3b>(v, u);
+      for (int c = 0; c < 3; ++c) {
+        const long n = std::lround(noise_rng.normal(0, 2.5));
+        up[c] = cv::saturate_cast<uchar>(std::max(n, 0L));
+        down[c] = cv::saturate_cast<uchar>(std::max(-n, 0L));
+      }
       disparity_noise_.at<float>(v, u) = static_cast<float>(noise_rng.normal(0, kc.noise_disparity));
     }
 
@@ -342,6 +348,11 @@ DynamicScene SimLab::dynamicScene() const {
   return d;
 }
 
+void SimLab::addColorNoise(cv::Mat& image, const cv::Rect& window) const {
+  cv::add(image, color_noise_up_(window), image);
+  cv::subtract(image, color_noise_down_(window), image);
+}
+
 void SimLab::renderKinect(RgbdFrame& out) {
   out.stamp = now_;
   out.index = kinect_frames_++;
@@ -351,7 +362,7 @@ void SimLab::renderKinect(RgbdFrame& out) {
   kinect_color_view_->render(static_scene_, dyn, lighting_, &out.color, nullptr);
   const int pad = 64;
   const cv::Rect cwin(noise_rng_.uniformInt(0, pad - 1), noise_rng_.uniformInt(0, pad - 1), out.color.cols, out.color.rows);
-  cv::add(out.color, color_noise_(cwin), out.color, cv::noArray(), CV_8UC3);
+  addColorNoise(out.color, cwin);
 
   // Depth: true depth along the depth camera's axis, then Herrera's forward model and noise.
   const Pose depth_pose = color_pose * kinect_truth_.depth_to_color;
@@ -359,8 +370,10 @@ void SimLab::renderKinect(RgbdFrame& out) {
   cv::Mat& z = depth_z_;
   kinect_depth_view_->render(static_scene_, DynamicScene{dyn.traits, dyn.participant, dyn.parts, false}, lighting_, nullptr, &z);
   const KinectDisparityModel& model = kinect_truth_.disparity;
+  // No reading outside the Kinect's range; far enough below zero that noise cannot bring it back.
+  constexpr float kNoReading = -1e4f;
   auto rawFromDepth = [&](float depth, int u, int v) -> float {
-    if (depth < 0.4f || depth > 8.0f) return -1.f;
+    if (depth < 0.4f || depth > 8.0f) return kNoReading;
     return static_cast<float>(model.rawFromCorrected(model.correctedFromDepth(depth), u, v));
   };
   if (static_disparity_.empty() || !static_disparity_pose_.isApprox(depth_pose, 1e-12)) {
@@ -382,9 +395,11 @@ void SimLab::renderKinect(RgbdFrame& out) {
     const float* nr = disparity_noise_.ptr<float>(v + dwin.y) + dwin.x;
     std::uint16_t* dr = out.disparity.ptr<std::uint16_t>(v);
     for (int u = 0; u < z.cols; ++u) {
+      // The static lab's disparity, recomputed where the depth changed; then noise, rounding to
+      // whole units, and 2047 wherever the reading leaves the 11-bit range.
       const float d = zr[u] == zs[u] ? sd[u] : rawFromDepth(zr[u], u, v);
       const float noisy = d + nr[u];
-      dr[u] = (d < 0.f || noisy < 0.f || noisy > 2046.f) ? KinectDisparityModel::kInvalid : static_cast<std::uint16_t>(std::lround(noisy));
+      dr[u] = (noisy < 0.f || noisy > 2046.f) ? KinectDisparityModel::kInvalid : static_cast<std::uint16_t>(noisy + 0.5f);
     }
   }
 }
@@ -426,7 +441,7 @@ void SimLab::renderHeadCamera(int which, ImageFrame& out) {
   head_view_[which]->setPose(activeHeadCameraPose(which));
   head_view_[which]->render(static_scene_, dynamicScene(), lighting_, &out.image, nullptr);
   const cv::Rect win(noise_rng_.uniformInt(0, 63), noise_rng_.uniformInt(0, 63), out.image.cols, out.image.rows);
-  cv::add(out.image, color_noise_(win), out.image, cv::noArray(), CV_8UC3);
+  addColorNoise(out.image, win);
 }
 
 void SimLab::renderRobotCamera(ImageFrame& out) {

@@ -112,6 +112,7 @@ class SimLab {
   void stepOnce(double dt);
   void freeViewingStep();
   DynamicScene dynamicScene() const;
+  void addColorNoise(cv::Mat& image, const cv::Rect& window) const;
   std::vector<Primitive> robotParts() const;
 
   LabConfig lab_;
@@ -137,7 +138,9 @@ class SimLab {
 
   std::unique_ptr<ViewRenderer> kinect_color_view_, kinect_depth_view_, robot_view_;
   std::unique_ptr<ViewRenderer> head_view_[2];
-  cv::Mat color_noise_;      // CV_16SC3, larger than a frame; a random window per frame
+  // Colour noise, larger than a frame (a random window per frame), split by sign so that two
+  // saturating 8-bit passes add it: + color_noise_up_, - color_noise_down_.
+  cv::Mat color_noise_up_, color_noise_down_;  // CV_8UC3
   cv::Mat disparity_noise_;  // CV_32F
   cv::Mat static_disparity_; // CV_32F raw disparity of the static lab
   cv::Mat static_depth_;     // CV_32F depth of the static lab
