@@ -46,6 +46,11 @@ if(GAZELAB_BUILD_TESTS)
   enable_testing()
 endif()
 
+if(GAZELAB_BUILD_UI)
+  # Found here so that Qt's imported targets are visible to ui/, app/ and tests/ alike.
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets LinguistTools Test)
+endif()
+
 add_subdirectory(core)
 if(GAZELAB_BUILD_UI)
   add_subdirectory(ui)

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "config/lab_config.h"
+#include "i18n/language.h"
 #include "main_window.h"
 
 int main(int argc, char** argv) {
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   QCommandLineOption after_opt("screenshot-after", "Delay before the screenshot, ms.", "MS", "4000");
   parser.addOptions({lab_opt, seed_opt, shot_opt, after_opt});
   parser.process(app);
+  gazelab::installTranslation(gazelab::chosenLanguage());
 
   gazelab::LabConfig lab;
   const std::string lab_path = parser.isSet(lab_opt) ? parser.value(lab_opt).toStdString() : gazelab::defaultLabFilePath();
@@ -28,7 +30,7 @@ int main(int argc, char** argv) {
     lab = gazelab::LabConfig::load(lab_path);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gazelab: the lab file was refused:\n%s\n", e.what());
-    QMessageBox::critical(nullptr, "GazeLab", QString("The lab file was refused:\n%1").arg(e.what()));
+    QMessageBox::critical(nullptr, "GazeLab", QApplication::translate("gazelab", "The lab file was refused:\n%1").arg(e.what()));
     return 1;
   }
   gazelab::MainWindow window(lab, parser.value(seed_opt).toULongLong());

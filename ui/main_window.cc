@@ -1,6 +1,7 @@
 #include "main_window.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
@@ -14,6 +15,7 @@
 #include <QTimer>
 
 #include "config/lab_config.h"
+#include "i18n/language.h"
 #include "lab/lab_runner.h"
 #include "views/image_view.h"
 #include "views/scene_view.h"
@@ -55,6 +57,21 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
   addDockWidget(Qt::BottomDockWidgetArea, status_dock);
   for (QDockWidget* d : docks) view_menu->addAction(d->toggleViewAction());
   view_menu->addAction(status_dock->toggleViewAction());
+  QMenu* settings_menu = menuBar()->addMenu(tr("&Settings"));
+  QMenu* language_menu = settings_menu->addMenu(tr("&Language"));
+  auto* languages = new QActionGroup(this);
+  const std::pair<QString, QString> choices[] = {{"", tr("System default")}, {"en", "English"}, {"fr", QString::fromUtf8("Français")}};
+  for (const auto& [code, label] : choices) {
+    QAction* a = language_menu->addAction(label);
+    a->setCheckable(true);
+    a->setChecked(code == chosenLanguage());
+    a->setData(code);
+    languages->addAction(a);
+  }
+  connect(languages, &QActionGroup::triggered, this, [this](QAction* a) {
+    setChosenLanguage(a->data().toString());
+    QMessageBox::information(this, tr("Language"), tr("The new language takes effect the next time GazeLab starts."));
+  });
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About GazeLab"), this, [this] {
     QMessageBox::about(this, tr("About GazeLab"),

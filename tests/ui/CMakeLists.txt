@@ -1,6 +1,11 @@
-find_package(Qt6 REQUIRED COMPONENTS Test)
 set(CMAKE_AUTOMOC ON)
 add_executable(gazelab_ui_main_window_test main_window_test.cc)
 target_link_libraries(gazelab_ui_main_window_test PRIVATE gazelab_ui Qt6::Test)
 add_test(NAME ui.MainWindow COMMAND gazelab_ui_main_window_test)
 set_tests_properties(ui.MainWindow PROPERTIES TIMEOUT 300)
+
+add_executable(gazelab_ui_language_test i18n/language_test.cc)
+target_link_libraries(gazelab_ui_language_test PRIVATE gazelab_ui Qt6::Test)
+target_compile_definitions(gazelab_ui_language_test PRIVATE GAZELAB_TRANSLATIONS_DIR="${CMAKE_SOURCE_DIR}/translations")
+add_test(NAME ui.Language COMMAND gazelab_ui_language_test)
+set_tests_properties(ui.Language PROPERTIES TIMEOUT 120)
