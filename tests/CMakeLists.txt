@@ -17,3 +17,12 @@ gtest_discover_tests(gazelab_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 
 if(GAZELAB_BUILD_UI)
   add_subdirectory(ui)
 endif()
+
+# The command line, as an operator meets it.
+add_test(NAME app.cli.RefusesABadLabFileNamingLineAndField
+  COMMAND gazelab-cli check-lab ${CMAKE_CURRENT_SOURCE_DIR}/app/bad.lab)
+set_tests_properties(app.cli.RefusesABadLabFileNamingLineAndField PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad.lab:7: \\[table\\] legs: unknown key.*bad.lab:8: \\[kinect\\] look_at: missing required field.*bad.lab:10: \\[kinect\\] noise_disparity: 'lots' is not a number")
+add_test(NAME app.cli.SimRecordsASession
+  COMMAND sh -c "rm -rf \"$1\" && \"$0\" sim --seconds 1 --seed 3 --out \"$1\" && test -s \"$1/kinect/disparity/000029.png\"" $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_session)
+set_tests_properties(app.cli.SimRecordsASession PROPERTIES TIMEOUT 300)

@@ -107,3 +107,82 @@ TEST(Participant, HeadCoversAFractionOfTheGazeShift) {
 
 }  // namespace
 }  // namespace gazelab
+
+namespace gazelab {
+namespace {
+
+TEST(Participant, PursuitFollowsAMovingTargetAndSaysSo) {
+  ParticipantConfig cfg;
+  Random rng(9);
+  const ParticipantTraits traits = ParticipantTraits::draw(cfg, rng);
+  Participant p(cfg, traits, Eigen::Vector3d(0.1, 0, 0.45), Random(10));
+  int pursuit = 0, n = 0;
+  double worst_error = 0;
+  for (int i = 0; i < 8000; ++i) {
+    const double t = i * 0.001;
+    // A hand sweeping 0.6 m side to side at 0.25 Hz, 1.2 m away: ~10-15 deg/s.
+    const GazeGoal goal{"hand", Eigen::Vector3d(0.5, 0.3 * std::sin(2 * kPi * 0.25 * t), 0.2)};
+    p.step(0.001, goal);
+    if (t > 2.0 && p.state().event != GazeEvent::Blink && p.state().event != GazeEvent::Saccade) {
+      ++n;
+      pursuit += p.state().event == GazeEvent::Pursuit;
+      const Eigen::Vector3d to_goal = (goal.point - p.state().cyclopeanEye(traits)).normalized();
+      worst_error = std::max(worst_error, rad2deg(angleBetween(p.state().gazeRay(traits).direction, to_goal)));
+    }
+  }
+  EXPECT_GT(static_cast<double>(pursuit) / n, 0.8);
+  EXPECT_LT(worst_error, 4.0);  // catch-up saccades keep the eyes on the hand
+}
+
+TEST(Participant, BlinksCloseTheEyesAtTheTraitRate) {
+  ParticipantConfig cfg;
+  Random rng(12);
+  const ParticipantTraits traits = ParticipantTraits::draw(cfg, rng);
+  Participant p(cfg, traits, Eigen::Vector3d(0.1, 0, 0.45), Random(13));
+  const GazeGoal goal{"face", Eigen::Vector3d(0.1, 0, 0.45)};
+  int blinks = 0;
+  bool closed = false;
+  double min_eyelid = 1;
+  for (int i = 0; i < 120000; ++i) {
+    p.step(0.001, goal);
+    const bool now = p.state().event == GazeEvent::Blink;
+    if (now && !closed) ++blinks;
+    closed = now;
+    min_eyelid = std::min(min_eyelid, p.state().eyelid);
+  }
+  EXPECT_LT(min_eyelid, 0.05);
+  // Blinks are spaced by duration + 0.3 s + an exponential gap: expect the rate below the trait's.
+  const double expected = 120.0 / (traits.blink_duration + 0.3 + 1.0 / traits.blink_rate);
+  EXPECT_NEAR(blinks, expected, 0.35 * expected + 3);
+}
+
+TEST(Participant, WalkingParticipantReachesTheSpotAtWalkingSpeed) {
+  ParticipantConfig cfg;
+  cfg.mode = "walking";
+  Random rng(14);
+  const ParticipantTraits traits = ParticipantTraits::draw(cfg, rng);
+  Participant p(cfg, traits, Eigen::Vector3d(0.1, 0, 0.45), Random(15));
+  const Eigen::Vector2d start = p.state().head_position.head<2>(), spot(2.8, -0.6);
+  p.walkTo(spot);
+  const GazeGoal goal{"face", Eigen::Vector3d(0.1, 0, 0.45)};
+  double max_speed = 0;
+  Eigen::Vector2d last = start;
+  bool was_walking = false;
+  for (int i = 0; i < 6000; ++i) {
+    p.step(0.001, goal);
+    was_walking |= p.state().walking;
+    if (i % 100 == 99) {
+      const Eigen::Vector2d now = p.state().head_position.head<2>();
+      max_speed = std::max(max_speed, (now - last).norm() / 0.1);
+      last = now;
+    }
+  }
+  EXPECT_TRUE(was_walking);
+  EXPECT_FALSE(p.state().walking);
+  EXPECT_LT((p.state().head_position.head<2>() - spot).norm(), 0.06);  // head sway stays within a few cm
+  EXPECT_LT(max_speed, 1.2);   // 0.9 m/s walking plus sway
+  EXPECT_GT(max_speed, 0.6);
+}
+
+}  // namespace
+}  // namespace gazelab

@@ -120,5 +120,20 @@ TEST(SimLab, ActiveHeadRespectsVelocityAndAccelerationLimits) {
   EXPECT_NEAR(head.state().velocity[0], 0.0, 1e-9);
 }
 
+TEST(SimLab, KinectTiltMotorIsLimitedAndTheAccelerometerFollows) {
+  const LabConfig lab = LabConfig::load(defaultLabFilePath());
+  SimLab sim(lab, 6);
+  RgbdCamera& kinect = sim.kinect();
+  const Eigen::Vector3d g0 = kinect.tiltState().accelerometer;
+  EXPECT_NEAR(g0.norm(), 9.81, 1e-9);
+  kinect.setTilt(45.0);  // beyond the motor's +-27 degrees
+  sim.step(1.0);
+  EXPECT_NEAR(kinect.tiltState().tilt_deg, 15.0, 1e-6);  // 15 deg/s
+  sim.step(2.0);
+  EXPECT_NEAR(kinect.tiltState().tilt_deg, 27.0, 1e-9);
+  const Eigen::Vector3d g1 = kinect.tiltState().accelerometer;
+  EXPECT_NEAR(rad2deg(angleBetween(g0, g1)), 27.0, 1e-6);  // gravity turns with the camera
+}
+
 }  // namespace
 }  // namespace gazelab
