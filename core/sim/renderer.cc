@@ -290,15 +290,17 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
         rrow[u] = static_cast<float>(hit.t);
         if (!color) continue;
         if (board) {
-          // 3x3 supersampling: the corners of a board must land with sub-pixel accuracy.
+          // 4x4 supersampling: the corners of a board must land with sub-pixel accuracy.
           Eigen::Vector3d acc = Eigen::Vector3d::Zero();
           int n = 0;
-          for (int sy = -1; sy <= 1; ++sy)
-            for (int sx = -1; sx <= 1; ++sx) {
+          constexpr int kSamples = 4;
+          for (int iy = 0; iy < kSamples; ++iy)
+            for (int ix = 0; ix < kSamples; ++ix) {
+              const double sx = (ix + 0.5) / kSamples - 0.5, sy = (iy + 0.5) / kSamples - 0.5;  // sub-pixel offsets
               // Sub-pixel rays interpolated from the neighbours' (the distortion is smooth).
               const size_t i0 = static_cast<size_t>(v) * model_.width + u;
               const size_t iu = u + 1 < model_.width ? i0 + 1 : i0 - 1, iv = v + 1 < model_.height ? i0 + model_.width : i0 - model_.width;
-              const double fu = (u + 1 < model_.width ? 1.0 : -1.0) * sx / 3.0, fv = (v + 1 < model_.height ? 1.0 : -1.0) * sy / 3.0;
+              const double fu = (u + 1 < model_.width ? 1.0 : -1.0) * sx, fv = (v + 1 < model_.height ? 1.0 : -1.0) * sy;
               const Eigen::Vector3d r = rays_[i0] + fu * (rays_[iu] - rays_[i0]) + fv * (rays_[iv] - rays_[i0]);
               Ray sub{ray.origin, R * r.normalized()};
               Hit sh;

@@ -18,7 +18,7 @@ struct DynamicScene {
   const ParticipantTraits* traits = nullptr;
   const ParticipantState* participant = nullptr;  // nullptr: nobody in the lab
   std::vector<Primitive> parts;                   // robot links, hand markers, boards
-  bool antialias_boards = true;                   // 3x3 supersampling on checkerboards
+  bool antialias_boards = true;                   // 4x4 supersampling on checkerboards
 };
 
 class ViewRenderer {

@@ -137,3 +137,47 @@ TEST(SimLab, KinectTiltMotorIsLimitedAndTheAccelerometerFollows) {
 
 }  // namespace
 }  // namespace gazelab
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace gazelab {
+namespace {
+
+// The rendered checkerboard is good enough for calibration: OpenCV finds all its corners, and
+// after sub-pixel refinement they lie where the true camera projects the board's corners.
+TEST(SimLab, PosedCheckerboardIsFoundWhereTheTrueCameraProjectsIt) {
+  const LabConfig lab = LabConfig::load(defaultLabFilePath());
+  SimLab sim(lab, 8);
+  const Pose cam = sim.kinectColorPose();
+  BoardPlacement board;  // 10x7 squares of 25 mm: 9x6 inner corners
+  // 0.7 m in front of the camera, turned 20 degrees about its vertical and 10 about its horizontal.
+  board.pose = cam * poseFromXyzRpy({0.03, -0.02, 0.7}, {deg2rad(10), deg2rad(20), 0}) * poseFromXyzRpy({0, 0, 0}, {kPi, 0, 0});
+  sim.setBoard(board);
+  const RgbdFrame f = *sim.kinect().grab();
+  cv::Mat grey;
+  cv::cvtColor(f.color, grey, cv::COLOR_BGR2GRAY);
+  std::vector<cv::Point2f> corners;
+  ASSERT_TRUE(cv::findChessboardCorners(grey, cv::Size(9, 6), corners));
+  cv::cornerSubPix(grey, corners, cv::Size(5, 5), cv::Size(-1, -1), cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 40, 0.001));
+  // True corners: inner corner (i, j) of the board in its plane, projected by the true camera.
+  const Pose to_cam = cam.inverse() * board.pose;
+  double worst = 0, sum = 0;
+  for (const cv::Point2f& c : corners) {
+    double best = 1e9;
+    for (int j = 0; j < 6; ++j)
+      for (int i = 0; i < 9; ++i) {
+        const Eigen::Vector3d p = to_cam * Eigen::Vector3d((i - 4) * board.square, (j - 2.5) * board.square, 0);
+        const Eigen::Vector2d px = *sim.kinectTruth().color.project(p);
+        best = std::min(best, std::hypot(px.x() - c.x, px.y() - c.y));
+      }
+    worst = std::max(worst, best);
+    sum += best;
+  }
+  // What is left is the sensor noise's share (measured here: mean 0.10 px, worst 0.23 px, no bias).
+  EXPECT_LT(sum / corners.size(), 0.15) << "pixels, mean";
+  EXPECT_LT(worst, 0.3) << "pixels, worst";
+}
+
+}  // namespace
+}  // namespace gazelab
