@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(gazelab_core_tests
   core/config/lab_config_test.cc
   core/sim/participant_test.cc
+  core/sim/scene_test.cc
   core/sim/sim_lab_test.cc
   core/camera/kinect_disparity_model_test.cc
   core/devices/baxter_kinematics_test.cc

@@ -79,32 +79,43 @@ bool intersectLocal(const Primitive& p, const Eigen::Vector3d& o, const Eigen::V
     }
     case Primitive::Kind::Cylinder: {
       const double r = p.half.x(), h = p.half.z();
-      double best = 1e30;
-      double t0, t1;
       const double qa = d.x() * d.x() + d.y() * d.y(), qb = 2 * (o.x() * d.x() + o.y() * d.y()), qc = o.x() * o.x() + o.y() * o.y() - r * r;
-      // A ray that misses the infinite cylinder misses its caps too (most rays of a region).
-      if (qa > 1e-12 && qb * qb - 4 * qa * qc < 0) return false;
-      if (solveQuadratic(qa, qb, qc, t0, t1)) {
-        for (double tc : {t0, t1}) {
-          if (tc > kEps && tc < best && std::abs(o.z() + tc * d.z()) <= h) {
-            best = tc;
-            const Eigen::Vector3d q = o + tc * d;
-            n_local = Eigen::Vector3d(q.x(), q.y(), 0).normalized();
-          }
+      double best = 1e30;
+      bool side = false, entry = false;
+      if (qa > 1e-12) {
+        // A ray that misses the infinite cylinder misses its caps too (most rays of a region),
+        // and every hit of the finite one lies at or beyond the infinite one's entry t0.
+        double t0, t1;
+        if (!solveQuadratic(qa, qb, qc, t0, t1) || t1 <= kEps || t0 >= hit.t) return false;
+        if (t0 > kEps && std::abs(o.z() + t0 * d.z()) <= h) {
+          best = t0;
+          side = entry = true;  // entering through the side: nothing of the cylinder is nearer
+        } else if (std::abs(o.z() + t1 * d.z()) <= h) {
+          best = t1;
+          side = true;  // a cap may still come first
         }
+      } else if (qc > 0) {
+        return false;  // parallel to the axis, outside the radius
       }
-      if (std::abs(d.z()) > 1e-12) {
+      if (!entry && std::abs(d.z()) > 1e-12) {
+        const double inv = 1.0 / d.z();
         for (double zc : {-h, h}) {
-          const double tc = (zc - o.z()) / d.z();
-          const Eigen::Vector3d q = o + tc * d;
-          if (tc > kEps && tc < best && q.x() * q.x() + q.y() * q.y() <= r * r) {
+          const double tc = (zc - o.z()) * inv;
+          const double x = o.x() + tc * d.x(), y = o.y() + tc * d.y();
+          if (tc > kEps && tc < best && x * x + y * y <= r * r) {
             best = tc;
-            n_local = Eigen::Vector3d(0, 0, zc > 0 ? 1 : -1);
+            side = false;
           }
         }
       }
       if (best >= 1e30) return false;
       t = best;
+      if (side) {
+        const Eigen::Vector3d q = o + t * d;
+        n_local = Eigen::Vector3d(q.x(), q.y(), 0).normalized();
+      } else {
+        n_local = Eigen::Vector3d(0, 0, o.z() + t * d.z() > 0 ? 1 : -1);
+      }
       break;
     }
     case Primitive::Kind::Rect: {
