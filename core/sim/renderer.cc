@@ -126,15 +126,6 @@ inline cv::Vec3b shadeToBgr(const Hit& h, const Lighting& light) {
 
 }  // namespace
 
-bool intersectParticipant(const ParticipantTraits& traits, const ParticipantState& state, const Ray& ray, Hit& hit) {
-  const ParticipantGeometry g = makeGeometry(traits, state);
-  bool any = intersect(g.torso_box, ray, hit);
-  if (any) hit.primitive = nullptr;
-  const ParticipantRay r{g.head_inv * ray.origin, g.head_inv.linear() * ray.direction, g.neck.inverse * ray.origin,
-                         g.neck.inverse.linear() * ray.direction};
-  return hitParticipantGeometry(g, r, hit) || any;
-}
-
 ViewRenderer::ViewRenderer(const CameraModel& model) : model_(model) {
   rays_.resize(static_cast<size_t>(model.width) * model.height);
   col_min_.assign(static_cast<size_t>(model.width), 1e30);
@@ -320,17 +311,14 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
       }
     }
   }
-  last_regions_.clear();
-  for (const Region& reg : regions)
-    if (!reg.box.empty()) last_regions_.push_back(reg.box);
   if (depth_z) {
     // Depth is the static lab's except where something moved.
     static_z_.copyTo(*depth_z);
-    for (const cv::Rect& box : last_regions_)
-      for (int v = box.y; v < box.y + box.height; ++v) {
+    for (const Region& reg : regions)
+      for (int v = reg.box.y; v < reg.box.y + reg.box.height; ++v) {
         const float* r = range_.ptr<float>(v);
         float* z = depth_z->ptr<float>(v);
-        for (int u = box.x; u < box.x + box.width; ++u) z[u] = r[u] * static_cast<float>(rays_[static_cast<size_t>(v) * model_.width + u].z());
+        for (int u = reg.box.x; u < reg.box.x + reg.box.width; ++u) z[u] = r[u] * static_cast<float>(rays_[static_cast<size_t>(v) * model_.width + u].z());
       }
   }
 }

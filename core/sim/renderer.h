@@ -35,9 +35,6 @@ class ViewRenderer {
   void render(const std::vector<Primitive>& static_scene, const DynamicScene& dynamic, const Lighting& light,
               cv::Mat* color, cv::Mat* depth_z);
 
-  // The pixel boxes the last render() cast again (outside them the image is the static lab's).
-  const std::vector<cv::Rect>& lastRegions() const { return last_regions_; }
-
   // Pixel box that an oriented box (local -> lab pose, half extents) may cover, clipped to the
   // image; conservative under lens distortion and for boxes that reach behind the camera.
   cv::Rect projectBox(const Pose& box_to_lab, const Eigen::Vector3d& half) const;
@@ -55,10 +52,6 @@ class ViewRenderer {
   cv::Mat static_range_;  // CV_32F, distance along the ray
   cv::Mat static_z_;      // CV_32F, static depth along the optical axis
   cv::Mat range_;         // this frame's ranges; kept between frames to avoid page faults
-  std::vector<cv::Rect> last_regions_;
 };
-
-// Ray against the participant's head (with eyes, brows, lips, hair), neck and torso.
-bool intersectParticipant(const ParticipantTraits& traits, const ParticipantState& state, const Ray& ray, Hit& hit);
 
 }  // namespace gazelab
