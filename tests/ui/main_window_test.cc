@@ -1,6 +1,7 @@
 // QtTest under Xvfb: the main window shows live frames from the simulated lab, in the camera
 // views and in the 3D view, and they change over time.
 #include <QApplication>
+#include <QDockWidget>
 #include <QtTest/QtTest>
 
 #include "config/lab_config.h"
@@ -64,6 +65,28 @@ class MainWindowTest : public QObject {
     QVERIFY2(meanAbsDiff(kinect0, kinect1) > 0.05, "Kinect view does not change");
     QVERIFY2(meanAbsDiff(scene0, scene1) > 0.01, "3D view does not change");
     w.close();
+  }
+
+  void restoresTheWindowLayoutBetweenRuns() {
+    QSettings().clear();
+    const LabConfig lab = LabConfig::load(defaultLabFilePath());
+    {
+      MainWindow w(lab, 1);
+      w.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&w));
+      auto* depth = w.findChild<QDockWidget*>("dock_kinect_depth");
+      QVERIFY(depth && depth->isVisible());
+      depth->hide();
+      w.resize(1234, 876);
+      w.close();  // closing saves the layout
+    }
+    MainWindow again(lab, 1);
+    again.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&again));
+    QVERIFY(!again.findChild<QDockWidget*>("dock_kinect_depth")->isVisible());
+    QVERIFY(again.findChild<QDockWidget*>("dock_kinect_color")->isVisible());
+    QCOMPARE(again.size(), QSize(1234, 876));
+    again.close();
   }
 };
 
