@@ -72,7 +72,7 @@ bool intersectLocal(const Primitive& p, const Eigen::Vector3d& o, const Eigen::V
       double t0, t1;
       if (!solveQuadratic(ds.squaredNorm(), 2 * os.dot(ds), os.squaredNorm() - 1, t0, t1)) return false;
       t = t0 > kEps ? t0 : (t1 > kEps ? t1 : -1);
-      if (t < 0) return false;
+      if (t < 0 || t >= hit.t) return false;  // before the normal: occluded hits cost no sqrt
       local_hit = o + t * d;
       n_local = local_hit.cwiseQuotient(p.half.cwiseProduct(p.half)).normalized();
       break;
@@ -108,7 +108,7 @@ bool intersectLocal(const Primitive& p, const Eigen::Vector3d& o, const Eigen::V
           }
         }
       }
-      if (best >= 1e30) return false;
+      if (best >= hit.t) return false;  // missed, or behind what was already hit
       t = best;
       if (side) {
         const Eigen::Vector3d q = o + t * d;
