@@ -11,20 +11,20 @@ double KinectDisparityModel::correctedFromRaw(double d, int u, int v) const {
 double KinectDisparityModel::rawFromCorrected(double dk, int u, int v) const {
   const double delta = spatial(u, v);
   if (delta == 0.0) return dk;
-  // f(d) = d + delta*exp(alpha0 - alpha1 d) - dk is monotone for |alpha1*delta*e^...| < 1.
-  // Chord steps (the slope of the start kept): from d = dk the error is the correction x (a few
-  // units) and each step multiplies it by about alpha1*(change of e), ~1e-4, so three steps
-  // take it below 1e-10 disparity units. The exponential is evaluated once: a step of d changes
-  // it by the factor exp(alpha1*step), whose 4th-order series is exact to ~1e-9 for the small
-  // steps taken (|alpha1*step| < 0.05).
-  double d = dk;
-  double e = delta * std::exp(alpha0 - alpha1 * d);
-  const double inverse_slope = 1.0 / (1.0 - alpha1 * e);
-  for (int i = 0; i < 3; ++i) {
-    const double step = (d + e - dk) * inverse_slope;
+  // With x = dk - d, Eq. 45 reads (alpha1 x) exp(-alpha1 x) = z, z = alpha1 delta exp(alpha0 - alpha1 dk),
+  // so alpha1 x = -W(-z) (Lambert W, Eq. 47) = sum over n of n^(n-1)/n! z^n. For a Kinect
+  // (alpha1 ~ 3e-3, |delta| < 10 units) |z| is mostly below 0.03, where eight terms are exact
+  // to 1e-9 units; Newton's method polishes larger z.
+  const double z = alpha1 * delta * std::exp(alpha0 - alpha1 * dk);
+  const double series =
+      z * (1 + z * (1 + z * (1.5 + z * (8.0 / 3 + z * (125.0 / 24 + z * (54.0 / 5 + z * (16807.0 / 720 + z * (2097152.0 / 40320))))))));
+  double d = dk - series / alpha1;
+  if (std::abs(z) < 0.03) return d;
+  for (int i = 0; i < 30; ++i) {  // f(d) = d + delta exp(alpha0 - alpha1 d) - dk, increasing while alpha1 x < 1
+    const double e = delta * std::exp(alpha0 - alpha1 * d);
+    const double step = (d + e - dk) / (1.0 - alpha1 * e);
     d -= step;
-    const double s = alpha1 * step;
-    e = std::abs(s) < 0.05 ? e * (1.0 + s * (1.0 + s * (0.5 + s * (1.0 / 6.0 + s / 24.0)))) : delta * std::exp(alpha0 - alpha1 * d);
+    if (std::abs(step) < 1e-12 * (1.0 + std::abs(d))) break;
   }
   return d;
 }

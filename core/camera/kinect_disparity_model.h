@@ -3,7 +3,7 @@
 //   depth from corrected disparity   z = 1 / (c1 * dk + c0)                      (Eq. 43)
 //   corrected from raw disparity     dk = d + Ddelta(u,v) * exp(alpha0 - alpha1*d) (Eq. 45)
 // and the forward model the simulator needs (Eq. 46-47), the raw disparity d that a pixel
-// whose true depth is z reads out, solved by Newton's method instead of the Lambert W function.
+// whose true depth is z reads out, through the series of the Lambert W function (Eq. 47).
 #include <opencv2/core/mat.hpp>
 
 namespace gazelab {

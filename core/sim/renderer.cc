@@ -177,6 +177,7 @@ void ViewRenderer::cacheStatic(const std::vector<Primitive>& scene, const Lighti
   for (int v = 0; v < model_.height; ++v)
     for (int u = 0; u < model_.width; ++u)
       static_z_.at<float>(v, u) = static_range_.at<float>(v, u) * static_cast<float>(rays_[static_cast<size_t>(v) * model_.width + u].z());
+  static_range_.copyTo(range_);
   cache_valid_ = true;
 }
 
@@ -213,10 +214,9 @@ cv::Rect ViewRenderer::projectBox(const Pose& box_to_lab, const Eigen::Vector3d&
 }
 
 void ViewRenderer::render(const std::vector<Primitive>& static_scene, const DynamicScene& dyn, const Lighting& light,
-                          cv::Mat* color, cv::Mat* depth_z) {
+                          cv::Mat* color, cv::Mat* depth_z, std::vector<cv::Rect>* recast) {
   if (!cache_valid_) cacheStatic(static_scene, light);
   if (color) static_color_.copyTo(*color);
-  static_range_.copyTo(range_);
 
   ParticipantGeometry geom;
   const bool person = dyn.participant && dyn.traits;
@@ -320,6 +320,12 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
         float* z = depth_z->ptr<float>(v);
         for (int u = reg.box.x; u < reg.box.x + reg.box.width; ++u) z[u] = r[u] * static_cast<float>(rays_[static_cast<size_t>(v) * model_.width + u].z());
       }
+  }
+  if (recast) recast->clear();
+  for (const Region& reg : regions) {
+    if (reg.box.empty()) continue;
+    static_range_(reg.box).copyTo(range_(reg.box));  // back to the static lab for the next frame
+    if (recast) recast->push_back(reg.box);
   }
 }
 

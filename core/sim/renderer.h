@@ -32,8 +32,10 @@ class ViewRenderer {
 
   // colour: CV_8UC3 BGR; depth_z: CV_32F metres along the optical axis (0 where nothing).
   // Either may be null. The static scene must be the same on every call (it is cached).
+  // recast, if given, receives the pixel boxes cast again this frame: outside them every pixel
+  // is the static lab's, so callers can reuse what they derived from the static frame.
   void render(const std::vector<Primitive>& static_scene, const DynamicScene& dynamic, const Lighting& light,
-              cv::Mat* color, cv::Mat* depth_z);
+              cv::Mat* color, cv::Mat* depth_z, std::vector<cv::Rect>* recast = nullptr);
 
   // Pixel box that an oriented box (local -> lab pose, half extents) may cover, clipped to the
   // image; conservative under lens distortion and for boxes that reach behind the camera.
@@ -51,7 +53,7 @@ class ViewRenderer {
   cv::Mat static_color_;  // CV_8UC3
   cv::Mat static_range_;  // CV_32F, distance along the ray
   cv::Mat static_z_;      // CV_32F, static depth along the optical axis
-  cv::Mat range_;         // this frame's ranges; kept between frames to avoid page faults
+  cv::Mat range_;         // this frame's ranges; equal to static_range_ between renders
 };
 
 }  // namespace gazelab

@@ -368,13 +368,18 @@ void SimLab::renderKinect(RgbdFrame& out) {
   const Pose depth_pose = color_pose * kinect_truth_.depth_to_color;
   kinect_depth_view_->setPose(depth_pose);
   cv::Mat& z = depth_z_;
-  kinect_depth_view_->render(static_scene_, DynamicScene{dyn.traits, dyn.participant, dyn.parts, false}, lighting_, nullptr, &z);
+  std::vector<cv::Rect> recast;
+  kinect_depth_view_->render(static_scene_, DynamicScene{dyn.traits, dyn.participant, dyn.parts, false}, lighting_, nullptr, &z, &recast);
   const KinectDisparityModel& model = kinect_truth_.disparity;
   // No reading outside the Kinect's range; far enough below zero that noise cannot bring it back.
   constexpr float kNoReading = -1e4f;
   auto rawFromDepth = [&](float depth, int u, int v) -> float {
     if (depth < 0.4f || depth > 8.0f) return kNoReading;
     return static_cast<float>(model.rawFromCorrected(model.correctedFromDepth(depth), u, v));
+  };
+  // Noise, rounding to whole units, and 2047 wherever the reading leaves the 11-bit range.
+  auto quantise = [](float noisy) -> std::uint16_t {
+    return (noisy < 0.f || noisy > 2046.f) ? KinectDisparityModel::kInvalid : cv::saturate_cast<std::uint16_t>(noisy);
   };
   if (static_disparity_.empty() || !static_disparity_pose_.isApprox(depth_pose, 1e-12)) {
     // Cache the static lab's disparity (no one in it) for this pose.
@@ -388,20 +393,21 @@ void SimLab::renderKinect(RgbdFrame& out) {
   }
   const cv::Rect dwin(noise_rng_.uniformInt(0, pad - 1), noise_rng_.uniformInt(0, pad - 1), z.cols, z.rows);
   out.disparity.create(z.rows, z.cols, CV_16UC1);
-  for (int v = 0; v < z.rows; ++v) {
-    const float* zr = z.ptr<float>(v);
-    const float* zs = static_depth_.ptr<float>(v);
-    const float* sd = static_disparity_.ptr<float>(v);
-    const float* nr = disparity_noise_.ptr<float>(v + dwin.y) + dwin.x;
-    std::uint16_t* dr = out.disparity.ptr<std::uint16_t>(v);
-    for (int u = 0; u < z.cols; ++u) {
-      // The static lab's disparity, recomputed where the depth changed; then noise, rounding to
-      // whole units, and 2047 wherever the reading leaves the 11-bit range.
-      const float d = zr[u] == zs[u] ? sd[u] : rawFromDepth(zr[u], u, v);
-      const float noisy = d + nr[u];
-      dr[u] = (noisy < 0.f || noisy > 2046.f) ? KinectDisparityModel::kInvalid : static_cast<std::uint16_t>(noisy + 0.5f);
+  // The static lab's disparity everywhere (the same quantisation, in OpenCV's vector code),
+  // then this frame's where the depth changed.
+  cv::add(static_disparity_, disparity_noise_(dwin), noisy_disparity_);
+  noisy_disparity_.convertTo(out.disparity, CV_16U);
+  cv::inRange(noisy_disparity_, 0.0, 2046.0, in_range_);
+  out.disparity.setTo(KinectDisparityModel::kInvalid, in_range_ == 0);
+  for (const cv::Rect& box : recast)
+    for (int v = box.y; v < box.y + box.height; ++v) {
+      const float* zr = z.ptr<float>(v);
+      const float* zs = static_depth_.ptr<float>(v);
+      const float* nr = disparity_noise_.ptr<float>(v + dwin.y) + dwin.x;
+      std::uint16_t* dr = out.disparity.ptr<std::uint16_t>(v);
+      for (int u = box.x; u < box.x + box.width; ++u)
+        if (zr[u] != zs[u]) dr[u] = quantise(rawFromDepth(zr[u], u, v) + nr[u]);
     }
-  }
 }
 
 cv::Mat SimLab::renderTrueDepth() {

@@ -20,6 +20,19 @@ TEST(KinectDisparityModel, ForwardAndBackwardModelsInvert) {
   }
 }
 
+// The inverse holds for either sign of the pattern and for patterns far stronger than a
+// Kinect's, where the Lambert W series no longer suffices on its own.
+TEST(KinectDisparityModel, InverseHoldsForStrongAndNegativePatterns) {
+  KinectDisparityModel m;
+  for (float delta : {-8.0f, 0.5f, 9.0f, 40.0f, 60.0f}) {
+    m.distortion = cv::Mat(4, 4, CV_32F, cv::Scalar(delta));
+    for (double dk : {250.0, 500.0, 800.0, 1040.0}) {
+      const double d = m.rawFromCorrected(dk, 1, 2);
+      EXPECT_NEAR(m.correctedFromRaw(d, 1, 2), dk, 1e-8) << "delta " << delta << " dk " << dk;
+    }
+  }
+}
+
 // The simulated Kinect's raw disparity, read back through Herrera's backward model with the
 // device's true parameters, gives the true depth within the noise the simulator injected.
 TEST(KinectDisparityModel, SimulatedDisparityInvertsToTrueDepthWithinNoise) {
