@@ -18,6 +18,8 @@ option(GAZELAB_WITH_FREENECT "Build the libfreenect Kinect backend when libfreen
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(Ceres 2.1 REQUIRED)
+# OpenCV's real sample images (Debian's opencv-doc), for the calibration tests and benchmark.
+set(GAZELAB_OPENCV_SAMPLES_DIR "/usr/share/doc/opencv-doc/examples/data" CACHE PATH "OpenCV sample data (left01.jpg ...)")
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(KDL REQUIRED IMPORTED_TARGET orocos-kdl)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)

@@ -5,6 +5,9 @@ add_library(gazelab_core STATIC
   geometry/pose.cc
   camera/camera_model.cc
   camera/kinect_disparity_model.cc
+  calibration/board.cc
+  calibration/camera_calibration.cc
+  calibration/calibration_file.cc
   config/key_value_file.cc
   config/lab_config.cc
   devices/baxter_kinematics.cc
@@ -19,8 +22,9 @@ add_library(gazelab_core STATIC
 )
 target_include_directories(gazelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gazelab_core PUBLIC GAZELAB_RESOURCE_DIR="${GAZELAB_RESOURCE_DIR}")
-target_compile_options(gazelab_core PRIVATE -Wall -Wextra)
+# -Wno-restrict: GCC 12 at -O3 warns falsely inside std::string (GCC bug 105329).
+target_compile_options(gazelab_core PRIVATE -Wall -Wextra -Wno-restrict)
 target_link_libraries(gazelab_core
   PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads
-  PRIVATE PkgConfig::KDL PkgConfig::URDFDOM)
+  PRIVATE opencv_calib3d Ceres::ceres PkgConfig::KDL PkgConfig::URDFDOM)
 set_target_properties(gazelab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -8,11 +8,16 @@ add_executable(gazelab_core_tests
   core/sim/scene_test.cc
   core/sim/sim_lab_test.cc
   core/camera/kinect_disparity_model_test.cc
+  core/calibration/calibration_test_data.cc
+  core/calibration/board_test.cc
+  core/calibration/camera_calibration_test.cc
+  core/calibration/calibration_file_test.cc
   core/devices/baxter_kinematics_test.cc
   core/recording/session_writer_test.cc
 )
 target_link_libraries(gazelab_core_tests PRIVATE gazelab_core opencv_calib3d GTest::gtest GTest::gtest_main)
-target_compile_definitions(gazelab_core_tests PRIVATE GAZELAB_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
+target_compile_definitions(gazelab_core_tests PRIVATE GAZELAB_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data"
+  OPENCV_SAMPLES_DIR="${GAZELAB_OPENCV_SAMPLES_DIR}")
 gtest_discover_tests(gazelab_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 if(GAZELAB_BUILD_UI)

@@ -1,13 +1,13 @@
 #include "camera/camera_model.h"
 
+#include "camera/distortion.h"
+
 namespace gazelab {
 
 Eigen::Vector2d CameraModel::distortNormalized(const Eigen::Vector2d& xn) const {
-  const double x = xn.x(), y = xn.y();
-  const double r2 = x * x + y * y;
-  const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
-  const double xd = x * radial + 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x);
-  const double yd = y * radial + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y;
+  const double k[5] = {k1, k2, p1, p2, k3};
+  double xd, yd;
+  distortNormalizedPoint(k, xn.x(), xn.y(), &xd, &yd);
   return {fx * xd + cx, fy * yd + cy};
 }
 
