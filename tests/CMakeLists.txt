@@ -32,3 +32,16 @@ set_tests_properties(app.cli.RefusesABadLabFileNamingLineAndField PROPERTIES
 add_test(NAME app.cli.SimRecordsASession
   COMMAND sh -c "rm -rf \"$1\" && \"$0\" sim --seconds 1 --seed 3 --out \"$1\" && test -s \"$1/kinect/disparity/000029.png\"" $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_session)
 set_tests_properties(app.cli.SimRecordsASession PROPERTIES TIMEOUT 300)
+
+# Camera calibration from a folder, on OpenCV's real sample images (opencv-doc), with the
+# refinement window of OpenCV's own sample: the published calibration within 1 px.
+add_test(NAME app.cli.CalibrateCameraOnOpenCvSamples
+  COMMAND sh -c "rm -f \"$1\" && \"$0\" calibrate camera --images \"$2\" --pattern 'left[0-9]*.jpg' --board 9x6 --square 0.025 --fix-aspect --subpix-window 11 --out \"$1\" && grep -q camera_matrix \"$1\""
+          $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_left.yaml ${GAZELAB_OPENCV_SAMPLES_DIR})
+set_tests_properties(app.cli.CalibrateCameraOnOpenCvSamples PROPERTIES
+  PASS_REGULAR_EXPRESSION "13 with the 9x6 board.*RMS +0\\.408.*fx, fy +53[56]\\.[0-9]+ .*cx, cy +342\\.[0-9]+ .*, 235\\.[0-9]+ .*wrote")
+add_test(NAME app.cli.CalibrateRefusesTooFewViewsAndWritesNothing
+  COMMAND sh -c "rm -f \"$1\"; \"$0\" calibrate camera --images \"$2\" --pattern 'left0[12].jpg' --out \"$1\"; test ! -e \"$1\" && echo no-file"
+          $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_two.yaml ${GAZELAB_OPENCV_SAMPLES_DIR})
+set_tests_properties(app.cli.CalibrateRefusesTooFewViewsAndWritesNothing PROPERTIES
+  PASS_REGULAR_EXPRESSION "at least 3 views.*nothing was written.*no-file")

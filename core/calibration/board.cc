@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <stdexcept>
 
 #include <opencv2/calib3d.hpp>
@@ -122,18 +123,25 @@ FolderViews loadBoardViews(const std::string& folder, const BoardSpec& board, co
   std::sort(files.begin(), files.end());
 
   FolderViews out;
-  std::vector<FileIssue> size_issues;
+  std::vector<std::pair<fs::path, cv::Mat>> images;
+  std::map<std::pair<int, int>, int> sizes;
   for (const fs::path& f : files) {
-    cv::Mat image;
     try {
-      image = readImageFile(f.string(), cv::IMREAD_GRAYSCALE);
+      cv::Mat image = readImageFile(f.string(), cv::IMREAD_GRAYSCALE);
+      ++sizes[{image.cols, image.rows}];
+      images.emplace_back(f, std::move(image));
     } catch (const FileError& e) {
       out.rejected.push_back(e.issues().front().toString());
-      continue;
     }
-    if (out.image_size.empty()) out.image_size = image.size();
+  }
+  if (images.empty()) return out;
+  // One camera at one resolution: the size most images have; the others are named.
+  const auto common = std::max_element(sizes.begin(), sizes.end(), [](const auto& x, const auto& y) { return x.second < y.second; })->first;
+  out.image_size = cv::Size(common.first, common.second);
+  std::vector<FileIssue> size_issues;
+  for (const auto& [f, image] : images) {
     if (image.size() != out.image_size) {
-      size_issues.push_back({f.string(), 0, "", "is " + std::to_string(image.cols) + "x" + std::to_string(image.rows) + ", the folder's first image " +
+      size_issues.push_back({f.string(), 0, "", "is " + std::to_string(image.cols) + "x" + std::to_string(image.rows) + ", the other images " +
                                                     std::to_string(out.image_size.width) + "x" + std::to_string(out.image_size.height) +
                                                     ": one calibration needs one camera at one resolution"});
       continue;

@@ -80,7 +80,8 @@ TEST(Board, RefusesTruncatedUnreadableAndMixedImages) {
   EXPECT_NE(views.rejected[0].find("truncated JPEG"), std::string::npos) << views.rejected[0];
   EXPECT_NE(views.rejected[1].find("truncated PNG"), std::string::npos) << views.rejected[1];
 
-  // One image at another resolution: the folder is refused, naming it.
+  // One image at another resolution than the others: the folder is refused, naming it.
+  cv::imwrite((work / "good2.png").string(), image);
   cv::Mat half;
   cv::resize(image, half, {320, 240});
   cv::imwrite((work / "small.png").string(), half);
@@ -88,7 +89,7 @@ TEST(Board, RefusesTruncatedUnreadableAndMixedImages) {
     loadBoardViews(work.string(), BoardSpec());
     ADD_FAILURE() << "mixed sizes were accepted";
   } catch (const FileError& e) {
-    EXPECT_NE(std::string(e.what()).find("small.png: is 320x240"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("small.png: is 320x240, the other images 640x480"), std::string::npos) << e.what();
   }
   EXPECT_THROW(loadBoardViews((work / "missing").string(), BoardSpec()), FileError);
   EXPECT_THROW(loadBoardViews(work.string(), BoardSpec(), "*.tiff"), FileError);

@@ -1,0 +1,132 @@
+// gazelab-cli bench: the simulated lab's frame rate, and the camera calibration's solve time
+// against OpenCV's on the same corners.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <stdexcept>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/utility.hpp>
+
+#include "calibration/board.h"
+#include "calibration/camera_calibration.h"
+#include "cli/cli_args.h"
+#include "devices/rgbd_camera.h"
+#include "sim/sim_lab.h"
+
+namespace gazelab::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+int benchSim(const Args& a) {
+  if (a.has("help")) {
+    std::puts("usage: gazelab-cli bench [sim] [--frames N] [--repeats R] [--seed S]\n"
+              "  times the simulated lab: step + Kinect RGB + disparity at 640x480 on one thread. The same\n"
+              "  seeded sequence of N frames (default 300, 10 s of lab) is replayed R times (default 7). The figure is\n"
+              "  the fastest replay: other processes only ever slow a replay down, so the fastest is the\n"
+              "  closest to what the code costs; the median and the slowest show how busy the machine was.");
+    return 0;
+  }
+  const int frames = static_cast<int>(number(a, "frames", 300));
+  const int repeats = std::max(1, static_cast<int>(number(a, "repeats", 7)));
+  cv::setNumThreads(0);  // one core: OpenCV's own worker threads would share the work
+  const LabConfig lab = loadLab(a);
+  const double period = 1.0 / lab.kinect.frame_rate;
+  struct Replay {
+    double step_s = 0, render_s = 0;
+    double total() const { return step_s + render_s; }
+  };
+  std::vector<Replay> replays;
+  long long checksum = 0;
+  for (int r = 0; r < repeats; ++r) {
+    SimLab sim(lab, static_cast<std::uint64_t>(number(a, "seed", 1)));
+    // Warm-up: the static lab's render caches are built on the first frame.
+    sim.step(period);
+    sim.kinect().grab();
+    Replay rep;
+    checksum = 0;
+    for (int i = 0; i < frames; ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      sim.step(period);
+      const auto t1 = std::chrono::steady_clock::now();
+      auto f = sim.kinect().grab();
+      const auto t2 = std::chrono::steady_clock::now();
+      rep.step_s += std::chrono::duration<double>(t1 - t0).count();
+      rep.render_s += std::chrono::duration<double>(t2 - t1).count();
+      checksum += f->disparity.at<std::uint16_t>(240, 320);
+    }
+    replays.push_back(rep);
+  }
+  std::sort(replays.begin(), replays.end(), [](const Replay& x, const Replay& y) { return x.total() < y.total(); });
+  const Replay& best = replays.front();
+  auto msPerFrame = [&](double s) { return 1e3 * s / frames; };
+  const double fps = 1e3 / msPerFrame(best.total());
+  std::printf("simulated lab benchmark (one thread, %d frames x %d replays, checksum %lld)\n", frames, repeats, checksum);
+  std::printf("  lab step (1/30 s of dynamics)   %7.3f ms/frame\n", msPerFrame(best.step_s));
+  std::printf("  Kinect RGB + disparity 640x480  %7.3f ms/frame\n", msPerFrame(best.render_s));
+  std::printf("  total (fastest replay)          %7.3f ms/frame = %.1f frames/s   [median %.3f, slowest %.3f ms/frame]\n",
+              msPerFrame(best.total()), fps, msPerFrame(replays[replays.size() / 2].total()), msPerFrame(replays.back().total()));
+  std::printf("  ratio to the 120 frames/s floor  %.2fx (%s)\n", fps / 120.0, fps >= 120.0 ? "meets the floor" : "BELOW the floor");
+  return 0;
+}
+
+int benchCalibration(const Args& a) {
+  if (a.has("help")) {
+    std::puts("usage: gazelab-cli bench calibration [--images DIR] [--repeats R]\n"
+              "  times GazeLab's camera calibration (closed form + Ceres, with covariance) and OpenCV's\n"
+              "  calibrateCamera on the same corners of OpenCV's sample images left01..left14 (9x6, 25 mm,\n"
+              "  fixed aspect ratio), R times each (default 20), and prints the median times and their ratio.");
+    return 0;
+  }
+  const std::string dir = a.get("images", GAZELAB_OPENCV_SAMPLES_DIR);
+  const int repeats = std::max(1, static_cast<int>(number(a, "repeats", 20)));
+  const BoardSpec board = BoardSpec::parse("9x6", 0.025);
+  const FolderViews folder = loadBoardViews(dir, board, "left[0-9][0-9].jpg", 11);
+  std::vector<PlanarView> views;
+  std::vector<std::vector<cv::Point3f>> object;
+  std::vector<std::vector<cv::Point2f>> image;
+  for (const auto& v : folder.views) {
+    views.push_back({board.objectPoints(), v.corners});
+    object.push_back(board.objectPoints());
+    image.push_back(v.corners);
+  }
+  if (views.size() < 3) throw std::runtime_error("bench calibration: fewer than 3 board views in " + dir);
+  cv::setNumThreads(0);
+  CameraCalibrationOptions options;
+  options.fix_aspect_ratio = true;
+  std::vector<double> ours, theirs;
+  double our_rms = 0, their_rms = 0;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = Clock::now();
+    our_rms = calibrateCamera(views, folder.image_size, options).rms;
+    const auto t1 = Clock::now();
+    cv::Mat K = cv::Mat::eye(3, 3, CV_64F), D;
+    std::vector<cv::Mat> rv, tv;
+    their_rms = cv::calibrateCamera(object, image, folder.image_size, K, D, rv, tv, cv::CALIB_FIX_ASPECT_RATIO);
+    const auto t2 = Clock::now();
+    ours.push_back(seconds(t0, t1));
+    theirs.push_back(seconds(t1, t2));
+  }
+  std::sort(ours.begin(), ours.end());
+  std::sort(theirs.begin(), theirs.end());
+  const double o = ours[ours.size() / 2], t = theirs[theirs.size() / 2];
+  std::printf("camera calibration benchmark (%zu views of OpenCV's samples, one thread, median of %d)\n", views.size(), repeats);
+  std::printf("  GazeLab (Zhang + Ceres + covariance)  %8.2f ms   RMS %.5f px\n", 1e3 * o, our_rms);
+  std::printf("  OpenCV calibrateCamera                %8.2f ms   RMS %.5f px\n", 1e3 * t, their_rms);
+  std::printf("  ratio GazeLab / OpenCV                %8.2fx\n", o / t);
+  return 0;
+}
+
+}  // namespace
+
+int cmdBench(const Args& a) {
+  const std::string what = a.positional.empty() ? "sim" : a.positional[0];
+  if (what == "sim") return benchSim(a);
+  if (what == "calibration") return benchCalibration(a);
+  throw std::runtime_error("bench: unknown subject '" + what + "' (sim or calibration)");
+}
+
+}  // namespace gazelab::cli

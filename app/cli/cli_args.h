@@ -1,0 +1,34 @@
+#pragma once
+// gazelab-cli's command line: --key value options, --flags and positional words.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "config/lab_config.h"
+
+namespace gazelab::cli {
+
+struct Args {
+  std::map<std::string, std::string> options;
+  std::vector<std::string> positional;
+  bool has(const std::string& k) const { return options.count(k) > 0; }
+  std::string get(const std::string& k, const std::string& fallback = {}) const {
+    auto it = options.find(k);
+    return it == options.end() ? fallback : it->second;
+  }
+};
+
+// --key value and --flag; flags listed in `flags` (and --help) take no value.
+Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>& flags);
+// The option as a number, or `fallback` when absent; throws naming the option when malformed.
+double number(const Args& a, const std::string& key, double fallback);
+LabConfig loadLab(const Args& a);
+
+// The verbs, each printing its own --help.
+int cmdSim(const Args& a);
+int cmdDemo(const Args& a);
+int cmdCheckLab(const Args& a);
+int cmdBench(const Args& a);
+int cmdCalibrate(const Args& a);
+
+}  // namespace gazelab::cli
