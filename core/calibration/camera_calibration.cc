@@ -5,40 +5,13 @@
 
 #include <Eigen/SVD>
 #include <ceres/ceres.h>
-#include <ceres/rotation.h>
 #include <opencv2/calib3d.hpp>
 
-#include "camera/distortion.h"
+#include "calibration/reprojection.h"
 
 namespace gazelab {
 
 namespace {
-
-// Reprojection error of one board corner (Eq. 37) for intrinsics {fx, fy, cx, cy},
-// distortion {k1, k2, p1, p2, k3} and the view's pose {angle-axis, translation}. With a
-// fixed aspect ratio fy is aspect * fx, and the fy entry is held constant and unused.
-struct BoardCornerError {
-  BoardCornerError(const cv::Point3f& board, const cv::Point2f& seen, double aspect)
-      : X{board.x, board.y, board.z}, u(seen.x), v(seen.y), fixed_aspect(aspect) {}
-
-  template <typename T>
-  bool operator()(const T* intrinsics, const T* distortion, const T* pose, T* residual) const {
-    const T Xb[3] = {T(X[0]), T(X[1]), T(X[2])};
-    T p[3];
-    ceres::AngleAxisRotatePoint(pose, Xb, p);
-    for (int i = 0; i < 3; ++i) p[i] += pose[3 + i];
-    T xd, yd;
-    distortNormalizedPoint(distortion, p[0] / p[2], p[1] / p[2], &xd, &yd);
-    const T fy = fixed_aspect > 0 ? intrinsics[0] * T(fixed_aspect) : intrinsics[1];
-    residual[0] = intrinsics[0] * xd + intrinsics[2] - T(u);
-    residual[1] = fy * yd + intrinsics[3] - T(v);
-    return true;
-  }
-
-  double X[3];
-  double u, v;
-  double fixed_aspect;  // <= 0: fy is free
-};
 
 class ProgressRelay : public ceres::IterationCallback {
  public:

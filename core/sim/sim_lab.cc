@@ -156,6 +156,13 @@ SimLab::SimLab(const LabConfig& lab, std::uint64_t seed) : lab_(lab), seed_(seed
   Random head_rng = root.derive("active_head");
   const ActiveHeadConfig& hc = lab.active_head;
   for (int i = 0; i < 2; ++i) head_truth_.lens[i] = perturb(hc.lens, hc.lens_spread, head_rng);
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Vector3d offset(head_rng.uniform(0.005, 0.02), head_rng.uniform(-0.002, 0.002), head_rng.uniform(-0.002, 0.002));
+    const Eigen::Vector3d tilt(deg2rad(head_rng.uniform(-0.6, 0.6)), deg2rad(head_rng.uniform(-0.6, 0.6)), deg2rad(head_rng.uniform(-0.6, 0.6)));
+    Pose optical = Pose::Identity();  // x forward, y left, z up  ->  OpenCV z forward, x right, y down
+    optical.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+    head_truth_.camera_in_joint[i] = poseFromXyzRpy(offset, tilt) * optical;
+  }
   // The active head starts looking at the seat.
   const Eigen::Vector3d to_seat = Eigen::Vector3d(lab.participant.seat.x(), lab.participant.seat.y(), lab.participant.seat_eye_height) - hc.position;
   head_sim_->q[0] = std::clamp(wrapAngle(std::atan2(to_seat.y(), to_seat.x()) - hc.yaw), hc.pan_limits.x(), hc.pan_limits.y());
@@ -426,15 +433,14 @@ CameraModel SimLab::activeHeadCameraModel(int i) const {
 Pose SimLab::activeHeadCameraPose(int i) const {
   const ActiveHeadConfig& hc = lab_.active_head;
   const auto& q = head_sim_->q;
-  // Base -> pan (about z) -> tilt (about y, positive up) -> camera on the baseline -> vergence (about z).
+  // Base -> pan (about z) -> tilt (about y, positive up) -> joint on the baseline -> vergence (about z)
+  // -> the camera, slightly off the joint (camera_in_joint).
   const Pose base = poseFromXyzRpy(hc.position, {0, 0, hc.yaw});
   const Pose pan = poseFromXyzRpy({0, 0, 0}, {0, 0, q[0]});
   const Pose tilt = poseFromXyzRpy({0, 0, 0}, {0, -q[1], 0});
   const double side = i == 0 ? 1.0 : -1.0;  // left camera on +y
   const Pose mount = poseFromXyzRpy({0, side * hc.baseline / 2, 0}, {0, 0, q[2 + i]});
-  Pose optical = Pose::Identity();  // x forward, y left, z up  ->  OpenCV z forward, x right, y down
-  optical.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-  return base * pan * tilt * mount * optical;
+  return base * pan * tilt * mount * head_truth_.camera_in_joint[i];
 }
 
 void SimLab::renderHeadCamera(int which, ImageFrame& out) {

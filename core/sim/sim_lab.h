@@ -44,6 +44,10 @@ struct KinectTruth {
 
 struct ActiveHeadTruth {
   ZoomLens lens[2];  // left, right
+  // Each camera's optical frame in its vergence joint's frame (x forward, y left, z up along
+  // the vergence axis): a real camera's centre of projection sits millimetres in front of
+  // the axis and its axes are not quite aligned with the joint's (seed 000 §4.1).
+  Pose camera_in_joint[2] = {Pose::Identity(), Pose::Identity()};
 };
 
 // Baxter's head camera as the simulator renders it (half of the real 640x400 mode).

@@ -2,7 +2,9 @@
 
 #include <filesystem>
 
+#include "devices/samples.h"
 #include "devices/rgbd_camera.h"
+#include "sim/sim_lab_internal.h"
 #include "util/random.h"
 
 namespace gazelab::testing {
@@ -38,6 +40,45 @@ SimBoardViews simulatedKinectBoardViews(std::uint64_t seed, int count) {
     sim.setBoard(board);
     const RgbdFrame f = *sim.kinect().grab();
     if (auto corners = detectBoard(f.color, spec)) out.views.push_back({spec.objectPoints(), *corners});
+  }
+  return out;
+}
+
+SimStereoViews simulatedHeadStereoViews(std::uint64_t seed, int count, double vergence_rad) {
+  const LabConfig lab = LabConfig::load(defaultLabFilePath());
+  SimLab sim(lab, seed);
+  sim.setFreeViewing(false);
+  sim.headSim().q = {0, 0, vergence_rad, -vergence_rad};
+  sim.headSim().zoom = {0.1, 0.1};  // wide: the board clears the table's objects
+  SimStereoViews out;
+  out.left_truth = sim.activeHeadCameraModel(0);
+  out.right_truth = sim.activeHeadCameraModel(1);
+  out.size = cv::Size(out.left_truth.width, out.left_truth.height);
+  out.right_from_left_truth = sim.activeHeadCameraPose(1).inverse() * sim.activeHeadCameraPose(0);
+  BoardSpec spec;
+  spec.square = 0.04;
+  // A frame between the cameras looking along the head's zero direction (OpenCV axes).
+  const ActiveHeadConfig& hc = lab.active_head;
+  Pose ahead = poseFromXyzRpy(hc.position, {0, 0, hc.yaw});
+  Pose optical = Pose::Identity();
+  optical.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  ahead = ahead * optical;
+  Random rng(seed * 104729 + 3);
+  for (int attempt = 0; static_cast<int>(out.left.size()) < count && attempt < 8 * count; ++attempt) {
+    BoardPlacement board;
+    board.square = spec.square;
+    const double z = rng.uniform(0.7, 2.0);
+    const Eigen::Vector3d tilt(deg2rad(rng.uniform(-35, 35)), deg2rad(rng.uniform(-35, 35)), deg2rad(rng.uniform(-20, 20)));
+    board.pose = ahead * poseFromXyzRpy({rng.uniform(-0.12, 0.12) * z, rng.uniform(-0.24, -0.08) * z, z}, tilt) *
+                 poseFromXyzRpy({0, 0, 0}, {kPi, 0, 0});
+    sim.setBoard(board);
+    ImageFrame l, r;
+    sim.renderHeadCamera(0, l);
+    sim.renderHeadCamera(1, r);
+    auto cl = detectBoard(l.image, spec), cr = detectBoard(r.image, spec);
+    if (!cl || !cr) continue;
+    out.left.push_back({spec.objectPoints(), *cl});
+    out.right.push_back({spec.objectPoints(), *cr});
   }
   return out;
 }

@@ -25,4 +25,15 @@ struct SimBoardViews {
 };
 SimBoardViews simulatedKinectBoardViews(std::uint64_t seed, int count);
 
+// The same board (9x6, 40 mm) at 0.9-1.4 m in front of the simulated active head, above the
+// table, seen by both of its cameras at zoom 0.1 and the given vergence (the left camera's
+// joint angle; the right one's is its negative), kept when both cameras find it.
+struct SimStereoViews {
+  std::vector<PlanarView> left, right;
+  CameraModel left_truth, right_truth;
+  Pose right_from_left_truth = Pose::Identity();
+  cv::Size size;
+};
+SimStereoViews simulatedHeadStereoViews(std::uint64_t seed, int count, double vergence_rad);
+
 }  // namespace gazelab::testing
