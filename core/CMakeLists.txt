@@ -9,6 +9,7 @@ add_library(gazelab_core STATIC
   calibration/camera_calibration.cc
   calibration/calibration_file.cc
   calibration/stereo_calibration.cc
+  calibration/vergence.cc
   config/key_value_file.cc
   config/lab_config.cc
   devices/baxter_kinematics.cc
