@@ -10,6 +10,7 @@ add_library(gazelab_core STATIC
   calibration/calibration_file.cc
   calibration/stereo_calibration.cc
   calibration/vergence.cc
+  calibration/robot_marker.cc
   config/key_value_file.cc
   config/lab_config.cc
   devices/baxter_kinematics.cc

@@ -40,7 +40,16 @@ std::vector<cv::Point3f> BoardSpec::objectPoints() const {
   return p;
 }
 
-std::optional<std::vector<cv::Point2f>> detectBoard(const cv::Mat& image, const BoardSpec& board, int refine_half_window) {
+std::optional<std::vector<cv::Point2f>> detectBoard(const cv::Mat& image, const BoardSpec& board, int refine_half_window,
+                                                    const cv::Rect& search) {
+  if (!search.empty()) {
+    const cv::Rect r = search & cv::Rect(0, 0, image.cols, image.rows);
+    if (r.width < 16 || r.height < 16) return std::nullopt;
+    auto corners = detectBoard(image(r), board, refine_half_window);
+    if (corners)
+      for (auto& c : *corners) c += cv::Point2f(static_cast<float>(r.x), static_cast<float>(r.y));
+    return corners;
+  }
   cv::Mat grey;
   if (image.channels() == 3) cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
   else if (image.channels() == 4) cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);

@@ -31,7 +31,10 @@ struct BoardView {
 // The board's inner corners in an image (grey or BGR), refined to sub-pixel; nothing when the
 // whole board is not in view or a corner is misplaced. refine_half_window: cornerSubPix's
 // half window in pixels; 0 sizes it from the corner spacing (at most 11, OpenCV's samples').
-std::optional<std::vector<cv::Point2f>> detectBoard(const cv::Mat& image, const BoardSpec& board, int refine_half_window = 0);
+// search: where to look (empty: everywhere). A failed search of a whole 640x480 image for a
+// small board takes OpenCV seconds, so a caller that can predict the board gives the region.
+std::optional<std::vector<cv::Point2f>> detectBoard(const cv::Mat& image, const BoardSpec& board, int refine_half_window = 0,
+                                                    const cv::Rect& search = {});
 
 // Every image of a folder, in name order, with the board found in it or the reason it was not.
 struct FolderViews {

@@ -143,6 +143,7 @@ LabConfig fromDocument(const KeyValueDocument& doc) {
     } else if (s.type == "robot") {
       lab.robot_urdf = r.text("urdf", lab.robot_urdf);
       lab.hand_marker_offset = r.vec3("hand_marker_offset", lab.hand_marker_offset);
+      lab.hand_marker_rpy = r.vec3("hand_marker_rpy", lab.hand_marker_rpy);
     } else if (s.type == "kinect") {
       KinectConfig& k = lab.kinect;
       k.position = r.vec3("position");

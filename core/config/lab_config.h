@@ -108,7 +108,8 @@ struct LabConfig {
 
   Eigen::Vector3d robot_base{0, 0, 0};  // the lab frame is the robot's base frame
   std::string robot_urdf = "baxter/baxter_arms.urdf";
-  Eigen::Vector3d hand_marker_offset{0.0, 0.0, 0.06};
+  Eigen::Vector3d hand_marker_offset{0.0, 0.0, 0.06};  // the marker's centre in the gripper frame, m
+  Eigen::Vector3d hand_marker_rpy{0.0, 0.0, 0.0};      // its orientation there (roll pitch yaw, rad); z out of its face
 
   KinectConfig kinect;
   ActiveHeadConfig active_head;

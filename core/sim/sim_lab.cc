@@ -327,9 +327,10 @@ std::vector<Primitive> SimLab::robotParts() const {
     const auto pts = kinematics_->jointPositions(arm, q);
     for (size_t i = 0; i + 1 < pts.size(); ++i)
       if ((pts[i + 1] - pts[i]).norm() > 0.03) parts.push_back(segment(pts[i], pts[i + 1], i < 3 ? 0.06 : 0.045, arm_color, std::string(armName(arm)) + "_arm"));
-    // The hand marker: a 4x4 checkerboard of 15 mm squares, facing along the gripper.
+    // The hand marker: a 4x4 checkerboard of 15 mm squares, mounted on the gripper as the lab file says.
     const Pose hand = kinematics_->forward(arm, q);
-    Primitive marker = Primitive::make(Primitive::Kind::Rect, hand * poseFromXyzRpy(lab_.hand_marker_offset, {0, 0, 0}), {0.036, 0.036, 0}, {240, 240, 240}, std::string(armName(arm)) + "_marker");
+    Primitive marker = Primitive::make(Primitive::Kind::Rect, hand * poseFromXyzRpy(lab_.hand_marker_offset, lab_.hand_marker_rpy), {0.036, 0.036, 0},
+                                       {240, 240, 240}, std::string(armName(arm)) + "_marker");
     marker.cols = marker.rows = 4;
     marker.square = 0.015;
     parts.push_back(marker);
