@@ -11,6 +11,7 @@ add_library(gazelab_core STATIC
   calibration/stereo_calibration.cc
   calibration/vergence.cc
   calibration/robot_marker.cc
+  calibration/zoom_lens_fit.cc
   config/key_value_file.cc
   config/lab_config.cc
   devices/baxter_kinematics.cc
