@@ -12,6 +12,7 @@ add_library(gazelab_core STATIC
   calibration/vergence.cc
   calibration/robot_marker.cc
   calibration/zoom_lens_fit.cc
+  calibration/rgbd_calibration.cc
   config/key_value_file.cc
   config/lab_config.cc
   devices/baxter_kinematics.cc
