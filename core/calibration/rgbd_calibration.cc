@@ -213,12 +213,16 @@ RgbdCalibration calibrateRgbd(const std::vector<RgbdView>& views, cv::Size color
         problem.AddResidualBlock(new ceres::AutoDiffCostFunction<DisparityOnPlane, 1, 4, 5, 2, 2, 6, 6>(
                                      new DisparityOnPlane(s.u, s.v, s.d, ddelta.at<float>(s.v, s.u), 1.0 / sigma_d)),
                                  nullptr, Kd, Dd, c01, alpha, rel.data(), boards[i].data());
-    problem.SetManifold(Dd, new ceres::SubsetManifold(5, {2, 3, 4}));  // the depth lens: k1, k2
+    problem.SetManifold(Dd, new ceres::SubsetManifold(5, {4}));  // the depth lens: k1, k2, p1, p2
+    // The colour camera keeps its own calibration: hundreds of thousands of disparity samples
+    // would otherwise outweigh its corners and bend it towards what the disparity model misses.
+    problem.SetParameterBlockConstant(Kc);
+    problem.SetParameterBlockConstant(Dc);
     if (round == 0) problem.SetParameterBlockConstant(alpha);          // no pattern yet: alpha has no effect
     else problem.SetManifold(alpha, new ceres::SubsetManifold(2, {0}));  // only Ddelta exp(alpha0) is observable
     ceres::Solver::Options so;
     so.linear_solver_type = ceres::DENSE_SCHUR;
-    so.max_num_iterations = 100;
+    so.max_num_iterations = 20;  // a step of the alternation; the rounds carry it on
     so.function_tolerance = 1e-12;
     so.parameter_tolerance = 1e-10;
     ceres::Solver::Summary summary;

@@ -28,8 +28,8 @@ struct RgbdCalibrationOptions {
   CameraModel depth_start;
   Pose depth_to_color_start = Pose::Identity();
   KinectDisparityModel disparity_start;
-  int pixel_step = 3;          // disparity samples on every Nth pixel of a board, both ways
-  int rounds = 3;              // joint refinement <-> Ddelta rounds
+  int pixel_step = 4;          // disparity samples on every Nth pixel of a board, both ways
+  int rounds = 10;             // joint refinement <-> Ddelta rounds (the pattern and the depth intrinsics trade slowly)
   std::function<bool(int round, double cost)> progress;  // return false to stop
 };
 

@@ -24,6 +24,8 @@ SimBoardViews simulatedKinectBoardViews(std::uint64_t seed, int count) {
   const LabConfig lab = LabConfig::load(defaultLabFilePath());
   SimLab sim(lab, seed);
   SimBoardViews out;
+  out.lab = lab;
+  out.kinect = sim.kinectTruth();
   out.truth = sim.kinectTruth().color;
   out.size = cv::Size(out.truth.width, out.truth.height);
   BoardSpec spec;  // 9x6 inner corners of 40 mm squares: a board that reaches the image's corners
@@ -39,7 +41,10 @@ SimBoardViews simulatedKinectBoardViews(std::uint64_t seed, int count) {
     board.pose = cam * poseFromXyzRpy({x, y, z}, tilt) * poseFromXyzRpy({0, 0, 0}, {kPi, 0, 0});
     sim.setBoard(board);
     const RgbdFrame f = *sim.kinect().grab();
-    if (auto corners = detectBoard(f.color, spec)) out.views.push_back({spec.objectPoints(), *corners});
+    if (auto corners = detectBoard(f.color, spec)) {
+      out.views.push_back({spec.objectPoints(), *corners});
+      out.disparity.push_back(f.disparity.clone());
+    }
   }
   return out;
 }

@@ -20,8 +20,11 @@ std::vector<PlanarView> planarViews(const std::vector<BoardView>& views, const B
 // its images.
 struct SimBoardViews {
   std::vector<PlanarView> views;
+  std::vector<cv::Mat> disparity;  // the raw disparity grabbed with each view
   CameraModel truth;
   cv::Size size;
+  KinectTruth kinect;
+  LabConfig lab;
 };
 SimBoardViews simulatedKinectBoardViews(std::uint64_t seed, int count);
 
