@@ -274,7 +274,7 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
           pr.d_neck = M_neck * ray_cam;
           got = hitParticipantGeometry(geom, pr, hit);
         } else {
-          got = intersectLocal(part, o_part, M_part * ray_cam, hit);
+          got = intersectLocal(part, o_part, M_part * ray_cam, hit, color != nullptr);
           if (got && reg.part == -2) hit.primitive = nullptr;
         }
         if (!got) continue;

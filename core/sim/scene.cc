@@ -37,7 +37,7 @@ bool intersect(const Primitive& p, const Ray& ray, Hit& hit) {
   return intersectLocal(p, p.inverse * ray.origin, p.inverse.linear() * ray.direction, hit);
 }
 
-bool intersectLocal(const Primitive& p, const Eigen::Vector3d& o, const Eigen::Vector3d& d, Hit& hit) {
+bool intersectLocal(const Primitive& p, const Eigen::Vector3d& o, const Eigen::Vector3d& d, Hit& hit, bool surface) {
   constexpr double kEps = 1e-6;
   double t = -1;
   Eigen::Vector3d n_local = Eigen::Vector3d::UnitZ();
@@ -73,6 +73,7 @@ bool intersectLocal(const Primitive& p, const Eigen::Vector3d& o, const Eigen::V
       if (!solveQuadratic(ds.squaredNorm(), 2 * os.dot(ds), os.squaredNorm() - 1, t0, t1)) return false;
       t = t0 > kEps ? t0 : (t1 > kEps ? t1 : -1);
       if (t < 0 || t >= hit.t) return false;  // before the normal: occluded hits cost no sqrt
+      if (!surface) break;
       local_hit = o + t * d;
       n_local = local_hit.cwiseQuotient(p.half.cwiseProduct(p.half)).normalized();
       break;
@@ -110,6 +111,7 @@ bool intersectLocal(const Primitive& p, const Eigen::Vector3d& o, const Eigen::V
       }
       if (best >= hit.t) return false;  // missed, or behind what was already hit
       t = best;
+      if (!surface) break;
       if (side) {
         const Eigen::Vector3d q = o + t * d;
         n_local = Eigen::Vector3d(q.x(), q.y(), 0).normalized();
@@ -130,9 +132,10 @@ bool intersectLocal(const Primitive& p, const Eigen::Vector3d& o, const Eigen::V
   }
   if (t >= hit.t) return false;
   hit.t = t;
+  hit.primitive = &p;
+  if (!surface) return true;
   if (n_local.dot(d) > 0) n_local = -n_local;  // face the ray (a rotation keeps the sign)
   hit.normal = p.pose.linear() * n_local;
-  hit.primitive = &p;
   hit.color = p.color;
   if (p.kind == Primitive::Kind::Rect && p.cols > 0) {
     // Checkerboard centred on the rectangle; squares alternate starting black at a corner.

@@ -40,7 +40,8 @@ struct Hit {
 bool intersect(const Primitive& p, const Ray& ray, Hit& hit);
 // The same with the ray already in the primitive's frame (origin o, direction d, both local),
 // for callers that cast many rays from one origin and hoist the transform out of their loop.
-bool intersectLocal(const Primitive& p, const Eigen::Vector3d& o, const Eigen::Vector3d& d, Hit& hit);
+// surface = false: only hit.t and hit.primitive are set (a depth-only pass needs no shading).
+bool intersectLocal(const Primitive& p, const Eigen::Vector3d& o, const Eigen::Vector3d& d, Hit& hit, bool surface = true);
 
 struct Lighting {
   Eigen::Vector3d direction = Eigen::Vector3d(-0.3, 0.2, -1.0).normalized();  // unit, towards which the light travels

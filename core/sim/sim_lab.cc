@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/core.hpp>
+#include <opencv2/core/hal/intrin.hpp>
 
 #include "devices/sim/sim_devices.h"
 #include "sim/sim_lab_internal.h"
@@ -401,12 +402,26 @@ void SimLab::renderKinect(RgbdFrame& out) {
   }
   const cv::Rect dwin(noise_rng_.uniformInt(0, pad - 1), noise_rng_.uniformInt(0, pad - 1), z.cols, z.rows);
   out.disparity.create(z.rows, z.cols, CV_16UC1);
-  // The static lab's disparity everywhere (the same quantisation, in OpenCV's vector code),
-  // then this frame's where the depth changed.
-  cv::add(static_disparity_, disparity_noise_(dwin), noisy_disparity_);
-  noisy_disparity_.convertTo(out.disparity, CV_16U);
-  cv::inRange(noisy_disparity_, 0.0, 2046.0, in_range_);
-  out.disparity.setTo(KinectDisparityModel::kInvalid, in_range_ == 0);
+  // The static lab's disparity everywhere, in one pass (OpenCV's vector intrinsics, the same
+  // rounding as quantise), then this frame's where the depth changed.
+  const int cols = z.cols;
+  for (int v = 0; v < z.rows; ++v) {
+    const float* sd = static_disparity_.ptr<float>(v);
+    const float* nr = disparity_noise_.ptr<float>(v + dwin.y) + dwin.x;
+    std::uint16_t* dr = out.disparity.ptr<std::uint16_t>(v);
+    int u = 0;
+#if CV_SIMD128
+    const cv::v_float32x4 lo = cv::v_setzero_f32(), hi = cv::v_setall_f32(2046.f);
+    const cv::v_int32x4 invalid = cv::v_setall_s32(KinectDisparityModel::kInvalid);
+    for (; u + 8 <= cols; u += 8) {
+      const cv::v_float32x4 a = cv::v_load(sd + u) + cv::v_load(nr + u), b = cv::v_load(sd + u + 4) + cv::v_load(nr + u + 4);
+      const cv::v_int32x4 ra = cv::v_select(cv::v_reinterpret_as_s32((a >= lo) & (a <= hi)), cv::v_round(a), invalid);
+      const cv::v_int32x4 rb = cv::v_select(cv::v_reinterpret_as_s32((b >= lo) & (b <= hi)), cv::v_round(b), invalid);
+      cv::v_store(dr + u, cv::v_pack_u(ra, rb));
+    }
+#endif
+    for (; u < cols; ++u) dr[u] = quantise(sd[u] + nr[u]);
+  }
   for (const cv::Rect& box : recast)
     for (int v = box.y; v < box.y + box.height; ++v) {
       const float* zr = z.ptr<float>(v);

@@ -149,7 +149,6 @@ class SimLab {
   cv::Mat static_disparity_; // CV_32F raw disparity of the static lab
   cv::Mat static_depth_;     // CV_32F depth of the static lab
   cv::Mat depth_z_;          // this frame's depth, reused between frames
-  cv::Mat noisy_disparity_, in_range_;  // the disparity pass's buffers, reused likewise
   Pose static_disparity_pose_ = Pose::Identity();
   std::int64_t kinect_frames_ = 0, head_frames_[2] = {0, 0}, robot_frames_ = 0;
 
