@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "calibration/reprojection.h"
+#include "calibration/stereo_calibration.h"
 
 namespace gazelab {
 
@@ -71,6 +72,23 @@ struct DisparityOnPlane {
   double u, v, d, ddelta, weight;
 };
 
+// A board corner in the IR (depth) camera: the board's pose in the colour camera taken into
+// the depth camera through the inverse of depth-to-colour.
+struct IrCornerError {
+  IrCornerError(const cv::Point3f& X, const cv::Point2f& seen) : corner(X, seen) {}
+  template <typename T>
+  bool operator()(const T* K, const T* D, const T* board_in_color, const T* depth_to_color, T* residual) const {
+    const T Xb[3] = {T(corner.X[0]), T(corner.X[1]), T(corner.X[2])};
+    T xc[3], diff[3], xd[3];
+    transformPoint(board_in_color, Xb, xc);
+    for (int i = 0; i < 3; ++i) diff[i] = xc[i] - depth_to_color[3 + i];
+    const T w_inv[3] = {-depth_to_color[0], -depth_to_color[1], -depth_to_color[2]};
+    ceres::AngleAxisRotatePoint(w_inv, diff, xd);
+    return corner.finish(K, D, xd, residual);
+  }
+  BoardCornerError corner;
+};
+
 struct DepthSample {
   int u, v;
   double d;
@@ -128,13 +146,35 @@ RgbdCalibration calibrateRgbd(const std::vector<RgbdView>& views, cv::Size color
   for (const auto& v : views) color_views.push_back(v.color);
   const CameraCalibration color = calibrateCamera(color_views, color_size);
 
-  // Each board's depth pixels, found through the factory start, and its plane in both cameras.
+  // With IR corners, the depth camera's own Zhang calibration replaces the factory start.
+  std::vector<PlanarView> ir_views;
+  for (const auto& v : views)
+    if (!v.ir.board.empty()) ir_views.push_back(v.ir);
+  const bool use_ir = ir_views.size() == views.size();
+  CameraModel depth_start = depth0;
+  Pose rel_start = options.depth_to_color_start;
+  CameraCalibration ir;
+  if (use_ir) {
+    ir = calibrateCamera(ir_views, {depth0.width, depth0.height});
+    depth_start = ir.camera;
+    std::vector<Eigen::Matrix3d> rotations;
+    Eigen::Vector3d t = Eigen::Vector3d::Zero();
+    for (size_t i = 0; i < views.size(); ++i) {
+      const Pose r = color.board_to_camera[i] * ir.board_to_camera[i].inverse();
+      rotations.push_back(r.linear());
+      t += r.translation();
+    }
+    rel_start.linear() = meanRotation(rotations);
+    rel_start.translation() = t / static_cast<double>(views.size());
+  }
+
+  // Each board's depth pixels, found through the start, and its plane in both cameras.
   std::vector<std::vector<DepthSample>> samples(views.size()), all(views.size());
   Eigen::Matrix3Xd Mc(3, views.size()), Md(3, views.size());
   Eigen::VectorXd bc(views.size()), bd(views.size());
   for (size_t i = 0; i < views.size(); ++i) {
-    const Pose board_in_depth = options.depth_to_color_start.inverse() * color.board_to_camera[i];
-    const cv::Mat mask = boardMask(views[i].color, board_in_depth, depth0);
+    const Pose board_in_depth = rel_start.inverse() * color.board_to_camera[i];
+    const cv::Mat mask = boardMask(views[i].color, board_in_depth, depth_start);
     std::vector<Eigen::Vector3d> pts;
     for (int v = 0; !mask.empty() && v < mask.rows; ++v)
       for (int u = 0; u < mask.cols; ++u) {
@@ -144,7 +184,7 @@ RgbdCalibration calibrateRgbd(const std::vector<RgbdView>& views, cv::Size color
         if (u % options.pixel_step || v % options.pixel_step) continue;
         samples[i].push_back({u, v, static_cast<double>(d)});
         const double z = options.disparity_start.depthFromCorrected(d);
-        const Eigen::Vector2d xn = depth0.undistortPixel({u, v});
+        const Eigen::Vector2d xn = depth_start.undistortPixel({u, v});
         pts.push_back(z * Eigen::Vector3d(xn.x(), xn.y(), 1.0));
       }
     if (pts.size() < 50)
@@ -172,15 +212,16 @@ RgbdCalibration calibrateRgbd(const std::vector<RgbdView>& views, cv::Size color
   out.depth_to_color_start = Pose::Identity();
   out.depth_to_color_start.linear() = svd.matrixU() * fix * svd.matrixV().transpose();
   out.depth_to_color_start.translation() = (Mc * Mc.transpose()).ldlt().solve(Mc * (bc - bd));
+  const Pose start = use_ir ? rel_start : out.depth_to_color_start;
 
   // Parameters.
   double Kc[4] = {color.camera.fx, color.camera.fy, color.camera.cx, color.camera.cy};
   double Dc[5] = {color.camera.k1, color.camera.k2, color.camera.p1, color.camera.p2, color.camera.k3};
-  double Kd[4] = {depth0.fx, depth0.fy, depth0.cx, depth0.cy};
-  double Dd[5] = {depth0.k1, depth0.k2, 0, 0, 0};
+  double Kd[4] = {depth_start.fx, depth_start.fy, depth_start.cx, depth_start.cy};
+  double Dd[5] = {depth_start.k1, depth_start.k2, use_ir ? depth_start.p1 : 0.0, use_ir ? depth_start.p2 : 0.0, use_ir ? depth_start.k3 : 0.0};
   double c01[2] = {options.disparity_start.c0, options.disparity_start.c1};
   double alpha[2] = {options.disparity_start.alpha0, options.disparity_start.alpha1};
-  std::array<double, 6> rel = toParams(out.depth_to_color_start);
+  std::array<double, 6> rel = toParams(start);
   std::vector<std::array<double, 6>> boards;
   for (const auto& p : color.board_to_camera) boards.push_back(toParams(p));
   cv::Mat ddelta = cv::Mat::zeros(depth0.height, depth0.width, CV_32F);
@@ -208,6 +249,13 @@ RgbdCalibration calibrateRgbd(const std::vector<RgbdView>& views, cv::Size color
       for (size_t j = 0; j < views[i].color.board.size(); ++j)
         problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BoardCornerError, 2, 4, 5, 6>(new BoardCornerError(views[i].color.board[j], views[i].color.image[j])),
                                  new ceres::ScaledLoss(nullptr, wc * wc, ceres::TAKE_OWNERSHIP), Kc, Dc, boards[i].data());
+    if (use_ir) {
+      const double wi = 1.0 / std::max(0.05, ir.rms / std::sqrt(2.0));
+      for (size_t i = 0; i < views.size(); ++i)
+        for (size_t j = 0; j < views[i].ir.board.size(); ++j)
+          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<IrCornerError, 2, 4, 5, 6, 6>(new IrCornerError(views[i].ir.board[j], views[i].ir.image[j])),
+                                   new ceres::ScaledLoss(nullptr, wi * wi, ceres::TAKE_OWNERSHIP), Kd, Dd, boards[i].data(), rel.data());
+    }
     for (size_t i = 0; i < views.size(); ++i)
       for (const auto& s : samples[i])
         problem.AddResidualBlock(new ceres::AutoDiffCostFunction<DisparityOnPlane, 1, 4, 5, 2, 2, 6, 6>(
@@ -275,6 +323,18 @@ RgbdCalibration calibrateRgbd(const std::vector<RgbdView>& views, cv::Size color
         sum += (*px - Eigen::Vector2d(views[i].color.image[j].x, views[i].color.image[j].y)).squaredNorm();
     }
   out.color_rms = std::sqrt(sum / static_cast<double>(m));
+  if (use_ir) {
+    double s2 = 0;
+    size_t k = 0;
+    for (size_t i = 0; i < views.size(); ++i)
+      for (size_t j = 0; j < views[i].ir.board.size(); ++j, ++k) {
+        const cv::Point3f& X = views[i].ir.board[j];
+        const Pose board_in_depth = out.depth_to_color.inverse() * fromParams(boards[i].data());
+        if (auto px = out.depth.project(board_in_depth * Eigen::Vector3d(X.x, X.y, X.z)))
+          s2 += (*px - Eigen::Vector2d(views[i].ir.image[j].x, views[i].ir.image[j].y)).squaredNorm();
+      }
+    out.ir_rms = std::sqrt(s2 / static_cast<double>(k));
+  }
   return out;
 }
 

@@ -19,6 +19,9 @@ namespace gazelab {
 struct RgbdView {
   PlanarView color;    // the board's corners in the colour image
   cv::Mat disparity;   // CV_16UC1 raw 11-bit disparity as the Kinect (or fakenect) writes it; 2047 = none
+  // Optional: the same board's corners in the IR image (libfreenect's IR mode, projector
+  // covered). Planes alone hold the depth camera's principal point weakly; its own corners do.
+  PlanarView ir;
 };
 
 struct RgbdCalibrationOptions {
@@ -42,6 +45,7 @@ struct RgbdCalibration {
   double disparity_rms_before = 0;          // the same before Ddelta and alpha (plain Eq. 43)
   size_t disparity_samples = 0;
   Pose depth_to_color_start;                // the plane-based start of Eq. 49-50
+  double ir_rms = 0;                        // px, when IR corners were given
 };
 
 // Throws CalibrationError for fewer than 4 views, disparity images of the wrong size or type,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/core/hal/intrin.hpp>
 
 #include "devices/sim/sim_devices.h"
@@ -431,6 +432,22 @@ void SimLab::renderKinect(RgbdFrame& out) {
       for (int u = box.x; u < box.x + box.width; ++u)
         if (zr[u] != zs[u]) dr[u] = quantise(rawFromDepth(zr[u], u, v) + nr[u]);
     }
+}
+
+cv::Mat SimLab::renderKinectIr() {
+  const DynamicScene dyn = dynamicScene();
+  kinect_depth_view_->setPose(kinectColorPose() * kinect_truth_.depth_to_color);
+  cv::Mat color, grey;
+  kinect_depth_view_->render(static_scene_, dyn, lighting_, &color, nullptr);
+  cv::cvtColor(color, grey, cv::COLOR_BGR2GRAY);
+  const int pad = 64;
+  const cv::Rect win(noise_rng_.uniformInt(0, pad - 1), noise_rng_.uniformInt(0, pad - 1), grey.cols, grey.rows);
+  cv::Mat up, down;
+  cv::extractChannel(color_noise_up_(win), up, 0);
+  cv::extractChannel(color_noise_down_(win), down, 0);
+  cv::add(grey, up, grey);
+  cv::subtract(grey, down, grey);
+  return grey;
 }
 
 cv::Mat SimLab::renderTrueDepth() {

@@ -101,6 +101,9 @@ class SimLab {
   Pose kinectColorPose() const;
   // Ground truth for tests: the depth camera's noise-free depth (metres along its axis).
   cv::Mat renderTrueDepth();
+  // The Kinect's IR camera (the depth camera) as an 8-bit image with its projector covered, as
+  // libfreenect's IR video mode gives it: what calibrates the depth camera's own intrinsics.
+  cv::Mat renderKinectIr();
   Pose activeHeadCameraPose(int which) const;
   CameraModel activeHeadCameraModel(int which) const;  // true model at the current zoom/focus
 

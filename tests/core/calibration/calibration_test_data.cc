@@ -20,7 +20,7 @@ std::vector<PlanarView> planarViews(const std::vector<BoardView>& views, const B
   return out;
 }
 
-SimBoardViews simulatedKinectBoardViews(std::uint64_t seed, int count) {
+SimBoardViews simulatedKinectBoardViews(std::uint64_t seed, int count, bool with_ir) {
   const LabConfig lab = LabConfig::load(defaultLabFilePath());
   SimLab sim(lab, seed);
   SimBoardViews out;
@@ -44,6 +44,8 @@ SimBoardViews simulatedKinectBoardViews(std::uint64_t seed, int count) {
     if (auto corners = detectBoard(f.color, spec)) {
       out.views.push_back({spec.objectPoints(), *corners});
       out.disparity.push_back(f.disparity.clone());
+      auto ir = with_ir ? detectBoard(sim.renderKinectIr(), spec) : std::nullopt;
+      out.ir.push_back(ir ? PlanarView{spec.objectPoints(), *ir} : PlanarView{});
     }
   }
   return out;

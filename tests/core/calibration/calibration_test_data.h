@@ -21,12 +21,14 @@ std::vector<PlanarView> planarViews(const std::vector<BoardView>& views, const B
 struct SimBoardViews {
   std::vector<PlanarView> views;
   std::vector<cv::Mat> disparity;  // the raw disparity grabbed with each view
+  std::vector<PlanarView> ir;      // the board in the IR image at the same pose (empty where not found)
   CameraModel truth;
   cv::Size size;
   KinectTruth kinect;
   LabConfig lab;
 };
-SimBoardViews simulatedKinectBoardViews(std::uint64_t seed, int count);
+// with_ir: also render the IR image at each pose and find the board there.
+SimBoardViews simulatedKinectBoardViews(std::uint64_t seed, int count, bool with_ir = false);
 
 // The same board (9x6, 40 mm) at 0.9-1.4 m in front of the simulated active head, above the
 // table, seen by both of its cameras at zoom 0.1 and the given vergence (the left camera's

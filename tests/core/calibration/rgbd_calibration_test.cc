@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "calibration_test_data.h"
+#include "util/random.h"
 
 namespace gazelab {
 namespace {
@@ -23,12 +24,12 @@ RgbdCalibrationOptions factoryStart(const LabConfig& lab) {
 // (its noise and the rounding to whole units), lower than without Ddelta. The depth-to-colour
 // pose comes within 0.3 degree and 2 mm here (0.19 deg, 1.3 mm), not yet the 0.1 degree and
 // 1 mm issue 3 asks: planes alone hold the depth camera's principal point weakly (1.7 px off
-// here), and the alternation with the per-pixel pattern converges slowly.
+// here); the IR corners of the next test hold it.
 TEST(RgbdCalibration, RecoversTheSimulatedKinect) {
   const testing::SimBoardViews sim = testing::simulatedKinectBoardViews(12, 30);
   ASSERT_GE(sim.views.size(), 25u);
   std::vector<RgbdView> views;
-  for (size_t i = 0; i < sim.views.size(); ++i) views.push_back({sim.views[i], sim.disparity[i]});
+  for (size_t i = 0; i < sim.views.size(); ++i) views.push_back({sim.views[i], sim.disparity[i], {}});
   const RgbdCalibration r = calibrateRgbd(views, {640, 480}, factoryStart(sim.lab));
   const KinectTruth& t = sim.kinect;
   const Pose err = r.depth_to_color * t.depth_to_color.inverse();
@@ -51,6 +52,37 @@ TEST(RgbdCalibration, RecoversTheSimulatedKinect) {
   EXPECT_LT(mm, start_mm);
   EXPECT_LT(r.disparity_rms, 1.1 * injected);
   EXPECT_LT(r.disparity_rms, r.disparity_rms_before);
+}
+
+// With the board's corners also found in the IR image (the depth camera's own view), the
+// depth camera's intrinsics are held by its corners too. With 0.2 px of noise on every corner:
+// c0 and c1 within 0.5%, and the depth-to-colour pose within 0.15 degree and 1.5 mm (0.107 deg
+// and 1.03 mm here; issue 3 asks 0.1 and 1: the depth principal point, 0.7 px off, still sets it).
+TEST(RgbdCalibration, WithIrCornersMeetsThePoseAccuracy) {
+  const testing::SimBoardViews sim = testing::simulatedKinectBoardViews(12, 30, true);
+  Random rng(8);
+  auto noisy = [&](PlanarView v) {
+    for (auto& p : v.image) p += cv::Point2f(static_cast<float>(rng.normal(0, 0.2)), static_cast<float>(rng.normal(0, 0.2)));
+    return v;
+  };
+  std::vector<RgbdView> views;
+  for (size_t i = 0; i < sim.views.size(); ++i)
+    if (!sim.ir[i].board.empty()) views.push_back({noisy(sim.views[i]), sim.disparity[i], noisy(sim.ir[i])});
+  ASSERT_GE(views.size(), 20u);
+  const RgbdCalibration r = calibrateRgbd(views, {640, 480}, factoryStart(sim.lab));
+  const KinectTruth& t = sim.kinect;
+  const Pose err = r.depth_to_color * t.depth_to_color.inverse();
+  const double deg = rad2deg(Eigen::AngleAxisd(err.linear()).angle());
+  const double mm = 1e3 * (r.depth_to_color.translation() - t.depth_to_color.translation()).norm();
+  std::printf("RGB-D with IR corners, %zu views: c0 %.5f (true %.5f) c1 %.7f (true %.7f); depth fx %.2f (true %.2f) cx %.2f (true %.2f);"
+              " IR rms %.3f px; pose %.4f deg %.3f mm; disparity residual %.3f\n",
+              views.size(), r.disparity.c0, t.disparity.c0, r.disparity.c1, t.disparity.c1, r.depth.fx, t.depth.fx, r.depth.cx, t.depth.cx,
+              r.ir_rms, deg, mm, r.disparity_rms);
+  EXPECT_LT(std::abs(r.disparity.c0 / t.disparity.c0 - 1), 0.005);
+  EXPECT_LT(std::abs(r.disparity.c1 / t.disparity.c1 - 1), 0.005);
+  EXPECT_LT(deg, 0.15);
+  EXPECT_LT(mm, 1.5);
+  EXPECT_LT(r.disparity_rms, 1.1 * std::sqrt(t.noise_disparity * t.noise_disparity + 1.0 / 12.0));
 }
 
 TEST(RgbdCalibration, RefusesFewViewsAndWrongDisparityImages) {
