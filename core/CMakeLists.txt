@@ -8,6 +8,7 @@ add_library(gazelab_core STATIC
   calibration/board.cc
   calibration/camera_calibration.cc
   calibration/calibration_file.cc
+  calibration/pose_params.cc
   calibration/stereo_calibration.cc
   calibration/vergence.cc
   calibration/robot_marker.cc

@@ -7,22 +7,12 @@
 #include <ceres/ceres.h>
 #include <opencv2/calib3d.hpp>
 
+#include "calibration/pose_params.h"
 #include "calibration/reprojection.h"
 
 namespace gazelab {
 
 namespace {
-
-class ProgressRelay : public ceres::IterationCallback {
- public:
-  explicit ProgressRelay(const std::function<bool(int, double)>& f) : f_(f) {}
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
-    return f_(s.iteration, s.cost) ? ceres::SOLVER_CONTINUE : ceres::SOLVER_ABORT;
-  }
-
- private:
-  const std::function<bool(int, double)>& f_;
-};
 
 Eigen::Matrix3d homography(const PlanarView& view) {
   std::vector<cv::Point2f> plane;
@@ -198,12 +188,8 @@ CameraCalibration calibrateCamera(const std::vector<PlanarView>& views, cv::Size
   // Maximum-likelihood refinement of everything together (Eq. 37).
   double intrinsics[4] = {K(0, 0), K(1, 1), K(0, 2), K(1, 2)};
   double distortion[5] = {out.initial.k1, out.initial.k2, 0, 0, 0};
-  std::vector<std::array<double, 6>> pose_params(views.size());
-  for (size_t i = 0; i < views.size(); ++i) {
-    const Eigen::AngleAxisd aa(poses[i].linear());
-    const Eigen::Vector3d w = aa.angle() * aa.axis();
-    pose_params[i] = {w.x(), w.y(), w.z(), poses[i].translation().x(), poses[i].translation().y(), poses[i].translation().z()};
-  }
+  std::vector<std::array<double, 6>> pose_params;
+  for (const Pose& p : poses) pose_params.push_back(poseToParams(p));
   ceres::Problem problem;
   const double aspect = options.fix_aspect_ratio ? options.aspect_ratio : 0.0;
   size_t corners = 0;
@@ -262,10 +248,7 @@ CameraCalibration calibrateCamera(const std::vector<PlanarView>& views, cv::Size
 
   double total = 0;
   for (size_t i = 0; i < views.size(); ++i) {
-    Pose pose = Pose::Identity();
-    const Eigen::Vector3d w(pose_params[i][0], pose_params[i][1], pose_params[i][2]);
-    if (w.norm() > 0) pose.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
-    pose.translation() = Eigen::Vector3d(pose_params[i][3], pose_params[i][4], pose_params[i][5]);
+    const Pose pose = poseFromParams(pose_params[i].data());
     out.board_to_camera.push_back(pose);
     double sum = 0;
     for (size_t j = 0; j < views[i].board.size(); ++j) {

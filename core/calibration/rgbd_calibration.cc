@@ -7,26 +7,13 @@
 #include <ceres/ceres.h>
 #include <opencv2/imgproc.hpp>
 
+#include "calibration/pose_params.h"
 #include "calibration/reprojection.h"
 #include "calibration/stereo_calibration.h"
 
 namespace gazelab {
 
 namespace {
-
-std::array<double, 6> toParams(const Pose& p) {
-  const Eigen::AngleAxisd aa(p.linear());
-  const Eigen::Vector3d w = aa.angle() * aa.axis();
-  return {w.x(), w.y(), w.z(), p.translation().x(), p.translation().y(), p.translation().z()};
-}
-
-Pose fromParams(const double* q) {
-  Pose p = Pose::Identity();
-  const Eigen::Vector3d w(q[0], q[1], q[2]);
-  if (w.norm() > 0) p.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
-  p.translation() = Eigen::Vector3d(q[3], q[4], q[5]);
-  return p;
-}
 
 // Pixel -> normalised undistorted coordinates, by the fixed point OpenCV's undistortPoints uses.
 template <typename T>
@@ -221,9 +208,9 @@ RgbdCalibration calibrateRgbd(const std::vector<RgbdView>& views, cv::Size color
   double Dd[5] = {depth_start.k1, depth_start.k2, use_ir ? depth_start.p1 : 0.0, use_ir ? depth_start.p2 : 0.0, use_ir ? depth_start.k3 : 0.0};
   double c01[2] = {options.disparity_start.c0, options.disparity_start.c1};
   double alpha[2] = {options.disparity_start.alpha0, options.disparity_start.alpha1};
-  std::array<double, 6> rel = toParams(start);
+  std::array<double, 6> rel = poseToParams(start);
   std::vector<std::array<double, 6>> boards;
-  for (const auto& p : color.board_to_camera) boards.push_back(toParams(p));
+  for (const auto& p : color.board_to_camera) boards.push_back(poseToParams(p));
   cv::Mat ddelta = cv::Mat::zeros(depth0.height, depth0.width, CV_32F);
   const double sigma_c = std::max(0.05, color.rms / std::sqrt(2.0));  // per coordinate
 
@@ -304,7 +291,7 @@ RgbdCalibration calibrateRgbd(const std::vector<RgbdView>& views, cv::Size color
   out.depth = depth0;
   out.depth.fx = Kd[0]; out.depth.fy = Kd[1]; out.depth.cx = Kd[2]; out.depth.cy = Kd[3];
   out.depth.k1 = Dd[0]; out.depth.k2 = Dd[1]; out.depth.p1 = out.depth.p2 = out.depth.k3 = 0;
-  out.depth_to_color = fromParams(rel.data());
+  out.depth_to_color = poseFromParams(rel.data());
   out.disparity = options.disparity_start;
   out.disparity.c0 = c01[0];
   out.disparity.c1 = c01[1];
@@ -319,7 +306,7 @@ RgbdCalibration calibrateRgbd(const std::vector<RgbdView>& views, cv::Size color
   for (size_t i = 0; i < views.size(); ++i)
     for (size_t j = 0; j < views[i].color.board.size(); ++j, ++m) {
       const cv::Point3f& X = views[i].color.board[j];
-      if (auto px = out.color.project(fromParams(boards[i].data()) * Eigen::Vector3d(X.x, X.y, X.z)))
+      if (auto px = out.color.project(poseFromParams(boards[i].data()) * Eigen::Vector3d(X.x, X.y, X.z)))
         sum += (*px - Eigen::Vector2d(views[i].color.image[j].x, views[i].color.image[j].y)).squaredNorm();
     }
   out.color_rms = std::sqrt(sum / static_cast<double>(m));
@@ -329,7 +316,7 @@ RgbdCalibration calibrateRgbd(const std::vector<RgbdView>& views, cv::Size color
     for (size_t i = 0; i < views.size(); ++i)
       for (size_t j = 0; j < views[i].ir.board.size(); ++j, ++k) {
         const cv::Point3f& X = views[i].ir.board[j];
-        const Pose board_in_depth = out.depth_to_color.inverse() * fromParams(boards[i].data());
+        const Pose board_in_depth = out.depth_to_color.inverse() * poseFromParams(boards[i].data());
         if (auto px = out.depth.project(board_in_depth * Eigen::Vector3d(X.x, X.y, X.z)))
           s2 += (*px - Eigen::Vector2d(views[i].ir.image[j].x, views[i].ir.image[j].y)).squaredNorm();
       }

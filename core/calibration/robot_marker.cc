@@ -5,6 +5,7 @@
 #include <Eigen/SVD>
 #include <ceres/ceres.h>
 
+#include "calibration/pose_params.h"
 #include "calibration/reprojection.h"
 #include "calibration/stereo_calibration.h"
 
@@ -58,25 +59,11 @@ std::vector<std::vector<size_t>> symmetricOrders(const BoardSpec& b) {
   return out;
 }
 
-std::array<double, 6> toParams(const Pose& p) {
-  const Eigen::AngleAxisd aa(p.linear());
-  const Eigen::Vector3d w = aa.angle() * aa.axis();
-  return {w.x(), w.y(), w.z(), p.translation().x(), p.translation().y(), p.translation().z()};
-}
-
-Pose fromParams(const double* q) {
-  Pose p = Pose::Identity();
-  const Eigen::Vector3d w(q[0], q[1], q[2]);
-  if (w.norm() > 0) p.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
-  p.translation() = Eigen::Vector3d(q[3], q[4], q[5]);
-  return p;
-}
-
 // A marker corner: marker -> hand (6, estimated), hand -> base (known), base -> camera (6).
 struct MarkerCornerError {
   MarkerCornerError(const CameraModel& c, const cv::Point3f& X, const cv::Point2f& seen, const Pose& base_from_hand)
       : corner(X, seen), intrinsics{c.fx, c.fy, c.cx, c.cy}, distortion{c.k1, c.k2, c.p1, c.p2, c.k3} {
-    const auto q = toParams(base_from_hand);
+    const auto q = poseToParams(base_from_hand);
     std::copy(q.begin(), q.end(), hand);
   }
   template <typename T>
@@ -195,7 +182,7 @@ RobotMarkerCalibration calibrateRobotMarker(const CameraModel& camera, const Boa
   hand_from_marker.linear() = meanRotation(marker_rotations);
   hand_from_marker.translation() = start.marker_in_hand - hand_from_marker.linear() * centre;
 
-  std::array<double, 6> hm = toParams(hand_from_marker), cb = toParams(start.camera_from_base);
+  std::array<double, 6> hm = poseToParams(hand_from_marker), cb = poseToParams(start.camera_from_base);
   ceres::Problem problem;
   for (size_t i = 0; i < samples.size(); ++i)
     for (size_t k = 0; k < corners; ++k)
@@ -212,8 +199,8 @@ RobotMarkerCalibration calibrateRobotMarker(const CameraModel& camera, const Boa
 
   RobotMarkerCalibration out;
   out.closed_form_position_rms = start.rms;
-  out.camera_from_base = fromParams(cb.data());
-  out.hand_from_marker = fromParams(hm.data());
+  out.camera_from_base = poseFromParams(cb.data());
+  out.hand_from_marker = poseFromParams(hm.data());
   out.marker_centre_in_hand = out.hand_from_marker * centre;
   double total = 0;
   for (size_t i = 0; i < samples.size(); ++i) {

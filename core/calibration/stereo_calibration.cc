@@ -7,38 +7,10 @@
 #include <ceres/ceres.h>
 #include <opencv2/calib3d.hpp>
 
+#include "calibration/pose_params.h"
 #include "calibration/reprojection.h"
 
 namespace gazelab {
-
-namespace {
-
-std::array<double, 6> toParams(const Pose& p) {
-  const Eigen::AngleAxisd aa(p.linear());
-  const Eigen::Vector3d w = aa.angle() * aa.axis();
-  return {w.x(), w.y(), w.z(), p.translation().x(), p.translation().y(), p.translation().z()};
-}
-
-Pose fromParams(const double* q) {
-  Pose p = Pose::Identity();
-  const Eigen::Vector3d w(q[0], q[1], q[2]);
-  if (w.norm() > 0) p.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
-  p.translation() = Eigen::Vector3d(q[3], q[4], q[5]);
-  return p;
-}
-
-class ProgressRelay : public ceres::IterationCallback {
- public:
-  explicit ProgressRelay(const std::function<bool(int, double)>& f) : f_(f) {}
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
-    return f_(s.iteration, s.cost) ? ceres::SOLVER_CONTINUE : ceres::SOLVER_ABORT;
-  }
-
- private:
-  const std::function<bool(int, double)>& f_;
-};
-
-}  // namespace
 
 Pose boardPose(const CameraModel& c, const PlanarView& view) {
   const cv::Matx33d K(c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1);
@@ -47,7 +19,7 @@ Pose boardPose(const CameraModel& c, const PlanarView& view) {
   if (!cv::solvePnP(view.board, view.image, K, dist, rvec, tvec, false, cv::SOLVEPNP_ITERATIVE))
     throw CalibrationError("a board pose could not be solved from its corners");
   const double q[6] = {rvec[0], rvec[1], rvec[2], tvec[0], tvec[1], tvec[2]};
-  return fromParams(q);
+  return poseFromParams(q);
 }
 
 Eigen::Matrix3d meanRotation(const std::vector<Eigen::Matrix3d>& rotations) {
@@ -77,12 +49,12 @@ StereoCalibration calibrateStereo(const std::vector<PlanarView>& left, const std
     const Pose rel = r * l.inverse();
     rotations.push_back(rel.linear());
     t_sum += rel.translation();
-    boards.push_back(toParams(l));
+    boards.push_back(poseToParams(l));
   }
   Pose start = Pose::Identity();
   start.linear() = meanRotation(rotations);
   start.translation() = t_sum / static_cast<double>(left.size());
-  std::array<double, 6> rel = toParams(start);
+  std::array<double, 6> rel = poseToParams(start);
 
   double intrinsics[2][4] = {{left_camera.fx, left_camera.fy, left_camera.cx, left_camera.cy},
                               {right_camera.fx, right_camera.fy, right_camera.cx, right_camera.cy}};
@@ -122,7 +94,7 @@ StereoCalibration calibrateStereo(const std::vector<PlanarView>& left, const std
   if (summary.termination_type == ceres::FAILURE) throw CalibrationError("stereo calibration failed: " + summary.message);
 
   StereoCalibration out;
-  out.right_from_left = fromParams(rel.data());
+  out.right_from_left = poseFromParams(rel.data());
   CameraModel cameras[2] = {left_camera, right_camera};
   for (int c = 0; c < 2; ++c) {
     cameras[c].fx = intrinsics[c][0];
@@ -139,7 +111,7 @@ StereoCalibration calibrateStereo(const std::vector<PlanarView>& left, const std
   out.right_camera = cameras[1];
   double total = 0;
   for (size_t i = 0; i < left.size(); ++i) {
-    const Pose l = fromParams(boards[i].data()), r = out.right_from_left * l;
+    const Pose l = poseFromParams(boards[i].data()), r = out.right_from_left * l;
     double sum = 0;
     for (size_t j = 0; j < left[i].board.size(); ++j) {
       const Eigen::Vector3d X(left[i].board[j].x, left[i].board[j].y, left[i].board[j].z);

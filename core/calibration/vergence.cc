@@ -5,6 +5,7 @@
 
 #include <ceres/ceres.h>
 
+#include "calibration/pose_params.h"
 #include "calibration/reprojection.h"
 #include "calibration/stereo_calibration.h"
 
@@ -77,9 +78,7 @@ VergenceAxisFit fitVergenceAxis(const CameraModel& camera, const std::vector<Pla
   Eigen::Vector3d direction = turn.axis() * (turn.angle() * (angles[far] - angles[reference]) >= 0 ? 1.0 : -1.0);
   const Eigen::Vector3d e1 = direction.unitOrthogonal(), e2 = direction.cross(e1);
 
-  const Eigen::AngleAxisd b(poses[reference].linear());
-  double board[6] = {b.angle() * b.axis().x(), b.angle() * b.axis().y(), b.angle() * b.axis().z(), poses[reference].translation().x(),
-                     poses[reference].translation().y(), poses[reference].translation().z()};
+  std::array<double, 6> board = poseToParams(poses[reference]);
   double dir[3] = {direction.x(), direction.y(), direction.z()};
   double offset[2] = {0, 0};
   ceres::Problem problem;
@@ -88,7 +87,7 @@ VergenceAxisFit fitVergenceAxis(const CameraModel& camera, const std::vector<Pla
     for (size_t j = 0; j < views[k].board.size(); ++j, ++n)
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<TurnedBoardCorner, 2, 6, 3, 2>(
                                    new TurnedBoardCorner(camera, views[k].board[j], views[k].image[j], angles[k] - angles[reference], e1, e2)),
-                               nullptr, board, dir, offset);
+                               nullptr, board.data(), dir, offset);
   problem.SetManifold(dir, new ceres::SphereManifold<3>());
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
