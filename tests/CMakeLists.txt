@@ -17,6 +17,7 @@ add_executable(gazelab_core_tests
   core/calibration/robot_marker_test.cc
   core/calibration/zoom_lens_fit_test.cc
   core/calibration/rgbd_calibration_test.cc
+  core/calibration/pose_params_test.cc
   core/devices/baxter_kinematics_test.cc
   core/recording/session_writer_test.cc
 )
