@@ -220,16 +220,7 @@ CameraCalibration calibrateCamera(const std::vector<PlanarView>& views, cv::Size
   so.gradient_tolerance = 1e-14;
   so.parameter_tolerance = 1e-12;
   so.num_threads = 1;
-  std::unique_ptr<ProgressRelay> relay;
-  if (options.progress) {
-    relay = std::make_unique<ProgressRelay>(options.progress);
-    so.callbacks.push_back(relay.get());
-  }
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
-  if (summary.termination_type == ceres::USER_SUCCESS || summary.termination_type == ceres::USER_FAILURE)
-    throw CalibrationError("camera calibration stopped before it converged");
-  if (summary.termination_type == ceres::FAILURE) throw CalibrationError("camera calibration failed: " + summary.message);
+  const ceres::Solver::Summary summary = solveCalibration(problem, so, options.progress, "camera calibration");
   if (!(intrinsics[0] > 0) || !(intrinsics[1] > 0)) throw CalibrationError("camera calibration diverged (negative focal length); add more varied views");
 
   CameraModel& cam = out.camera;

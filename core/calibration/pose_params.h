@@ -1,10 +1,14 @@
 #pragma once
-// Poses as Ceres parameter blocks {angle-axis (3), translation (3)}, and the callback that
-// relays a solver's iterations to a calibration's progress function.
+// What every calibration solve shares: poses as Ceres parameter blocks {angle-axis (3),
+// translation (3)}, the callback that relays a solver's iterations to a calibration's progress
+// function, and a solve that turns Ceres' failures into CalibrationErrors.
 #include <array>
 #include <functional>
 
-#include <ceres/iteration_callback.h>
+#include <string>
+
+#include <ceres/problem.h>
+#include <ceres/solver.h>
 
 #include "geometry/pose.h"
 
@@ -24,5 +28,11 @@ class ProgressRelay : public ceres::IterationCallback {
  private:
   const std::function<bool(int, double)>& f_;
 };
+
+// Solves with the caller's options; `progress` (may be empty) sees every iteration and can
+// stop the solve. Throws CalibrationError "<what> stopped before it converged" or
+// "<what> failed: <Ceres' message>".
+ceres::Solver::Summary solveCalibration(ceres::Problem& problem, ceres::Solver::Options options,
+                                        const std::function<bool(int, double)>& progress, const std::string& what);
 
 }  // namespace gazelab

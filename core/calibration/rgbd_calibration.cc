@@ -260,9 +260,7 @@ RgbdCalibration calibrateRgbd(const std::vector<RgbdView>& views, cv::Size color
     so.max_num_iterations = 20;  // a step of the alternation; the rounds carry it on
     so.function_tolerance = 1e-12;
     so.parameter_tolerance = 1e-10;
-    ceres::Solver::Summary summary;
-    ceres::Solve(so, &problem, &summary);
-    if (summary.termination_type == ceres::FAILURE) throw CalibrationError("RGB-D calibration failed: " + summary.message);
+    const ceres::Solver::Summary summary = solveCalibration(problem, so, {}, "RGB-D calibration");
     if (round == 0) out.disparity_rms_before = residualRms(ddelta, false).first;
     sigma_d = std::max(0.1, residualRms(ddelta, false).first);
 

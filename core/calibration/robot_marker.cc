@@ -193,9 +193,7 @@ RobotMarkerCalibration calibrateRobotMarker(const CameraModel& camera, const Boa
   so.max_num_iterations = 200;
   so.function_tolerance = 1e-14;
   so.parameter_tolerance = 1e-12;
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
-  if (summary.termination_type == ceres::FAILURE) throw CalibrationError("robot-marker calibration failed: " + summary.message);
+  solveCalibration(problem, so, {}, "robot-marker calibration");
 
   RobotMarkerCalibration out;
   out.closed_form_position_rms = start.rms;

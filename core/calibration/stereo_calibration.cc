@@ -82,16 +82,7 @@ StereoCalibration calibrateStereo(const std::vector<PlanarView>& left, const std
   so.function_tolerance = 1e-14;
   so.gradient_tolerance = 1e-14;
   so.parameter_tolerance = 1e-12;
-  std::unique_ptr<ProgressRelay> relay;
-  if (options.progress) {
-    relay = std::make_unique<ProgressRelay>(options.progress);
-    so.callbacks.push_back(relay.get());
-  }
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
-  if (summary.termination_type == ceres::USER_SUCCESS || summary.termination_type == ceres::USER_FAILURE)
-    throw CalibrationError("stereo calibration stopped before it converged");
-  if (summary.termination_type == ceres::FAILURE) throw CalibrationError("stereo calibration failed: " + summary.message);
+  solveCalibration(problem, so, options.progress, "stereo calibration");
 
   StereoCalibration out;
   out.right_from_left = poseFromParams(rel.data());

@@ -94,9 +94,7 @@ VergenceAxisFit fitVergenceAxis(const CameraModel& camera, const std::vector<Pla
   so.max_num_iterations = 200;
   so.function_tolerance = 1e-14;
   so.parameter_tolerance = 1e-12;
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
-  if (summary.termination_type == ceres::FAILURE) throw CalibrationError("vergence axis fit failed: " + summary.message);
+  const ceres::Solver::Summary summary = solveCalibration(problem, so, {}, "vergence axis fit");
 
   VergenceAxisFit out;
   out.axis.direction = Eigen::Vector3d(dir[0], dir[1], dir[2]).normalized();
