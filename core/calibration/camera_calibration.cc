@@ -274,20 +274,24 @@ CameraCalibration calibrateCamera(const std::vector<PlanarView>& views, cv::Size
   return out;
 }
 
+Pose boardPose(const CameraModel& c, const PlanarView& view) {
+  const cv::Matx33d K(c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1);
+  const cv::Vec<double, 5> dist(c.k1, c.k2, c.p1, c.p2, c.k3);
+  cv::Vec3d rvec, tvec;
+  if (!cv::solvePnP(view.board, view.image, K, dist, rvec, tvec, false, cv::SOLVEPNP_ITERATIVE))
+    throw CalibrationError("a board pose could not be solved from its corners");
+  const double q[6] = {rvec[0], rvec[1], rvec[2], tvec[0], tvec[1], tvec[2]};
+  return poseFromParams(q);
+}
+
 double heldOutRms(const CameraModel& camera, const std::vector<PlanarView>& views) {
-  const cv::Matx33d K(camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1);
-  const cv::Vec<double, 5> dist(camera.k1, camera.k2, camera.p1, camera.p2, camera.k3);
   double total = 0;
   size_t n = 0;
   for (const auto& v : views) {
-    cv::Vec3d rvec, tvec;
-    cv::solvePnP(v.board, v.image, K, dist, rvec, tvec, false, cv::SOLVEPNP_ITERATIVE);
-    std::vector<cv::Point2f> projected;
-    cv::projectPoints(v.board, rvec, tvec, K, dist, projected);
-    for (size_t j = 0; j < projected.size(); ++j) {
-      const cv::Point2f e = projected[j] - v.image[j];
-      total += e.dot(e);
-      ++n;
+    const Pose pose = boardPose(camera, v);
+    for (size_t j = 0; j < v.board.size(); ++j, ++n) {
+      const auto px = camera.project(pose * Eigen::Vector3d(v.board[j].x, v.board[j].y, v.board[j].z));
+      if (px) total += (*px - Eigen::Vector2d(v.image[j].x, v.image[j].y)).squaredNorm();
     }
   }
   return n ? std::sqrt(total / static_cast<double>(n)) : 0.0;

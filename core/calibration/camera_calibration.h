@@ -57,6 +57,9 @@ struct CameraCalibration {
 CameraCalibration calibrateCamera(const std::vector<PlanarView>& views, cv::Size image_size,
                                   const CameraCalibrationOptions& options = {});
 
+// The board's pose in a calibrated camera (board -> camera), from its corners (solvePnP).
+Pose boardPose(const CameraModel& camera, const PlanarView& view);
+
 // RMS reprojection error of views that were not in the fit: each view's board pose is solved
 // with the intrinsics held fixed (solvePnP), so only the intrinsics are tested.
 double heldOutRms(const CameraModel& camera, const std::vector<PlanarView>& views);

@@ -5,22 +5,11 @@
 
 #include <Eigen/SVD>
 #include <ceres/ceres.h>
-#include <opencv2/calib3d.hpp>
 
 #include "calibration/pose_params.h"
 #include "calibration/reprojection.h"
 
 namespace gazelab {
-
-Pose boardPose(const CameraModel& c, const PlanarView& view) {
-  const cv::Matx33d K(c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1);
-  const cv::Vec<double, 5> dist(c.k1, c.k2, c.p1, c.p2, c.k3);
-  cv::Vec3d rvec, tvec;
-  if (!cv::solvePnP(view.board, view.image, K, dist, rvec, tvec, false, cv::SOLVEPNP_ITERATIVE))
-    throw CalibrationError("a board pose could not be solved from its corners");
-  const double q[6] = {rvec[0], rvec[1], rvec[2], tvec[0], tvec[1], tvec[2]};
-  return poseFromParams(q);
-}
 
 Eigen::Matrix3d meanRotation(const std::vector<Eigen::Matrix3d>& rotations) {
   Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();

@@ -33,9 +33,6 @@ StereoCalibration calibrateStereo(const std::vector<PlanarView>& left, const std
                                   const CameraModel& left_camera, const CameraModel& right_camera,
                                   const StereoCalibrationOptions& options = {});
 
-// The board's pose in a calibrated camera (board -> camera), from its corners (solvePnP).
-Pose boardPose(const CameraModel& camera, const PlanarView& view);
-
 // The mean of rotations: the rotation nearest (Frobenius) to their sum, by SVD.
 Eigen::Matrix3d meanRotation(const std::vector<Eigen::Matrix3d>& rotations);
 

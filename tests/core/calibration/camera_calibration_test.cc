@@ -64,7 +64,7 @@ TEST(CameraCalibration, RealOpenCvSamplesMatchOpenCv) {
 }
 
 // Exact corners of a known camera with 0.2 px noise: intrinsics within 0.5%, each within four
-// of its reported standard deviations, and the RMS at the injected noise.
+// of its reported standard deviations, and the RMS, fitted and held out, at the injected noise.
 TEST(CameraCalibration, RecoversAKnownCameraFromNoisyCorners) {
   CameraModel truth;
   truth.fx = 612.3; truth.fy = 608.9; truth.cx = 331.7; truth.cy = 244.2;
@@ -72,7 +72,7 @@ TEST(CameraCalibration, RecoversAKnownCameraFromNoisyCorners) {
   const BoardSpec board;
   Random rng(11);
   std::vector<PlanarView> views;
-  while (views.size() < 15) {
+  while (views.size() < 20) {
     // Board centre anywhere in the image, tilted up to 40 degrees each way.
     const double z = rng.uniform(0.45, 0.8);
     const Pose pose = poseFromXyzRpy({rng.uniform(-0.4, 0.4) * z, rng.uniform(-0.3, 0.3) * z, z},
@@ -88,7 +88,11 @@ TEST(CameraCalibration, RecoversAKnownCameraFromNoisyCorners) {
     }
     if (inside) views.push_back(v);
   }
+  const std::vector<PlanarView> held_out(views.begin() + 15, views.end());
+  views.resize(15);
   const CameraCalibration c = calibrateCamera(views, {640, 480});
+  // Views left out of the fit reproject at the noise too: the intrinsics carry over.
+  EXPECT_NEAR(heldOutRms(c.camera, held_out), 0.2 * std::sqrt(2.0), 0.04);
   const double est[4] = {c.camera.fx, c.camera.fy, c.camera.cx, c.camera.cy};
   const double tru[4] = {truth.fx, truth.fy, truth.cx, truth.cy};
   for (int i = 0; i < 4; ++i) {
