@@ -32,6 +32,12 @@ Pose poseFromXyzRpy(const Vector3d& xyz, const Vector3d& rpy) {
   return p;
 }
 
+Pose bodyFromOptical() {
+  Pose p = Pose::Identity();
+  p.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  return p;
+}
+
 Pose cameraLookAt(const Vector3d& eye, const Vector3d& target) {
   const Vector3d z = (target - eye).normalized();
   Vector3d up = Vector3d::UnitZ();

@@ -34,6 +34,10 @@ double wrapAngle(double a);
 // Pose from translation and roll-pitch-yaw (URDF convention: R = Rz(yaw) Ry(pitch) Rx(roll)).
 Pose poseFromXyzRpy(const Vector3d& xyz, const Vector3d& rpy);
 
+// An OpenCV camera frame (z forward, x right, y down) in a body frame that looks along its x
+// axis (x forward, y left, z up): the mount of every simulated camera on its joint.
+Pose bodyFromOptical();
+
 // A camera pose (camera-to-lab) whose optical axis looks from `eye` at `target`, image "up"
 // as close to lab +z as possible.
 Pose cameraLookAt(const Vector3d& eye, const Vector3d& target);

@@ -161,9 +161,7 @@ SimLab::SimLab(const LabConfig& lab, std::uint64_t seed) : lab_(lab), seed_(seed
   for (int i = 0; i < 2; ++i) {
     const Eigen::Vector3d offset(head_rng.uniform(0.005, 0.02), head_rng.uniform(-0.002, 0.002), head_rng.uniform(-0.002, 0.002));
     const Eigen::Vector3d tilt(deg2rad(head_rng.uniform(-0.6, 0.6)), deg2rad(head_rng.uniform(-0.6, 0.6)), deg2rad(head_rng.uniform(-0.6, 0.6)));
-    Pose optical = Pose::Identity();  // x forward, y left, z up  ->  OpenCV z forward, x right, y down
-    optical.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-    head_truth_.camera_in_joint[i] = poseFromXyzRpy(offset, tilt) * optical;
+    head_truth_.camera_in_joint[i] = poseFromXyzRpy(offset, tilt) * bodyFromOptical();
   }
   // The active head starts looking at the seat.
   const Eigen::Vector3d to_seat = Eigen::Vector3d(lab.participant.seat.x(), lab.participant.seat.y(), lab.participant.seat_eye_height) - hc.position;

@@ -66,10 +66,7 @@ SimStereoViews simulatedHeadStereoViews(std::uint64_t seed, int count, double ve
   spec.square = 0.04;
   // A frame between the cameras looking along the head's zero direction (OpenCV axes).
   const ActiveHeadConfig& hc = lab.active_head;
-  Pose ahead = poseFromXyzRpy(hc.position, {0, 0, hc.yaw});
-  Pose optical = Pose::Identity();
-  optical.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-  ahead = ahead * optical;
+  const Pose ahead = poseFromXyzRpy(hc.position, {0, 0, hc.yaw}) * bodyFromOptical();
   Random rng(seed * 104729 + 3);
   for (int attempt = 0; static_cast<int>(out.left.size()) < count && attempt < 8 * count; ++attempt) {
     BoardPlacement board;

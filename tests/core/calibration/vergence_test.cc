@@ -27,12 +27,10 @@ std::vector<PlanarView> sweep(int camera, const std::vector<double>& angles) {
   sim.setFreeViewing(false);
   sim.headSim().zoom = {0.1, 0.1};
   const ActiveHeadConfig& hc = lab.active_head;
-  Pose ahead = poseFromXyzRpy(hc.position, {0, 0, hc.yaw});
-  Pose optical = Pose::Identity();
-  optical.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  const Pose ahead = poseFromXyzRpy(hc.position, {0, 0, hc.yaw});
   BoardPlacement board;
   board.square = 0.04;
-  board.pose = ahead * optical * poseFromXyzRpy({0, -0.08, 0.9}, {0.25, 0.2, 0.05}) * poseFromXyzRpy({0, 0, 0}, {kPi, 0, 0});
+  board.pose = ahead * bodyFromOptical() * poseFromXyzRpy({0, -0.08, 0.9}, {0.25, 0.2, 0.05}) * poseFromXyzRpy({0, 0, 0}, {kPi, 0, 0});
   sim.setBoard(board);
   BoardSpec spec;
   spec.square = 0.04;
