@@ -14,10 +14,10 @@ const char* kUsage = R"(gazelab-cli: GazeLab's headless workstation
 usage: gazelab-cli VERB [options]     gazelab-cli VERB --help for a verb's options
 
 verbs:
-  sim        record a session of the simulated lab
+  sim        record a session of the simulated lab (sim capture KIND: a calibration capture)
   demo       record a short simulated session into a temporary folder and summarise it
   check-lab  validate a lab file and list what it holds
-  calibrate  calibrate a camera from chessboard images (calibrate --help lists the kinds)
+  calibrate  camera, stereo, RGB-D, zoom-lens and robot-marker calibrations (calibrate --help)
   bench      time the simulated lab (bench sim) or the camera calibration (bench calibration)
 )";
 
@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   }
   const std::string verb = argv[1];
   try {
-    const Args a = parseArgs(argc, argv, 2, {"no-head-cameras", "png", "fix-aspect", "zero-tangent", "fix-k3"});
+    const Args a = parseArgs(argc, argv, 2, {"no-head-cameras", "png", "fix-aspect", "zero-tangent", "fix-k3", "fix-intrinsics"});
     if (verb == "sim") return cmdSim(a);
     if (verb == "demo") return cmdDemo(a);
     if (verb == "check-lab") return cmdCheckLab(a);

@@ -14,6 +14,9 @@ add_library(gazelab_core STATIC
   calibration/robot_marker.cc
   calibration/zoom_lens_fit.cc
   calibration/rgbd_calibration.cc
+  calibration/capture_folder.cc
+  calibration/robot_marker_poses.cc
+  calibration/view_coverage.cc
   config/key_value_file.cc
   config/lab_config.cc
   devices/baxter_kinematics.cc
@@ -22,6 +25,8 @@ add_library(gazelab_core STATIC
   sim/scene.cc
   sim/renderer.cc
   sim/sim_lab.cc
+  sim/board_holder.cc
+  sim/calibration_capture.cc
   recording/session_writer.cc
   recording/session_reader.cc
   recording/sim_recorder.cc

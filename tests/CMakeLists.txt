@@ -7,6 +7,8 @@ add_executable(gazelab_core_tests
   core/sim/participant_test.cc
   core/sim/scene_test.cc
   core/sim/sim_lab_test.cc
+  core/sim/board_holder_test.cc
+  core/sim/calibration_capture_test.cc
   core/camera/kinect_disparity_model_test.cc
   core/calibration/calibration_test_data.cc
   core/calibration/board_test.cc
@@ -18,6 +20,9 @@ add_executable(gazelab_core_tests
   core/calibration/zoom_lens_fit_test.cc
   core/calibration/rgbd_calibration_test.cc
   core/calibration/pose_params_test.cc
+  core/calibration/capture_folder_test.cc
+  core/calibration/robot_marker_poses_test.cc
+  core/calibration/view_coverage_test.cc
   core/devices/baxter_kinematics_test.cc
   core/recording/session_writer_test.cc
 )

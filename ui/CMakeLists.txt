@@ -14,6 +14,10 @@ add_library(gazelab_ui STATIC
   lab/lab_runner.cc
   views/image_view.cc
   views/scene_view.cc
+  calibration/calibration_wizard.cc
+  calibration/coverage_view.cc
+  calibration/live_board_detector.cc
+  calibration/wizard_specs.cc
   i18n/language.cc
 )
 target_include_directories(gazelab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -5,6 +5,8 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QFileInfo>
+#include <QDateTime>
 #include <QHeaderView>
 #include <QLabel>
 #include <QMenuBar>
@@ -14,6 +16,10 @@
 #include <QTableWidget>
 #include <QTimer>
 
+#include "calibration/calibration_file.h"
+#include "calibration/calibration_wizard.h"
+#include "calibration/wizard_specs.h"
+#include "config/key_value_file.h"
 #include "config/lab_config.h"
 #include "i18n/language.h"
 #include "lab/lab_runner.h"
@@ -57,6 +63,16 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
   addDockWidget(Qt::BottomDockWidgetArea, status_dock);
   for (QDockWidget* d : docks) view_menu->addAction(d->toggleViewAction());
   view_menu->addAction(status_dock->toggleViewAction());
+  QMenu* calibrate = menuBar()->addMenu(tr("&Calibrate"));
+  const std::pair<QString, Calibration> wizards[] = {
+      {tr("1. Camera intrinsics: Kinect colour…"), Calibration::KinectIntrinsics},
+      {tr("2. Kinect colour and depth (RGB-D)…"), Calibration::Rgbd},
+      {tr("3. Robot–camera (marker on Baxter's hand)…"), Calibration::RobotMarker},
+      {tr("Camera intrinsics: active head left…"), Calibration::HeadLeftIntrinsics},
+      {tr("Camera intrinsics: active head right…"), Calibration::HeadRightIntrinsics},
+      {tr("Active head zoom-lens tables…"), Calibration::Zoom},
+  };
+  for (const auto& [label, which] : wizards) calibrate->addAction(label, this, [this, which = which] { openCalibration(which); });
   QMenu* settings_menu = menuBar()->addMenu(tr("&Settings"));
   QMenu* language_menu = settings_menu->addMenu(tr("&Language"));
   auto* languages = new QActionGroup(this);
@@ -94,6 +110,43 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
 }
 
 MainWindow::~MainWindow() { runner_->stop(); }
+
+CalibrationWizard* MainWindow::openCalibration(Calibration which) {
+  const LabConfig& lab = runner_->lab();
+  WizardSpec spec;
+  switch (which) {
+    case Calibration::KinectIntrinsics: spec = cameraWizard(lab, WizardChannel::KinectColor); break;
+    case Calibration::HeadLeftIntrinsics: spec = cameraWizard(lab, WizardChannel::HeadLeft); break;
+    case Calibration::HeadRightIntrinsics: spec = cameraWizard(lab, WizardChannel::HeadRight); break;
+    case Calibration::Rgbd: spec = rgbdWizard(lab); break;
+    case Calibration::Zoom: spec = zoomWizard(lab); break;
+    case Calibration::RobotMarker: {
+      // The colour camera from the newest of the intrinsics and RGB-D wizards' files.
+      QSettings settings;
+      QString file;
+      for (const char* key : {"calibration/kinect_rgbd.yaml", "calibration/kinect_color.yaml"}) {
+        const QString f = settings.value(key).toString();
+        if (!f.isEmpty() && QFileInfo::exists(f) && (file.isEmpty() || QFileInfo(f).lastModified() > QFileInfo(file).lastModified())) file = f;
+      }
+      if (file.isEmpty()) {
+        QMessageBox::information(this, tr("Robot–camera"), tr("Calibrate the Kinect's colour camera first (Calibrate ▸ 1 or 2)."));
+        return nullptr;
+      }
+      try {
+        spec = robotMarkerWizard(lab, loadCameraCalibration(file.toStdString()).camera);
+      } catch (const FileError& e) {
+        QMessageBox::warning(this, tr("Robot–camera"), tr("The colour camera's calibration cannot be read:\n%1").arg(e.what()));
+        return nullptr;
+      }
+      spec.instructions += "\n" + tr("Colour camera: %1").arg(file);
+      break;
+    }
+  }
+  auto* w = new CalibrationWizard(std::move(spec), *runner_, this);
+  w->setAttribute(Qt::WA_DeleteOnClose);
+  w->show();
+  return w;
+}
 
 QDockWidget* MainWindow::addImageDock(const QString& title, const QString& name, ImageView* view, Qt::DockWidgetArea area) {
   auto* dock = new QDockWidget(title, this);

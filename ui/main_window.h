@@ -10,6 +10,7 @@ class QTimer;
 
 namespace gazelab {
 
+class CalibrationWizard;
 class ImageView;
 class LabRunner;
 class SceneView;
@@ -28,6 +29,13 @@ class MainWindow : public QMainWindow {
   ImageView* robotCameraView() const { return robot_cam_; }
   SceneView* sceneView() const { return scene_; }
   std::int64_t framesShown() const { return frames_shown_; }
+  LabRunner& lab() const { return *runner_; }
+
+  // The Calibrate menu's wizards, in the order an operator runs them. The robot–camera wizard
+  // needs the Kinect colour camera's calibration (the last one saved by the intrinsics or
+  // RGB-D wizard); without one it says so and returns nullptr.
+  enum class Calibration { KinectIntrinsics, HeadLeftIntrinsics, HeadRightIntrinsics, Rgbd, RobotMarker, Zoom };
+  CalibrationWizard* openCalibration(Calibration which);
 
  protected:
   void closeEvent(QCloseEvent* e) override;

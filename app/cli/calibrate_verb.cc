@@ -1,4 +1,6 @@
-// gazelab-cli calibrate: the calibrations, headless, from image folders.
+// gazelab-cli calibrate: the calibrations, headless, from capture folders
+// (calibration/capture_folder.h; `gazelab-cli sim capture` records them on the simulated lab).
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -6,17 +8,79 @@
 #include "calibration/board.h"
 #include "calibration/calibration_file.h"
 #include "calibration/camera_calibration.h"
+#include "calibration/capture_folder.h"
+#include "calibration/rgbd_calibration.h"
+#include "calibration/robot_marker.h"
+#include "calibration/robot_marker_poses.h"
+#include "calibration/stereo_calibration.h"
+#include "calibration/zoom_lens_fit.h"
 #include "cli/cli_args.h"
 
 namespace gazelab::cli {
 
 namespace {
 
+namespace fs = std::filesystem;
+
 const char* kCalibrateUsage =
     "usage: gazelab-cli calibrate KIND [options]     gazelab-cli calibrate KIND --help\n"
     "\n"
     "kinds:\n"
-    "  camera   intrinsics and lens distortion of one camera from chessboard images (Zhang)\n";
+    "  camera        intrinsics and lens distortion of one camera from chessboard images (Zhang)\n"
+    "  stereo        the relative pose of two cameras (the active head's pair) from board images taken together\n"
+    "  rgbd          the Kinect's colour and depth cameras, disparity model and its distortion (Herrera)\n"
+    "  zoom          zoom-lens tables: every intrinsic as Eq. 1 of zoom and focus, from captures at lens settings\n"
+    "  robot-marker  the robot base's pose in a camera and the marker's mount on the hand\n"
+    "\n"
+    "Every kind reads a capture folder (docs/calibration.md); `gazelab-cli sim capture KIND` records one on\n"
+    "the simulated lab. When a calibration fails, nothing is written.\n";
+
+void require(const Args& a, const std::string& kind, std::initializer_list<const char*> keys) {
+  for (const char* key : keys)
+    if (!a.has(key)) throw std::runtime_error("calibrate " + kind + ": --" + key + " is required (see --help)");
+}
+
+BoardSpec boardOption(const Args& a, const std::string& kind, const char* size, double square, bool square_allowed = false) {
+  try {
+    return BoardSpec::parse(a.get("board", size), number(a, "square", square), square_allowed);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error("calibrate " + kind + ": " + e.what());
+  }
+}
+
+void printRejected(const std::vector<std::string>& rejected) {
+  for (const auto& r : rejected) std::printf("  skipped    %s\n", r.c_str());
+}
+
+int failed(const std::string& kind, const std::exception& e) {
+  std::fprintf(stderr, "gazelab-cli: calibrate %s: %s\n  nothing was written.\n", kind.c_str(), e.what());
+  return 1;
+}
+
+void printCamera(const char* label, const CameraModel& m) {
+  std::printf("%-12s fx %.3f fy %.3f cx %.3f cy %.3f  k1 %.5f k2 %.5f p1 %.6f p2 %.6f k3 %.5f\n", label, m.fx, m.fy, m.cx, m.cy, m.k1,
+              m.k2, m.p1, m.p2, m.k3);
+}
+
+void printPose(const char* label, const Pose& p) {
+  const Eigen::AngleAxisd aa(p.linear());
+  std::printf("%-12s rotation %.4f deg about (%.4f %.4f %.4f), translation (%.5f %.5f %.5f) m\n", label, rad2deg(aa.angle()), aa.axis().x(),
+              aa.axis().y(), aa.axis().z(), p.translation().x(), p.translation().y(), p.translation().z());
+}
+
+std::vector<std::string> names(const std::vector<BoardView>& views) {
+  std::vector<std::string> out;
+  for (const auto& v : views) out.push_back(fs::path(v.source).filename().string());
+  return out;
+}
+
+CalibrationFileNotes notesFor(const BoardSpec& board, std::vector<std::string> views, std::string flags = {}) {
+  CalibrationFileNotes n;
+  n.board = board.sizeText() + ", " + std::to_string(board.square) + " m";
+  n.views = std::move(views);
+  n.flags = std::move(flags);
+  return n;
+}
 
 int calibrateCameraVerb(const Args& a) {
   if (a.has("help")) {
@@ -33,18 +97,12 @@ int calibrateCameraVerb(const Args& a) {
         "  Nothing is written when the calibration fails.");
     return 0;
   }
-  for (const char* key : {"images", "out"})
-    if (!a.has(key)) throw std::runtime_error(std::string("calibrate camera: --") + key + " is required (see --help)");
-  BoardSpec board;
-  try {
-    board = BoardSpec::parse(a.get("board", "9x6"), number(a, "square", 0.025));
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(std::string("calibrate camera: ") + e.what());
-  }
+  require(a, "camera", {"images", "out"});
+  const BoardSpec board = boardOption(a, "camera", "9x6", 0.025);
   const FolderViews folder = loadBoardViews(a.get("images"), board, a.get("pattern", "*"), static_cast<int>(number(a, "subpix-window", 0)));
   std::printf("images       %s: %zu with the %s board, %zu without\n", a.get("images").c_str(), folder.views.size(),
               board.sizeText().c_str(), folder.rejected.size());
-  for (const auto& r : folder.rejected) std::printf("  skipped    %s\n", r.c_str());
+  printRejected(folder.rejected);
 
   CameraCalibrationOptions options;
   options.fix_aspect_ratio = a.has("fix-aspect");
@@ -56,8 +114,7 @@ int calibrateCameraVerb(const Args& a) {
   try {
     c = calibrateCamera(views, folder.image_size, options);
   } catch (const CalibrationError& e) {
-    std::fprintf(stderr, "gazelab-cli: calibrate camera: %s\n  nothing was written.\n", e.what());
-    return 1;
+    return failed("camera", e);
   }
   const CameraModel& m = c.camera;
   std::printf("RMS          %.4f px over %zu views\n", c.rms, views.size());
@@ -67,19 +124,215 @@ int calibrateCameraVerb(const Args& a) {
   std::printf("p1 p2        %.6f +- %.6f, %.6f +- %.6f\n", m.p1, c.stddev[6], m.p2, c.stddev[7]);
   std::printf("per view     RMS px\n");
   for (size_t i = 0; i < views.size(); ++i)
-    std::printf("  %-40s %.3f\n", std::filesystem::path(folder.views[i].source).filename().c_str(), c.per_view_rms[i]);
+    std::printf("  %-40s %.3f\n", fs::path(folder.views[i].source).filename().c_str(), c.per_view_rms[i]);
 
-  CalibrationFileNotes notes;
-  notes.board = board.sizeText() + ", " + std::to_string(board.square) + " m";
+  std::string flags;
   for (const char* flag : {"fix-aspect", "zero-tangent", "fix-k3"})
-    if (a.has(flag)) notes.flags += std::string(notes.flags.empty() ? "" : " ") + flag;
-  for (const auto& v : folder.views) notes.views.push_back(std::filesystem::path(v.source).filename().string());
-  saveCameraCalibration(a.get("out"), c, notes);
+    if (a.has(flag)) flags += std::string(flags.empty() ? "" : " ") + flag;
+  saveCameraCalibration(a.get("out"), c, notesFor(board, names(folder.views), flags));
   std::printf("wrote        %s\n", a.get("out").c_str());
   if (a.has("ros")) {
     exportRosCameraInfo(a.get("ros"), m, a.get("camera-name", "camera"));
     std::printf("wrote        %s (ROS camera_info)\n", a.get("ros").c_str());
   }
+  return 0;
+}
+
+int calibrateStereoVerb(const Args& a) {
+  if (a.has("help")) {
+    std::puts(
+        "usage: gazelab-cli calibrate stereo --images DIR --board COLSxROWS --square METRES --out FILE.yaml\n"
+        "                                    [--left-pattern GLOB --right-pattern GLOB]\n"
+        "                                    [--left CAMERA.yaml --right CAMERA.yaml] [--fix-intrinsics]\n"
+        "  DIR/left and DIR/right hold the two cameras' images of the board at the same instants,\n"
+        "  paired by the number in their names; with the patterns, DIR holds both (OpenCV's samples:\n"
+        "  --left-pattern 'left*.jpg' --right-pattern 'right*.jpg'). Each camera starts from its file (--left, --right, as `calibrate camera`\n"
+        "  writes them) or, without them, from its own calibration on these images; the left-to-right\n"
+        "  pose, every instant's board pose and (unless --fix-intrinsics) both cameras' intrinsics are\n"
+        "  then refined together. Writes OpenCV stereo_calib's keys: M1 D1 M2 D2 R T (x_right = R x_left + T).");
+    return 0;
+  }
+  require(a, "stereo", {"images", "out"});
+  if (a.has("left") != a.has("right")) throw std::runtime_error("calibrate stereo: give both --left and --right, or neither");
+  const BoardSpec board = boardOption(a, "stereo", "9x6", 0.025);
+  if (a.has("left-pattern") != a.has("right-pattern"))
+    throw std::runtime_error("calibrate stereo: give both --left-pattern and --right-pattern, or neither");
+  const std::string dir = a.get("images");
+  const bool one_folder = a.has("left-pattern");
+  const StereoFolderViews pairs =
+      loadStereoViews(one_folder ? dir : (fs::path(dir) / "left").string(), a.get("left-pattern", "*"),
+                      one_folder ? dir : (fs::path(dir) / "right").string(), a.get("right-pattern", "*"), board,
+                      static_cast<int>(number(a, "subpix-window", 0)));
+  std::printf("pairs        %s: %zu with the %s board in both images\n", a.get("images").c_str(), pairs.left.size(), board.sizeText().c_str());
+  printRejected(pairs.rejected);
+  try {
+    CameraModel left, right;
+    if (a.has("left")) {
+      left = loadCameraCalibration(a.get("left")).camera;
+      right = loadCameraCalibration(a.get("right")).camera;
+    } else {
+      left = calibrateCamera(pairs.left, pairs.image_size).camera;
+      right = calibrateCamera(pairs.right, pairs.image_size).camera;
+    }
+    StereoCalibrationOptions options;
+    options.refine_intrinsics = !a.has("fix-intrinsics");
+    const StereoCalibration s = calibrateStereo(pairs.left, pairs.right, left, right, options);
+    std::printf("RMS          %.4f px over %zu pairs (both images)\n", s.rms, pairs.left.size());
+    printCamera("left", s.left_camera);
+    printCamera("right", s.right_camera);
+    printPose("right<-left", s.right_from_left);
+    std::printf("baseline     %.2f mm; one sigma %.4f deg, %.3f mm\n", 1e3 * s.right_from_left.translation().norm(), s.rotation_sd_deg,
+                1e3 * s.translation_sd_m);
+    saveStereoCalibration(a.get("out"), s, notesFor(board, pairs.names, a.has("fix-intrinsics") ? "fix-intrinsics" : ""));
+  } catch (const CalibrationError& e) {
+    return failed("stereo", e);
+  }
+  std::printf("wrote        %s\n", a.get("out").c_str());
+  return 0;
+}
+
+int calibrateRgbdVerb(const Args& a) {
+  if (a.has("help")) {
+    std::puts(
+        "usage: gazelab-cli calibrate rgbd --images DIR --board COLSxROWS --square METRES --out FILE.yaml [--lab FILE]\n"
+        "  DIR/color holds the colour images, DIR/disparity the raw 11-bit disparity of each (16-bit PNG\n"
+        "  or PGM, fakenect's d-*.pgm too), paired by file name; DIR/ir may hold IR images (projector\n"
+        "  covered) that also show the board. Starts from the lab file's factory values ([kinect]) and\n"
+        "  fits Herrera's model: colour and depth intrinsics, z = 1/(c1 d + c0), the spatial distortion\n"
+        "  Ddelta(u,v) exp(alpha0 - alpha1 d) and the depth-to-colour pose. The file holds the colour\n"
+        "  camera under the camera file's keys, depth_camera_matrix, R T (depth to colour) and the model.");
+    return 0;
+  }
+  require(a, "rgbd", {"images", "out"});
+  const BoardSpec board = boardOption(a, "rgbd", "9x6", 0.025);
+  const LabConfig lab = loadLab(a);
+  const RgbdFolderViews folder = loadRgbdViews(a.get("images"), board, {lab.kinect.depth.width, lab.kinect.depth.height});
+  size_t with_ir = 0;
+  for (const auto& v : folder.views) with_ir += !v.ir.image.empty();
+  std::printf("views        %s: %zu colour + disparity pairs with the %s board (%zu with IR corners)\n", a.get("images").c_str(),
+              folder.views.size(), board.sizeText().c_str(), with_ir);
+  printRejected(folder.rejected);
+  RgbdCalibrationOptions o;
+  o.depth_start = lab.kinect.depth;
+  o.depth_to_color_start = poseFromXyzRpy(lab.kinect.depth_to_color_translation, {0, 0, 0});
+  o.disparity_start = lab.kinect.disparity;
+  o.progress = [](int round, double cost) {
+    std::fprintf(stderr, "\rround %2d, cost %.4g   ", round, cost);
+    return true;
+  };
+  try {
+    const RgbdCalibration r = calibrateRgbd(folder.views, folder.color_size, o);
+    std::fprintf(stderr, "\n");
+    std::printf("colour RMS   %.4f px%s\n", r.color_rms, with_ir ? "" : " (no IR corners: the depth intrinsics rest on the planes)");
+    if (with_ir) std::printf("IR RMS       %.4f px\n", r.ir_rms);
+    printCamera("colour", r.color);
+    printCamera("depth", r.depth);
+    printPose("colour<-depth", r.depth_to_color);
+    std::printf("disparity    c0 %.6f c1 %.8f alpha0 %.4f alpha1 %.6f\n", r.disparity.c0, r.disparity.c1, r.disparity.alpha0, r.disparity.alpha1);
+    std::printf("residual     %.4f disparity units with Ddelta, %.4f without, over %zu samples\n", r.disparity_rms, r.disparity_rms_before,
+                r.disparity_samples);
+    saveRgbdCalibration(a.get("out"), r, notesFor(board, folder.names));
+  } catch (const CalibrationError& e) {
+    std::fprintf(stderr, "\n");
+    return failed("rgbd", e);
+  }
+  std::printf("wrote        %s\n", a.get("out").c_str());
+  return 0;
+}
+
+int calibrateZoomVerb(const Args& a) {
+  if (a.has("help")) {
+    std::puts(
+        "usage: gazelab-cli calibrate zoom --images DIR --board COLSxROWS --square METRES --out FILE.yaml\n"
+        "  DIR/settings.csv lists the lens settings (columns zoom,focus,folder; zoom and focus in 0..1)\n"
+        "  and, for each, a folder of board images taken at it. Each folder is calibrated (Zhang), then\n"
+        "  every intrinsic is fitted as p = K0 + K1 z + K2 f + K3 z^2 + K4 f^2 + K5 z f (seed 000 Eq. 1).\n"
+        "  Prints the fit's residuals and its leave-one-out prediction error of fx; needs 7 settings.");
+    return 0;
+  }
+  require(a, "zoom", {"images", "out"});
+  const BoardSpec board = boardOption(a, "zoom", "9x6", 0.025);
+  const std::vector<ZoomSetting> settings = loadZoomSettings(a.get("images"));
+  std::vector<ZoomCalibrationSample> samples;
+  try {
+    for (const ZoomSetting& s : settings) {
+      const FolderViews f = loadBoardViews(s.folder, board);
+      printRejected(f.rejected);
+      std::vector<PlanarView> views;
+      for (const auto& v : f.views) views.push_back({board.objectPoints(), v.corners});
+      CameraCalibration c;
+      try {
+        c = calibrateCamera(views, f.image_size);
+      } catch (const CalibrationError& e) {
+        throw CalibrationError(s.folder + " (zoom " + std::to_string(s.zoom) + "): " + e.what());
+      }
+      std::printf("zoom %.3f focus %.3f  %2zu views  RMS %.3f px  fx %.2f fy %.2f ox %.2f oy %.2f\n", s.zoom, s.focus, views.size(), c.rms,
+                  c.camera.fx, c.camera.fy, c.camera.cx, c.camera.cy);
+      samples.push_back({s.zoom, s.focus, c.camera});
+    }
+    const ZoomLensFit fit = fitZoomLens(samples);
+    std::printf("Eq. 1 fit    rank %d of 6; residual RMS fx %.3f fy %.3f ox %.3f oy %.3f px, k1 %.5f\n", fit.rank, fit.residual_rms[0],
+                fit.residual_rms[1], fit.residual_rms[2], fit.residual_rms[3], fit.residual_rms[4]);
+    std::printf("leave-one-out fx error: worst %.3f%% of fx\n", 100 * fit.leave_one_out_fx_max);
+    saveZoomLensFit(a.get("out"), fit, samples);
+  } catch (const CalibrationError& e) {
+    return failed("zoom", e);
+  }
+  std::printf("wrote        %s\n", a.get("out").c_str());
+  return 0;
+}
+
+int calibrateRobotMarkerVerb(const Args& a) {
+  if (a.has("help")) {
+    std::puts(
+        "usage: gazelab-cli calibrate robot-marker --images DIR --camera CAMERA.yaml --board COLSxROWS --square METRES\n"
+        "                                          --out FILE.yaml\n"
+        "  DIR holds images of the marker (a small chessboard) on the robot's hand, and DIR/poses.csv\n"
+        "  the hand's pose in the robot's base at each (columns image,x,y,z,qw,qx,qy,qz, from forward\n"
+        "  kinematics). With the camera's intrinsics from CAMERA.yaml (a camera or rgbd file), fits the\n"
+        "  base's pose in the camera and the marker's mount on the hand (seed 001 Eq. 60-65): a closed\n"
+        "  form on the marker centres, then Ceres on the corners. A square marker (3x3) is allowed.");
+    return 0;
+  }
+  require(a, "robot-marker", {"images", "camera", "out"});
+  const BoardSpec marker = boardOption(a, "robot-marker", "3x3", 0.015, true);
+  const CameraModel camera = loadCameraCalibration(a.get("camera")).camera;
+  RobotMarkerFolder folder = loadRobotMarkerCapture(a.get("images"), marker);
+  if (!folder.rejected.empty() && folder.samples.size() >= 6) {
+    // A second look where a first fit on the poses found predicts the marker.
+    try {
+      const RobotMarkerCalibration first = calibrateRobotMarker(camera, marker, folder.samples);
+      const size_t found = folder.samples.size();
+      folder = loadRobotMarkerCapture(a.get("images"), marker, [&](const Pose& base_from_hand) -> std::optional<cv::Rect> {
+        const Eigen::Vector3d c = first.camera_from_base * (base_from_hand * first.marker_centre_in_hand);
+        const auto px = camera.project(c);
+        if (!px) return std::nullopt;
+        return markerSearchRegion({px->x(), px->y()}, {camera.width, camera.height});
+      });
+      std::printf("second look  %zu more poses where the first fit (%zu poses) predicts the marker\n", folder.samples.size() - found, found);
+    } catch (const CalibrationError&) {
+      // The full fit below says why.
+    }
+  }
+  std::printf("poses        %s: %zu with the %s marker in view\n", a.get("images").c_str(), folder.samples.size(), marker.sizeText().c_str());
+  printRejected(folder.rejected);
+  if (folder.image_size != cv::Size(camera.width, camera.height))
+    throw std::runtime_error(a.get("images") + ": images are " + std::to_string(folder.image_size.width) + "x" +
+                             std::to_string(folder.image_size.height) + ", the camera file " + a.get("camera") + " is for " +
+                             std::to_string(camera.width) + "x" + std::to_string(camera.height));
+  try {
+    const RobotMarkerCalibration r = calibrateRobotMarker(camera, marker, folder.samples);
+    std::printf("RMS          %.4f px over %zu poses (closed form on the centres: %.2f mm)\n", r.rms, folder.samples.size(),
+                1e3 * r.closed_form_position_rms);
+    printPose("camera<-base", r.camera_from_base);
+    printPose("hand<-marker", r.hand_from_marker);
+    std::printf("marker centre in the hand (%.5f %.5f %.5f) m\n", r.marker_centre_in_hand.x(), r.marker_centre_in_hand.y(),
+                r.marker_centre_in_hand.z());
+    saveRobotMarkerCalibration(a.get("out"), r, notesFor(marker, folder.names));
+  } catch (const CalibrationError& e) {
+    return failed("robot-marker", e);
+  }
+  std::printf("wrote        %s\n", a.get("out").c_str());
   return 0;
 }
 
@@ -92,6 +345,10 @@ int cmdCalibrate(const Args& a) {
   }
   const std::string kind = a.positional[0];
   if (kind == "camera") return calibrateCameraVerb(a);
+  if (kind == "stereo") return calibrateStereoVerb(a);
+  if (kind == "rgbd") return calibrateRgbdVerb(a);
+  if (kind == "zoom") return calibrateZoomVerb(a);
+  if (kind == "robot-marker") return calibrateRobotMarkerVerb(a);
   std::fprintf(stderr, "gazelab-cli: calibrate: unknown kind '%s'\n\n%s", kind.c_str(), kCalibrateUsage);
   return 2;
 }

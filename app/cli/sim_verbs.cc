@@ -6,6 +6,7 @@
 
 #include "cli/cli_args.h"
 #include "recording/sim_recorder.h"
+#include "sim/calibration_capture.h"
 
 namespace gazelab::cli {
 
@@ -21,9 +22,42 @@ void printSummary(const SimRecordSummary& s, const std::string& dir) {
   std::printf("saccades     %d (mean amplitude %.1f deg)\n", s.saccades, s.mean_saccade_amplitude_deg);
 }
 
+int simCapture(const Args& a) {
+  if (a.has("help") || a.positional.size() < 2) {
+    std::puts("usage: gazelab-cli sim capture KIND --out DIR [--seed S] [--views N] [--settings N] [--lab FILE]\n"
+              "  records a calibration capture on the simulated lab into DIR, the folder `gazelab-cli calibrate KIND`\n"
+              "  reads. KIND: camera (the Kinect's colour camera), stereo (the active head's pair), rgbd (Kinect\n"
+              "  colour, raw disparity and IR), zoom (the head's left camera at N lens settings, default 9) or\n"
+              "  robot-marker (Baxter's hand marker seen by the Kinect at planned hand poses). N views per camera\n"
+              "  (default 20). The simulator's true values go to DIR/truth.yaml, for evaluation only.");
+    return a.has("help") ? 0 : 2;
+  }
+  if (!a.has("out")) throw std::runtime_error("sim capture: --out DIR is required");
+  SimCaptureOptions o;
+  try {
+    o.kind = parseCaptureKind(a.positional[1]);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("sim capture: ") + e.what());
+  }
+  o.out_dir = a.get("out");
+  o.seed = static_cast<std::uint64_t>(number(a, "seed", 1));
+  o.views = static_cast<int>(number(a, "views", 20));
+  o.zoom_settings = static_cast<int>(number(a, "settings", 9));
+  if (o.views < 1 || o.views > 500) throw std::runtime_error("sim capture: --views must lie in 1..500");
+  if (o.zoom_settings < 7 || o.zoom_settings > 50) throw std::runtime_error("sim capture: --settings must lie in 7..50 (Eq. 1 has six terms)");
+  o.progress = [](double f) { std::fprintf(stderr, "\rcapturing %3.0f%%", 100 * f); };
+  const SimCaptureSummary s = captureSimulated(loadLab(a), o);
+  std::fprintf(stderr, "\n");
+  std::printf("capture      %s (%s)\n", o.out_dir.c_str(), a.positional[1].c_str());
+  std::printf("views        %d kept of %d tried\n", s.views, s.attempts);
+  std::printf("board        %s (pass as --board and --square)\n", s.board.c_str());
+  return s.views > 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int cmdSim(const Args& a) {
+  if (!a.positional.empty() && a.positional[0] == "capture") return simCapture(a);
   if (a.has("help")) {
     std::puts("usage: gazelab-cli sim --seconds N --seed S --out DIR [--lab FILE] [--participant ID] [--no-head-cameras] [--png]\n"
               "  records N seconds of the simulated lab into DIR (a new folder): Kinect RGB + disparity,\n"

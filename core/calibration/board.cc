@@ -18,14 +18,14 @@ namespace gazelab {
 
 namespace fs = std::filesystem;
 
-BoardSpec BoardSpec::parse(const std::string& size, double square) {
+BoardSpec BoardSpec::parse(const std::string& size, double square, bool square_allowed) {
   BoardSpec b;
   char x = 0;
   char rest = 0;
   if (std::sscanf(size.c_str(), "%d%c%d%c", &b.cols, &x, &b.rows, &rest) != 3 || (x != 'x' && x != 'X'))
     throw std::invalid_argument("board '" + size + "': expected inner corners as COLSxROWS, for example 9x6");
   if (b.cols < 2 || b.rows < 2) throw std::invalid_argument("board '" + size + "': needs at least 2x2 inner corners");
-  if (b.cols == b.rows)
+  if (b.cols == b.rows && !square_allowed)
     throw std::invalid_argument("board '" + size + "': a square board has no defined orientation; use one with COLS != ROWS");
   if (!(square > 0)) throw std::invalid_argument("square size must be positive (metres)");
   b.square = square;

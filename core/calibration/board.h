@@ -16,7 +16,9 @@ struct BoardSpec {
   double square = 0.025; // side of a square, metres
 
   // "9x6" with the square side in metres; throws std::invalid_argument naming what is wrong.
-  static BoardSpec parse(const std::string& size, double square);
+  // A square board (9x9) has no defined orientation and is refused unless `square_allowed`
+  // (the robot-marker calibration resolves a square marker's orientation from the hand poses).
+  static BoardSpec parse(const std::string& size, double square, bool square_allowed = false);
   // Corner positions on the board (z = 0), row by row, in the order OpenCV reports them.
   std::vector<cv::Point3f> objectPoints() const;
   std::string sizeText() const { return std::to_string(cols) + "x" + std::to_string(rows); }

@@ -4,12 +4,17 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include <cmath>
 
 #include <opencv2/core.hpp>
 
 #include "calibration/camera_calibration.h"
+#include "calibration/rgbd_calibration.h"
+#include "calibration/robot_marker.h"
+#include "calibration/stereo_calibration.h"
+#include "calibration/zoom_lens_fit.h"
 #include "config/key_value_file.h"
 
 namespace gazelab {
@@ -37,34 +42,126 @@ std::string nowText() {
 
 }  // namespace
 
-void saveCameraCalibration(const std::string& path, const CameraCalibration& c, const CalibrationFileNotes& notes) {
+void writeCalibrationYaml(const std::string& path, const std::function<void(cv::FileStorage&)>& write) {
   const std::string tmp = path + ".part";
-  {
+  try {
     cv::FileStorage fs;
-    try {
-      fs.open(tmp, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
-    } catch (const cv::Exception& e) {
-      throw FileError({{path, 0, "", std::string("cannot be written: ") + e.what()}});
-    }
+    fs.open(tmp, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
     if (!fs.isOpened()) throw FileError({{path, 0, "", "cannot be written"}});
     fs << "calibration_time" << nowText();
+    write(fs);
+    fs.release();
+  } catch (const cv::Exception& e) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw FileError({{path, 0, "", std::string("cannot be written: ") + e.what()}});
+  }
+  commit(tmp, path);
+}
+
+namespace {
+
+void writeCamera(cv::FileStorage& fs, const std::string& prefix, const CameraModel& c) {
+  if (prefix.empty()) {
+    fs << "image_width" << c.width << "image_height" << c.height;
+  } else {
+    fs << prefix + "image_width" << c.width << prefix + "image_height" << c.height;
+  }
+  fs << prefix + "camera_matrix" << cameraMatrix(c);
+  fs << prefix + "distortion_coefficients" << (cv::Mat_<double>(5, 1) << c.k1, c.k2, c.p1, c.p2, c.k3);
+}
+
+void writePose(cv::FileStorage& fs, const std::string& r_key, const std::string& t_key, const Pose& p) {
+  cv::Mat R(3, 3, CV_64F), T(3, 1, CV_64F);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) R.at<double>(i, j) = p.linear()(i, j);
+    T.at<double>(i) = p.translation()(i);
+  }
+  fs << r_key << R << t_key << T;
+}
+
+void writeNotes(cv::FileStorage& fs, const CalibrationFileNotes& notes) {
+  if (!notes.board.empty()) fs << "board" << notes.board;
+  if (!notes.flags.empty()) fs << "flags_text" << notes.flags;
+  if (!notes.views.empty()) {
+    fs << "views" << "[";
+    for (const auto& v : notes.views) fs << v;
+    fs << "]";
+  }
+}
+
+}  // namespace
+
+void saveCameraCalibration(const std::string& path, const CameraCalibration& c, const CalibrationFileNotes& notes) {
+  writeCalibrationYaml(path, [&](cv::FileStorage& fs) {
     fs << "nframes" << static_cast<int>(c.per_view_rms.size());
-    fs << "image_width" << c.camera.width << "image_height" << c.camera.height;
-    if (!notes.board.empty()) fs << "board" << notes.board;
-    if (!notes.flags.empty()) fs << "flags_text" << notes.flags;
-    fs << "camera_matrix" << cameraMatrix(c.camera);
-    fs << "distortion_coefficients" << (cv::Mat_<double>(5, 1) << c.camera.k1, c.camera.k2, c.camera.p1, c.camera.p2, c.camera.k3);
+    writeCamera(fs, "", c.camera);
     fs << "avg_reprojection_error" << c.rms;
     fs << "per_view_reprojection_errors" << cv::Mat(c.per_view_rms, true);
     fs << "std_deviations_intrinsics" << cv::Mat(std::vector<double>(c.stddev.begin(), c.stddev.end()), true);
-    if (!notes.views.empty()) {
-      fs << "views" << "[";
-      for (const auto& v : notes.views) fs << v;
-      fs << "]";
+    writeNotes(fs, notes);
+  });
+}
+
+void saveStereoCalibration(const std::string& path, const StereoCalibration& s, const CalibrationFileNotes& notes) {
+  writeCalibrationYaml(path, [&](cv::FileStorage& fs) {
+    // The keys of OpenCV's stereo_calib sample: M1 D1 M2 D2 (intrinsics.yml), R T (extrinsics.yml).
+    fs << "image_width" << s.left_camera.width << "image_height" << s.left_camera.height;
+    fs << "M1" << cameraMatrix(s.left_camera) << "D1" << (cv::Mat_<double>(5, 1) << s.left_camera.k1, s.left_camera.k2, s.left_camera.p1, s.left_camera.p2, s.left_camera.k3);
+    fs << "M2" << cameraMatrix(s.right_camera) << "D2" << (cv::Mat_<double>(5, 1) << s.right_camera.k1, s.right_camera.k2, s.right_camera.p1, s.right_camera.p2, s.right_camera.k3);
+    writePose(fs, "R", "T", s.right_from_left);
+    fs << "avg_reprojection_error" << s.rms;
+    fs << "per_view_reprojection_errors" << cv::Mat(s.per_view_rms, true);
+    fs << "rotation_sd_deg" << s.rotation_sd_deg << "translation_sd_m" << s.translation_sd_m;
+    writeNotes(fs, notes);
+  });
+}
+
+void saveRgbdCalibration(const std::string& path, const RgbdCalibration& r, const CalibrationFileNotes& notes) {
+  writeCalibrationYaml(path, [&](cv::FileStorage& fs) {
+    // The colour camera under the camera file's keys, so loadCameraCalibration reads it.
+    writeCamera(fs, "", r.color);
+    fs << "avg_reprojection_error" << r.color_rms;
+    writeCamera(fs, "depth_", r.depth);
+    writePose(fs, "R", "T", r.depth_to_color);  // x_color = R x_depth + T
+    fs << "disparity_c0" << r.disparity.c0 << "disparity_c1" << r.disparity.c1;
+    fs << "disparity_alpha0" << r.disparity.alpha0 << "disparity_alpha1" << r.disparity.alpha1;
+    fs << "disparity_rms" << r.disparity_rms << "disparity_rms_without_distortion" << r.disparity_rms_before;
+    if (r.ir_rms > 0) fs << "ir_reprojection_error" << r.ir_rms;
+    if (!r.disparity.distortion.empty()) fs << "disparity_distortion" << r.disparity.distortion;
+    writeNotes(fs, notes);
+  });
+}
+
+void saveZoomLensFit(const std::string& path, const ZoomLensFit& fit, const std::vector<ZoomCalibrationSample>& samples) {
+  writeCalibrationYaml(path, [&](cv::FileStorage& fs) {
+    fs << "model" << "p = K0 + K1 z + K2 f + K3 z^2 + K4 f^2 + K5 z f (seed 000 Eq. 1)";
+    const std::pair<const char*, const ZoomPolynomial*> terms[] = {{"fx", &fit.lens.fx}, {"fy", &fit.lens.fy}, {"ox", &fit.lens.ox},
+                                                                   {"oy", &fit.lens.oy}, {"k1", &fit.lens.k1}, {"k2", &fit.lens.k2},
+                                                                   {"k3", &fit.lens.k3}};
+    for (const auto& [name, poly] : terms) fs << name << cv::Mat(std::vector<double>(poly->k.data(), poly->k.data() + 6), true);
+    fs << "rank" << fit.rank;
+    fs << "residual_rms" << cv::Mat(std::vector<double>(fit.residual_rms.begin(), fit.residual_rms.end()), true);
+    fs << "leave_one_out_fx" << cv::Mat(fit.leave_one_out_fx, true);
+    fs << "samples" << "[";
+    for (const auto& s : samples) {
+      fs << "{" << "zoom" << s.zoom << "focus" << s.focus << "fx" << s.camera.fx << "fy" << s.camera.fy << "ox" << s.camera.cx
+         << "oy" << s.camera.cy << "}";
     }
-    fs.release();
-  }
-  commit(tmp, path);
+    fs << "]";
+  });
+}
+
+void saveRobotMarkerCalibration(const std::string& path, const RobotMarkerCalibration& r, const CalibrationFileNotes& notes) {
+  writeCalibrationYaml(path, [&](cv::FileStorage& fs) {
+    writePose(fs, "R_camera_from_base", "T_camera_from_base", r.camera_from_base);
+    writePose(fs, "R_hand_from_marker", "T_hand_from_marker", r.hand_from_marker);
+    fs << "marker_centre_in_hand" << (cv::Mat_<double>(3, 1) << r.marker_centre_in_hand.x(), r.marker_centre_in_hand.y(), r.marker_centre_in_hand.z());
+    fs << "avg_reprojection_error" << r.rms;
+    fs << "per_view_reprojection_errors" << cv::Mat(r.per_sample_rms, true);
+    fs << "closed_form_position_rms_m" << r.closed_form_position_rms;
+    writeNotes(fs, notes);
+  });
 }
 
 CameraFile loadCameraCalibration(const std::string& path) {

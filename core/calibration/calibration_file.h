@@ -2,14 +2,24 @@
 // Camera calibration files: OpenCV FileStorage YAML with the keys OpenCV's own calibration
 // samples write (image_width, image_height, camera_matrix, distortion_coefficients,
 // avg_reprojection_error, per_view_reprojection_errors), and ROS camera_info YAML export.
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "camera/camera_model.h"
 
+namespace cv {
+class FileStorage;
+}
+
 namespace gazelab {
 
 struct CameraCalibration;
+struct StereoCalibration;
+struct RgbdCalibration;
+struct RobotMarkerCalibration;
+struct ZoomLensFit;
+struct ZoomCalibrationSample;
 
 struct CameraFile {
   CameraModel camera;
@@ -25,6 +35,18 @@ struct CalibrationFileNotes {
 
 // Writes atomically (a temporary file renamed into place): a failed write leaves no file.
 void saveCameraCalibration(const std::string& path, const CameraCalibration& calibration, const CalibrationFileNotes& notes);
+// OpenCV YAML written atomically: `write` fills the file after its calibration_time; a failed
+// write leaves no file. Throws FileError naming the path.
+void writeCalibrationYaml(const std::string& path, const std::function<void(cv::FileStorage&)>& write);
+// A stereo pair under the keys of OpenCV's stereo_calib sample (M1 D1 M2 D2 R T).
+void saveStereoCalibration(const std::string& path, const StereoCalibration& calibration, const CalibrationFileNotes& notes);
+// Herrera's RGB-D calibration: the colour camera under the camera file's keys (so that
+// loadCameraCalibration reads it), depth_camera_matrix, R T (depth to colour), the disparity
+// model and its per-pixel distortion.
+void saveRgbdCalibration(const std::string& path, const RgbdCalibration& calibration, const CalibrationFileNotes& notes);
+// Eq. 1's coefficients per intrinsic, the fit's residuals and the samples it was fitted to.
+void saveZoomLensFit(const std::string& path, const ZoomLensFit& fit, const std::vector<ZoomCalibrationSample>& samples);
+void saveRobotMarkerCalibration(const std::string& path, const RobotMarkerCalibration& calibration, const CalibrationFileNotes& notes);
 // Reads and validates every field; throws FileError listing each problem with its field.
 CameraFile loadCameraCalibration(const std::string& path);
 // ROS camera_info YAML (camera_calibration_parsers' format, plumb_bob model), atomically.

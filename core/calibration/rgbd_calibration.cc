@@ -133,11 +133,16 @@ RgbdCalibration calibrateRgbd(const std::vector<RgbdView>& views, cv::Size color
   for (const auto& v : views) color_views.push_back(v.color);
   const CameraCalibration color = calibrateCamera(color_views, color_size);
 
-  // With IR corners, the depth camera's own Zhang calibration replaces the factory start.
+  // With IR corners (in at least 4 views: the IR image misses the board now and then), the
+  // depth camera's own Zhang calibration replaces the factory start.
   std::vector<PlanarView> ir_views;
-  for (const auto& v : views)
-    if (!v.ir.board.empty()) ir_views.push_back(v.ir);
-  const bool use_ir = ir_views.size() == views.size();
+  std::vector<size_t> ir_of;  // the view of each IR view
+  for (size_t i = 0; i < views.size(); ++i)
+    if (!views[i].ir.board.empty()) {
+      ir_views.push_back(views[i].ir);
+      ir_of.push_back(i);
+    }
+  const bool use_ir = ir_views.size() >= 4;
   CameraModel depth_start = depth0;
   Pose rel_start = options.depth_to_color_start;
   CameraCalibration ir;
@@ -146,13 +151,13 @@ RgbdCalibration calibrateRgbd(const std::vector<RgbdView>& views, cv::Size color
     depth_start = ir.camera;
     std::vector<Eigen::Matrix3d> rotations;
     Eigen::Vector3d t = Eigen::Vector3d::Zero();
-    for (size_t i = 0; i < views.size(); ++i) {
-      const Pose r = color.board_to_camera[i] * ir.board_to_camera[i].inverse();
+    for (size_t k = 0; k < ir_views.size(); ++k) {
+      const Pose r = color.board_to_camera[ir_of[k]] * ir.board_to_camera[k].inverse();
       rotations.push_back(r.linear());
       t += r.translation();
     }
     rel_start.linear() = meanRotation(rotations);
-    rel_start.translation() = t / static_cast<double>(views.size());
+    rel_start.translation() = t / static_cast<double>(ir_views.size());
   }
 
   // Each board's depth pixels, found through the start, and its plane in both cameras.

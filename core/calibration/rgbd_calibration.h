@@ -21,6 +21,7 @@ struct RgbdView {
   cv::Mat disparity;   // CV_16UC1 raw 11-bit disparity as the Kinect (or fakenect) writes it; 2047 = none
   // Optional: the same board's corners in the IR image (libfreenect's IR mode, projector
   // covered). Planes alone hold the depth camera's principal point weakly; its own corners do.
+  // Used when at least 4 views have them.
   PlanarView ir;
 };
 

@@ -8,6 +8,7 @@
 #include "devices/rgbd_camera.h"
 #include "devices/robot.h"
 #include "sim/sim_lab.h"
+#include "sim/sim_lab_internal.h"
 
 namespace gazelab {
 
@@ -52,7 +53,21 @@ LabSnapshot LabRunner::snapshot() const {
   return latest_;
 }
 
+void LabRunner::command(DeviceCommand c) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  commands_.push_back(std::move(c));
+}
+
+void LabRunner::setAssistant(std::optional<AssistantRequest> request) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  assistant_ = std::move(request);
+  assistant_changed_ = true;
+}
+
 void LabRunner::run() {
+  std::optional<BoardHolder> holder;
+  AssistantRequest::Facing facing = AssistantRequest::Facing::Kinect;
+  double holder_start = 0;
   using clock = std::chrono::steady_clock;
   const double period = 1.0 / lab_.kinect.frame_rate;
   auto last = clock::now();
@@ -63,16 +78,57 @@ void LabRunner::run() {
     const auto now = clock::now();
     const double elapsed = std::chrono::duration<double>(now - last).count();
     last = now;
+    std::deque<DeviceCommand> commands;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      commands.swap(commands_);
+      if (assistant_changed_) {
+        assistant_changed_ = false;
+        holder.reset();
+        sim_->setBoard(std::nullopt);
+        if (assistant_) {
+          holder.emplace(assistant_->holder, assistant_->seed);
+          facing = assistant_->facing;
+          holder_start = toSeconds(sim_->now());
+        }
+      }
+    }
+    sim_->setFreeViewing(free_viewing_);
+    for (auto& c : commands) c(sim_->robot(), sim_->activeHead());
     sim_->step(std::max(period, std::min(elapsed, 0.2)));
+    if (holder) {
+      Pose camera = sim_->kinectColorPose();
+      if (facing == AssistantRequest::Facing::HeadLeft) {
+        camera = sim_->activeHeadCameraPose(0);
+      } else if (facing == AssistantRequest::Facing::HeadPair) {
+        // The frame between the head's cameras looking along its zero direction.
+        const ActiveHeadConfig& hc = lab_.active_head;
+        camera = poseFromXyzRpy(hc.position, {0, 0, hc.yaw}) * bodyFromOptical();
+      }
+      sim_->setBoard(holder->placement(camera, toSeconds(sim_->now()) - holder_start));
+    }
     LabSnapshot s;
     auto f = sim_->kinect().grab();
     s.kinect_color = toQImage(f->color);
     s.kinect_depth = disparityToColorMap(f->disparity);
-    if (frame % 3 == 0) {
-      if (auto l = sim_->activeHead().camera(HeadCamera::Left)->grab()) s.head_left = toQImage(l->image);
-      if (auto r = sim_->activeHead().camera(HeadCamera::Right)->grab()) s.head_right = toQImage(r->image);
+    s.color_raw = f->color;
+    s.disparity_raw = f->disparity;
+    if (ir_wanted_) s.ir_raw = sim_->renderKinectIr();
+    if (head_every_frame_ || frame % 3 == 0) {
+      if (auto l = sim_->activeHead().camera(HeadCamera::Left)->grab()) {
+        s.head_left = toQImage(l->image);
+        s.head_raw[0] = l->image;
+      }
+      if (auto r = sim_->activeHead().camera(HeadCamera::Right)->grab()) {
+        s.head_right = toQImage(r->image);
+        s.head_raw[1] = r->image;
+      }
       if (auto c = sim_->robot().headCamera()->grab()) s.robot_camera = toQImage(c->image);
     }
+    s.robot = sim_->robot().state();
+    s.endpoint[0] = sim_->robot().endpointPose(Arm::Left);
+    s.endpoint[1] = sim_->robot().endpointPose(Arm::Right);
+    s.head = sim_->activeHead().state();
     const double dt = std::chrono::duration<double>(clock::now() - now).count();
     fps = 0.9 * fps + 0.1 * (1.0 / std::max(dt, period));
     s.frame = frame++;
@@ -101,6 +157,8 @@ void LabRunner::run() {
         s.head_left = latest_.head_left;
         s.head_right = latest_.head_right;
         s.robot_camera = latest_.robot_camera;
+        s.head_raw[0] = latest_.head_raw[0];
+        s.head_raw[1] = latest_.head_raw[1];
       }
       latest_ = std::move(s);
     }

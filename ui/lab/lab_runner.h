@@ -4,14 +4,20 @@
 #include <QImage>
 #include <QObject>
 #include <atomic>
+#include <deque>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <mutex>
 #include <thread>
 #include <vector>
 
 #include "config/lab_config.h"
+#include "devices/active_head.h"
+#include "devices/robot.h"
 #include "devices/samples.h"
 #include "geometry/pose.h"
+#include "sim/board_holder.h"
 
 namespace gazelab {
 
@@ -29,6 +35,20 @@ struct LabSnapshot {
   std::string target;
   std::vector<Eigen::Vector3d> arm_points[2];
   Pose kinect_pose = Pose::Identity(), head_camera_pose[2];
+  // The devices' own data, for calibration: images as grabbed, the raw disparity, the IR image
+  // (when asked for), the robot's and the head's joint readings.
+  cv::Mat color_raw, disparity_raw, ir_raw, head_raw[2];
+  RobotState robot;
+  Pose endpoint[2] = {Pose::Identity(), Pose::Identity()};  // hand poses in the robot's base, indexed by Arm
+  ActiveHeadState head;
+};
+
+// The simulated lab's assistant, asked to hold a board in front of a camera (a real lab's
+// operator asks a person). Cameras: the Kinect's, the head's left one, or the head's pair.
+struct AssistantRequest {
+  enum class Facing { Kinect, HeadLeft, HeadPair } facing = Facing::Kinect;
+  BoardHolderOptions holder;
+  std::uint64_t seed = 1;
 };
 
 class LabRunner : public QObject {
@@ -42,6 +62,18 @@ class LabRunner : public QObject {
   LabSnapshot snapshot() const;
   const LabConfig& lab() const { return lab_; }
 
+  // Commands to the devices, run on the lab's thread before its next step (motion commands
+  // keep the devices' own limits; Robot::stop and ActiveHead::stop always work).
+  using DeviceCommand = std::function<void(Robot&, ActiveHead&)>;
+  void command(DeviceCommand c);
+  void setAssistant(std::optional<AssistantRequest> request);
+  void setIrWanted(bool on) { ir_wanted_ = on; }
+  // The simulated lab's free viewing (the participant picks targets, the robot reaches
+  // around); a calibration turns it off so that only its own commands move the devices.
+  void setFreeViewing(bool on) { free_viewing_ = on; }
+  // Every frame renders the head cameras too (at a third of the rate otherwise).
+  void setHeadCamerasEveryFrame(bool on) { head_every_frame_ = on; }
+
  private:
   void run();
   LabConfig lab_;
@@ -49,6 +81,10 @@ class LabRunner : public QObject {
   std::unique_ptr<SimLab> sim_;
   std::thread thread_;
   std::atomic<bool> running_{false};
+  std::atomic<bool> ir_wanted_{false}, head_every_frame_{false}, free_viewing_{true};
+  std::deque<DeviceCommand> commands_;
+  std::optional<AssistantRequest> assistant_;
+  bool assistant_changed_ = false;
   mutable std::mutex mutex_;
   LabSnapshot latest_;
 };

@@ -1,0 +1,134 @@
+#include "calibration/capture_folder.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "calibration_test_data.h"
+#include "config/key_value_file.h"
+
+namespace gazelab {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path freshFolder(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("gazelab_capture_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+cv::Mat rampDisparity(cv::Size size) {
+  cv::Mat d(size, CV_16UC1);
+  for (int v = 0; v < size.height; ++v)
+    for (int u = 0; u < size.width; ++u) d.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>((u * 7 + v * 3) % 2048);
+  return d;
+}
+
+// A PGM as fakenect writes it (maxval 65535, little-endian samples) or as the standard says (big-endian).
+void writePgm(const fs::path& p, const cv::Mat& d, bool little_endian, size_t drop_bytes = 0) {
+  std::ofstream out(p, std::ios::binary);
+  out << "P5 " << d.cols << " " << d.rows << " 65535\n";
+  std::string bytes;
+  for (size_t i = 0; i < d.total(); ++i) {
+    const std::uint16_t v = d.ptr<std::uint16_t>()[i];
+    const char lo = static_cast<char>(v & 0xff), hi = static_cast<char>(v >> 8);
+    bytes += little_endian ? std::string{lo, hi} : std::string{hi, lo};
+  }
+  out << bytes.substr(0, bytes.size() - drop_bytes);
+}
+
+std::string refusal(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const FileError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+// Raw disparity reads the same from 16-bit PNG, fakenect's little-endian PGM and standard PGM.
+TEST(CaptureFolder, ReadsDisparityAsPngAndAsEitherPgmByteOrder) {
+  const fs::path dir = freshFolder("disparity");
+  const cv::Mat d = rampDisparity({64, 48});
+  writeImageFile((dir / "a.png").string(), d);
+  writePgm(dir / "fakenect.pgm", d, true);
+  writePgm(dir / "standard.pgm", d, false);
+  for (const char* name : {"a.png", "fakenect.pgm", "standard.pgm"}) {
+    const cv::Mat r = readDisparityImage((dir / name).string(), {64, 48});
+    ASSERT_EQ(r.type(), CV_16UC1) << name;
+    EXPECT_EQ(cv::norm(r, d, cv::NORM_INF), 0.0) << name;
+  }
+  EXPECT_FALSE(fs::exists(dir / "a.part.png"));
+}
+
+// Disparity of the wrong size or depth, beyond 11 bits, truncated or not an image: each refused
+// with the file named and the reason.
+TEST(CaptureFolder, RefusesDisparityOfTheWrongSizeOrDepth) {
+  const fs::path dir = freshFolder("bad_disparity");
+  const cv::Mat d = rampDisparity({64, 48});
+  writeImageFile((dir / "small.png").string(), d);
+  cv::Mat eight;
+  d.convertTo(eight, CV_8U, 0.1);
+  writeImageFile((dir / "eight.png").string(), eight);
+  writeImageFile((dir / "wide.png").string(), cv::Mat(48, 64, CV_16UC1, cv::Scalar(4000)));
+  writePgm(dir / "cut.pgm", d, true, 100);
+  std::ofstream(dir / "text.png") << "not an image";
+  const std::string wrong_size = refusal([&] { readDisparityImage((dir / "small.png").string(), {640, 480}); });
+  EXPECT_NE(wrong_size.find("small.png"), std::string::npos) << wrong_size;
+  EXPECT_NE(wrong_size.find("64x48"), std::string::npos) << wrong_size;
+  EXPECT_NE(refusal([&] { readDisparityImage((dir / "eight.png").string()); }).find("8-bit"), std::string::npos);
+  EXPECT_NE(refusal([&] { readDisparityImage((dir / "wide.png").string()); }).find("not raw 11-bit"), std::string::npos);
+  EXPECT_NE(refusal([&] { readDisparityImage((dir / "cut.pgm").string()); }).find("truncated"), std::string::npos);
+  EXPECT_NE(refusal([&] { readDisparityImage((dir / "text.png").string()); }).find("text.png"), std::string::npos);
+  EXPECT_NE(refusal([&] { readDisparityImage((dir / "absent.png").string()); }).find("cannot be opened"), std::string::npos);
+}
+
+// OpenCV's real stereo samples (left01.jpg .. right14.jpg in one folder) pair by their numbers;
+// a pair whose right image lacks the board is named.
+TEST(CaptureFolder, PairsOpenCvsStereoSamplesByNumber) {
+  const std::string dir = testing::openCvSampleFolder();
+  if (dir.empty()) GTEST_SKIP() << "OpenCV's sample data is missing (Debian package opencv-doc)";
+  const StereoFolderViews p = loadStereoViews(dir, "left[0-9]*.jpg", dir, "right[0-9]*.jpg", BoardSpec::parse("9x6", 0.025));
+  ASSERT_GE(p.left.size(), 10u);
+  ASSERT_EQ(p.left.size(), p.right.size());
+  for (size_t i = 0; i < p.names.size(); ++i) EXPECT_EQ(p.names[i].substr(0, 4), "left");
+  EXPECT_EQ(p.image_size, cv::Size(640, 480));
+}
+
+// poses.csv: a missing column, a value that is not a number, a rotation that is not a unit
+// quaternion and an image not in the folder are each named with their line.
+TEST(CaptureFolder, RefusesBadRobotPosesNamingLineAndColumn) {
+  const fs::path dir = freshFolder("poses");
+  cv::imwrite((dir / "view_000.png").string(), cv::Mat(48, 64, CV_8UC3, cv::Scalar(200, 200, 200)));
+  std::ofstream(dir / "poses.csv") << "image,x,y,z,qw,qx,qy\nview_000.png,0,0,0,1,0,0\n";
+  const std::string missing = refusal([&] { loadRobotMarkerCapture(dir.string(), BoardSpec::parse("3x3", 0.015, true)); });
+  EXPECT_NE(missing.find("poses.csv:1: qz"), std::string::npos) << missing;
+  std::ofstream(dir / "poses.csv") << robotMarkerPosesHeader() << "\n"
+                                   << "view_000.png,0.1,0.2,abc,1,0,0,0\n"
+                                   << "view_000.png,0.1,0.2,0.3,2,0,0,0\n"
+                                   << "view_009.png,0.1,0.2,0.3,1,0,0,0\n";
+  const std::string bad = refusal([&] { loadRobotMarkerCapture(dir.string(), BoardSpec::parse("3x3", 0.015, true)); });
+  EXPECT_NE(bad.find("poses.csv:2: z: 'abc' is not a number"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("poses.csv:3: qw,qx,qy,qz: is not a unit quaternion"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("poses.csv:4: image: 'view_009.png' is not in"), std::string::npos) << bad;
+}
+
+TEST(CaptureFolder, RefusesZoomSettingsOutOfRange) {
+  const fs::path dir = freshFolder("zoom");
+  fs::create_directories(dir / "zoom_0");
+  std::ofstream(dir / "settings.csv") << "zoom,focus,folder\n0.5,0.4,zoom_0\n1.5,0.4,zoom_0\n0.2,0.3,nowhere\n";
+  const std::string bad = refusal([&] { loadZoomSettings(dir.string()); });
+  EXPECT_NE(bad.find("settings.csv:3: zoom: must lie in 0..1"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("settings.csv:4: folder: 'nowhere' is not a folder"), std::string::npos) << bad;
+  std::ofstream(dir / "settings.csv") << "zoom,focus,folder\n0.5,0.4,zoom_0\n";
+  const auto ok = loadZoomSettings(dir.string());
+  ASSERT_EQ(ok.size(), 1u);
+  EXPECT_DOUBLE_EQ(ok[0].zoom, 0.5);
+}
+
+}  // namespace
+}  // namespace gazelab
