@@ -4,9 +4,11 @@
 #include <QMessageBox>
 #include <QTimer>
 #include <cstdio>
+#include <map>
 
 #include "config/lab_config.h"
 #include "i18n/language.h"
+#include "calibration/calibration_wizard.h"
 #include "main_window.h"
 
 int main(int argc, char** argv) {
@@ -20,7 +22,9 @@ int main(int argc, char** argv) {
   QCommandLineOption seed_opt("seed", "Seed of the simulated lab.", "N", "1");
   QCommandLineOption shot_opt("screenshot", "Grab the window into FILE after MS milliseconds and quit.", "FILE");
   QCommandLineOption after_opt("screenshot-after", "Delay before the screenshot, ms.", "MS", "4000");
-  parser.addOptions({lab_opt, seed_opt, shot_opt, after_opt});
+  QCommandLineOption calibrate_opt("calibrate", "Open a calibration wizard at start: camera, head-left, head-right, rgbd, robot-marker or zoom.",
+                                   "KIND");
+  parser.addOptions({lab_opt, seed_opt, shot_opt, after_opt, calibrate_opt});
   parser.process(app);
   gazelab::installTranslation(gazelab::chosenLanguage());
 
@@ -30,15 +34,29 @@ int main(int argc, char** argv) {
     lab = gazelab::LabConfig::load(lab_path);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gazelab: the lab file was refused:\n%s\n", e.what());
-    QMessageBox::critical(nullptr, "GazeLab", QApplication::translate("gazelab", "The lab file was refused:\n%1").arg(e.what()));
+    QMessageBox::critical(nullptr, "GazeLab", gazelab::labFileRefusedMessage(e.what()));
     return 1;
   }
   gazelab::MainWindow window(lab, parser.value(seed_opt).toULongLong());
   window.show();
+  QWidget* shown = &window;
+  if (parser.isSet(calibrate_opt)) {
+    using C = gazelab::MainWindow::Calibration;
+    const std::map<QString, C> kinds = {{"camera", C::KinectIntrinsics}, {"head-left", C::HeadLeftIntrinsics},
+                                        {"head-right", C::HeadRightIntrinsics}, {"rgbd", C::Rgbd},
+                                        {"robot-marker", C::RobotMarker}, {"zoom", C::Zoom}};
+    const auto it = kinds.find(parser.value(calibrate_opt));
+    if (it == kinds.end()) {
+      std::fprintf(stderr, "gazelab: --calibrate: '%s' is not one of camera, head-left, head-right, rgbd, robot-marker, zoom\n",
+                   qPrintable(parser.value(calibrate_opt)));
+      return 2;
+    }
+    if (QWidget* w = window.openCalibration(it->second)) shown = w;
+  }
   if (parser.isSet(shot_opt)) {
     const QString file = parser.value(shot_opt);
-    QTimer::singleShot(parser.value(after_opt).toInt(), &window, [&window, file] {
-      window.grab().save(file);
+    QTimer::singleShot(parser.value(after_opt).toInt(), &window, [&window, shown, file] {
+      shown->grab().save(file);
       window.close();
     });
   }

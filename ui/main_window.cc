@@ -128,14 +128,22 @@ CalibrationWizard* MainWindow::openCalibration(Calibration which) {
         const QString f = settings.value(key).toString();
         if (!f.isEmpty() && QFileInfo::exists(f) && (file.isEmpty() || QFileInfo(f).lastModified() > QFileInfo(file).lastModified())) file = f;
       }
+      // Said without blocking: the lab keeps running behind the message.
+      auto refuse = [this](const QString& text) {
+        auto* box = new QMessageBox(QMessageBox::Information, tr("Robot–camera"), text, QMessageBox::Ok, this);
+        box->setObjectName("calibration_refused");
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        box->open();
+        statusBar()->showMessage(text, 10000);
+      };
       if (file.isEmpty()) {
-        QMessageBox::information(this, tr("Robot–camera"), tr("Calibrate the Kinect's colour camera first (Calibrate ▸ 1 or 2)."));
+        refuse(tr("Calibrate the Kinect's colour camera first (Calibrate ▸ 1 or 2)."));
         return nullptr;
       }
       try {
         spec = robotMarkerWizard(lab, loadCameraCalibration(file.toStdString()).camera);
       } catch (const FileError& e) {
-        QMessageBox::warning(this, tr("Robot–camera"), tr("The colour camera's calibration cannot be read:\n%1").arg(e.what()));
+        refuse(tr("The colour camera's calibration cannot be read:\n%1").arg(e.what()));
         return nullptr;
       }
       spec.instructions += "\n" + tr("Colour camera: %1").arg(file);

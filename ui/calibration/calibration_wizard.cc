@@ -11,7 +11,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
-#include <QShortcut>
+#include <QKeyEvent>
 #include <QStackedWidget>
 #include <QTableWidget>
 #include <QTimer>
@@ -147,10 +147,6 @@ CalibrationWizard::CalibrationWizard(WizardSpec spec, LabRunner& lab, QWidget* p
     const QString f = QFileDialog::getSaveFileName(this, tr("Save the calibration"), file_->text(), tr("OpenCV YAML (*.yaml *.yml)"));
     if (!f.isEmpty()) file_->setText(f);
   });
-  auto* space = new QShortcut(QKeySequence(Qt::Key_Space), this);
-  connect(space, &QShortcut::activated, this, [this] {
-    if (page() == Page::Capture) capture();
-  });
 
   if (spec_.assistant) lab_.setAssistant(spec_.assistant);
   lab_.setIrWanted(spec_.ir);
@@ -181,6 +177,16 @@ CalibrationWizard::Page CalibrationWizard::page() const { return static_cast<Pag
 
 void CalibrationWizard::stopDriver() {
   if (driver_) driver_->stop(lab_);
+}
+
+void CalibrationWizard::keyPressEvent(QKeyEvent* e) {
+  // No child takes the space bar (the buttons and the list never hold the focus).
+  if (e->key() == Qt::Key_Space && !e->isAutoRepeat()) {
+    if (page() == Page::Capture) capture();
+    e->accept();
+    return;
+  }
+  QDialog::keyPressEvent(e);
 }
 
 void CalibrationWizard::closeEvent(QCloseEvent* e) {

@@ -54,6 +54,7 @@ class CalibrationWizard : public QDialog {
 
  protected:
   void closeEvent(QCloseEvent* e) override;
+  void keyPressEvent(QKeyEvent* e) override;
 
  private:
   void tick();

@@ -15,9 +15,12 @@
 
 namespace gazelab {
 
-namespace {
+// The wizards' texts, under one translation context.
+class WizardTexts {
+  Q_DECLARE_TR_FUNCTIONS(gazelab::WizardTexts)
+};
 
-QString tr(const char* text) { return QCoreApplication::translate("CalibrationWizards", text); }
+namespace {
 
 std::vector<PlanarView> planar(const std::vector<WizardView>& views, const BoardSpec& board, size_t channel = 0) {
   std::vector<PlanarView> out;
@@ -147,12 +150,14 @@ class RobotMarkerDriver : public WizardDriver {
     ++missed_;
   }
   QString status() const override {
-    if (phase_ == Phase::Done) return tr("Pose set done: %1 captured, %2 without the marker in view.").arg(captured_).arg(missed_);
-    const char* what = phase_ == Phase::Look ? "looking for the marker" : phase_ == Phase::Settle ? "moving" : "next pose";
-    return tr("Pose %1 of %2: %3. %4 captured, %5 without the marker in view.")
+    if (phase_ == Phase::Done) return WizardTexts::tr("Pose set done: %1 captured, %2 without the marker in view.").arg(captured_).arg(missed_);
+    const char* what = phase_ == Phase::Look ? QT_TRANSLATE_NOOP("gazelab::WizardTexts", "looking for the marker")
+                       : phase_ == Phase::Settle ? QT_TRANSLATE_NOOP("gazelab::WizardTexts", "moving")
+                                                 : QT_TRANSLATE_NOOP("gazelab::WizardTexts", "next pose");
+    return WizardTexts::tr("Pose %1 of %2: %3. %4 captured, %5 without the marker in view.")
         .arg(k_ + 1)
         .arg(poses_.size())
-        .arg(tr(what))
+        .arg(WizardTexts::tr(what))
         .arg(captured_)
         .arg(missed_);
   }
@@ -251,9 +256,9 @@ class ZoomDriver : public WizardDriver {
     v.focus = s.head.focus[0];
   }
   QString status() const override {
-    if (phase_ == Phase::Done) return tr("All lens settings done (%1 skipped).").arg(skipped_);
-    return tr("Lens setting %1 of %2 (zoom %3): %4").arg(setting_ + 1).arg(settings_).arg(setting_ / (settings_ - 1.0), 0, 'f', 2)
-        .arg(phase_ == Phase::Point ? tr("pointing the head") : tr("%1 of %2 views").arg(places_.size()).arg(per_setting_));
+    if (phase_ == Phase::Done) return WizardTexts::tr("All lens settings done (%1 skipped).").arg(skipped_);
+    return WizardTexts::tr("Lens setting %1 of %2 (zoom %3): %4").arg(setting_ + 1).arg(settings_).arg(setting_ / (settings_ - 1.0), 0, 'f', 2)
+        .arg(phase_ == Phase::Point ? WizardTexts::tr("pointing the head") : WizardTexts::tr("%1 of %2 views").arg(places_.size()).arg(per_setting_));
   }
   void stop(LabRunner& lab) override {
     lab.setAssistant(std::nullopt);
@@ -289,10 +294,10 @@ cv::Mat channelImage(const LabSnapshot& s, WizardChannel c) {
 
 QString channelName(WizardChannel c) {
   switch (c) {
-    case WizardChannel::KinectColor: return tr("Kinect colour");
-    case WizardChannel::KinectIr: return tr("Kinect IR");
-    case WizardChannel::HeadLeft: return tr("Active head, left camera");
-    case WizardChannel::HeadRight: return tr("Active head, right camera");
+    case WizardChannel::KinectColor: return WizardTexts::tr("Kinect colour");
+    case WizardChannel::KinectIr: return WizardTexts::tr("Kinect IR");
+    case WizardChannel::HeadLeft: return WizardTexts::tr("Active head, left camera");
+    case WizardChannel::HeadRight: return WizardTexts::tr("Active head, right camera");
   }
   return {};
 }
@@ -300,8 +305,8 @@ QString channelName(WizardChannel c) {
 WizardSpec cameraWizard(const LabConfig&, WizardChannel camera) {
   WizardSpec spec;
   const bool kinect = camera == WizardChannel::KinectColor;
-  spec.title = tr("Camera intrinsics: %1").arg(channelName(camera));
-  spec.instructions = tr("Hold the 9x6 board (40 mm squares) in front of the camera: near and far, in every part of the image, "
+  spec.title = WizardTexts::tr("Camera intrinsics: %1").arg(channelName(camera));
+  spec.instructions = WizardTexts::tr("Hold the 9x6 board (40 mm squares) in front of the camera: near and far, in every part of the image, "
                          "tilted left, right, up and down. Press Space to capture a view when the corners are drawn. "
                          "Every fifth view is held out of the fit to check it.");
   spec.channels = {camera};
@@ -313,15 +318,15 @@ WizardSpec cameraWizard(const LabConfig&, WizardChannel camera) {
   spec.solve = [board](const std::vector<WizardView>& fit, const std::vector<WizardView>& held, const SolveProgress& progress) {
     CameraCalibrationOptions o;
     o.progress = [&](int iteration, double cost) {
-      return progress(-1, tr("Iteration %1, cost %2").arg(iteration).arg(cost, 0, 'g', 5));
+      return progress(-1, WizardTexts::tr("Iteration %1, cost %2").arg(iteration).arg(cost, 0, 'g', 5));
     };
     const CameraCalibration c = calibrateCamera(planar(fit, board), fit.front().images[0].size(), o);
     WizardSolution s;
     s.errors = c.per_view_rms;
     const auto held_views = planar(held, board);
     if (!held_views.empty()) s.held_out_rms = heldOutRms(c.camera, held_views);
-    s.summary = tr("RMS %1 px over %2 views\n\n").arg(c.rms, 0, 'f', 4).arg(fit.size()) + cameraText(tr("camera"), c.camera) +
-                tr("\none sigma: fx %1, fy %2, cx %3, cy %4 px")
+    s.summary = WizardTexts::tr("RMS %1 px over %2 views\n\n").arg(c.rms, 0, 'f', 4).arg(fit.size()) + cameraText(WizardTexts::tr("camera"), c.camera) +
+                WizardTexts::tr("\none sigma: fx %1, fy %2, cx %3, cy %4 px")
                     .arg(c.stddev[0], 0, 'f', 3)
                     .arg(c.stddev[1], 0, 'f', 3)
                     .arg(c.stddev[2], 0, 'f', 3)
@@ -335,8 +340,8 @@ WizardSpec cameraWizard(const LabConfig&, WizardChannel camera) {
 
 WizardSpec rgbdWizard(const LabConfig& lab) {
   WizardSpec spec;
-  spec.title = tr("Kinect colour and depth (RGB-D)");
-  spec.instructions = tr("Hold the board in front of the Kinect at 0.5-1 m, tilted in every direction, so that the depth "
+  spec.title = WizardTexts::tr("Kinect colour and depth (RGB-D)");
+  spec.instructions = WizardTexts::tr("Hold the board in front of the Kinect at 0.5-1 m, tilted in every direction, so that the depth "
                          "camera sees its plane. Press Space to capture: the colour image, the raw disparity and the IR image "
                          "(projector covered) are taken together.");
   spec.channels = {WizardChannel::KinectColor, WizardChannel::KinectIr};
@@ -362,15 +367,15 @@ WizardSpec rgbdWizard(const LabConfig& lab) {
     }
     RgbdCalibrationOptions o = factory;
     o.progress = [&](int round, double cost) {
-      return progress(static_cast<double>(round) / o.rounds, tr("Round %1 of %2, cost %3").arg(round + 1).arg(o.rounds).arg(cost, 0, 'g', 5));
+      return progress(static_cast<double>(round) / o.rounds, WizardTexts::tr("Round %1 of %2, cost %3").arg(round + 1).arg(o.rounds).arg(cost, 0, 'g', 5));
     };
     const RgbdCalibration r = calibrateRgbd(views, fit.front().images[0].size(), o);
     WizardSolution s;
     const auto held_views = planar(held, board);
     if (!held_views.empty()) s.held_out_rms = heldOutRms(r.color, held_views);
-    s.summary = tr("colour RMS %1 px, IR RMS %2 px over %3 views\n\n").arg(r.color_rms, 0, 'f', 4).arg(r.ir_rms, 0, 'f', 4).arg(fit.size()) +
-                cameraText(tr("colour"), r.color) + cameraText(tr("depth"), r.depth) + poseText(tr("c<-d"), r.depth_to_color) +
-                tr("\ndisparity: c0 %1  c1 %2  alpha1 %3\nresidual %4 with Ddelta, %5 without (disparity units)")
+    s.summary = WizardTexts::tr("colour RMS %1 px, IR RMS %2 px over %3 views\n\n").arg(r.color_rms, 0, 'f', 4).arg(r.ir_rms, 0, 'f', 4).arg(fit.size()) +
+                cameraText(WizardTexts::tr("colour"), r.color) + cameraText(WizardTexts::tr("depth"), r.depth) + poseText(WizardTexts::tr("c<-d"), r.depth_to_color) +
+                WizardTexts::tr("\ndisparity: c0 %1  c1 %2  alpha1 %3\nresidual %4 with Ddelta, %5 without (disparity units)")
                     .arg(r.disparity.c0, 0, 'f', 5)
                     .arg(r.disparity.c1, 0, 'g', 6)
                     .arg(r.disparity.alpha1, 0, 'g', 4)
@@ -387,8 +392,8 @@ WizardSpec rgbdWizard(const LabConfig& lab) {
 
 WizardSpec robotMarkerWizard(const LabConfig& lab, const CameraModel& camera) {
   WizardSpec spec;
-  spec.title = tr("Robot–camera (marker on Baxter's hand)");
-  spec.instructions = tr("Baxter moves its hands through a pose set planned in front of the Kinect; at each pose the marker "
+  spec.title = WizardTexts::tr("Robot–camera (marker on Baxter's hand)");
+  spec.instructions = WizardTexts::tr("Baxter moves its hands through a pose set planned in front of the Kinect; at each pose the marker "
                          "(3x3 corners, 15 mm squares) is found and the hand's pose read. Keep clear of the arms. "
                          "Every fifth pose is held out of the fit.");
   spec.channels = {WizardChannel::KinectColor};
@@ -410,7 +415,7 @@ WizardSpec robotMarkerWizard(const LabConfig& lab, const CameraModel& camera) {
                                                                {camera.width, camera.height}));
   };
   spec.solve = [marker, camera](const std::vector<WizardView>& fit, const std::vector<WizardView>& held, const SolveProgress& progress) {
-    progress(-1, tr("Fitting the robot's base and the marker's mount…"));
+    progress(-1, WizardTexts::tr("Fitting the robot's base and the marker's mount…"));
     std::vector<RobotMarkerSample> samples;
     for (const auto& v : fit) samples.push_back({v.base_from_hand, v.corners[0]});
     const RobotMarkerCalibration r = calibrateRobotMarker(camera, marker, samples);
@@ -430,12 +435,12 @@ WizardSpec robotMarkerWizard(const LabConfig& lab, const CameraModel& camera) {
     }
     if (n > 0) {
       s.held_out_rms = std::sqrt(sum / n);
-      s.held_out = tr("Held-out check: the marker's centre lands %1 px from where it was seen, over %2 poses kept out of the fit.")
+      s.held_out = WizardTexts::tr("Held-out check: the marker's centre lands %1 px from where it was seen, over %2 poses kept out of the fit.")
                        .arg(s.held_out_rms, 0, 'f', 3)
                        .arg(n);
     }
-    s.summary = tr("RMS %1 px over %2 poses (closed form on the centres: %3 mm)\n\n").arg(r.rms, 0, 'f', 4).arg(fit.size()).arg(1e3 * r.closed_form_position_rms, 0, 'f', 2) +
-                poseText(tr("cam<-base"), r.camera_from_base) + poseText(tr("hand<-mk"), r.hand_from_marker);
+    s.summary = WizardTexts::tr("RMS %1 px over %2 poses (closed form on the centres: %3 mm)\n\n").arg(r.rms, 0, 'f', 4).arg(fit.size()).arg(1e3 * r.closed_form_position_rms, 0, 'f', 2) +
+                poseText(WizardTexts::tr("cam<-base"), r.camera_from_base) + poseText(WizardTexts::tr("hand<-mk"), r.hand_from_marker);
     const CalibrationFileNotes nt = notes(marker, fit);
     s.save = [r, nt](const std::string& path) { saveRobotMarkerCalibration(path, r, nt); };
     return s;
@@ -445,8 +450,8 @@ WizardSpec robotMarkerWizard(const LabConfig& lab, const CameraModel& camera) {
 
 WizardSpec zoomWizard(const LabConfig& lab, int settings, int views_per_setting) {
   WizardSpec spec;
-  spec.title = tr("Active head zoom-lens tables");
-  spec.instructions = tr("The head turns to the open side of the lab and steps its left camera's zoom through %1 settings, "
+  spec.title = WizardTexts::tr("Active head zoom-lens tables");
+  spec.instructions = WizardTexts::tr("The head turns to the open side of the lab and steps its left camera's zoom through %1 settings, "
                          "one focus per zoom; at each, hold the board (9x6, 20 mm squares) still at %2 places. Each setting is "
                          "calibrated, then every intrinsic is fitted to Eq. 1.")
                          .arg(settings)
@@ -467,7 +472,7 @@ WizardSpec zoomWizard(const LabConfig& lab, int settings, int views_per_setting)
     QString table;
     int k = 0;
     for (const auto& [setting, views] : by_setting) {
-      if (!progress(static_cast<double>(k++) / (by_setting.size() + 1), tr("Calibrating zoom %1").arg(setting.first, 0, 'f', 2)))
+      if (!progress(static_cast<double>(k++) / (by_setting.size() + 1), WizardTexts::tr("Calibrating zoom %1").arg(setting.first, 0, 'f', 2)))
         throw CalibrationError("stopped");
       CameraCalibration c;
       try {
@@ -485,9 +490,9 @@ WizardSpec zoomWizard(const LabConfig& lab, int settings, int views_per_setting)
                    .arg(c.camera.fx, 0, 'f', 1);
     }
     const ZoomLensFit f = fitZoomLens(samples);
-    s.summary = table + tr("\nEq. 1 fit: rank %1, residual fx %2 px, ox %3 px, oy %4 px").arg(f.rank).arg(f.residual_rms[0], 0, 'f', 3)
+    s.summary = table + WizardTexts::tr("\nEq. 1 fit: rank %1, residual fx %2 px, ox %3 px, oy %4 px").arg(f.rank).arg(f.residual_rms[0], 0, 'f', 3)
                             .arg(f.residual_rms[2], 0, 'f', 3).arg(f.residual_rms[3], 0, 'f', 3);
-    s.held_out = tr("Held-out check: leaving each setting out, fx is predicted within %1% (worst).").arg(100 * f.leave_one_out_fx_max, 0, 'f', 2);
+    s.held_out = WizardTexts::tr("Held-out check: leaving each setting out, fx is predicted within %1% (worst).").arg(100 * f.leave_one_out_fx_max, 0, 'f', 2);
     s.held_out_rms = f.leave_one_out_fx_max;
     s.save = [f, samples](const std::string& path) { saveZoomLensFit(path, f, samples); };
     return s;

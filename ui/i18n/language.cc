@@ -35,4 +35,8 @@ QString installTranslation(const QString& code) {
   return lang;
 }
 
+QString labFileRefusedMessage(const QString& problems) {
+  return QCoreApplication::translate("gazelab", "The lab file was refused:\n%1").arg(problems);
+}
+
 }  // namespace gazelab

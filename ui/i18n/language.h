@@ -18,4 +18,7 @@ void setChosenLanguage(const QString& code);
 // the code in effect ("en" when there is no translation for it).
 QString installTranslation(const QString& code);
 
+// What the workstation says when its lab file is refused (before any window exists).
+QString labFileRefusedMessage(const QString& problems);
+
 }  // namespace gazelab

@@ -1,0 +1,233 @@
+// QtTest: the calibration wizards driven on the simulated lab as an operator drives them: the
+// space bar to capture, Calibrate, Cancel, Drop, Save; the robot–camera and zoom wizards move
+// the devices themselves. Results are checked against the simulator's ground truth.
+#include <QApplication>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSettings>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QtTest/QtTest>
+#include <cstdio>
+
+#include <opencv2/core.hpp>
+
+#include "calibration/calibration_file.h"
+#include "calibration/calibration_wizard.h"
+#include "calibration/coverage_view.h"
+#include "calibration/wizard_specs.h"
+#include "config/lab_config.h"
+#include "lab/lab_runner.h"
+#include "main_window.h"
+#include "sim/sim_lab.h"
+
+using namespace gazelab;
+
+namespace {
+
+constexpr std::uint64_t kSeed = 5;
+
+QPushButton* buttonLabelled(QWidget* w, const QString& text) {
+  for (QPushButton* b : w->findChildren<QPushButton*>())
+    if (b->text() == text) return b;
+  return nullptr;
+}
+
+// Presses Space whenever the board is in view and the assistant has had time to move it on.
+bool captureWithSpace(CalibrationWizard& w, size_t count, int timeout_ms = 120000) {
+  QElapsedTimer clock;
+  clock.start();
+  qint64 last = -100000;
+  while (w.views().size() < count && clock.elapsed() < timeout_ms) {
+    QTest::qWait(100);
+    if (w.boardInView() && clock.elapsed() - last > 2100) {
+      const size_t before = w.views().size();
+      QTest::keyClick(&w, Qt::Key_Space);
+      if (w.views().size() > before) last = clock.elapsed();
+    }
+  }
+  return w.views().size() >= count;
+}
+
+Pose readPose(const std::string& file, const char* r_key, const char* t_key) {
+  cv::FileStorage fs(file, cv::FileStorage::READ);
+  cv::Mat R, T;
+  fs[r_key] >> R;
+  fs[t_key] >> T;
+  Pose p = Pose::Identity();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) p.linear()(i, j) = R.at<double>(i, j);
+    p.translation()(i) = T.at<double>(i);
+  }
+  return p;
+}
+
+}  // namespace
+
+class CalibrationWizardTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    QSettings().clear();
+    QSettings().setValue("calibration/folder", dir_.path());
+  }
+
+  // The operator's chain: the Kinect colour camera's intrinsics (captured with the space bar,
+  // one view dropped, saved), then the robot–camera wizard, which takes that file and drives
+  // Baxter through its pose set by itself.
+  void intrinsicsThenRobotMarker() {
+    const LabConfig lab = LabConfig::load(defaultLabFilePath());
+    SimLab truth(lab, kSeed);  // the same seed: the same simulated Kinect
+    MainWindow main(lab, kSeed);
+    main.show();
+    QCOMPARE(main.openCalibration(MainWindow::Calibration::RobotMarker), nullptr);  // no colour calibration yet
+    auto* refused = main.findChild<QMessageBox*>("calibration_refused");
+    QVERIFY(refused);
+    QVERIFY(refused->text().contains("first"));
+    refused->close();
+
+    CalibrationWizard* w = main.openCalibration(MainWindow::Calibration::KinectIntrinsics);
+    QVERIFY(w);
+    QVERIFY(QTest::qWaitForWindowExposed(w));
+    QPushButton* calibrate = buttonLabelled(w, "Calibrate");
+    QVERIFY(calibrate);
+    QVERIFY(!calibrate->isEnabled());
+    QVERIFY(captureWithSpace(*w, 17));
+    // A view dropped from the list is gone from the fit.
+    auto* list = w->findChild<QTableWidget*>();
+    QCOMPARE(list->rowCount(), 17);
+    list->selectRow(0);
+    QTest::mouseClick(buttonLabelled(w, "Drop selected views"), Qt::LeftButton);
+    QCOMPARE(w->views().size(), size_t(16));
+    QCOMPARE(list->rowCount(), 16);
+    const Coverage& c = w->coverageView()->coverage();
+    std::printf("coverage after 16 views: x %.2f y %.2f size %.2f skew %.2f\n", c.progress[0], c.progress[1], c.progress[2], c.progress[3]);
+    QVERIFY(c.progress[0] > 0.5 && c.progress[1] > 0.5);
+    QVERIFY(calibrate->isEnabled());
+    QTest::mouseClick(calibrate, Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(w->page() == CalibrationWizard::Page::Result, 60000);
+    QVERIFY(w->solution());
+    std::printf("intrinsics wizard: held-out %.3f px\n%s\n", w->solution()->held_out_rms, qPrintable(w->findChild<QLabel*>("summary")->text()));
+    QVERIFY(w->solution()->held_out_rms > 0 && w->solution()->held_out_rms < 0.5);
+    QTest::mouseClick(buttonLabelled(w, "Save"), Qt::LeftButton);
+    QVERIFY2(!w->savedPath().isEmpty(), qPrintable(w->findChild<QLabel*>("save_status")->text()));
+    const CameraFile saved = loadCameraCalibration(w->savedPath().toStdString());
+    const CameraModel& t = truth.kinectTruth().color;
+    QVERIFY(std::abs(saved.camera.fx / t.fx - 1) < 0.005);
+    QVERIFY(std::abs(saved.camera.cx - t.cx) < 3);
+    w->close();
+    QTest::qWait(200);
+
+    CalibrationWizard* r = main.openCalibration(MainWindow::Calibration::RobotMarker);
+    QVERIFY(r);
+    QVERIFY(!buttonLabelled(r, "Capture (Space)")->isVisible());
+    QTRY_VERIFY_WITH_TIMEOUT(r->views().size() >= 16, 150000);
+    QTest::mouseClick(buttonLabelled(r, "Calibrate"), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(r->page() == CalibrationWizard::Page::Result, 60000);
+    std::printf("robot-marker wizard: %zu poses, held-out %.3f px\n%s\n", r->views().size(), r->solution()->held_out_rms,
+                qPrintable(r->findChild<QLabel*>("summary")->text()));
+    QTest::mouseClick(buttonLabelled(r, "Save"), Qt::LeftButton);
+    QVERIFY(!r->savedPath().isEmpty());
+    const Pose found = readPose(r->savedPath().toStdString(), "R_camera_from_base", "T_camera_from_base");
+    const Pose want = truth.kinectColorPose().inverse();
+    const double deg = rad2deg(Eigen::AngleAxisd((found * want.inverse()).linear()).angle());
+    const double mm = 1e3 * (found.translation() - want.translation()).norm();
+    std::printf("robot-marker wizard against the truth: %.3f deg, %.2f mm\n", deg, mm);
+    QVERIFY(deg < 0.2);
+    QVERIFY(mm < 2.0);
+    r->close();
+  }
+
+  // The RGB-D wizard: IR images are taken with the colour ones; a solve cancelled midway leaves
+  // the views and writes nothing; solved again it gives c0, c1 within 0.5% of the truth.
+  void rgbdCancelThenSolve() {
+    const LabConfig lab = LabConfig::load(defaultLabFilePath());
+    SimLab truth(lab, kSeed);
+    LabRunner runner(lab, kSeed);
+    runner.start();
+    CalibrationWizard w(rgbdWizard(lab), runner);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(captureWithSpace(w, 19));
+    int with_ir = 0;
+    for (const auto& v : w.views()) with_ir += !v.corners[1].empty();
+    std::printf("RGB-D wizard: %zu views, %d with IR corners\n", w.views().size(), with_ir);
+    QVERIFY(with_ir >= 4);
+    QTest::mouseClick(buttonLabelled(&w, "Calibrate"), Qt::LeftButton);
+    QCOMPARE(w.page(), CalibrationWizard::Page::Solving);
+    QTest::qWait(1500);
+    QTest::mouseClick(buttonLabelled(&w, "Cancel"), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(w.page() == CalibrationWizard::Page::Capture, 60000);
+    QVERIFY(!w.solution());
+    QCOMPARE(w.views().size(), size_t(19));
+    QVERIFY2(w.findChild<QLabel*>("status")->text().contains("did not finish"), qPrintable(w.findChild<QLabel*>("status")->text()));
+    QTest::mouseClick(buttonLabelled(&w, "Calibrate"), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(w.page() == CalibrationWizard::Page::Result, 240000);
+    std::printf("%s\n", qPrintable(w.findChild<QLabel*>("summary")->text()));
+    const QString file = dir_.filePath("rgbd_test.yaml");
+    w.fileEdit()->setText(file);
+    QTest::mouseClick(buttonLabelled(&w, "Save"), Qt::LeftButton);
+    QCOMPARE(w.savedPath(), file);
+    cv::FileStorage fs(file.toStdString(), cv::FileStorage::READ);
+    const double c0 = fs["disparity_c0"], c1 = fs["disparity_c1"];
+    std::printf("RGB-D wizard: c0 %.5f (true %.5f), c1 %.7f (true %.7f)\n", c0, truth.kinectTruth().disparity.c0, c1, truth.kinectTruth().disparity.c1);
+    QVERIFY(std::abs(c0 / truth.kinectTruth().disparity.c0 - 1) < 0.005);
+    QVERIFY(std::abs(c1 / truth.kinectTruth().disparity.c1 - 1) < 0.005);
+    // The colour camera in the RGB-D file reads as a camera file (what the robot–camera wizard takes).
+    QVERIFY(std::abs(loadCameraCalibration(file.toStdString()).camera.fx / truth.kinectTruth().color.fx - 1) < 0.005);
+    // A file that cannot be written is said so, and nothing is saved.
+    w.fileEdit()->setText("/proc/gazelab/cannot.yaml");
+    QTest::mouseClick(buttonLabelled(&w, "Save"), Qt::LeftButton);
+    QVERIFY(w.findChild<QLabel*>("save_status")->text().startsWith("Not saved"));
+    QCOMPARE(w.savedPath(), file);
+  }
+
+  // The zoom wizard turns the head, steps the lens through its settings and collects views at
+  // each by itself; the Eq. 1 fit predicts fx within 1% of the simulator's lens.
+  void zoomStepsTheLens() {
+    const LabConfig lab = LabConfig::load(defaultLabFilePath());
+    SimLab truth(lab, kSeed);
+    LabRunner runner(lab, kSeed);
+    runner.start();
+    CalibrationWizard w(zoomWizard(lab, 7, 5), runner);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QTRY_VERIFY_WITH_TIMEOUT(w.views().size() >= 35, 240000);
+    QTest::mouseClick(buttonLabelled(&w, "Calibrate"), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(w.page() == CalibrationWizard::Page::Result, 60000);
+    std::printf("%s\n%s\n", qPrintable(w.findChild<QLabel*>("summary")->text()), qPrintable(w.findChild<QLabel*>("held_out")->text()));
+    QVERIFY(w.solution()->held_out_rms < 0.02);  // leave-one-out fx error
+    QTest::mouseClick(buttonLabelled(&w, "Save"), Qt::LeftButton);
+    QVERIFY(!w.savedPath().isEmpty());
+    cv::FileStorage fs(w.savedPath().toStdString(), cv::FileStorage::READ);
+    cv::Mat k;
+    fs["fx"] >> k;
+    ZoomPolynomial fx;
+    for (int i = 0; i < 6; ++i) fx.k(i) = k.at<double>(i);
+    double worst = 0;
+    for (int i = 0; i <= 10; ++i) {
+      const double zoom = i / 10.0, focus = 0.2 + 0.6 * zoom, want = truth.activeHeadTruth().lens[0].fx(zoom, focus);
+      worst = std::max(worst, std::abs(fx(zoom, focus) / want - 1));
+    }
+    std::printf("zoom wizard: fx within %.2f%% of the true lens over the range\n", 100 * worst);
+    QVERIFY(worst < 0.01);
+  }
+
+ private:
+  QTemporaryDir dir_;
+};
+
+int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // the figures appear as they are measured
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("GazeLabTest");
+  // Settings apart per test function: ctest runs them side by side.
+  QApplication::setApplicationName(QString("CalibrationWizardTest-%1").arg(argc > 1 ? argv[1] : "all"));
+  CalibrationWizardTest t;
+  return QTest::qExec(&t, argc, argv);
+}
+
+#include "calibration_wizard_test.moc"
