@@ -56,3 +56,38 @@ add_test(NAME app.cli.CalibrateRefusesTooFewViewsAndWritesNothing
           $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_two.yaml ${GAZELAB_OPENCV_SAMPLES_DIR})
 set_tests_properties(app.cli.CalibrateRefusesTooFewViewsAndWritesNothing PROPERTIES
   PASS_REGULAR_EXPRESSION "at least 3 views.*nothing was written.*no-file")
+
+# Each calibration headless, from a capture the simulated lab records as an operator would.
+add_test(NAME app.cli.SimCaptureThenCalibrateStereo
+  COMMAND sh -c "rm -rf \"$1\" && \"$0\" sim capture stereo --views 12 --seed 3 --out \"$1\" && \"$0\" calibrate stereo --images \"$1\" --board 9x6 --square 0.04 --out \"$1/stereo.yaml\" && grep -q '^T:' \"$1/stereo.yaml\""
+          $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_capture_stereo)
+set_tests_properties(app.cli.SimCaptureThenCalibrateStereo PROPERTIES TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "views +12 kept.*pairs .*12 with the 9x6 board in both images.*baseline +29[0-9]\\.[0-9]+ mm.*wrote")
+add_test(NAME app.cli.SimCaptureThenCalibrateRgbd
+  COMMAND sh -c "rm -rf \"$1\" && \"$0\" sim capture rgbd --views 16 --seed 3 --out \"$1\" && \"$0\" calibrate rgbd --images \"$1\" --board 9x6 --square 0.04 --out \"$1/rgbd.yaml\" && grep -q disparity_distortion \"$1/rgbd.yaml\""
+          $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_capture_rgbd)
+set_tests_properties(app.cli.SimCaptureThenCalibrateRgbd PROPERTIES TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "16 colour \\+ disparity pairs.*IR RMS.*residual +0\\.[0-9]+ disparity units with Ddelta.*wrote")
+add_test(NAME app.cli.SimCaptureThenCalibrateZoom
+  COMMAND sh -c "rm -rf \"$1\" && \"$0\" sim capture zoom --settings 7 --views 6 --seed 3 --out \"$1\" && \"$0\" calibrate zoom --images \"$1\" --board 9x6 --square 0.02 --out \"$1/zoom.yaml\""
+          $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_capture_zoom)
+set_tests_properties(app.cli.SimCaptureThenCalibrateZoom PROPERTIES TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "zoom 1\\.000 .*leave-one-out fx error: worst 0\\.[0-9]+% of fx.*wrote")
+# The operator's chain: the colour camera's intrinsics, then the robot-camera transform with them.
+add_test(NAME app.cli.SimCaptureThenCalibrateRobotMarker
+  COMMAND sh -c "rm -rf \"$1\" && \"$0\" sim capture camera --views 12 --seed 3 --out \"$1/camera\" && \"$0\" calibrate camera --images \"$1/camera\" --board 9x6 --square 0.04 --out \"$1/kinect.yaml\" && \"$0\" sim capture robot-marker --views 16 --seed 3 --out \"$1/marker\" && \"$0\" calibrate robot-marker --images \"$1/marker\" --camera \"$1/kinect.yaml\" --out \"$1/robot.yaml\""
+          $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_capture_robot)
+set_tests_properties(app.cli.SimCaptureThenCalibrateRobotMarker PROPERTIES TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "poses .*with the 3x3 marker in view.*camera<-base +rotation.*wrote")
+# The stereo pair on OpenCV's real images (left01..right14.jpg in one folder).
+add_test(NAME app.cli.CalibrateStereoOnOpenCvSamples
+  COMMAND gazelab-cli calibrate stereo --images ${GAZELAB_OPENCV_SAMPLES_DIR} --left-pattern "left[0-9]*.jpg" --right-pattern "right[0-9]*.jpg"
+          --board 9x6 --square 0.025 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_opencv_stereo.yaml)
+set_tests_properties(app.cli.CalibrateStereoOnOpenCvSamples PROPERTIES
+  PASS_REGULAR_EXPRESSION "1[0-9] with the 9x6 board in both images.*RMS +0\\.[0-4][0-9]+ px.*baseline +8[0-9]\\.[0-9]+ mm.*wrote")
+# Disparity that is not raw 11-bit (a colour image in its place) is refused naming the file; nothing is written.
+add_test(NAME app.cli.CalibrateRgbdRefusesEightBitDisparityAndWritesNothing
+  COMMAND sh -c "rm -rf \"$1\" && \"$0\" sim capture rgbd --views 4 --seed 4 --out \"$1\" >/dev/null && cp \"$1/color/view_002.png\" \"$1/disparity/view_002.png\" && \"$0\" calibrate rgbd --images \"$1\" --board 9x6 --square 0.04 --out \"$1/rgbd.yaml\"; test ! -e \"$1/rgbd.yaml\" && echo no-file"
+          $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_capture_bad_rgbd)
+set_tests_properties(app.cli.CalibrateRgbdRefusesEightBitDisparityAndWritesNothing PROPERTIES TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "disparity/view_002.png: is 8-bit; raw Kinect disparity needs 16 bits.*no-file")

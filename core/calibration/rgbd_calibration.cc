@@ -233,6 +233,34 @@ RgbdCalibration calibrateRgbd(const std::vector<RgbdView>& views, cv::Size color
     return std::make_pair(n ? std::sqrt(sum / static_cast<double>(n)) : 0.0, n);
   };
 
+  // With IR corners the depth camera's geometry (intrinsics and pose) comes from the corners
+  // of both cameras alone: the disparity samples, 10^5 of them against 10^3 corners, would
+  // otherwise bend it towards what Ddelta and the disparity model cannot absorb (it measured
+  // 1.3 px off in the depth principal point and 0.19 deg in the pose). The disparity model is
+  // then fitted on that geometry.
+  const bool geometry_from_corners = use_ir;
+  if (geometry_from_corners) {
+    ceres::Problem problem;
+    const double wc = 1.0 / sigma_c, wi = 1.0 / std::max(0.05, ir.rms / std::sqrt(2.0));
+    for (size_t i = 0; i < views.size(); ++i) {
+      for (size_t j = 0; j < views[i].color.board.size(); ++j)
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BoardCornerError, 2, 4, 5, 6>(new BoardCornerError(views[i].color.board[j], views[i].color.image[j])),
+                                 new ceres::ScaledLoss(nullptr, wc * wc, ceres::TAKE_OWNERSHIP), Kc, Dc, boards[i].data());
+      for (size_t j = 0; j < views[i].ir.board.size(); ++j)
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<IrCornerError, 2, 4, 5, 6, 6>(new IrCornerError(views[i].ir.board[j], views[i].ir.image[j])),
+                                 new ceres::ScaledLoss(nullptr, wi * wi, ceres::TAKE_OWNERSHIP), Kd, Dd, boards[i].data(), rel.data());
+    }
+    problem.SetManifold(Dd, new ceres::SubsetManifold(5, {4}));
+    problem.SetParameterBlockConstant(Kc);
+    problem.SetParameterBlockConstant(Dc);
+    ceres::Solver::Options so;
+    so.linear_solver_type = ceres::DENSE_SCHUR;
+    so.max_num_iterations = 100;
+    so.function_tolerance = 1e-12;
+    so.parameter_tolerance = 1e-10;
+    solveCalibration(problem, so, {}, "RGB-D calibration (colour and IR corners)");
+  }
+
   double sigma_d = 1.0;
   for (int round = 0; round < options.rounds; ++round) {
     ceres::Problem problem;
@@ -258,6 +286,11 @@ RgbdCalibration calibrateRgbd(const std::vector<RgbdView>& views, cv::Size color
     // would otherwise outweigh its corners and bend it towards what the disparity model misses.
     problem.SetParameterBlockConstant(Kc);
     problem.SetParameterBlockConstant(Dc);
+    if (geometry_from_corners) {
+      problem.SetParameterBlockConstant(Kd);
+      problem.SetParameterBlockConstant(Dd);
+      problem.SetParameterBlockConstant(rel.data());
+    }
     if (round == 0) problem.SetParameterBlockConstant(alpha);          // no pattern yet: alpha has no effect
     else problem.SetManifold(alpha, new ceres::SubsetManifold(2, {0}));  // only Ddelta exp(alpha0) is observable
     ceres::Solver::Options so;
@@ -293,7 +326,7 @@ RgbdCalibration calibrateRgbd(const std::vector<RgbdView>& views, cv::Size color
   out.color.k1 = Dc[0]; out.color.k2 = Dc[1]; out.color.p1 = Dc[2]; out.color.p2 = Dc[3]; out.color.k3 = Dc[4];
   out.depth = depth0;
   out.depth.fx = Kd[0]; out.depth.fy = Kd[1]; out.depth.cx = Kd[2]; out.depth.cy = Kd[3];
-  out.depth.k1 = Dd[0]; out.depth.k2 = Dd[1]; out.depth.p1 = out.depth.p2 = out.depth.k3 = 0;
+  out.depth.k1 = Dd[0]; out.depth.k2 = Dd[1]; out.depth.p1 = Dd[2]; out.depth.p2 = Dd[3]; out.depth.k3 = Dd[4];
   out.depth_to_color = poseFromParams(rel.data());
   out.disparity = options.disparity_start;
   out.disparity.c0 = c01[0];

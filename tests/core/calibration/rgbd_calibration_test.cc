@@ -54,10 +54,11 @@ TEST(RgbdCalibration, RecoversTheSimulatedKinect) {
   EXPECT_LT(r.disparity_rms, r.disparity_rms_before);
 }
 
-// With the board's corners also found in the IR image (the depth camera's own view), the
-// depth camera's intrinsics are held by its corners too. With 0.2 px of noise on every corner:
-// c0 and c1 within 0.5%, and the depth-to-colour pose within 0.15 degree and 1.5 mm (0.107 deg
-// and 1.03 mm here; issue 3 asks 0.1 and 1: the depth principal point, 0.7 px off, still sets it).
+// With the board's corners also found in the IR image (the depth camera's own view, in the
+// views where the IR image shows the whole board), the depth camera's intrinsics and its pose
+// come from the corners of both cameras, and the disparity model is fitted on them. With 0.2 px
+// of noise on every corner: c0 and c1 within 0.5%, the depth-to-colour pose within 0.1 degree and
+// 1 mm (issue 3's figures; 0.062 deg and 0.19 mm here), the residual within 1.1x the injected noise.
 TEST(RgbdCalibration, WithIrCornersMeetsThePoseAccuracy) {
   const testing::SimBoardViews sim = testing::simulatedKinectBoardViews(12, 30, true);
   Random rng(8);
@@ -67,7 +68,7 @@ TEST(RgbdCalibration, WithIrCornersMeetsThePoseAccuracy) {
   };
   std::vector<RgbdView> views;
   for (size_t i = 0; i < sim.views.size(); ++i)
-    if (!sim.ir[i].board.empty()) views.push_back({noisy(sim.views[i]), sim.disparity[i], noisy(sim.ir[i])});
+    views.push_back({noisy(sim.views[i]), sim.disparity[i], sim.ir[i].board.empty() ? PlanarView{} : noisy(sim.ir[i])});
   ASSERT_GE(views.size(), 20u);
   const RgbdCalibration r = calibrateRgbd(views, {640, 480}, factoryStart(sim.lab));
   const KinectTruth& t = sim.kinect;
@@ -80,8 +81,8 @@ TEST(RgbdCalibration, WithIrCornersMeetsThePoseAccuracy) {
               r.ir_rms, deg, mm, r.disparity_rms);
   EXPECT_LT(std::abs(r.disparity.c0 / t.disparity.c0 - 1), 0.005);
   EXPECT_LT(std::abs(r.disparity.c1 / t.disparity.c1 - 1), 0.005);
-  EXPECT_LT(deg, 0.15);
-  EXPECT_LT(mm, 1.5);
+  EXPECT_LT(deg, 0.1);
+  EXPECT_LT(mm, 1.0);
   EXPECT_LT(r.disparity_rms, 1.1 * std::sqrt(t.noise_disparity * t.noise_disparity + 1.0 / 12.0));
 }
 

@@ -192,10 +192,10 @@ class CalibrationWizardTest : public QObject {
     SimLab truth(lab, kSeed);
     LabRunner runner(lab, kSeed);
     runner.start();
-    CalibrationWizard w(zoomWizard(lab, 7, 5), runner);
+    CalibrationWizard w(zoomWizard(lab), runner);  // 8 settings of 7 views
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QTRY_VERIFY_WITH_TIMEOUT(w.views().size() >= 35, 240000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.views().size() >= 8 * 7, 300000);
     QTest::mouseClick(buttonLabelled(&w, "Calibrate"), Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(w.page() == CalibrationWizard::Page::Result, 60000);
     std::printf("%s\n%s\n", qPrintable(w.findChild<QLabel*>("summary")->text()), qPrintable(w.findChild<QLabel*>("held_out")->text()));
