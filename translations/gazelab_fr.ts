@@ -4,164 +4,11 @@
 <context>
     <name>gazelab</name>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="292"/>
-        <source>Kinect colour</source>
-        <translation type="unfinished">Kinect couleur</translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="293"/>
-        <source>Kinect IR</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="294"/>
-        <source>Active head, left camera</source>
-        <translation type="unfinished">Tête active, caméra gauche</translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="295"/>
-        <source>Active head, right camera</source>
-        <translation type="unfinished">Tête active, caméra droite</translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="303"/>
-        <source>Camera intrinsics: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="304"/>
-        <source>Hold the 9x6 board (40 mm squares) in front of the camera: near and far, in every part of the image, tilted left, right, up and down. Press Space to capture a view when the corners are drawn. Every fifth view is held out of the fit to check it.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="316"/>
-        <source>Iteration %1, cost %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="323"/>
-        <source>RMS %1 px over %2 views
-
-</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="323"/>
-        <source>camera</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="324"/>
-        <source>
-one sigma: fx %1, fy %2, cx %3, cy %4 px</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="338"/>
-        <source>Kinect colour and depth (RGB-D)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="339"/>
-        <source>Hold the board in front of the Kinect at 0.5-1 m, tilted in every direction, so that the depth camera sees its plane. Press Space to capture: the colour image, the raw disparity and the IR image (projector covered) are taken together.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="365"/>
-        <source>Round %1 of %2, cost %3</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="371"/>
-        <source>colour RMS %1 px, IR RMS %2 px over %3 views
-
-</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="372"/>
-        <source>colour</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="372"/>
-        <source>depth</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="372"/>
-        <source>c&lt;-d</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="373"/>
-        <source>
-disparity: c0 %1  c1 %2  alpha1 %3
-residual %4 with Ddelta, %5 without (disparity units)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="390"/>
-        <source>Robot–camera (marker on Baxter&apos;s hand)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="391"/>
-        <source>Baxter moves its hands through a pose set planned in front of the Kinect; at each pose the marker (3x3 corners, 15 mm squares) is found and the hand&apos;s pose read. Keep clear of the arms. Every fifth pose is held out of the fit.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="413"/>
-        <source>Fitting the robot&apos;s base and the marker&apos;s mount…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="433"/>
-        <source>Held-out check: the marker&apos;s centre lands %1 px from where it was seen, over %2 poses kept out of the fit.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="437"/>
-        <source>RMS %1 px over %2 poses (closed form on the centres: %3 mm)
-
-</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="438"/>
-        <source>cam&lt;-base</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="438"/>
-        <source>hand&lt;-mk</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="448"/>
-        <source>Active head zoom-lens tables</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="449"/>
-        <source>The head turns to the open side of the lab and steps its left camera&apos;s zoom through %1 settings, one focus per zoom; at each, hold the board (9x6, 20 mm squares) still at %2 places. Each setting is calibrated, then every intrinsic is fitted to Eq. 1.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="470"/>
-        <source>Calibrating zoom %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="488"/>
-        <source>
-Eq. 1 fit: rank %1, residual fx %2 px, ox %3 px, oy %4 px</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="490"/>
-        <source>Held-out check: leaving each setting out, fx is predicted within %1% (worst).</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/i18n/language.cc" line="39"/>
+        <source>The lab file was refused:
+%1</source>
+        <translation>Le fichier de laboratoire a été refusé :
+%1</translation>
     </message>
 </context>
 <context>
@@ -169,152 +16,152 @@ Eq. 1 fit: rank %1, residual fx %2 px, ox %3 px, oy %4 px</source>
     <message>
         <location filename="../ui/calibration/calibration_wizard.cc" line="72"/>
         <source>Capture (Space)</source>
-        <translation type="unfinished"></translation>
+        <translation>Saisir (Espace)</translation>
     </message>
     <message>
         <location filename="../ui/calibration/calibration_wizard.cc" line="74"/>
         <source>Calibrate</source>
-        <translation type="unfinished"></translation>
+        <translation>Calibrer</translation>
     </message>
     <message>
         <location filename="../ui/calibration/calibration_wizard.cc" line="85"/>
         <source>Calibrating…</source>
-        <translation type="unfinished"></translation>
+        <translation>Calibrage…</translation>
     </message>
     <message>
         <location filename="../ui/calibration/calibration_wizard.cc" line="89"/>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Annuler</translation>
     </message>
     <message>
         <location filename="../ui/calibration/calibration_wizard.cc" line="107"/>
         <source>File:</source>
-        <translation type="unfinished"></translation>
+        <translation>Fichier :</translation>
     </message>
     <message>
         <location filename="../ui/calibration/calibration_wizard.cc" line="111"/>
         <source>Browse…</source>
-        <translation type="unfinished"></translation>
+        <translation>Parcourir…</translation>
     </message>
     <message>
         <location filename="../ui/calibration/calibration_wizard.cc" line="118"/>
         <source>Back to capture</source>
-        <translation type="unfinished"></translation>
+        <translation>Retour à la saisie</translation>
     </message>
     <message>
         <location filename="../ui/calibration/calibration_wizard.cc" line="119"/>
         <source>Save</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrer</translation>
     </message>
     <message>
         <location filename="../ui/calibration/calibration_wizard.cc" line="129"/>
         <source>View</source>
-        <translation type="unfinished"></translation>
+        <translation>Vue</translation>
     </message>
     <message>
         <location filename="../ui/calibration/calibration_wizard.cc" line="129"/>
         <source>Error (px)</source>
-        <translation type="unfinished"></translation>
+        <translation>Erreur (px)</translation>
     </message>
     <message>
         <location filename="../ui/calibration/calibration_wizard.cc" line="129"/>
         <source>Use</source>
-        <translation type="unfinished"></translation>
+        <translation>Usage</translation>
     </message>
     <message>
         <location filename="../ui/calibration/calibration_wizard.cc" line="136"/>
         <source>Drop selected views</source>
-        <translation type="unfinished"></translation>
+        <translation>Retirer les vues choisies</translation>
     </message>
     <message>
         <location filename="../ui/calibration/calibration_wizard.cc" line="147"/>
         <source>Save the calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrer le calibrage</translation>
     </message>
     <message>
         <location filename="../ui/calibration/calibration_wizard.cc" line="147"/>
         <source>OpenCV YAML (*.yaml *.yml)</source>
-        <translation type="unfinished"></translation>
+        <translation>YAML OpenCV (*.yaml *.yml)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="217"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="223"/>
         <source>Board found: press Space to capture this view.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mire trouvée : appuyez sur Espace pour saisir cette vue.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="218"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="224"/>
         <source>No board in view: hold the whole board in front of the camera.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucune mire en vue : tenez la mire entière devant la caméra.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="243"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="249"/>
         <source>view %1</source>
-        <translation type="unfinished"></translation>
+        <translation>vue %1</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="261"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="267"/>
         <source>No board in view: nothing captured.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucune mire en vue : rien n&apos;a été saisi.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="265"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="271"/>
         <source>Captured %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 saisie.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="283"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="289"/>
         <source>Needs at least %1 views in the fit</source>
-        <translation type="unfinished"></translation>
+        <translation>Il faut au moins %1 vues dans l&apos;ajustement</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="294"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="300"/>
         <source>held out</source>
-        <translation type="unfinished"></translation>
+        <translation>hors ajustement</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="294"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="300"/>
         <source>fit</source>
-        <translation type="unfinished"></translation>
+        <translation>ajustement</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="330"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="336"/>
         <source>Capture at least %1 views for the fit first (%2 so far).</source>
-        <translation type="unfinished"></translation>
+        <translation>Saisissez d&apos;abord au moins %1 vues pour l&apos;ajustement (%2 jusqu&apos;ici).</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="337"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="343"/>
         <source>Calibrating from %1 views…</source>
-        <translation type="unfinished"></translation>
+        <translation>Calibrage à partir de %1 vues…</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="350"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="356"/>
         <source>Cancelled.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="363"/>
-        <source>The calibration did not finish: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Annulé.</translation>
     </message>
     <message>
         <location filename="../ui/calibration/calibration_wizard.cc" line="369"/>
+        <source>The calibration did not finish: %1</source>
+        <translation>Le calibrage n&apos;a pas abouti : %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="375"/>
         <source>Held-out check: no views were held out.</source>
-        <translation type="unfinished"></translation>
+        <translation>Contrôle hors ajustement : aucune vue n&apos;a été tenue à part.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="370"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="376"/>
         <source>Held-out check: %1 px over the views kept out of the fit.</source>
-        <translation type="unfinished"></translation>
+        <translation>Contrôle hors ajustement : %1 px sur les vues tenues hors de l&apos;ajustement.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="384"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="390"/>
         <source>Not saved: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Non enregistré : %1</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="391"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="397"/>
         <source>Saved to %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistré dans %1.</translation>
     </message>
 </context>
 <context>
@@ -322,22 +169,22 @@ Eq. 1 fit: rank %1, residual fx %2 px, ox %3 px, oy %4 px</source>
     <message>
         <location filename="../ui/calibration/coverage_view.cc" line="18"/>
         <source>X</source>
-        <translation type="unfinished"></translation>
+        <translation>X</translation>
     </message>
     <message>
         <location filename="../ui/calibration/coverage_view.cc" line="18"/>
         <source>Y</source>
-        <translation type="unfinished"></translation>
+        <translation>Y</translation>
     </message>
     <message>
         <location filename="../ui/calibration/coverage_view.cc" line="18"/>
         <source>Size</source>
-        <translation type="unfinished"></translation>
+        <translation>Taille</translation>
     </message>
     <message>
         <location filename="../ui/calibration/coverage_view.cc" line="18"/>
         <source>Skew</source>
-        <translation type="unfinished"></translation>
+        <translation>Biais</translation>
     </message>
 </context>
 <context>
@@ -440,37 +287,37 @@ Eq. 1 fit: rank %1, residual fx %2 px, ox %3 px, oy %4 px</source>
     <message>
         <location filename="../ui/main_window.cc" line="66"/>
         <source>&amp;Calibrate</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Calibrage</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cc" line="68"/>
         <source>1. Camera intrinsics: Kinect colour…</source>
-        <translation type="unfinished"></translation>
+        <translation>1. Paramètres intrinsèques : Kinect couleur…</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cc" line="69"/>
         <source>2. Kinect colour and depth (RGB-D)…</source>
-        <translation type="unfinished"></translation>
+        <translation>2. Kinect couleur et profondeur (RGB-D)…</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cc" line="70"/>
         <source>3. Robot–camera (marker on Baxter&apos;s hand)…</source>
-        <translation type="unfinished"></translation>
+        <translation>3. Robot–caméra (marqueur sur la main de Baxter)…</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cc" line="71"/>
         <source>Camera intrinsics: active head left…</source>
-        <translation type="unfinished"></translation>
+        <translation>Paramètres intrinsèques : tête active, gauche…</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cc" line="72"/>
         <source>Camera intrinsics: active head right…</source>
-        <translation type="unfinished"></translation>
+        <translation>Paramètres intrinsèques : tête active, droite…</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cc" line="73"/>
         <source>Active head zoom-lens tables…</source>
-        <translation type="unfinished"></translation>
+        <translation>Tables de zoom de la tête active…</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cc" line="76"/>
@@ -525,87 +372,269 @@ Fonctionne sur le laboratoire simulé.</translation>
         <translation>Laboratoire simulé, graine %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="132"/>
-        <location filename="../ui/main_window.cc" line="138"/>
+        <location filename="../ui/main_window.cc" line="133"/>
         <source>Robot–camera</source>
-        <translation type="unfinished"></translation>
+        <translation>Robot–caméra</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="132"/>
+        <location filename="../ui/main_window.cc" line="140"/>
         <source>Calibrate the Kinect&apos;s colour camera first (Calibrate ▸ 1 or 2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Calibrez d&apos;abord la caméra couleur de la Kinect (Calibrage ▸ 1 ou 2).</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="138"/>
+        <location filename="../ui/main_window.cc" line="146"/>
         <source>The colour camera&apos;s calibration cannot be read:
 %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Le calibrage de la caméra couleur ne peut pas être lu :
+%1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="141"/>
+        <location filename="../ui/main_window.cc" line="149"/>
         <source>Colour camera: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Caméra couleur : %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="181"/>
+        <location filename="../ui/main_window.cc" line="189"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="181"/>
+        <location filename="../ui/main_window.cc" line="189"/>
         <source>no</source>
         <translation>non</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="182"/>
+        <location filename="../ui/main_window.cc" line="190"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="190"/>
+        <location filename="../ui/main_window.cc" line="198"/>
         <source>lab time %1 s · frame %2 · looking at: %3</source>
         <translation>temps du labo %1 s · image %2 · regarde : %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="193"/>
+        <location filename="../ui/main_window.cc" line="201"/>
         <source>(in flight)</source>
         <translation>(en mouvement)</translation>
     </message>
 </context>
 <context>
-    <name>gazelab::RobotMarkerDriver</name>
+    <name>gazelab::WizardTexts</name>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="150"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="153"/>
         <source>Pose set done: %1 captured, %2 without the marker in view.</source>
-        <translation type="unfinished"></translation>
+        <translation>Série de poses terminée : %1 saisies, %2 sans le marqueur en vue.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="152"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="154"/>
+        <source>looking for the marker</source>
+        <translation>recherche du marqueur</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="155"/>
+        <source>moving</source>
+        <translation>en mouvement</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="156"/>
+        <source>next pose</source>
+        <translation>pose suivante</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="157"/>
         <source>Pose %1 of %2: %3. %4 captured, %5 without the marker in view.</source>
-        <translation type="unfinished"></translation>
+        <translation>Pose %1 sur %2 : %3. %4 saisies, %5 sans le marqueur en vue.</translation>
     </message>
-</context>
-<context>
-    <name>gazelab::ZoomDriver</name>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="254"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="259"/>
         <source>All lens settings done (%1 skipped).</source>
-        <translation type="unfinished"></translation>
+        <translation>Tous les réglages de l&apos;objectif sont faits (%1 sautés).</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="255"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="260"/>
         <source>Lens setting %1 of %2 (zoom %3): %4</source>
-        <translation type="unfinished"></translation>
+        <translation>Réglage %1 sur %2 (zoom %3) : %4</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="256"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="261"/>
         <source>pointing the head</source>
-        <translation type="unfinished"></translation>
+        <translation>orientation de la tête</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="256"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="261"/>
         <source>%1 of %2 views</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 vues sur %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="297"/>
+        <source>Kinect colour</source>
+        <translation>Kinect couleur</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="298"/>
+        <source>Kinect IR</source>
+        <translation>Kinect IR</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="299"/>
+        <source>Active head, left camera</source>
+        <translation>Tête active, caméra gauche</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="300"/>
+        <source>Active head, right camera</source>
+        <translation>Tête active, caméra droite</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="308"/>
+        <source>Camera intrinsics: %1</source>
+        <translation>Paramètres intrinsèques : %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="309"/>
+        <source>Hold the 9x6 board (40 mm squares) in front of the camera: near and far, in every part of the image, tilted left, right, up and down. Press Space to capture a view when the corners are drawn. Every fifth view is held out of the fit to check it.</source>
+        <translation>Tenez la mire 9x6 (carrés de 40 mm) devant la caméra : près et loin, dans chaque partie de l&apos;image, inclinée à gauche, à droite, vers le haut et vers le bas. Appuyez sur Espace pour saisir une vue quand les coins sont dessinés. Une vue sur cinq est tenue hors de l&apos;ajustement pour le vérifier.</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="321"/>
+        <source>Iteration %1, cost %2</source>
+        <translation>Itération %1, coût %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="328"/>
+        <source>RMS %1 px over %2 views
+
+</source>
+        <translation>RMS %1 px sur %2 vues
+
+</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="328"/>
+        <source>camera</source>
+        <translation>caméra</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="329"/>
+        <source>
+one sigma: fx %1, fy %2, cx %3, cy %4 px</source>
+        <translation>
+un écart-type : fx %1, fy %2, cx %3, cy %4 px</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="343"/>
+        <source>Kinect colour and depth (RGB-D)</source>
+        <translation>Kinect couleur et profondeur (RGB-D)</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="344"/>
+        <source>Hold the board in front of the Kinect at 0.5-1 m, tilted in every direction, so that the depth camera sees its plane. Press Space to capture: the colour image, the raw disparity and the IR image (projector covered) are taken together.</source>
+        <translation>Tenez la mire devant la Kinect à 0,5-1 m, inclinée dans toutes les directions, pour que la caméra de profondeur voie son plan. Appuyez sur Espace pour saisir : l&apos;image couleur, la disparité brute et l&apos;image IR (projecteur couvert) sont prises ensemble.</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="370"/>
+        <source>Round %1 of %2, cost %3</source>
+        <translation>Tour %1 sur %2, coût %3</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="376"/>
+        <source>colour RMS %1 px, IR RMS %2 px over %3 views
+
+</source>
+        <translation>RMS couleur %1 px, RMS IR %2 px sur %3 vues
+
+</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="377"/>
+        <source>colour</source>
+        <translation>couleur</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="377"/>
+        <source>depth</source>
+        <translation>profondeur</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="377"/>
+        <source>c&lt;-d</source>
+        <translation>c&lt;-p</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="378"/>
+        <source>
+disparity: c0 %1  c1 %2  alpha1 %3
+residual %4 with Ddelta, %5 without (disparity units)</source>
+        <translation>
+disparité : c0 %1  c1 %2  alpha1 %3
+résidu %4 avec Ddelta, %5 sans (unités de disparité)</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="395"/>
+        <source>Robot–camera (marker on Baxter&apos;s hand)</source>
+        <translation>Robot–caméra (marqueur sur la main de Baxter)</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="396"/>
+        <source>Baxter moves its hands through a pose set planned in front of the Kinect; at each pose the marker (3x3 corners, 15 mm squares) is found and the hand&apos;s pose read. Keep clear of the arms. Every fifth pose is held out of the fit.</source>
+        <translation>Baxter mène ses mains par une série de poses planifiées devant la Kinect ; à chaque pose le marqueur (3x3 coins, carrés de 15 mm) est trouvé et la pose de la main lue. Tenez-vous à l&apos;écart des bras. Une pose sur cinq est tenue hors de l&apos;ajustement.</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="418"/>
+        <source>Fitting the robot&apos;s base and the marker&apos;s mount…</source>
+        <translation>Ajustement de la base du robot et de la fixation du marqueur…</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="438"/>
+        <source>Held-out check: the marker&apos;s centre lands %1 px from where it was seen, over %2 poses kept out of the fit.</source>
+        <translation>Contrôle hors ajustement : le centre du marqueur tombe à %1 px de là où il a été vu, sur %2 poses tenues hors de l&apos;ajustement.</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="442"/>
+        <source>RMS %1 px over %2 poses (closed form on the centres: %3 mm)
+
+</source>
+        <translation>RMS %1 px sur %2 poses (forme close sur les centres : %3 mm)
+
+</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="443"/>
+        <source>cam&lt;-base</source>
+        <translation>cam&lt;-base</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="443"/>
+        <source>hand&lt;-mk</source>
+        <translation>main&lt;-mq</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="453"/>
+        <source>Active head zoom-lens tables</source>
+        <translation>Tables de zoom de la tête active</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="454"/>
+        <source>The head turns to the open side of the lab and steps its left camera&apos;s zoom through %1 settings, one focus per zoom; at each, hold the board (9x6, 20 mm squares) still at %2 places. Each setting is calibrated, then every intrinsic is fitted to Eq. 1.</source>
+        <translation>La tête se tourne vers le côté dégagé du laboratoire et fait passer le zoom de sa caméra gauche par %1 réglages, une mise au point par zoom ; à chacun, tenez la mire (9x6, carrés de 20 mm) immobile à %2 endroits. Chaque réglage est calibré, puis chaque paramètre intrinsèque est ajusté selon l&apos;éq. 1.</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="475"/>
+        <source>Calibrating zoom %1</source>
+        <translation>Calibrage du zoom %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="493"/>
+        <source>
+Eq. 1 fit: rank %1, residual fx %2 px, ox %3 px, oy %4 px</source>
+        <translation>
+Ajustement de l&apos;éq. 1 : rang %1, résidu fx %2 px, ox %3 px, oy %4 px</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="495"/>
+        <source>Held-out check: leaving each setting out, fx is predicted within %1% (worst).</source>
+        <translation>Contrôle hors ajustement : en laissant de côté chaque réglage, fx est prédit à %1 % près (au pire).</translation>
     </message>
 </context>
 </TS>
