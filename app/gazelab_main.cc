@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   QCommandLineOption seed_opt("seed", "Seed of the simulated lab.", "N", "1");
   QCommandLineOption shot_opt("screenshot", "Grab the window into FILE after MS milliseconds and quit.", "FILE");
   QCommandLineOption after_opt("screenshot-after", "Delay before the screenshot, ms.", "MS", "4000");
-  QCommandLineOption calibrate_opt("calibrate", "Open a calibration wizard at start: camera, head-left, head-right, rgbd, robot-marker or zoom.",
+  QCommandLineOption calibrate_opt("calibrate", "Open a calibration wizard at start: camera, head-left, head-right, rgbd, robot-marker, stereo or zoom.",
                                    "KIND");
   parser.addOptions({lab_opt, seed_opt, shot_opt, after_opt, calibrate_opt});
   parser.process(app);
@@ -44,10 +44,10 @@ int main(int argc, char** argv) {
     using C = gazelab::MainWindow::Calibration;
     const std::map<QString, C> kinds = {{"camera", C::KinectIntrinsics}, {"head-left", C::HeadLeftIntrinsics},
                                         {"head-right", C::HeadRightIntrinsics}, {"rgbd", C::Rgbd},
-                                        {"robot-marker", C::RobotMarker}, {"zoom", C::Zoom}};
+                                        {"robot-marker", C::RobotMarker}, {"stereo", C::HeadStereo}, {"zoom", C::Zoom}};
     const auto it = kinds.find(parser.value(calibrate_opt));
     if (it == kinds.end()) {
-      std::fprintf(stderr, "gazelab: --calibrate: '%s' is not one of camera, head-left, head-right, rgbd, robot-marker, zoom\n",
+      std::fprintf(stderr, "gazelab: --calibrate: '%s' is not one of camera, head-left, head-right, rgbd, robot-marker, stereo, zoom\n",
                    qPrintable(parser.value(calibrate_opt)));
       return 2;
     }

@@ -316,105 +316,110 @@
     </message>
     <message>
         <location filename="../ui/main_window.cc" line="73"/>
+        <source>Active head stereo pair…</source>
+        <translation>Paire stéréo de la tête active…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="74"/>
         <source>Active head zoom-lens tables…</source>
         <translation>Tables de zoom de la tête active…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="76"/>
+        <location filename="../ui/main_window.cc" line="77"/>
         <source>&amp;Settings</source>
         <translation>&amp;Réglages</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="77"/>
+        <location filename="../ui/main_window.cc" line="78"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="79"/>
+        <location filename="../ui/main_window.cc" line="80"/>
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="89"/>
+        <location filename="../ui/main_window.cc" line="90"/>
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="89"/>
+        <location filename="../ui/main_window.cc" line="90"/>
         <source>The new language takes effect the next time GazeLab starts.</source>
         <translation>La nouvelle langue prendra effet au prochain démarrage de GazeLab.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="91"/>
+        <location filename="../ui/main_window.cc" line="92"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="92"/>
+        <location filename="../ui/main_window.cc" line="93"/>
         <source>&amp;About GazeLab</source>
         <translation>À &amp;propos de GazeLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="93"/>
+        <location filename="../ui/main_window.cc" line="94"/>
         <source>About GazeLab</source>
         <translation>À propos de GazeLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="94"/>
+        <location filename="../ui/main_window.cc" line="95"/>
         <source>GazeLab: a workstation for gaze experiments in human-robot interaction.
 Running on the simulated lab.</source>
         <translation>GazeLab : un poste de travail pour les expériences de regard en interaction humain-robot.
 Fonctionne sur le laboratoire simulé.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="99"/>
+        <location filename="../ui/main_window.cc" line="100"/>
         <source>Simulated lab, seed %1</source>
         <translation>Laboratoire simulé, graine %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="133"/>
+        <location filename="../ui/main_window.cc" line="135"/>
         <source>Robot–camera</source>
         <translation>Robot–caméra</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="140"/>
+        <location filename="../ui/main_window.cc" line="142"/>
         <source>Calibrate the Kinect&apos;s colour camera first (Calibrate ▸ 1 or 2).</source>
         <translation>Calibrez d&apos;abord la caméra couleur de la Kinect (Calibrage ▸ 1 ou 2).</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="146"/>
+        <location filename="../ui/main_window.cc" line="148"/>
         <source>The colour camera&apos;s calibration cannot be read:
 %1</source>
         <translation>Le calibrage de la caméra couleur ne peut pas être lu :
 %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="149"/>
+        <location filename="../ui/main_window.cc" line="151"/>
         <source>Colour camera: %1</source>
         <translation>Caméra couleur : %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="189"/>
+        <location filename="../ui/main_window.cc" line="191"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="189"/>
+        <location filename="../ui/main_window.cc" line="191"/>
         <source>no</source>
         <translation>non</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="190"/>
+        <location filename="../ui/main_window.cc" line="192"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="198"/>
+        <location filename="../ui/main_window.cc" line="200"/>
         <source>lab time %1 s · frame %2 · looking at: %3</source>
         <translation>temps du labo %1 s · image %2 · regarde : %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="201"/>
+        <location filename="../ui/main_window.cc" line="203"/>
         <source>(in flight)</source>
         <translation>(en mouvement)</translation>
     </message>
@@ -422,87 +427,98 @@ Fonctionne sur le laboratoire simulé.</translation>
 <context>
     <name>gazelab::WizardTexts</name>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="153"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="154"/>
         <source>Pose set done: %1 captured, %2 without the marker in view.</source>
         <translation>Série de poses terminée : %1 saisies, %2 sans le marqueur en vue.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="154"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="155"/>
         <source>looking for the marker</source>
         <translation>recherche du marqueur</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="155"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="156"/>
         <source>moving</source>
         <translation>en mouvement</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="156"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="157"/>
         <source>next pose</source>
         <translation>pose suivante</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="157"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="158"/>
         <source>Pose %1 of %2: %3. %4 captured, %5 without the marker in view.</source>
         <translation>Pose %1 sur %2 : %3. %4 saisies, %5 sans le marqueur en vue.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="259"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="261"/>
         <source>All lens settings done (%1 skipped).</source>
         <translation>Tous les réglages de l&apos;objectif sont faits (%1 sautés).</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="260"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="262"/>
         <source>Lens setting %1 of %2 (zoom %3): %4</source>
         <translation>Réglage %1 sur %2 (zoom %3) : %4</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="261"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="263"/>
         <source>pointing the head</source>
         <translation>orientation de la tête</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="261"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="263"/>
         <source>%1 of %2 views</source>
         <translation>%1 vues sur %2</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="297"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="311"/>
+        <source>Setting the head up: straight ahead, verging, wide zoom.</source>
+        <translation>Mise en place de la tête : droit devant, convergence, zoom large.</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="312"/>
+        <source>%1 of %2 views: a view is taken when the board is held still at a new place in both cameras.</source>
+        <translation>%1 vues sur %2 : une vue est prise quand la mire est tenue immobile à un nouvel endroit dans les deux caméras.</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="343"/>
         <source>Kinect colour</source>
         <translation>Kinect couleur</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="298"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="344"/>
         <source>Kinect IR</source>
         <translation>Kinect IR</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="299"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="345"/>
         <source>Active head, left camera</source>
         <translation>Tête active, caméra gauche</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="300"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="346"/>
         <source>Active head, right camera</source>
         <translation>Tête active, caméra droite</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="308"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="354"/>
         <source>Camera intrinsics: %1</source>
         <translation>Paramètres intrinsèques : %1</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="309"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="355"/>
         <source>Hold the 9x6 board (40 mm squares) in front of the camera: near and far, in every part of the image, tilted left, right, up and down. Press Space to capture a view when the corners are drawn. Every fifth view is held out of the fit to check it.</source>
         <translation>Tenez la mire 9x6 (carrés de 40 mm) devant la caméra : près et loin, dans chaque partie de l&apos;image, inclinée à gauche, à droite, vers le haut et vers le bas. Appuyez sur Espace pour saisir une vue quand les coins sont dessinés. Une vue sur cinq est tenue hors de l&apos;ajustement pour le vérifier.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="321"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="369"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="580"/>
         <source>Iteration %1, cost %2</source>
         <translation>Itération %1, coût %2</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="328"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="376"/>
         <source>RMS %1 px over %2 views
 
 </source>
@@ -511,34 +527,34 @@ Fonctionne sur le laboratoire simulé.</translation>
 </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="328"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="376"/>
         <source>camera</source>
         <translation>caméra</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="329"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="377"/>
         <source>
 one sigma: fx %1, fy %2, cx %3, cy %4 px</source>
         <translation>
 un écart-type : fx %1, fy %2, cx %3, cy %4 px</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="343"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="391"/>
         <source>Kinect colour and depth (RGB-D)</source>
         <translation>Kinect couleur et profondeur (RGB-D)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="344"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="392"/>
         <source>Hold the board in front of the Kinect at 0.5-1 m, tilted in every direction, so that the depth camera sees its plane. Press Space to capture: the colour image, the raw disparity and the IR image (projector covered) are taken together.</source>
         <translation>Tenez la mire devant la Kinect à 0,5-1 m, inclinée dans toutes les directions, pour que la caméra de profondeur voie son plan. Appuyez sur Espace pour saisir : l&apos;image couleur, la disparité brute et l&apos;image IR (projecteur couvert) sont prises ensemble.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="370"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="418"/>
         <source>Round %1 of %2, cost %3</source>
         <translation>Tour %1 sur %2, coût %3</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="376"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="424"/>
         <source>colour RMS %1 px, IR RMS %2 px over %3 views
 
 </source>
@@ -547,22 +563,22 @@ un écart-type : fx %1, fy %2, cx %3, cy %4 px</translation>
 </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="377"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="425"/>
         <source>colour</source>
         <translation>couleur</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="377"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="425"/>
         <source>depth</source>
         <translation>profondeur</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="377"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="425"/>
         <source>c&lt;-d</source>
         <translation>c&lt;-p</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="378"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="426"/>
         <source>
 disparity: c0 %1  c1 %2  alpha1 %3
 residual %4 with Ddelta, %5 without (disparity units)</source>
@@ -571,27 +587,27 @@ disparité : c0 %1  c1 %2  alpha1 %3
 résidu %4 avec Ddelta, %5 sans (unités de disparité)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="395"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="443"/>
         <source>Robot–camera (marker on Baxter&apos;s hand)</source>
         <translation>Robot–caméra (marqueur sur la main de Baxter)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="396"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="444"/>
         <source>Baxter moves its hands through a pose set planned in front of the Kinect; at each pose the marker (3x3 corners, 15 mm squares) is found and the hand&apos;s pose read. Keep clear of the arms. Every fifth pose is held out of the fit.</source>
         <translation>Baxter mène ses mains par une série de poses planifiées devant la Kinect ; à chaque pose le marqueur (3x3 coins, carrés de 15 mm) est trouvé et la pose de la main lue. Tenez-vous à l&apos;écart des bras. Une pose sur cinq est tenue hors de l&apos;ajustement.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="418"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="466"/>
         <source>Fitting the robot&apos;s base and the marker&apos;s mount…</source>
         <translation>Ajustement de la base du robot et de la fixation du marqueur…</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="438"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="486"/>
         <source>Held-out check: the marker&apos;s centre lands %1 px from where it was seen, over %2 poses kept out of the fit.</source>
         <translation>Contrôle hors ajustement : le centre du marqueur tombe à %1 px de là où il a été vu, sur %2 poses tenues hors de l&apos;ajustement.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="442"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="490"/>
         <source>RMS %1 px over %2 poses (closed form on the centres: %3 mm)
 
 </source>
@@ -600,41 +616,87 @@ résidu %4 avec Ddelta, %5 sans (unités de disparité)</translation>
 </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="443"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="491"/>
         <source>cam&lt;-base</source>
         <translation>cam&lt;-base</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="443"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="491"/>
         <source>hand&lt;-mk</source>
         <translation>main&lt;-mq</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="453"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="501"/>
         <source>Active head zoom-lens tables</source>
         <translation>Tables de zoom de la tête active</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="454"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="502"/>
         <source>The head turns to the open side of the lab and steps its left camera&apos;s zoom through %1 settings, one focus per zoom; at each, hold the board (9x6, 20 mm squares) still at %2 places. Each setting is calibrated, then every intrinsic is fitted to Eq. 1.</source>
         <translation>La tête se tourne vers le côté dégagé du laboratoire et fait passer le zoom de sa caméra gauche par %1 réglages, une mise au point par zoom ; à chacun, tenez la mire (9x6, carrés de 20 mm) immobile à %2 endroits. Chaque réglage est calibré, puis chaque paramètre intrinsèque est ajusté selon l&apos;éq. 1.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="475"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="523"/>
         <source>Calibrating zoom %1</source>
         <translation>Calibrage du zoom %1</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="493"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="541"/>
         <source>
 Eq. 1 fit: rank %1, residual fx %2 px, ox %3 px, oy %4 px</source>
         <translation>
 Ajustement de l&apos;éq. 1 : rang %1, résidu fx %2 px, ox %3 px, oy %4 px</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="495"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="543"/>
         <source>Held-out check: leaving each setting out, fx is predicted within %1% (worst).</source>
         <translation>Contrôle hors ajustement : en laissant de côté chaque réglage, fx est prédit à %1 % près (au pire).</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="553"/>
+        <source>Active head stereo pair</source>
+        <translation>Paire stéréo de la tête active</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="554"/>
+        <source>The head looks straight ahead with its cameras verging and zoomed out. Hold the board (9x6, 40 mm squares) 0.7-2 m in front of it, above the table, still at one place after another: a view is taken when both cameras see it. Every fifth view is held out of the fit.</source>
+        <translation>La tête regarde droit devant, caméras convergentes et zoom au plus large. Tenez la mire (9x6, carrés de 40 mm) à 0,7-2 m devant elle, au-dessus de la table, immobile à un endroit après l&apos;autre : une vue est prise quand les deux caméras la voient. Une vue sur cinq est tenue hors de l&apos;ajustement.</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="574"/>
+        <source>Calibrating each camera, then the pair…</source>
+        <translation>Calibrage de chaque caméra, puis de la paire…</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="590"/>
+        <source>RMS %1 px over %2 pairs
+
+</source>
+        <translation>RMS %1 px sur %2 paires
+
+</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="590"/>
+        <source>left</source>
+        <translation>gauche</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="591"/>
+        <source>right</source>
+        <translation>droite</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="591"/>
+        <source>r&lt;-l</source>
+        <translation>d&lt;-g</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="592"/>
+        <source>
+baseline %1 mm; one sigma %2 deg, %3 mm</source>
+        <translation>
+base %1 mm ; un écart-type %2 deg, %3 mm</translation>
     </message>
 </context>
 </TS>

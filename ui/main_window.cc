@@ -70,6 +70,7 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
       {tr("3. Robot–camera (marker on Baxter's hand)…"), Calibration::RobotMarker},
       {tr("Camera intrinsics: active head left…"), Calibration::HeadLeftIntrinsics},
       {tr("Camera intrinsics: active head right…"), Calibration::HeadRightIntrinsics},
+      {tr("Active head stereo pair…"), Calibration::HeadStereo},
       {tr("Active head zoom-lens tables…"), Calibration::Zoom},
   };
   for (const auto& [label, which] : wizards) calibrate->addAction(label, this, [this, which = which] { openCalibration(which); });
@@ -120,6 +121,7 @@ CalibrationWizard* MainWindow::openCalibration(Calibration which) {
     case Calibration::HeadRightIntrinsics: spec = cameraWizard(lab, WizardChannel::HeadRight); break;
     case Calibration::Rgbd: spec = rgbdWizard(lab); break;
     case Calibration::Zoom: spec = zoomWizard(lab); break;
+    case Calibration::HeadStereo: spec = stereoWizard(lab); break;
     case Calibration::RobotMarker: {
       // The colour camera from the newest of the intrinsics and RGB-D wizards' files.
       QSettings settings;

@@ -34,7 +34,7 @@ class MainWindow : public QMainWindow {
   // The Calibrate menu's wizards, in the order an operator runs them. The robot–camera wizard
   // needs the Kinect colour camera's calibration (the last one saved by the intrinsics or
   // RGB-D wizard); without one it says so and returns nullptr.
-  enum class Calibration { KinectIntrinsics, HeadLeftIntrinsics, HeadRightIntrinsics, Rgbd, RobotMarker, Zoom };
+  enum class Calibration { KinectIntrinsics, HeadLeftIntrinsics, HeadRightIntrinsics, Rgbd, RobotMarker, HeadStereo, Zoom };
   CalibrationWizard* openCalibration(Calibration which);
 
  protected:

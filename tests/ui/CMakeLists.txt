@@ -13,7 +13,7 @@ set_tests_properties(ui.Language PROPERTIES TIMEOUT 120)
 # The calibration wizards, one ctest per wizard chain so that they run side by side.
 add_executable(gazelab_ui_calibration_wizard_test calibration/calibration_wizard_test.cc)
 target_link_libraries(gazelab_ui_calibration_wizard_test PRIVATE gazelab_ui Qt6::Test)
-foreach(fn intrinsicsThenRobotMarker rgbdCancelThenSolve zoomStepsTheLens)
+foreach(fn intrinsicsThenRobotMarker rgbdCancelThenSolve zoomStepsTheLens stereoPairFromTheHead)
   add_test(NAME ui.CalibrationWizard.${fn} COMMAND gazelab_ui_calibration_wizard_test ${fn})
   set_tests_properties(ui.CalibrationWizard.${fn} PROPERTIES TIMEOUT 600)
 endforeach()

@@ -10,6 +10,7 @@
 #include "calibration/rgbd_calibration.h"
 #include "calibration/robot_marker.h"
 #include "calibration/robot_marker_poses.h"
+#include "calibration/stereo_calibration.h"
 #include "calibration/view_coverage.h"
 #include "calibration/zoom_lens_fit.h"
 
@@ -178,6 +179,22 @@ class RobotMarkerDriver : public WizardDriver {
   int captured_ = 0, missed_ = 0;
 };
 
+// Commands the head towards `target` joint angles (velocity within its limits); true once there,
+// with the head stopped.
+bool driveHeadTo(LabRunner& lab, const LabSnapshot& s, const std::array<double, 4>& target) {
+  std::array<double, 4> v{};
+  double worst = 0;
+  for (size_t j = 0; j < 4; ++j) {
+    const double e = target[j] - s.head.position[j];
+    worst = std::max(worst, std::abs(e));
+    v[j] = std::clamp(4.0 * e, -1.5, 1.5);
+  }
+  const bool there = worst <= 0.0005;
+  if (there) v = {0, 0, 0, 0};
+  lab.command([v](Robot&, ActiveHead& h) { h.commandVelocity(v); });
+  return there;
+}
+
 // Steps the head's left camera through the lens settings; at each the assistant shows the
 // board and a view is taken whenever it is held still at a new place.
 class ZoomDriver : public WizardDriver {
@@ -197,23 +214,9 @@ class ZoomDriver : public WizardDriver {
     }
     const double zoom = setting_ / (settings_ - 1.0), focus = 0.2 + 0.6 * zoom;
     if (phase_ == Phase::Point) {
-      // Turned to its left, where the lab is open; the other joints at zero. Velocity within the head's limits.
-      const std::array<double, 4> target = {1.45, 0, 0, 0};
-      std::array<double, 4> v{};
-      double worst = 0;
-      for (size_t j = 0; j < 4; ++j) {
-        const double e = target[j] - s.head.position[j];
-        worst = std::max(worst, std::abs(e));
-        v[j] = std::clamp(4.0 * e, -1.5, 1.5);
-      }
-      if (worst > 0.002) {
-        lab.command([v](Robot&, ActiveHead& h) { h.commandVelocity(v); });
-        return Step::Wait;
-      }
-      lab.command([zoom, focus](Robot&, ActiveHead& h) {
-        h.commandVelocity({0, 0, 0, 0});
-        h.setZoomFocus(HeadCamera::Left, zoom, focus);
-      });
+      // Turned to its left, where the lab is open; the other joints at zero.
+      if (!driveHeadTo(lab, s, {1.45, 0, 0, 0})) return Step::Wait;
+      lab.command([zoom, focus](Robot&, ActiveHead& h) { h.setZoomFocus(HeadCamera::Left, zoom, focus); });
       AssistantRequest a;
       a.facing = AssistantRequest::Facing::HeadLeft;
       a.seed = 100 + static_cast<std::uint64_t>(setting_);
@@ -280,6 +283,50 @@ class ZoomDriver : public WizardDriver {
   BoardSpec board_ = board9x6(0.02);
 };
 
+// Sets the head's pair up (straight ahead, verging on the board's span, wide zoom) and takes a
+// view each time the assistant holds the board still at a new place in both cameras.
+class StereoDriver : public WizardDriver {
+ public:
+  StereoDriver(const BoardSpec& board, int wanted, double vergence) : board_(board), wanted_(wanted), vergence_(vergence) {}
+  void start(LabRunner& lab) override {
+    lab.command([](Robot&, ActiveHead& h) {
+      h.setZoomFocus(HeadCamera::Left, 0.1, 0.5);
+      h.setZoomFocus(HeadCamera::Right, 0.1, 0.5);
+    });
+  }
+  Step step(LabRunner& lab, const LabSnapshot& s, const BoardDetection* fresh) override {
+    if (static_cast<int>(places_.size()) >= wanted_) return Step::Done;
+    if (!ready_) {
+      ready_ = driveHeadTo(lab, s, {0, 0, vergence_, -vergence_});
+      ready_at_ = s.sim_time;
+      return Step::Wait;
+    }
+    if (!fresh || !fresh->still || !fresh->corners[0] || !fresh->corners[1] || fresh->snapshot.sim_time < ready_at_ + 0.3) return Step::Wait;
+    const ViewPlace place = viewPlace(*fresh->corners[0], board_, channelImage(fresh->snapshot, WizardChannel::HeadLeft).size());
+    if (!isNovel(place, places_, 0.05)) return Step::Wait;
+    places_.push_back(place);
+    return Step::Capture;
+  }
+  void annotate(WizardView&, const LabSnapshot&) const override {}
+  QString status() const override {
+    if (!ready_) return WizardTexts::tr("Setting the head up: straight ahead, verging, wide zoom.");
+    return WizardTexts::tr("%1 of %2 views: a view is taken when the board is held still at a new place in both cameras.")
+        .arg(places_.size())
+        .arg(wanted_);
+  }
+  void stop(LabRunner& lab) override {
+    lab.command([](Robot&, ActiveHead& h) { h.stop(); });
+  }
+
+ private:
+  BoardSpec board_;
+  int wanted_;
+  double vergence_;
+  bool ready_ = false;
+  double ready_at_ = 0;
+  std::vector<ViewPlace> places_;
+};
+
 }  // namespace
 
 cv::Mat channelImage(const LabSnapshot& s, WizardChannel c) {
@@ -312,7 +359,9 @@ WizardSpec cameraWizard(const LabConfig&, WizardChannel camera) {
   spec.channels = {camera};
   spec.board = board9x6(0.04);
   spec.min_views = 12;
-  spec.assistant = assistantFor(spec.board, kinect ? AssistantRequest::Facing::Kinect : AssistantRequest::Facing::HeadLeft);
+  spec.assistant = assistantFor(spec.board, kinect                              ? AssistantRequest::Facing::Kinect
+                                            : camera == WizardChannel::HeadLeft ? AssistantRequest::Facing::HeadLeft
+                                                                                : AssistantRequest::Facing::HeadRight);
   spec.default_file = kinect ? "kinect_color.yaml" : camera == WizardChannel::HeadLeft ? "head_left.yaml" : "head_right.yaml";
   const BoardSpec board = spec.board;
   spec.solve = [board](const std::vector<WizardView>& fit, const std::vector<WizardView>& held, const SolveProgress& progress) {
@@ -495,6 +544,58 @@ WizardSpec zoomWizard(const LabConfig& lab, int settings, int views_per_setting)
     s.held_out = WizardTexts::tr("Held-out check: leaving each setting out, fx is predicted within %1% (worst).").arg(100 * f.leave_one_out_fx_max, 0, 'f', 2);
     s.held_out_rms = f.leave_one_out_fx_max;
     s.save = [f, samples](const std::string& path) { saveZoomLensFit(path, f, samples); };
+    return s;
+  };
+  return spec;
+}
+
+WizardSpec stereoWizard(const LabConfig&, int views) {
+  WizardSpec spec;
+  spec.title = WizardTexts::tr("Active head stereo pair");
+  spec.instructions = WizardTexts::tr("The head looks straight ahead with its cameras verging and zoomed out. Hold the board (9x6, "
+                                      "40 mm squares) 0.7-2 m in front of it, above the table, still at one place after another: a "
+                                      "view is taken when both cameras see it. Every fifth view is held out of the fit.");
+  spec.channels = {WizardChannel::HeadLeft, WizardChannel::HeadRight};
+  spec.board = board9x6(0.04);
+  spec.min_views = 12;
+  spec.default_file = "head_stereo.yaml";
+  AssistantRequest a = assistantFor(spec.board, AssistantRequest::Facing::HeadPair);
+  a.holder.near = 0.7;
+  a.holder.far = 2.0;
+  a.holder.spread_x = 0.18;
+  a.holder.spread_y = 0.1;
+  a.holder.offset_y = -0.15;  // above the table
+  a.holder.max_tilt_deg = 35;
+  a.holder.hold_s = 0.8;
+  a.holder.move_s = 0.6;
+  spec.assistant = a;
+  const BoardSpec board = spec.board;
+  spec.driver = [board, views] { return std::unique_ptr<WizardDriver>(new StereoDriver(board, views, kStereoVergence)); };
+  spec.solve = [board](const std::vector<WizardView>& fit, const std::vector<WizardView>& held, const SolveProgress& progress) {
+    progress(-1, WizardTexts::tr("Calibrating each camera, then the pair…"));
+    const std::vector<PlanarView> left = planar(fit, board, 0), right = planar(fit, board, 1);
+    const cv::Size size = fit.front().images[0].size();
+    const CameraModel l = calibrateCamera(left, size).camera, r = calibrateCamera(right, size).camera;
+    StereoCalibrationOptions o;
+    o.progress = [&](int iteration, double cost) {
+      return progress(-1, WizardTexts::tr("Iteration %1, cost %2").arg(iteration).arg(cost, 0, 'g', 5));
+    };
+    const StereoCalibration st = calibrateStereo(left, right, l, r, o);
+    WizardSolution s;
+    s.errors = st.per_view_rms;
+    const auto hl = planar(held, board, 0), hr = planar(held, board, 1);
+    if (!hl.empty()) {
+      const double a = heldOutRms(st.left_camera, hl), b = heldOutRms(st.right_camera, hr);
+      s.held_out_rms = std::sqrt(0.5 * (a * a + b * b));
+    }
+    s.summary = WizardTexts::tr("RMS %1 px over %2 pairs\n\n").arg(st.rms, 0, 'f', 4).arg(fit.size()) + cameraText(WizardTexts::tr("left"), st.left_camera) +
+                cameraText(WizardTexts::tr("right"), st.right_camera) + poseText(WizardTexts::tr("r<-l"), st.right_from_left) +
+                WizardTexts::tr("\nbaseline %1 mm; one sigma %2 deg, %3 mm")
+                    .arg(1e3 * st.right_from_left.translation().norm(), 0, 'f', 2)
+                    .arg(st.rotation_sd_deg, 0, 'f', 4)
+                    .arg(1e3 * st.translation_sd_m, 0, 'f', 3);
+    const CalibrationFileNotes n = notes(board, fit);
+    s.save = [st, n](const std::string& path) { saveStereoCalibration(path, st, n); };
     return s;
   };
   return spec;

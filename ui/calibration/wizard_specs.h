@@ -14,6 +14,9 @@ WizardSpec cameraWizard(const LabConfig& lab, WizardChannel camera);
 WizardSpec rgbdWizard(const LabConfig& lab);
 // Baxter driven through a planned pose set; `camera` is the Kinect colour camera's calibration.
 WizardSpec robotMarkerWizard(const LabConfig& lab, const CameraModel& camera);
+// The head's pair at its stereo set-up (straight ahead, verging by kStereoVergence, wide zoom).
+constexpr double kStereoVergence = -0.12;  // left joint, rad; the right one's is its negative
+WizardSpec stereoWizard(const LabConfig& lab, int views = 20);
 // The head's left camera calibrated at lens settings across the zoom range, then Eq. 1 fitted.
 WizardSpec zoomWizard(const LabConfig& lab, int settings = 8, int views_per_setting = 7);
 

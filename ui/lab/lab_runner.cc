@@ -98,8 +98,8 @@ void LabRunner::run() {
     sim_->step(std::max(period, std::min(elapsed, 0.2)));
     if (holder) {
       Pose camera = sim_->kinectColorPose();
-      if (facing == AssistantRequest::Facing::HeadLeft) {
-        camera = sim_->activeHeadCameraPose(0);
+      if (facing == AssistantRequest::Facing::HeadLeft || facing == AssistantRequest::Facing::HeadRight) {
+        camera = sim_->activeHeadCameraPose(facing == AssistantRequest::Facing::HeadLeft ? 0 : 1);
       } else if (facing == AssistantRequest::Facing::HeadPair) {
         // The frame between the head's cameras looking along its zero direction.
         const ActiveHeadConfig& hc = lab_.active_head;

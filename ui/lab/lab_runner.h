@@ -44,9 +44,9 @@ struct LabSnapshot {
 };
 
 // The simulated lab's assistant, asked to hold a board in front of a camera (a real lab's
-// operator asks a person). Cameras: the Kinect's, the head's left one, or the head's pair.
+// operator asks a person). Cameras: the Kinect's, one of the head's, or the head's pair.
 struct AssistantRequest {
-  enum class Facing { Kinect, HeadLeft, HeadPair } facing = Facing::Kinect;
+  enum class Facing { Kinect, HeadLeft, HeadRight, HeadPair } facing = Facing::Kinect;
   BoardHolderOptions holder;
   std::uint64_t seed = 1;
 };

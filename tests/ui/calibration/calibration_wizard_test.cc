@@ -22,6 +22,7 @@
 #include "lab/lab_runner.h"
 #include "main_window.h"
 #include "sim/sim_lab.h"
+#include "sim/sim_lab_internal.h"
 
 using namespace gazelab;
 
@@ -214,6 +215,34 @@ class CalibrationWizardTest : public QObject {
     }
     std::printf("zoom wizard: fx within %.2f%% of the true lens over the range\n", 100 * worst);
     QVERIFY(worst < 0.01);
+  }
+
+  // The stereo wizard sets the head up by itself and takes views when the board is still in
+  // both cameras: the pair's pose within 0.1 degree and 2 mm of the simulator's.
+  void stereoPairFromTheHead() {
+    const LabConfig lab = LabConfig::load(defaultLabFilePath());
+    SimLab truth(lab, kSeed);
+    LabRunner runner(lab, kSeed);
+    runner.start();
+    CalibrationWizard w(stereoWizard(lab), runner);  // 20 views
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QTRY_VERIFY_WITH_TIMEOUT(w.views().size() >= 20, 240000);
+    QTest::mouseClick(buttonLabelled(&w, "Calibrate"), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(w.page() == CalibrationWizard::Page::Result, 60000);
+    std::printf("%s\n%s\n", qPrintable(w.findChild<QLabel*>("summary")->text()), qPrintable(w.findChild<QLabel*>("held_out")->text()));
+    QVERIFY(w.solution()->held_out_rms > 0 && w.solution()->held_out_rms < 0.5);
+    QTest::mouseClick(buttonLabelled(&w, "Save"), Qt::LeftButton);
+    QVERIFY(!w.savedPath().isEmpty());
+    const Pose found = readPose(w.savedPath().toStdString(), "R", "T");
+    // The truth at the joint angles the head holds (it stopped within a fraction of a milliradian).
+    truth.headSim().q = runner.snapshot().head.position;
+    const Pose want = truth.activeHeadCameraPose(1).inverse() * truth.activeHeadCameraPose(0);
+    const double deg = rad2deg(Eigen::AngleAxisd((found * want.inverse()).linear()).angle());
+    const double mm = 1e3 * (found.translation() - want.translation()).norm();
+    std::printf("stereo wizard against the truth: %.4f deg, %.3f mm\n", deg, mm);
+    QVERIFY(deg < 0.1);
+    QVERIFY(mm < 2.0);
   }
 
  private:
