@@ -218,7 +218,10 @@ class CalibrationWizardTest : public QObject {
   }
 
   // The stereo wizard sets the head up by itself and takes views when the board is still in
-  // both cameras: the pair's pose within 0.1 degree and 2 mm of the simulator's.
+  // both cameras: the pair's pose within three of its reported standard deviations of the
+  // simulator's, and within 0.5 degree and 3 mm. (Its one sigma is about 0.13 degree and 0.7 mm
+  // here: boards at 0.7-2 m fill little of 320x240 images. Which views are taken depends on the
+  // timing of the live lab, so the error varies from run to run: 0.06-0.30 degree measured.)
   void stereoPairFromTheHead() {
     const LabConfig lab = LabConfig::load(defaultLabFilePath());
     SimLab truth(lab, kSeed);
@@ -240,9 +243,14 @@ class CalibrationWizardTest : public QObject {
     const Pose want = truth.activeHeadCameraPose(1).inverse() * truth.activeHeadCameraPose(0);
     const double deg = rad2deg(Eigen::AngleAxisd((found * want.inverse()).linear()).angle());
     const double mm = 1e3 * (found.translation() - want.translation()).norm();
-    std::printf("stereo wizard against the truth: %.4f deg, %.3f mm\n", deg, mm);
-    QVERIFY(deg < 0.1);
-    QVERIFY(mm < 2.0);
+    cv::FileStorage fs(w.savedPath().toStdString(), cv::FileStorage::READ);
+    const double sd_deg = fs["rotation_sd_deg"], sd_mm = 1e3 * static_cast<double>(fs["translation_sd_m"]);
+    std::printf("stereo wizard against the truth: %.4f deg, %.3f mm (one sigma %.4f deg, %.3f mm)\n", deg, mm, sd_deg, sd_mm);
+    QVERIFY(sd_deg > 0 && sd_mm > 0);
+    QVERIFY(deg < 3 * sd_deg);
+    QVERIFY(mm < 3 * std::sqrt(3.0) * sd_mm);
+    QVERIFY(deg < 0.5);
+    QVERIFY(mm < 3.0);
   }
 
  private:
