@@ -13,6 +13,7 @@ add_library(gazelab_core STATIC
   calibration/vergence.cc
   calibration/robot_marker.cc
   calibration/zoom_lens_fit.cc
+  calibration/focus_table.cc
   calibration/rgbd_calibration.cc
   calibration/capture_folder.cc
   calibration/robot_marker_poses.cc

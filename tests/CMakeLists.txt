@@ -18,6 +18,7 @@ add_executable(gazelab_core_tests
   core/calibration/vergence_test.cc
   core/calibration/robot_marker_test.cc
   core/calibration/zoom_lens_fit_test.cc
+  core/calibration/focus_table_test.cc
   core/calibration/rgbd_calibration_test.cc
   core/calibration/pose_params_test.cc
   core/calibration/capture_folder_test.cc

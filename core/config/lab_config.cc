@@ -185,6 +185,9 @@ LabConfig fromDocument(const KeyValueDocument& doc) {
       h.lens.k2 = readZoom(r, "zoom_k2");
       h.lens.k3 = readZoom(r, "zoom_k3");
       h.lens_spread = r.number("lens_spread", h.lens_spread, 0.0, 0.2);
+      h.focus_dioptres = r.vec3("focus_dioptres", h.focus_dioptres);
+      h.aperture = r.number("aperture", h.aperture, 0.0, 0.1);
+      h.focus_spread = r.number("focus_spread", h.focus_spread, 0.0, 0.3);
     } else if (s.type == "participant") {
       ParticipantConfig& p = lab.participant;
       p.mode = r.word("mode", {"seated", "walking"}, p.mode);

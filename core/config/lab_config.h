@@ -71,6 +71,16 @@ struct ActiveHeadConfig {
   double max_acceleration = 20.0; // rad/s^2, every joint
   ZoomLens lens;                  // nominal lens of both cameras
   double lens_spread = 0.01;      // relative spread of the true lens polynomials around nominal
+  // The object distance in focus: 1 / distance = a + b focus + c zoom (dioptres), and the blur
+  // of what lies at distance z: a Gaussian of sigma = aperture * fx * |1 / z - in focus| pixels.
+  Eigen::Vector3d focus_dioptres{2.45, -2.2, -0.1};
+  double aperture = 0.0015;
+  // The nominal focus setting that brings `distance` (m) into focus at `zoom`, within 0..1.
+  double focusFor(double zoom, double distance) const {
+    const double f = (1.0 / distance - focus_dioptres.x() - focus_dioptres.z() * zoom) / focus_dioptres.y();
+    return f < 0 ? 0.0 : f > 1 ? 1.0 : f;
+  }
+  double focus_spread = 0.03;     // relative spread of the true focus law around nominal
 };
 
 struct ParticipantConfig {

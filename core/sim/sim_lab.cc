@@ -163,6 +163,12 @@ SimLab::SimLab(const LabConfig& lab, std::uint64_t seed) : lab_(lab), seed_(seed
     const Eigen::Vector3d tilt(deg2rad(head_rng.uniform(-0.6, 0.6)), deg2rad(head_rng.uniform(-0.6, 0.6)), deg2rad(head_rng.uniform(-0.6, 0.6)));
     head_truth_.camera_in_joint[i] = poseFromXyzRpy(offset, tilt) * bodyFromOptical();
   }
+  Random focus_rng = root.derive("active_head.focus");
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Vector3d& k = hc.focus_dioptres;
+    head_truth_.focus_dioptres[i] = Eigen::Vector3d(k.x() * (1 + focus_rng.uniform(-hc.focus_spread, hc.focus_spread)),
+                                                    k.y() * (1 + focus_rng.uniform(-hc.focus_spread, hc.focus_spread)), k.z());
+  }
   // The active head starts looking at the seat.
   const Eigen::Vector3d to_seat = Eigen::Vector3d(lab.participant.seat.x(), lab.participant.seat.y(), lab.participant.seat_eye_height) - hc.position;
   head_sim_->q[0] = std::clamp(wrapAngle(std::atan2(to_seat.y(), to_seat.x()) - hc.yaw), hc.pan_limits.x(), hc.pan_limits.y());
@@ -482,7 +488,34 @@ void SimLab::renderHeadCamera(int which, ImageFrame& out) {
   if (m.fx != cur.fx || m.fy != cur.fy || m.cx != cur.cx || m.cy != cur.cy || m.k1 != cur.k1)
     head_view_[which] = std::make_unique<ViewRenderer>(m);  // the zoom moved: new rays
   head_view_[which]->setPose(activeHeadCameraPose(which));
-  head_view_[which]->render(static_scene_, dynamicScene(), lighting_, &out.image, nullptr);
+  cv::Mat& depth = head_depth_[which];
+  head_view_[which]->render(static_scene_, dynamicScene(), lighting_, &out.image, &depth);
+  // Defocus by depth: each pixel blurred by the mismatch of its distance with the distance in
+  // focus, sigma = aperture * fx * |1/z - in focus| (lab file), composed from a few blur levels.
+  const double aperture = lab_.active_head.aperture;
+  if (aperture > 0) {
+    const double in_focus = head_truth_.inFocusDioptres(which, head_sim_->zoom[which], head_sim_->focus[which]);
+    constexpr double kLevels[] = {0.0, 0.15, 0.3, 0.45, 0.6, 0.8, 1.1, 1.5, 2.0, 2.8, 3.6};
+    constexpr int kCount = sizeof(kLevels) / sizeof(kLevels[0]);
+    cv::Mat level(depth.size(), CV_8U);
+    bool used[kCount] = {};
+    for (int v = 0; v < depth.rows; ++v)
+      for (int u = 0; u < depth.cols; ++u) {
+        const float z = depth.at<float>(v, u);
+        const double sigma = z > 0.05f ? aperture * m.fx * std::abs(1.0 / z - in_focus) : kLevels[kCount - 1];
+        int k = 0;
+        while (k + 1 < kCount && sigma > 0.5 * (kLevels[k] + kLevels[k + 1])) ++k;
+        level.at<uchar>(v, u) = static_cast<uchar>(k);
+        used[k] = true;
+      }
+    const cv::Mat sharp = out.image.clone();
+    for (int k = 1; k < kCount; ++k) {
+      if (!used[k]) continue;
+      cv::Mat blurred;
+      cv::GaussianBlur(sharp, blurred, cv::Size(), kLevels[k]);
+      blurred.copyTo(out.image, level == k);
+    }
+  }
   const cv::Rect win(noise_rng_.uniformInt(0, 63), noise_rng_.uniformInt(0, 63), out.image.cols, out.image.rows);
   addColorNoise(out.image, win);
 }

@@ -48,6 +48,17 @@ struct ActiveHeadTruth {
   // the vergence axis): a real camera's centre of projection sits millimetres in front of
   // the axis and its axes are not quite aligned with the joint's (seed 000 §4.1).
   Pose camera_in_joint[2] = {Pose::Identity(), Pose::Identity()};
+  // Each camera's focus law (lab file focus_dioptres, varied): 1 / distance in focus = a + b f + c z.
+  Eigen::Vector3d focus_dioptres[2];
+  double inFocusDioptres(int which, double zoom, double focus) const {
+    const Eigen::Vector3d& k = focus_dioptres[which];
+    return k.x() + k.y() * focus + k.z() * zoom;
+  }
+  // The focus setting that brings `distance` into focus at `zoom`.
+  double focusFor(int which, double zoom, double distance) const {
+    const Eigen::Vector3d& k = focus_dioptres[which];
+    return (1.0 / distance - k.x() - k.z() * zoom) / k.y();
+  }
 };
 
 // Baxter's head camera as the simulator renders it (half of the real 640x400 mode).
@@ -152,6 +163,7 @@ class SimLab {
   cv::Mat static_disparity_; // CV_32F raw disparity of the static lab
   cv::Mat static_depth_;     // CV_32F depth of the static lab
   cv::Mat depth_z_;          // this frame's depth, reused between frames
+  cv::Mat head_depth_[2];    // the head cameras' depth, for their defocus
   Pose static_disparity_pose_ = Pose::Identity();
   std::int64_t kinect_frames_ = 0, head_frames_[2] = {0, 0}, robot_frames_ = 0;
 

@@ -57,6 +57,8 @@ SimStereoViews simulatedHeadStereoViews(std::uint64_t seed, int count, double ve
   sim.setFreeViewing(false);
   sim.headSim().q = {0, 0, vergence_rad, -vergence_rad};
   sim.headSim().zoom = {0.1, 0.1};  // wide: the board clears the table's objects
+  const double focus = lab.active_head.focusFor(0.1, 1.2);  // focused on the boards' span
+  sim.headSim().focus = {focus, focus};
   SimStereoViews out;
   out.left_truth = sim.activeHeadCameraModel(0);
   out.right_truth = sim.activeHeadCameraModel(1);

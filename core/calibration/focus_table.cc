@@ -1,0 +1,49 @@
+#include "calibration/focus_table.h"
+
+#include <algorithm>
+
+#include <opencv2/imgproc.hpp>
+
+#include "calibration/camera_calibration.h"
+
+namespace gazelab {
+
+double imageSharpness(const cv::Mat& image, const cv::Rect& region) {
+  cv::Mat grey = image;
+  if (image.channels() == 3) cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  if (region.area() > 0) grey = grey(region & cv::Rect(0, 0, grey.cols, grey.rows));
+  cv::Mat lap;
+  cv::Laplacian(grey, lap, CV_32F);
+  cv::Scalar mean, sd;
+  cv::meanStdDev(lap, mean, sd);
+  return sd[0] * sd[0];
+}
+
+double sharpestFocus(const std::vector<double>& f, const std::vector<double>& s) {
+  if (f.size() < 3 || f.size() != s.size()) throw CalibrationError("a focus sweep needs at least 3 settings, each with its sharpness");
+  const size_t k = static_cast<size_t>(std::max_element(s.begin(), s.end()) - s.begin());
+  const double low = *std::min_element(s.begin(), s.end()), half = low + 0.5 * (s[k] - low);
+  // The centre of the span above half the peak, its ends interpolated: the depth of field makes
+  // the curve's top flat, and noise picks its highest sample anywhere on it.
+  size_t a = k, b = k;
+  while (a > 0 && s[a - 1] >= half) --a;
+  while (b + 1 < s.size() && s[b + 1] >= half) ++b;
+  if (a == 0 || b + 1 == s.size()) return f[k];  // the sweep does not bracket the focus: its sharpest end
+  const double left = f[a - 1] + (f[a] - f[a - 1]) * (half - s[a - 1]) / (s[a] - s[a - 1]);
+  const double right = f[b] + (f[b + 1] - f[b]) * (s[b] - half) / (s[b] - s[b + 1]);
+  return 0.5 * (left + right);
+}
+
+double FocusTable::focusAt(double zoom) const {
+  if (entries.empty()) return 0.5;
+  if (zoom <= entries.front().zoom) return entries.front().focus;
+  for (size_t i = 1; i < entries.size(); ++i)
+    if (zoom <= entries[i].zoom) {
+      const FocusTableEntry &a = entries[i - 1], &b = entries[i];
+      const double w = (zoom - a.zoom) / std::max(1e-12, b.zoom - a.zoom);
+      return a.focus + w * (b.focus - a.focus);
+    }
+  return entries.back().focus;
+}
+
+}  // namespace gazelab
