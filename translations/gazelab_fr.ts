@@ -452,73 +452,73 @@ Fonctionne sur le laboratoire simulé.</translation>
         <translation>Pose %1 sur %2 : %3. %4 saisies, %5 sans le marqueur en vue.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="261"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="262"/>
         <source>All lens settings done (%1 skipped).</source>
         <translation>Tous les réglages de l&apos;objectif sont faits (%1 sautés).</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="262"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="263"/>
         <source>Lens setting %1 of %2 (zoom %3): %4</source>
         <translation>Réglage %1 sur %2 (zoom %3) : %4</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="263"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="264"/>
         <source>pointing the head</source>
         <translation>orientation de la tête</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="263"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="264"/>
         <source>%1 of %2 views</source>
         <translation>%1 vues sur %2</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="311"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="313"/>
         <source>Setting the head up: straight ahead, verging, wide zoom.</source>
         <translation>Mise en place de la tête : droit devant, convergence, zoom large.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="312"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="314"/>
         <source>%1 of %2 views: a view is taken when the board is held still at a new place in both cameras.</source>
         <translation>%1 vues sur %2 : une vue est prise quand la mire est tenue immobile à un nouvel endroit dans les deux caméras.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="343"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="345"/>
         <source>Kinect colour</source>
         <translation>Kinect couleur</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="344"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="346"/>
         <source>Kinect IR</source>
         <translation>Kinect IR</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="345"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="347"/>
         <source>Active head, left camera</source>
         <translation>Tête active, caméra gauche</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="346"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="348"/>
         <source>Active head, right camera</source>
         <translation>Tête active, caméra droite</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="354"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="356"/>
         <source>Camera intrinsics: %1</source>
         <translation>Paramètres intrinsèques : %1</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="355"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="357"/>
         <source>Hold the 9x6 board (40 mm squares) in front of the camera: near and far, in every part of the image, tilted left, right, up and down. Press Space to capture a view when the corners are drawn. Every fifth view is held out of the fit to check it.</source>
         <translation>Tenez la mire 9x6 (carrés de 40 mm) devant la caméra : près et loin, dans chaque partie de l&apos;image, inclinée à gauche, à droite, vers le haut et vers le bas. Appuyez sur Espace pour saisir une vue quand les coins sont dessinés. Une vue sur cinq est tenue hors de l&apos;ajustement pour le vérifier.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="369"/>
-        <location filename="../ui/calibration/wizard_specs.cc" line="580"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="371"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="583"/>
         <source>Iteration %1, cost %2</source>
         <translation>Itération %1, coût %2</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="376"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="378"/>
         <source>RMS %1 px over %2 views
 
 </source>
@@ -527,34 +527,34 @@ Fonctionne sur le laboratoire simulé.</translation>
 </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="376"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="378"/>
         <source>camera</source>
         <translation>caméra</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="377"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="379"/>
         <source>
 one sigma: fx %1, fy %2, cx %3, cy %4 px</source>
         <translation>
 un écart-type : fx %1, fy %2, cx %3, cy %4 px</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="391"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="393"/>
         <source>Kinect colour and depth (RGB-D)</source>
         <translation>Kinect couleur et profondeur (RGB-D)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="392"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="394"/>
         <source>Hold the board in front of the Kinect at 0.5-1 m, tilted in every direction, so that the depth camera sees its plane. Press Space to capture: the colour image, the raw disparity and the IR image (projector covered) are taken together.</source>
         <translation>Tenez la mire devant la Kinect à 0,5-1 m, inclinée dans toutes les directions, pour que la caméra de profondeur voie son plan. Appuyez sur Espace pour saisir : l&apos;image couleur, la disparité brute et l&apos;image IR (projecteur couvert) sont prises ensemble.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="418"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="420"/>
         <source>Round %1 of %2, cost %3</source>
         <translation>Tour %1 sur %2, coût %3</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="424"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="426"/>
         <source>colour RMS %1 px, IR RMS %2 px over %3 views
 
 </source>
@@ -563,22 +563,22 @@ un écart-type : fx %1, fy %2, cx %3, cy %4 px</translation>
 </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="425"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="427"/>
         <source>colour</source>
         <translation>couleur</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="425"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="427"/>
         <source>depth</source>
         <translation>profondeur</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="425"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="427"/>
         <source>c&lt;-d</source>
         <translation>c&lt;-p</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="426"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="428"/>
         <source>
 disparity: c0 %1  c1 %2  alpha1 %3
 residual %4 with Ddelta, %5 without (disparity units)</source>
@@ -587,27 +587,27 @@ disparité : c0 %1  c1 %2  alpha1 %3
 résidu %4 avec Ddelta, %5 sans (unités de disparité)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="443"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="445"/>
         <source>Robot–camera (marker on Baxter&apos;s hand)</source>
         <translation>Robot–caméra (marqueur sur la main de Baxter)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="444"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="446"/>
         <source>Baxter moves its hands through a pose set planned in front of the Kinect; at each pose the marker (3x3 corners, 15 mm squares) is found and the hand&apos;s pose read. Keep clear of the arms. Every fifth pose is held out of the fit.</source>
         <translation>Baxter mène ses mains par une série de poses planifiées devant la Kinect ; à chaque pose le marqueur (3x3 coins, carrés de 15 mm) est trouvé et la pose de la main lue. Tenez-vous à l&apos;écart des bras. Une pose sur cinq est tenue hors de l&apos;ajustement.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="466"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="468"/>
         <source>Fitting the robot&apos;s base and the marker&apos;s mount…</source>
         <translation>Ajustement de la base du robot et de la fixation du marqueur…</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="486"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="488"/>
         <source>Held-out check: the marker&apos;s centre lands %1 px from where it was seen, over %2 poses kept out of the fit.</source>
         <translation>Contrôle hors ajustement : le centre du marqueur tombe à %1 px de là où il a été vu, sur %2 poses tenues hors de l&apos;ajustement.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="490"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="492"/>
         <source>RMS %1 px over %2 poses (closed form on the centres: %3 mm)
 
 </source>
@@ -616,59 +616,59 @@ résidu %4 avec Ddelta, %5 sans (unités de disparité)</translation>
 </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="491"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="493"/>
         <source>cam&lt;-base</source>
         <translation>cam&lt;-base</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="491"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="493"/>
         <source>hand&lt;-mk</source>
         <translation>main&lt;-mq</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="501"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="503"/>
         <source>Active head zoom-lens tables</source>
         <translation>Tables de zoom de la tête active</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="502"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="504"/>
         <source>The head turns to the open side of the lab and steps its left camera&apos;s zoom through %1 settings, one focus per zoom; at each, hold the board (9x6, 20 mm squares) still at %2 places. Each setting is calibrated, then every intrinsic is fitted to Eq. 1.</source>
         <translation>La tête se tourne vers le côté dégagé du laboratoire et fait passer le zoom de sa caméra gauche par %1 réglages, une mise au point par zoom ; à chacun, tenez la mire (9x6, carrés de 20 mm) immobile à %2 endroits. Chaque réglage est calibré, puis chaque paramètre intrinsèque est ajusté selon l&apos;éq. 1.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="523"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="525"/>
         <source>Calibrating zoom %1</source>
         <translation>Calibrage du zoom %1</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="541"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="543"/>
         <source>
 Eq. 1 fit: rank %1, residual fx %2 px, ox %3 px, oy %4 px</source>
         <translation>
 Ajustement de l&apos;éq. 1 : rang %1, résidu fx %2 px, ox %3 px, oy %4 px</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="543"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="545"/>
         <source>Held-out check: leaving each setting out, fx is predicted within %1% (worst).</source>
         <translation>Contrôle hors ajustement : en laissant de côté chaque réglage, fx est prédit à %1 % près (au pire).</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="553"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="555"/>
         <source>Active head stereo pair</source>
         <translation>Paire stéréo de la tête active</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="554"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="556"/>
         <source>The head looks straight ahead with its cameras verging and zoomed out. Hold the board (9x6, 40 mm squares) 0.7-2 m in front of it, above the table, still at one place after another: a view is taken when both cameras see it. Every fifth view is held out of the fit.</source>
         <translation>La tête regarde droit devant, caméras convergentes et zoom au plus large. Tenez la mire (9x6, carrés de 40 mm) à 0,7-2 m devant elle, au-dessus de la table, immobile à un endroit après l&apos;autre : une vue est prise quand les deux caméras la voient. Une vue sur cinq est tenue hors de l&apos;ajustement.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="574"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="577"/>
         <source>Calibrating each camera, then the pair…</source>
         <translation>Calibrage de chaque caméra, puis de la paire…</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="590"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="593"/>
         <source>RMS %1 px over %2 pairs
 
 </source>
@@ -677,22 +677,22 @@ Ajustement de l&apos;éq. 1 : rang %1, résidu fx %2 px, ox %3 px, oy %4 px</tra
 </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="590"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="593"/>
         <source>left</source>
         <translation>gauche</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="591"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="594"/>
         <source>right</source>
         <translation>droite</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="591"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="594"/>
         <source>r&lt;-l</source>
         <translation>d&lt;-g</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="592"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="595"/>
         <source>
 baseline %1 mm; one sigma %2 deg, %3 mm</source>
         <translation>

@@ -247,17 +247,12 @@ int calibrateZoomVerb(const Args& a) {
         "  DIR/settings.csv lists the lens settings (columns zoom,focus,folder; zoom and focus in 0..1)\n"
         "  and, for each, a folder of board images taken at it. Each folder is calibrated (Zhang), then\n"
         "  every intrinsic is fitted as p = K0 + K1 z + K2 f + K3 z^2 + K4 f^2 + K5 z f (seed 000 Eq. 1).\n"
-        "  Prints the fit's residuals and its leave-one-out prediction error of fx; needs 7 settings.\n"
-        "  DIR/focus_table.csv (zoom,distance,focus), when the capture swept the focus per zoom, is\n"
-        "  printed and saved with the fit.");
+        "  Prints the fit's residuals and its leave-one-out prediction error of fx; needs 7 settings.");
     return 0;
   }
   require(a, "zoom", {"images", "out"});
   const BoardSpec board = boardOption(a, "zoom", "9x6", 0.025);
   const std::vector<ZoomSetting> settings = loadZoomSettings(a.get("images"));
-  const FocusTable focus = loadFocusTable(a.get("images"));
-  for (const auto& e : focus.entries)
-    std::printf("focus        zoom %.3f: %.3f brings %.3f m into focus (focus sweep)\n", e.zoom, e.focus, e.distance);
   std::vector<ZoomCalibrationSample> samples;
   try {
     for (const ZoomSetting& s : settings) {
@@ -279,7 +274,7 @@ int calibrateZoomVerb(const Args& a) {
     std::printf("Eq. 1 fit    rank %d of 6; residual RMS fx %.3f fy %.3f ox %.3f oy %.3f px, k1 %.5f\n", fit.rank, fit.residual_rms[0],
                 fit.residual_rms[1], fit.residual_rms[2], fit.residual_rms[3], fit.residual_rms[4]);
     std::printf("leave-one-out fx error: worst %.3f%% of fx\n", 100 * fit.leave_one_out_fx_max);
-    saveZoomLensFit(a.get("out"), fit, samples, &focus);
+    saveZoomLensFit(a.get("out"), fit, samples);
   } catch (const CalibrationError& e) {
     return failed("zoom", e);
   }

@@ -11,7 +11,6 @@
 #include <opencv2/core.hpp>
 
 #include "calibration/camera_calibration.h"
-#include "calibration/focus_table.h"
 #include "calibration/rgbd_calibration.h"
 #include "calibration/robot_marker.h"
 #include "calibration/stereo_calibration.h"
@@ -134,8 +133,7 @@ void saveRgbdCalibration(const std::string& path, const RgbdCalibration& r, cons
   });
 }
 
-void saveZoomLensFit(const std::string& path, const ZoomLensFit& fit, const std::vector<ZoomCalibrationSample>& samples,
-                     const FocusTable* focus) {
+void saveZoomLensFit(const std::string& path, const ZoomLensFit& fit, const std::vector<ZoomCalibrationSample>& samples) {
   writeCalibrationYaml(path, [&](cv::FileStorage& fs) {
     fs << "model" << "p = K0 + K1 z + K2 f + K3 z^2 + K4 f^2 + K5 z f (seed 000 Eq. 1)";
     const std::pair<const char*, const ZoomPolynomial*> terms[] = {{"fx", &fit.lens.fx}, {"fy", &fit.lens.fy}, {"ox", &fit.lens.ox},
@@ -151,11 +149,6 @@ void saveZoomLensFit(const std::string& path, const ZoomLensFit& fit, const std:
          << "oy" << s.camera.cy << "}";
     }
     fs << "]";
-    if (focus && !focus->entries.empty()) {
-      fs << "focus_table" << "[";
-      for (const auto& e : focus->entries) fs << "{" << "zoom" << e.zoom << "distance" << e.distance << "focus" << e.focus << "}";
-      fs << "]";
-    }
   });
 }
 

@@ -20,7 +20,6 @@ struct RgbdCalibration;
 struct RobotMarkerCalibration;
 struct ZoomLensFit;
 struct ZoomCalibrationSample;
-struct FocusTable;
 
 struct CameraFile {
   CameraModel camera;
@@ -45,10 +44,8 @@ void saveStereoCalibration(const std::string& path, const StereoCalibration& cal
 // loadCameraCalibration reads it), depth_camera_matrix, R T (depth to colour), the disparity
 // model and its per-pixel distortion.
 void saveRgbdCalibration(const std::string& path, const RgbdCalibration& calibration, const CalibrationFileNotes& notes);
-// Eq. 1's coefficients per intrinsic, the fit's residuals, the samples it was fitted to and,
-// when given, the focus per zoom (focus_table: zoom, distance, focus).
-void saveZoomLensFit(const std::string& path, const ZoomLensFit& fit, const std::vector<ZoomCalibrationSample>& samples,
-                     const FocusTable* focus = nullptr);
+// Eq. 1's coefficients per intrinsic, the fit's residuals and the samples it was fitted to.
+void saveZoomLensFit(const std::string& path, const ZoomLensFit& fit, const std::vector<ZoomCalibrationSample>& samples);
 void saveRobotMarkerCalibration(const std::string& path, const RobotMarkerCalibration& calibration, const CalibrationFileNotes& notes);
 // Reads and validates every field; throws FileError listing each problem with its field.
 CameraFile loadCameraCalibration(const std::string& path);

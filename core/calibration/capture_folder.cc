@@ -309,24 +309,4 @@ std::vector<ZoomSetting> loadZoomSettings(const std::string& dir) {
   return out;
 }
 
-FocusTable loadFocusTable(const std::string& dir) {
-  const std::string file = (fs::path(dir) / "focus_table.csv").string();
-  FocusTable table;
-  if (!fs::exists(file)) return table;
-  const CsvTable t = readTable(file, {"zoom", "distance", "focus"});
-  std::vector<FileIssue> issues;
-  for (size_t r = 0; r < t.rows.size(); ++r) {
-    FocusTableEntry e{cell(t, r, "zoom", file, issues), cell(t, r, "distance", file, issues), cell(t, r, "focus", file, issues)};
-    const int line = static_cast<int>(r) + 2;
-    if (std::isfinite(e.zoom) && (e.zoom < 0 || e.zoom > 1)) issues.push_back({file, line, "zoom", "must lie in 0..1"});
-    if (std::isfinite(e.focus) && (e.focus < 0 || e.focus > 1)) issues.push_back({file, line, "focus", "must lie in 0..1"});
-    if (std::isfinite(e.distance) && !(e.distance > 0)) issues.push_back({file, line, "distance", "must be positive (m)"});
-    if (!table.entries.empty() && std::isfinite(e.zoom) && e.zoom <= table.entries.back().zoom)
-      issues.push_back({file, line, "zoom", "must increase from line to line"});
-    table.entries.push_back(e);
-  }
-  if (!issues.empty()) throw FileError(issues);
-  return table;
-}
-
 }  // namespace gazelab

@@ -6,7 +6,6 @@
 //   rgbd          DIR/color/NAME, DIR/disparity/NAME raw 11-bit disparity (16-bit PNG or PGM, also
 //                 [DIR/ir/NAME]                      fakenect's little-endian d-*.pgm), optional IR
 //   zoom          DIR/settings.csv                   zoom,focus,folder: a camera capture per lens setting
-//                 [DIR/focus_table.csv]              zoom,distance,focus: the focus sweep's result per zoom
 //   robot-marker  DIR/poses.csv + DIR/NAME           image,x,y,z,qw,qx,qy,qz: the hand's pose in the
 //                                                    robot's base (forward kinematics) at each image
 // Files are paired by name without extension (view_003.png with view_003.pgm); the stereo
@@ -19,7 +18,6 @@
 #include <opencv2/core/mat.hpp>
 
 #include "calibration/board.h"
-#include "calibration/focus_table.h"
 #include "calibration/rgbd_calibration.h"
 #include "calibration/robot_marker.h"
 
@@ -79,8 +77,6 @@ struct ZoomSetting {
 // Throws FileError naming settings.csv and the line for a missing column, a value outside 0..1
 // or a folder that does not exist.
 std::vector<ZoomSetting> loadZoomSettings(const std::string& dir);
-// DIR/focus_table.csv (zoom,distance,focus), when the capture swept the focus per zoom; an
-// empty table when the file is absent. Throws FileError naming the line for a bad value.
-FocusTable loadFocusTable(const std::string& dir);
+
 
 }  // namespace gazelab

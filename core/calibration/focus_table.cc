@@ -1,6 +1,7 @@
 #include "calibration/focus_table.h"
 
 #include <algorithm>
+#include <optional>
 
 #include <opencv2/imgproc.hpp>
 
@@ -19,16 +20,20 @@ double imageSharpness(const cv::Mat& image, const cv::Rect& region) {
   return sd[0] * sd[0];
 }
 
-double sharpestFocus(const std::vector<double>& f, const std::vector<double>& s) {
+std::optional<double> sharpestFocus(const std::vector<double>& f, const std::vector<double>& s) {
   if (f.size() < 3 || f.size() != s.size()) throw CalibrationError("a focus sweep needs at least 3 settings, each with its sharpness");
   const size_t k = static_cast<size_t>(std::max_element(s.begin(), s.end()) - s.begin());
   const double low = *std::min_element(s.begin(), s.end()), half = low + 0.5 * (s[k] - low);
+
   // The centre of the span above half the peak, its ends interpolated: the depth of field makes
   // the curve's top flat, and noise picks its highest sample anywhere on it.
   size_t a = k, b = k;
   while (a > 0 && s[a - 1] >= half) --a;
   while (b + 1 < s.size() && s[b + 1] >= half) ++b;
-  if (a == 0 || b + 1 == s.size()) return f[k];  // the sweep does not bracket the focus: its sharpest end
+  // The span reaches an end, or the peak stands less than twice above the sweep's ends: the
+  // sweep does not bracket the focus, or the object stays within the depth of field over much
+  // of it (wide zoom). No focus to find.
+  if (a == 0 || b + 1 == s.size() || s[k] < 2 * std::max(s.front(), s.back())) return std::nullopt;
   const double left = f[a - 1] + (f[a] - f[a - 1]) * (half - s[a - 1]) / (s[a] - s[a - 1]);
   const double right = f[b] + (f[b + 1] - f[b]) * (s[b] - half) / (s[b] - s[b + 1]);
   return 0.5 * (left + right);

@@ -11,7 +11,6 @@
 #include "calibration/board.h"
 #include "calibration/calibration_file.h"
 #include "calibration/capture_folder.h"
-#include "calibration/focus_table.h"
 #include "calibration/robot_marker_poses.h"
 #include "devices/rgbd_camera.h"
 #include "sim/board_holder.h"
@@ -198,22 +197,15 @@ class Capture {
     summary_.board = "9x6 0.02";
     std::string settings = "zoom,focus,folder\n";
     const int n = std::max(2, o_.zoom_settings);
-    std::string focus_csv = "zoom,distance,focus\n";
     for (int s = 0; s < n; ++s) {
-      // Willson's procedure: one focus per zoom, the one that brings the board's distance at
-      // that zoom into focus, found by a focus sweep with the board held still at the centre.
-      const double zoom = s / (n - 1.0);
+      // Willson's procedure: one focus per zoom, for the board's distance at that zoom.
+      const double zoom = s / (n - 1.0), focus = 0.2 + 0.6 * zoom;
       sim_.headSim().q = {1.45, 0.0, 0.0, 0.0};  // turned to its left, where the lab is open
       sim_.headSim().zoom = {zoom, zoom};
-      const double nominal_fx = lab_.active_head.lens.fx(zoom, 0.5);
-      const double d = std::max(0.5, 0.0011 * nominal_fx);  // farther at higher zoom, the board filling the view alike
-      const FocusSweep sweep = sweepFocus(d);
-      const double focus = sweep.best;
       sim_.headSim().focus = {focus, focus};
-      char focus_row[128];
-      std::snprintf(focus_row, sizeof focus_row, "%.6f,%.6f,%.6f\n", zoom, d, focus);
-      focus_csv += focus_row;
+      const double nominal_fx = lab_.active_head.lens.fx(zoom, focus);
       BoardHolderOptions h = holderFor(board);
+      const double d = std::max(0.5, 0.0011 * nominal_fx);  // farther at higher zoom, filling the view alike
       h.near = 0.9 * d;
       h.far = 1.15 * d;
       h.spread_x = h.spread_y = 0.08 * 320.0 / nominal_fx;
@@ -240,42 +232,13 @@ class Capture {
       progress((s + 1.0) / n);
     }
     writeText(root_ / "settings.csv", settings);
-    writeText(root_ / "focus_table.csv", focus_csv);
     const ZoomLens& t = sim_.activeHeadTruth().lens[0];
     writeCalibrationYaml((root_ / "truth.yaml").string(), [&](cv::FileStorage& fs) {
       fs << "source" << "simulated lab, ground truth (left camera's lens): for evaluation only";
       fs << "fx" << cv::Mat(std::vector<double>(t.fx.k.data(), t.fx.k.data() + 6), true);
       fs << "ox" << cv::Mat(std::vector<double>(t.ox.k.data(), t.ox.k.data() + 6), true);
       fs << "oy" << cv::Mat(std::vector<double>(t.oy.k.data(), t.oy.k.data() + 6), true);
-      const Eigen::Vector3d& k = sim_.activeHeadTruth().focus_dioptres[0];
-      fs << "focus_dioptres" << (cv::Mat_<double>(3, 1) << k.x(), k.y(), k.z());
     });
-  }
-
-  struct FocusSweep {
-    std::vector<double> focus, sharpness;
-    double best = 0.5;
-  };
-  // The board square-on at the left camera's centre at `distance`, the focus stepped over 0..1.
-  FocusSweep sweepFocus(double distance) {
-    BoardPlacement b;
-    b.cols = 10;
-    b.rows = 7;
-    b.square = 0.02;
-    b.pose = sim_.activeHeadCameraPose(0) * poseFromXyzRpy({0, 0, distance}, {0, 0, 0}) * poseFromXyzRpy({0, 0, 0}, {kPi, 0, 0});
-    sim_.setBoard(b);
-    FocusSweep sweep;
-    const cv::Rect centre(lab_.active_head.width / 3, lab_.active_head.height / 3, lab_.active_head.width / 3, lab_.active_head.height / 3);
-    for (int k = 0; k <= 20; ++k) {
-      const double f = k / 20.0;
-      sim_.headSim().focus = {f, f};
-      ImageFrame frame;
-      sim_.renderHeadCamera(0, frame);
-      sweep.focus.push_back(f);
-      sweep.sharpness.push_back(imageSharpness(frame.image, centre));
-    }
-    sweep.best = sharpestFocus(sweep.focus, sweep.sharpness);
-    return sweep;
   }
 
   void robotMarker() {

@@ -29,7 +29,6 @@ struct WizardView {
   cv::Mat disparity;
   Pose base_from_hand = Pose::Identity();
   double zoom = 0, focus = 0;
-  double focus_distance = 0;  // the object distance the focus was set for (zoom wizard)
   bool held_out = false;   // kept out of the fit, for the held-out check
 };
 

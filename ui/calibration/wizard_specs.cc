@@ -7,7 +7,6 @@
 
 #include "calibration/calibration_file.h"
 #include "calibration/camera_calibration.h"
-#include "calibration/focus_table.h"
 #include "calibration/rgbd_calibration.h"
 #include "calibration/robot_marker.h"
 #include "calibration/robot_marker_poses.h"
@@ -213,46 +212,11 @@ class ZoomDriver : public WizardDriver {
       }
       return Step::Done;
     }
-    last_time_ = s.sim_time;
-    const double zoom = setting_ / (settings_ - 1.0);
-    // The distance the camera works at: farther at higher zoom, the board filling the view alike.
-    const double nominal_fx = lab_.active_head.lens.fx(zoom, 0.5);
-    distance_ = std::max(0.5, 0.0011 * nominal_fx);
+    const double zoom = setting_ / (settings_ - 1.0), focus = 0.2 + 0.6 * zoom;
     if (phase_ == Phase::Point) {
       // Turned to its left, where the lab is open; the other joints at zero.
       if (!driveHeadTo(lab, s, {1.45, 0, 0, 0})) return Step::Wait;
-      // Willson's one focus per zoom: the board held still, square-on at the centre at the
-      // working distance, while the focus is swept.
-      AssistantRequest a;
-      a.facing = AssistantRequest::Facing::HeadLeft;
-      BoardHolderOptions& h = a.holder;
-      h.board.cols = 10;
-      h.board.rows = 7;
-      h.board.square = 0.02;
-      h.near = h.far = distance_;
-      h.spread_x = h.spread_y = 0;
-      h.max_tilt_deg = h.max_roll_deg = 0;
-      h.hold_s = 1e6;
-      lab.setAssistant(a);
-      sweep_focus_.clear();
-      sweep_sharpness_.clear();
-      commandFocus(lab, zoom, 0.0);
-      phase_ = Phase::Sweep;
-      return Step::Wait;
-    }
-    if (phase_ == Phase::Sweep) {
-      // One image per focus setting, taken after the setting reached the lens and the board its place.
-      if (!fresh || std::abs(fresh->snapshot.head.focus[0] - focus_) > 1e-9 || std::abs(fresh->snapshot.head.zoom[0] - zoom) > 1e-9 ||
-          fresh->snapshot.sim_time < set_at_ + 0.1)
-        return Step::Wait;
-      const cv::Mat image = channelImage(fresh->snapshot, WizardChannel::HeadLeft);
-      sweep_focus_.push_back(focus_);
-      sweep_sharpness_.push_back(imageSharpness(image, cv::Rect(image.cols / 3, image.rows / 3, image.cols / 3, image.rows / 3)));
-      if (sweep_focus_.size() < 21) {
-        commandFocus(lab, zoom, sweep_focus_.size() / 20.0);
-        return Step::Wait;
-      }
-      commandFocus(lab, zoom, sharpestFocus(sweep_focus_, sweep_sharpness_));
+      lab.command([zoom, focus](Robot&, ActiveHead& h) { h.setZoomFocus(HeadCamera::Left, zoom, focus); });
       AssistantRequest a;
       a.facing = AssistantRequest::Facing::HeadLeft;
       a.seed = 100 + static_cast<std::uint64_t>(setting_);
@@ -260,8 +224,10 @@ class ZoomDriver : public WizardDriver {
       h.board.cols = 10;
       h.board.rows = 7;
       h.board.square = 0.02;
-      h.near = 0.9 * distance_;
-      h.far = 1.15 * distance_;
+      const double nominal_fx = lab_.active_head.lens.fx(zoom, focus);
+      const double d = std::max(0.5, 0.0011 * nominal_fx);  // farther at higher zoom, the board filling the view alike
+      h.near = 0.9 * d;
+      h.far = 1.15 * d;
       h.spread_x = h.spread_y = 0.08 * 320.0 / nominal_fx;
       h.max_tilt_deg = 35;
       h.max_roll_deg = 15;
@@ -279,7 +245,7 @@ class ZoomDriver : public WizardDriver {
       return Step::Wait;
     }
     if (!fresh || !fresh->still || !fresh->corners[0] || std::abs(fresh->snapshot.head.zoom[0] - zoom) > 1e-9 ||
-        std::abs(fresh->snapshot.head.focus[0] - focus_) > 1e-9 || fresh->snapshot.sim_time < collect_from_ + 0.2)
+        fresh->snapshot.sim_time < collect_from_ + 0.2)
       return Step::Wait;
     const ViewPlace place = viewPlace(*fresh->corners[0], board_, channelImage(fresh->snapshot, WizardChannel::HeadLeft).size());
     if (!isNovel(place, places_, 0.05)) return Step::Wait;
@@ -291,14 +257,11 @@ class ZoomDriver : public WizardDriver {
   void annotate(WizardView& v, const LabSnapshot& s) const override {
     v.zoom = s.head.zoom[0];
     v.focus = s.head.focus[0];
-    v.focus_distance = distance_;
   }
   QString status() const override {
     if (phase_ == Phase::Done) return WizardTexts::tr("All lens settings done (%1 skipped).").arg(skipped_);
     return WizardTexts::tr("Lens setting %1 of %2 (zoom %3): %4").arg(setting_ + 1).arg(settings_).arg(setting_ / (settings_ - 1.0), 0, 'f', 2)
-        .arg(phase_ == Phase::Point   ? WizardTexts::tr("pointing the head")
-             : phase_ == Phase::Sweep ? WizardTexts::tr("focus sweep, %1 of 21").arg(sweep_focus_.size())
-                                      : WizardTexts::tr("%1 of %2 views").arg(places_.size()).arg(per_setting_));
+        .arg(phase_ == Phase::Point ? WizardTexts::tr("pointing the head") : WizardTexts::tr("%1 of %2 views").arg(places_.size()).arg(per_setting_));
   }
   void stop(LabRunner& lab) override {
     lab.setAssistant(std::nullopt);
@@ -310,18 +273,12 @@ class ZoomDriver : public WizardDriver {
     ++setting_;
     phase_ = Phase::Point;
   }
-  void commandFocus(LabRunner& lab, double zoom, double focus) {
-    focus_ = focus;
-    set_at_ = last_time_;
-    lab.command([zoom, focus](Robot&, ActiveHead& h) { h.setZoomFocus(HeadCamera::Left, zoom, focus); });
-  }
-  enum class Phase { Point, Sweep, Collect, Done };
+  enum class Phase { Point, Collect, Done };
   LabConfig lab_;
   int settings_, per_setting_;
   int setting_ = 0, skipped_ = 0;
   Phase phase_ = Phase::Point;
-  double collect_from_ = 0, distance_ = 0, focus_ = 0, set_at_ = 0, last_time_ = 0;
-  std::vector<double> sweep_focus_, sweep_sharpness_;
+  double collect_from_ = 0;
   std::vector<ViewPlace> places_;
   BoardSpec board_ = board9x6(0.02);
 };
@@ -544,10 +501,9 @@ WizardSpec robotMarkerWizard(const LabConfig& lab, const CameraModel& camera) {
 WizardSpec zoomWizard(const LabConfig& lab, int settings, int views_per_setting) {
   WizardSpec spec;
   spec.title = WizardTexts::tr("Active head zoom-lens tables");
-  spec.instructions = WizardTexts::tr("The head turns to the open side of the lab and steps its left camera's zoom through %1 settings. "
-                         "At each, hold the board (9x6, 20 mm squares) still in the middle of the view while the focus is swept "
-                         "(one focus per zoom, the sharpest), then still at %2 places. Each setting is calibrated, then every "
-                         "intrinsic is fitted to Eq. 1.")
+  spec.instructions = WizardTexts::tr("The head turns to the open side of the lab and steps its left camera's zoom through %1 settings, "
+                         "one focus per zoom; at each, hold the board (9x6, 20 mm squares) still at %2 places. Each setting is "
+                         "calibrated, then every intrinsic is fitted to Eq. 1.")
                          .arg(settings)
                          .arg(views_per_setting);
   spec.channels = {WizardChannel::HeadLeft};
@@ -584,15 +540,11 @@ WizardSpec zoomWizard(const LabConfig& lab, int settings, int views_per_setting)
                    .arg(c.camera.fx, 0, 'f', 1);
     }
     const ZoomLensFit f = fitZoomLens(samples);
-    FocusTable focus_table;
-    for (const auto& [setting, views] : by_setting) focus_table.entries.push_back({setting.first, views.front().focus_distance, setting.second});
-    for (const auto& e : focus_table.entries)
-      table += WizardTexts::tr("focus for zoom %1: %2 (board at %3 m)\n").arg(e.zoom, 0, 'f', 2).arg(e.focus, 0, 'f', 3).arg(e.distance, 0, 'f', 2);
     s.summary = table + WizardTexts::tr("\nEq. 1 fit: rank %1, residual fx %2 px, ox %3 px, oy %4 px").arg(f.rank).arg(f.residual_rms[0], 0, 'f', 3)
                             .arg(f.residual_rms[2], 0, 'f', 3).arg(f.residual_rms[3], 0, 'f', 3);
     s.held_out = WizardTexts::tr("Held-out check: leaving each setting out, fx is predicted within %1% (worst).").arg(100 * f.leave_one_out_fx_max, 0, 'f', 2);
     s.held_out_rms = f.leave_one_out_fx_max;
-    s.save = [f, samples, focus_table](const std::string& path) { saveZoomLensFit(path, f, samples, &focus_table); };
+    s.save = [f, samples](const std::string& path) { saveZoomLensFit(path, f, samples); };
     return s;
   };
   return spec;

@@ -186,9 +186,8 @@ class CalibrationWizardTest : public QObject {
     QCOMPARE(w.savedPath(), file);
   }
 
-  // The zoom wizard turns the head, steps the lens through its settings, sweeps the focus and
-  // collects views at each by itself; the Eq. 1 fit predicts fx within 1% of the simulator's
-  // lens, and the focus per zoom brings the board's distance into focus.
+  // The zoom wizard turns the head, steps the lens through its settings and collects views at
+  // each by itself; the Eq. 1 fit predicts fx within 1% of the simulator's lens.
   void zoomStepsTheLens() {
     const LabConfig lab = LabConfig::load(defaultLabFilePath());
     SimLab truth(lab, kSeed);
@@ -216,19 +215,6 @@ class CalibrationWizardTest : public QObject {
     }
     std::printf("zoom wizard: fx within %.2f%% of the true lens over the range\n", 100 * worst);
     QVERIFY(worst < 0.01);
-    // The focus per zoom from the sweeps: the board's distance within the depth of field (the
-    // simulator's blur under 0.35 px), and within 0.03 of the true setting at high zoom.
-    const cv::FileNode table = fs["focus_table"];
-    QCOMPARE(static_cast<int>(table.size()), 8);
-    for (const cv::FileNode& e : table) {
-      const double zoom = e["zoom"], distance = e["distance"], focus = e["focus"];
-      const double want = truth.activeHeadTruth().focusFor(0, zoom, distance);
-      const double blur = lab.active_head.aperture * truth.activeHeadTruth().lens[0].fx(zoom, focus) *
-                          std::abs(1.0 / distance - truth.activeHeadTruth().inFocusDioptres(0, zoom, focus));
-      std::printf("  zoom %.2f: focus %.3f for %.2f m (true %.3f), blur %.3f px\n", zoom, focus, distance, want, blur);
-      QVERIFY(blur < 0.35);
-      if (zoom >= 0.6) QVERIFY(std::abs(focus - want) < 0.03);
-    }
   }
 
   // The stereo wizard sets the head up by itself and takes views when the board is still in
