@@ -15,5 +15,7 @@ add_executable(gazelab_ui_calibration_wizard_test calibration/calibration_wizard
 target_link_libraries(gazelab_ui_calibration_wizard_test PRIVATE gazelab_ui Qt6::Test)
 foreach(fn intrinsicsThenRobotMarker rgbdCancelThenSolve zoomStepsTheLens stereoPairFromTheHead)
   add_test(NAME ui.CalibrationWizard.${fn} COMMAND gazelab_ui_calibration_wizard_test ${fn})
-  set_tests_properties(ui.CalibrationWizard.${fn} PROPERTIES TIMEOUT 600)
+  # The wizards run on the live lab in real time; beside the rest of the suite on two cores a
+  # chain can take longer than QtTest's 5-minute watchdog.
+  set_tests_properties(ui.CalibrationWizard.${fn} PROPERTIES TIMEOUT 900 ENVIRONMENT QTEST_FUNCTION_TIMEOUT=840000)
 endforeach()
