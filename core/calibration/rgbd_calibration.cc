@@ -233,23 +233,29 @@ RgbdCalibration calibrateRgbd(const std::vector<RgbdView>& views, cv::Size color
     return std::make_pair(n ? std::sqrt(sum / static_cast<double>(n)) : 0.0, n);
   };
 
+  // The corners of both cameras, each weighted by its camera's corner noise.
+  auto addCorners = [&](ceres::Problem& problem) {
+    const double wc = 1.0 / sigma_c;
+    for (size_t i = 0; i < views.size(); ++i)
+      for (size_t j = 0; j < views[i].color.board.size(); ++j)
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BoardCornerError, 2, 4, 5, 6>(new BoardCornerError(views[i].color.board[j], views[i].color.image[j])),
+                                 new ceres::ScaledLoss(nullptr, wc * wc, ceres::TAKE_OWNERSHIP), Kc, Dc, boards[i].data());
+    if (!use_ir) return;
+    const double wi = 1.0 / std::max(0.05, ir.rms / std::sqrt(2.0));
+    for (size_t i = 0; i < views.size(); ++i)
+      for (size_t j = 0; j < views[i].ir.board.size(); ++j)
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<IrCornerError, 2, 4, 5, 6, 6>(new IrCornerError(views[i].ir.board[j], views[i].ir.image[j])),
+                                 new ceres::ScaledLoss(nullptr, wi * wi, ceres::TAKE_OWNERSHIP), Kd, Dd, boards[i].data(), rel.data());
+  };
+
   // With IR corners the depth camera's geometry (intrinsics and pose) comes from the corners
   // of both cameras alone: the disparity samples, 10^5 of them against 10^3 corners, would
   // otherwise bend it towards what Ddelta and the disparity model cannot absorb (it measured
   // 1.3 px off in the depth principal point and 0.19 deg in the pose). The disparity model is
   // then fitted on that geometry.
-  const bool geometry_from_corners = use_ir;
-  if (geometry_from_corners) {
+  if (use_ir) {
     ceres::Problem problem;
-    const double wc = 1.0 / sigma_c, wi = 1.0 / std::max(0.05, ir.rms / std::sqrt(2.0));
-    for (size_t i = 0; i < views.size(); ++i) {
-      for (size_t j = 0; j < views[i].color.board.size(); ++j)
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BoardCornerError, 2, 4, 5, 6>(new BoardCornerError(views[i].color.board[j], views[i].color.image[j])),
-                                 new ceres::ScaledLoss(nullptr, wc * wc, ceres::TAKE_OWNERSHIP), Kc, Dc, boards[i].data());
-      for (size_t j = 0; j < views[i].ir.board.size(); ++j)
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<IrCornerError, 2, 4, 5, 6, 6>(new IrCornerError(views[i].ir.board[j], views[i].ir.image[j])),
-                                 new ceres::ScaledLoss(nullptr, wi * wi, ceres::TAKE_OWNERSHIP), Kd, Dd, boards[i].data(), rel.data());
-    }
+    addCorners(problem);
     problem.SetManifold(Dd, new ceres::SubsetManifold(5, {4}));
     problem.SetParameterBlockConstant(Kc);
     problem.SetParameterBlockConstant(Dc);
@@ -264,18 +270,7 @@ RgbdCalibration calibrateRgbd(const std::vector<RgbdView>& views, cv::Size color
   double sigma_d = 1.0;
   for (int round = 0; round < options.rounds; ++round) {
     ceres::Problem problem;
-    const double wc = 1.0 / sigma_c;
-    for (size_t i = 0; i < views.size(); ++i)
-      for (size_t j = 0; j < views[i].color.board.size(); ++j)
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BoardCornerError, 2, 4, 5, 6>(new BoardCornerError(views[i].color.board[j], views[i].color.image[j])),
-                                 new ceres::ScaledLoss(nullptr, wc * wc, ceres::TAKE_OWNERSHIP), Kc, Dc, boards[i].data());
-    if (use_ir) {
-      const double wi = 1.0 / std::max(0.05, ir.rms / std::sqrt(2.0));
-      for (size_t i = 0; i < views.size(); ++i)
-        for (size_t j = 0; j < views[i].ir.board.size(); ++j)
-          problem.AddResidualBlock(new ceres::AutoDiffCostFunction<IrCornerError, 2, 4, 5, 6, 6>(new IrCornerError(views[i].ir.board[j], views[i].ir.image[j])),
-                                   new ceres::ScaledLoss(nullptr, wi * wi, ceres::TAKE_OWNERSHIP), Kd, Dd, boards[i].data(), rel.data());
-    }
+    addCorners(problem);
     for (size_t i = 0; i < views.size(); ++i)
       for (const auto& s : samples[i])
         problem.AddResidualBlock(new ceres::AutoDiffCostFunction<DisparityOnPlane, 1, 4, 5, 2, 2, 6, 6>(
@@ -286,7 +281,7 @@ RgbdCalibration calibrateRgbd(const std::vector<RgbdView>& views, cv::Size color
     // would otherwise outweigh its corners and bend it towards what the disparity model misses.
     problem.SetParameterBlockConstant(Kc);
     problem.SetParameterBlockConstant(Dc);
-    if (geometry_from_corners) {
+    if (use_ir) {  // the geometry from the corners above
       problem.SetParameterBlockConstant(Kd);
       problem.SetParameterBlockConstant(Dd);
       problem.SetParameterBlockConstant(rel.data());
