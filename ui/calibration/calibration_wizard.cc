@@ -209,14 +209,14 @@ void CalibrationWizard::tick() {
     last_detection_ = d->snapshot.frame;
     board_in_view_ = true;
     for (size_t c = 0; c < spec_.channels.size(); ++c) {
+      const auto& corners = d->corners[c];
+      if (!corners && !spec_.optional_channel[c]) board_in_view_ = false;  // also when the channel has no image yet
       cv::Mat image = channelImage(d->snapshot, spec_.channels[c]);
       if (image.empty()) continue;
       cv::Mat shown;
       if (image.channels() == 1) cv::cvtColor(image, shown, cv::COLOR_GRAY2BGR);
       else shown = image.clone();
-      const auto& corners = d->corners[c];
       if (corners) cv::drawChessboardCorners(shown, cv::Size(spec_.board.cols, spec_.board.rows), *corners, true);
-      if (!corners && !spec_.optional_channel[c]) board_in_view_ = false;
       live_[c]->setImage(toQImage(shown));
     }
     if (!driver_)
@@ -307,6 +307,7 @@ void CalibrationWizard::refreshList() {
 }
 
 void CalibrationWizard::dropSelected() {
+  if (page() == Page::Solving) return;  // the solve's views stay as they were given to it
   std::vector<int> rows;
   for (const auto& r : list_->selectionModel()->selectedRows()) rows.push_back(r.row());
   std::sort(rows.rbegin(), rows.rend());
