@@ -61,16 +61,6 @@ void writeCalibrationYaml(const std::string& path, const std::function<void(cv::
 
 namespace {
 
-void writeCamera(cv::FileStorage& fs, const std::string& prefix, const CameraModel& c) {
-  if (prefix.empty()) {
-    fs << "image_width" << c.width << "image_height" << c.height;
-  } else {
-    fs << prefix + "image_width" << c.width << prefix + "image_height" << c.height;
-  }
-  fs << prefix + "camera_matrix" << cameraMatrix(c);
-  fs << prefix + "distortion_coefficients" << (cv::Mat_<double>(5, 1) << c.k1, c.k2, c.p1, c.p2, c.k3);
-}
-
 void writePose(cv::FileStorage& fs, const std::string& r_key, const std::string& t_key, const Pose& p) {
   cv::Mat R(3, 3, CV_64F), T(3, 1, CV_64F);
   for (int i = 0; i < 3; ++i) {
@@ -92,10 +82,16 @@ void writeNotes(cv::FileStorage& fs, const CalibrationFileNotes& notes) {
 
 }  // namespace
 
+void writeCameraFields(cv::FileStorage& fs, const std::string& prefix, const CameraModel& c) {
+  fs << prefix + "image_width" << c.width << prefix + "image_height" << c.height;
+  fs << prefix + "camera_matrix" << cameraMatrix(c);
+  fs << prefix + "distortion_coefficients" << (cv::Mat_<double>(5, 1) << c.k1, c.k2, c.p1, c.p2, c.k3);
+}
+
 void saveCameraCalibration(const std::string& path, const CameraCalibration& c, const CalibrationFileNotes& notes) {
   writeCalibrationYaml(path, [&](cv::FileStorage& fs) {
     fs << "nframes" << static_cast<int>(c.per_view_rms.size());
-    writeCamera(fs, "", c.camera);
+    writeCameraFields(fs, "", c.camera);
     fs << "avg_reprojection_error" << c.rms;
     fs << "per_view_reprojection_errors" << cv::Mat(c.per_view_rms, true);
     fs << "std_deviations_intrinsics" << cv::Mat(std::vector<double>(c.stddev.begin(), c.stddev.end()), true);
@@ -120,9 +116,9 @@ void saveStereoCalibration(const std::string& path, const StereoCalibration& s, 
 void saveRgbdCalibration(const std::string& path, const RgbdCalibration& r, const CalibrationFileNotes& notes) {
   writeCalibrationYaml(path, [&](cv::FileStorage& fs) {
     // The colour camera under the camera file's keys, so loadCameraCalibration reads it.
-    writeCamera(fs, "", r.color);
+    writeCameraFields(fs, "", r.color);
     fs << "avg_reprojection_error" << r.color_rms;
-    writeCamera(fs, "depth_", r.depth);
+    writeCameraFields(fs, "depth_", r.depth);
     writePose(fs, "R", "T", r.depth_to_color);  // x_color = R x_depth + T
     fs << "disparity_c0" << r.disparity.c0 << "disparity_c1" << r.disparity.c1;
     fs << "disparity_alpha0" << r.disparity.alpha0 << "disparity_alpha1" << r.disparity.alpha1;

@@ -38,6 +38,9 @@ void saveCameraCalibration(const std::string& path, const CameraCalibration& cal
 // OpenCV YAML written atomically: `write` fills the file after its calibration_time; a failed
 // write leaves no file. Throws FileError naming the path.
 void writeCalibrationYaml(const std::string& path, const std::function<void(cv::FileStorage&)>& write);
+// A camera under the camera file's keys, each prefixed (e.g. "depth_"): image_width,
+// image_height, camera_matrix, distortion_coefficients (k1 k2 p1 p2 k3).
+void writeCameraFields(cv::FileStorage& fs, const std::string& prefix, const CameraModel& camera);
 // A stereo pair under the keys of OpenCV's stereo_calib sample (M1 D1 M2 D2 R T).
 void saveStereoCalibration(const std::string& path, const StereoCalibration& calibration, const CalibrationFileNotes& notes);
 // Herrera's RGB-D calibration: the colour camera under the camera file's keys (so that

@@ -37,6 +37,10 @@ void readCamera(SectionReader& r, const std::string& prefix, CameraModel& cam) {
 
 }  // namespace
 
+double ActiveHeadConfig::focusFor(double zoom, double distance) const {
+  return std::clamp(focusForDistance(focus_dioptres, zoom, distance), 0.0, 1.0);
+}
+
 CameraModel ZoomLens::at(double zoom, double focus, int width, int height) const {
   CameraModel m;
   m.width = width;

@@ -61,6 +61,12 @@ struct ZoomLens {
   CameraModel at(double zoom, double focus, int width, int height) const;
 };
 
+// For a focus law 1 / distance in focus = k0 + k1 focus + k2 zoom: the focus setting that brings
+// `distance` (m) into focus at `zoom` (not clamped to the lens's range).
+inline double focusForDistance(const Eigen::Vector3d& k, double zoom, double distance) {
+  return (1.0 / distance - k.x() - k.z() * zoom) / k.y();
+}
+
 struct ActiveHeadConfig {
   Eigen::Vector3d position{0.45, 0.0, 0.05};
   double yaw = 0.0;       // rad, pan zero direction in the lab
@@ -76,10 +82,7 @@ struct ActiveHeadConfig {
   Eigen::Vector3d focus_dioptres{2.45, -2.2, -0.1};
   double aperture = 0.0015;
   // The nominal focus setting that brings `distance` (m) into focus at `zoom`, within 0..1.
-  double focusFor(double zoom, double distance) const {
-    const double f = (1.0 / distance - focus_dioptres.x() - focus_dioptres.z() * zoom) / focus_dioptres.y();
-    return f < 0 ? 0.0 : f > 1 ? 1.0 : f;
-  }
+  double focusFor(double zoom, double distance) const;
   double focus_spread = 0.03;     // relative spread of the true focus law around nominal
 };
 

@@ -49,11 +49,6 @@ void writeText(const fs::path& p, const std::string& text) {
   if (!out) throw std::runtime_error(p.string() + ": cannot be written");
 }
 
-void writeCameraTruth(cv::FileStorage& fs, const std::string& prefix, const CameraModel& c) {
-  fs << prefix + "camera_matrix" << (cv::Mat_<double>(3, 3) << c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1);
-  fs << prefix + "distortion_coefficients" << (cv::Mat_<double>(5, 1) << c.k1, c.k2, c.p1, c.p2, c.k3);
-}
-
 void writePoseTruth(cv::FileStorage& fs, const std::string& name, const Pose& p) {
   cv::Mat m(4, 4, CV_64F);
   for (int i = 0; i < 4; ++i)
@@ -138,9 +133,8 @@ class Capture {
     const KinectTruth& t = sim_.kinectTruth();
     writeCalibrationYaml((root_ / "truth.yaml").string(), [&](cv::FileStorage& fs) {
       fs << "source" << "simulated lab, ground truth: for evaluation only";
-      fs << "image_width" << t.color.width << "image_height" << t.color.height;
-      writeCameraTruth(fs, "", t.color);
-      writeCameraTruth(fs, "depth_", t.depth);
+      writeCameraFields(fs, "", t.color);
+      writeCameraFields(fs, "depth_", t.depth);
       writePoseTruth(fs, "depth_to_color", t.depth_to_color);
       fs << "disparity_c0" << t.disparity.c0 << "disparity_c1" << t.disparity.c1;
     });
@@ -186,8 +180,8 @@ class Capture {
     }
     writeCalibrationYaml((root_ / "truth.yaml").string(), [&](cv::FileStorage& fs) {
       fs << "source" << "simulated lab, ground truth: for evaluation only";
-      writeCameraTruth(fs, "left_", sim_.activeHeadCameraModel(0));
-      writeCameraTruth(fs, "right_", sim_.activeHeadCameraModel(1));
+      writeCameraFields(fs, "left_", sim_.activeHeadCameraModel(0));
+      writeCameraFields(fs, "right_", sim_.activeHeadCameraModel(1));
       writePoseTruth(fs, "right_from_left", sim_.activeHeadCameraPose(1).inverse() * sim_.activeHeadCameraPose(0));
     });
   }
@@ -274,7 +268,7 @@ class Capture {
     const Pose cam = sim_.kinectColorPose();
     writeCalibrationYaml((root_ / "truth.yaml").string(), [&](cv::FileStorage& fs) {
       fs << "source" << "simulated lab, ground truth: for evaluation only";
-      writeCameraTruth(fs, "", sim_.kinectTruth().color);
+      writeCameraFields(fs, "", sim_.kinectTruth().color);
       writePoseTruth(fs, "camera_from_base", cam.inverse());
       writePoseTruth(fs, "hand_from_marker", mount);
     });

@@ -55,10 +55,7 @@ struct ActiveHeadTruth {
     return k.x() + k.y() * focus + k.z() * zoom;
   }
   // The focus setting that brings `distance` into focus at `zoom`.
-  double focusFor(int which, double zoom, double distance) const {
-    const Eigen::Vector3d& k = focus_dioptres[which];
-    return (1.0 / distance - k.x() - k.z() * zoom) / k.y();
-  }
+  double focusFor(int which, double zoom, double distance) const { return focusForDistance(focus_dioptres[which], zoom, distance); }
 };
 
 // Baxter's head camera as the simulator renders it (half of the real 640x400 mode).

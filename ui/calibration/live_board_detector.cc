@@ -33,11 +33,6 @@ std::optional<BoardDetection> LiveBoardDetector::latest() const {
   return latest_;
 }
 
-std::int64_t LiveBoardDetector::detections() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return count_;
-}
-
 std::optional<std::vector<cv::Point2f>> LiveBoardDetector::find(size_t c, const cv::Mat& image, const std::optional<cv::Rect>& region) {
   if (image.empty()) return std::nullopt;
   const cv::Rect all(0, 0, image.cols, image.rows);
@@ -77,7 +72,6 @@ void LiveBoardDetector::run() {
     previous = d;
     std::lock_guard<std::mutex> lock(mutex_);
     latest_ = std::move(d);
-    ++count_;
   }
 }
 

@@ -23,7 +23,6 @@ class LiveBoardDetector {
   // `region`: where the board should be in the first channel, when known.
   void submit(const LabSnapshot& s, std::optional<cv::Rect> region = std::nullopt);
   std::optional<BoardDetection> latest() const;
-  std::int64_t detections() const;
 
  private:
   void run();
@@ -36,7 +35,6 @@ class LiveBoardDetector {
   std::condition_variable wake_;
   std::optional<std::pair<LabSnapshot, std::optional<cv::Rect>>> pending_;
   std::optional<BoardDetection> latest_;
-  std::int64_t count_ = 0;
   bool quit_ = false;
   std::thread thread_;
 };
