@@ -73,7 +73,7 @@ add_test(NAME app.cli.SimCaptureThenCalibrateZoom
   COMMAND sh -c "rm -rf \"$1\" && \"$0\" sim capture zoom --settings 7 --views 6 --seed 3 --out \"$1\" && \"$0\" calibrate zoom --images \"$1\" --board 9x6 --square 0.02 --out \"$1/zoom.yaml\""
           $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_capture_zoom)
 set_tests_properties(app.cli.SimCaptureThenCalibrateZoom PROPERTIES TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "zoom 1\\.000 .*leave-one-out fx error: worst 0\\.[0-9]+% of fx.*wrote")
+  PASS_REGULAR_EXPRESSION "focus table  for 1\\.20 m: .*zoom 1\\.000 .*leave-one-out fx error: worst 0\\.[0-9]+% of fx.*wrote")
 # The operator's chain: the colour camera's intrinsics, then the robot-camera transform with them.
 add_test(NAME app.cli.SimCaptureThenCalibrateRobotMarker
   COMMAND sh -c "rm -rf \"$1\" && \"$0\" sim capture camera --views 12 --seed 3 --out \"$1/camera\" && \"$0\" calibrate camera --images \"$1/camera\" --board 9x6 --square 0.04 --out \"$1/kinect.yaml\" && \"$0\" sim capture robot-marker --views 16 --seed 3 --out \"$1/marker\" && \"$0\" calibrate robot-marker --images \"$1/marker\" --camera \"$1/kinect.yaml\" --out \"$1/robot.yaml\""

@@ -247,14 +247,26 @@ int calibrateZoomVerb(const Args& a) {
         "  DIR/settings.csv lists the lens settings (columns zoom,focus,folder; zoom and focus in 0..1)\n"
         "  and, for each, a folder of board images taken at it. Each folder is calibrated (Zhang), then\n"
         "  every intrinsic is fitted as p = K0 + K1 z + K2 f + K3 z^2 + K4 f^2 + K5 z f (seed 000 Eq. 1).\n"
-        "  Prints the fit's residuals and its leave-one-out prediction error of fx; needs 7 settings.");
+        "  Prints the fit's residuals and its leave-one-out prediction error of fx; needs 7 settings.\n"
+        "  With DIR/focus_sweeps.csv (columns distance,zoom,focus,sharpness: a focus sweep per zoom of\n"
+        "  an object at one distance), also fits Willson's focus-per-zoom table and saves it.");
     return 0;
   }
   require(a, "zoom", {"images", "out"});
   const BoardSpec board = boardOption(a, "zoom", "9x6", 0.025);
   const std::vector<ZoomSetting> settings = loadZoomSettings(a.get("images"));
+  const std::optional<FocusSweeps> sweeps = loadFocusSweeps(a.get("images"));
   std::vector<ZoomCalibrationSample> samples;
   try {
+    std::optional<FocusTable> table;
+    if (sweeps) {
+      table = fitFocusTable(sweeps->distance, sweeps->sweeps);
+      std::printf("focus table  for %.2f m: focus = %.4f %+.4f zoom, RMS %.4f about the line, from sweeps at", table->distance, table->a,
+                  table->b, table->residual_rms);
+      for (size_t i = 0; i < table->zoom.size(); ++i)
+        std::printf(table->sharpest[i] ? " %.2f" : " (%.2f: no peak)", table->zoom[i]);
+      std::printf("\n");
+    }
     for (const ZoomSetting& s : settings) {
       const FolderViews f = loadBoardViews(s.folder, board);
       printRejected(f.rejected);
@@ -274,7 +286,7 @@ int calibrateZoomVerb(const Args& a) {
     std::printf("Eq. 1 fit    rank %d of 6; residual RMS fx %.3f fy %.3f ox %.3f oy %.3f px, k1 %.5f\n", fit.rank, fit.residual_rms[0],
                 fit.residual_rms[1], fit.residual_rms[2], fit.residual_rms[3], fit.residual_rms[4]);
     std::printf("leave-one-out fx error: worst %.3f%% of fx\n", 100 * fit.leave_one_out_fx_max);
-    saveZoomLensFit(a.get("out"), fit, samples);
+    saveZoomLensFit(a.get("out"), fit, samples, table);
   } catch (const CalibrationError& e) {
     return failed("zoom", e);
   }

@@ -129,7 +129,8 @@ void saveRgbdCalibration(const std::string& path, const RgbdCalibration& r, cons
   });
 }
 
-void saveZoomLensFit(const std::string& path, const ZoomLensFit& fit, const std::vector<ZoomCalibrationSample>& samples) {
+void saveZoomLensFit(const std::string& path, const ZoomLensFit& fit, const std::vector<ZoomCalibrationSample>& samples,
+                     const std::optional<FocusTable>& table) {
   writeCalibrationYaml(path, [&](cv::FileStorage& fs) {
     fs << "model" << "p = K0 + K1 z + K2 f + K3 z^2 + K4 f^2 + K5 z f (seed 000 Eq. 1)";
     const std::pair<const char*, const ZoomPolynomial*> terms[] = {{"fx", &fit.lens.fx}, {"fy", &fit.lens.fy}, {"ox", &fit.lens.ox},
@@ -145,6 +146,15 @@ void saveZoomLensFit(const std::string& path, const ZoomLensFit& fit, const std:
          << "oy" << s.camera.cy << "}";
     }
     fs << "]";
+    if (table) {
+      fs << "focus_table_distance" << table->distance;
+      fs << "focus_table_line" << (cv::Mat_<double>(1, 2) << table->a, table->b);
+      fs << "focus_table_residual_rms" << table->residual_rms;
+      std::vector<double> sharpest;
+      for (const auto& f : table->sharpest) sharpest.push_back(f.value_or(-1.0));
+      fs << "focus_table_zoom" << cv::Mat(table->zoom, true);
+      fs << "focus_table_sharpest" << cv::Mat(sharpest, true);
+    }
   });
 }
 

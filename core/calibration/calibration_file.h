@@ -3,9 +3,11 @@
 // samples write (image_width, image_height, camera_matrix, distortion_coefficients,
 // avg_reprojection_error, per_view_reprojection_errors), and ROS camera_info YAML export.
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "calibration/focus_table.h"
 #include "camera/camera_model.h"
 
 namespace cv {
@@ -47,8 +49,11 @@ void saveStereoCalibration(const std::string& path, const StereoCalibration& cal
 // loadCameraCalibration reads it), depth_camera_matrix, R T (depth to colour), the disparity
 // model and its per-pixel distortion.
 void saveRgbdCalibration(const std::string& path, const RgbdCalibration& calibration, const CalibrationFileNotes& notes);
-// Eq. 1's coefficients per intrinsic, the fit's residuals and the samples it was fitted to.
-void saveZoomLensFit(const std::string& path, const ZoomLensFit& fit, const std::vector<ZoomCalibrationSample>& samples);
+// Eq. 1's coefficients per intrinsic, the fit's residuals and the samples it was fitted to; with
+// the focus table the settings' focus came from, its distance, line and sweeps' sharpest focus
+// (-1 where a sweep found no peak).
+void saveZoomLensFit(const std::string& path, const ZoomLensFit& fit, const std::vector<ZoomCalibrationSample>& samples,
+                     const std::optional<FocusTable>& focus_table = std::nullopt);
 void saveRobotMarkerCalibration(const std::string& path, const RobotMarkerCalibration& calibration, const CalibrationFileNotes& notes);
 // Reads and validates every field; throws FileError listing each problem with its field.
 CameraFile loadCameraCalibration(const std::string& path);

@@ -309,4 +309,41 @@ std::vector<ZoomSetting> loadZoomSettings(const std::string& dir) {
   return out;
 }
 
+std::optional<FocusSweeps> loadFocusSweeps(const std::string& dir) {
+  const std::string file = (fs::path(dir) / "focus_sweeps.csv").string();
+  if (!fs::exists(file)) return std::nullopt;
+  const CsvTable t = readTable(file, {"distance", "zoom", "focus", "sharpness"});
+  std::vector<FileIssue> issues;
+  FocusSweeps out;
+  std::vector<int> first_line;  // of each sweep
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    const int line = static_cast<int>(r) + 2;
+    const double distance = cell(t, r, "distance", file, issues), zoom = cell(t, r, "zoom", file, issues),
+                 focus = cell(t, r, "focus", file, issues), sharpness = cell(t, r, "sharpness", file, issues);
+    if (!std::isfinite(distance) || !std::isfinite(zoom) || !std::isfinite(focus) || !std::isfinite(sharpness)) continue;
+    if (distance <= 0) issues.push_back({file, line, "distance", "must be positive (m), is " + std::to_string(distance)});
+    else if (out.distance == 0) out.distance = distance;
+    else if (std::abs(distance - out.distance) > 1e-9)
+      issues.push_back({file, line, "distance", "differs from the first row's " + std::to_string(out.distance) + " (one table, one distance)"});
+    for (const auto& [name, v] : {std::pair<const char*, double>{"zoom", zoom}, {"focus", focus}})
+      if (v < 0 || v > 1) issues.push_back({file, line, name, "must lie in 0..1, is " + std::to_string(v)});
+    if (sharpness < 0) issues.push_back({file, line, "sharpness", "must not be negative, is " + std::to_string(sharpness)});
+    if (out.sweeps.empty() || out.sweeps.back().zoom != zoom) {
+      out.sweeps.push_back({zoom, {}, {}});
+      first_line.push_back(line);
+    } else if (focus <= out.sweeps.back().focus.back()) {
+      issues.push_back({file, line, "focus", "not above the row before's (a sweep's rows in increasing focus)"});
+    }
+    out.sweeps.back().focus.push_back(focus);
+    out.sweeps.back().sharpness.push_back(sharpness);
+  }
+  for (size_t i = 0; i < out.sweeps.size(); ++i)
+    if (out.sweeps[i].focus.size() < 3)
+      issues.push_back({file, first_line[i], "focus", "the sweep at zoom " + std::to_string(out.sweeps[i].zoom) + " has fewer than 3 rows"});
+  if (out.sweeps.empty() && issues.empty()) issues.push_back({file, 2, "", "no sweeps"});
+  if (!issues.empty()) throw FileError(issues);
+  return out;
+}
+
+
 }  // namespace gazelab

@@ -6,6 +6,8 @@
 //   rgbd          DIR/color/NAME, DIR/disparity/NAME raw 11-bit disparity (16-bit PNG or PGM, also
 //                 [DIR/ir/NAME]                      fakenect's little-endian d-*.pgm), optional IR
 //   zoom          DIR/settings.csv                   zoom,focus,folder: a camera capture per lens setting
+//                 [DIR/focus_sweeps.csv]             distance,zoom,focus,sharpness: the focus sweeps
+//                                                    of the table the settings' focus came from
 //   robot-marker  DIR/poses.csv + DIR/NAME           image,x,y,z,qw,qx,qy,qz: the hand's pose in the
 //                                                    robot's base (forward kinematics) at each image
 // Files are paired by name without extension (view_003.png with view_003.pgm); the stereo
@@ -18,6 +20,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include "calibration/board.h"
+#include "calibration/focus_table.h"
 #include "calibration/rgbd_calibration.h"
 #include "calibration/robot_marker.h"
 
@@ -77,6 +80,16 @@ struct ZoomSetting {
 // Throws FileError naming settings.csv and the line for a missing column, a value outside 0..1
 // or a folder that does not exist.
 std::vector<ZoomSetting> loadZoomSettings(const std::string& dir);
+
+// DIR/focus_sweeps.csv: one row per image of a sweep, a sweep's rows together and in increasing
+// focus. Nothing when the file is absent. Throws FileError naming the line and column for a
+// value outside its range, distances that differ, a focus out of order or a sweep of fewer
+// than 3 rows.
+struct FocusSweeps {
+  double distance = 0;
+  std::vector<FocusSweep> sweeps;
+};
+std::optional<FocusSweeps> loadFocusSweeps(const std::string& dir);
 
 
 }  // namespace gazelab

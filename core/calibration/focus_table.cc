@@ -1,7 +1,11 @@
 #include "calibration/focus_table.h"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
+#include <string>
+
+#include <Eigen/QR>
 
 #include <opencv2/imgproc.hpp>
 
@@ -39,16 +43,34 @@ std::optional<double> sharpestFocus(const std::vector<double>& f, const std::vec
   return 0.5 * (left + right);
 }
 
-double FocusTable::focusAt(double zoom) const {
-  if (entries.empty()) return 0.5;
-  if (zoom <= entries.front().zoom) return entries.front().focus;
-  for (size_t i = 1; i < entries.size(); ++i)
-    if (zoom <= entries[i].zoom) {
-      const FocusTableEntry &a = entries[i - 1], &b = entries[i];
-      const double w = (zoom - a.zoom) / std::max(1e-12, b.zoom - a.zoom);
-      return a.focus + w * (b.focus - a.focus);
+double FocusTable::focusAt(double z) const { return std::clamp(a + b * z, 0.0, 1.0); }
+
+FocusTable fitFocusTable(double distance, const std::vector<FocusSweep>& sweeps) {
+  FocusTable t;
+  t.distance = distance;
+  Eigen::MatrixXd A(0, 2);
+  Eigen::VectorXd y(0);
+  std::string flat;
+  for (const FocusSweep& s : sweeps) {
+    t.zoom.push_back(s.zoom);
+    t.sharpest.push_back(sharpestFocus(s.focus, s.sharpness));
+    if (!t.sharpest.back()) {
+      flat += (flat.empty() ? "" : ", ") + std::to_string(s.zoom).substr(0, 4);
+      continue;
     }
-  return entries.back().focus;
+    A.conservativeResize(A.rows() + 1, 2);
+    y.conservativeResize(y.rows() + 1);
+    A.row(A.rows() - 1) << 1.0, s.zoom;
+    y(y.rows() - 1) = *t.sharpest.back();
+  }
+  if (A.rows() < 2 || (A.col(1).array() - A(0, 1)).abs().maxCoeff() < 1e-9)
+    throw CalibrationError("focus table: the sweeps found a sharpest focus at fewer than 2 zooms (no peak at zoom " + flat +
+                           "); hold the object at the table's distance, centred, and sweep again");
+  const Eigen::Vector2d line = A.colPivHouseholderQr().solve(y);
+  t.a = line(0);
+  t.b = line(1);
+  t.residual_rms = std::sqrt((A * line - y).squaredNorm() / static_cast<double>(y.rows()));
+  return t;
 }
 
 }  // namespace gazelab

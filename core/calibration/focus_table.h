@@ -2,7 +2,8 @@
 // Willson's one focus per zoom (seed 000 §2): for an object at the distance the camera works at,
 // the focus setting at which it is sharpest. The focus is swept with the object held still and
 // each image's sharpness measured (the variance of its Laplacian over the object); the setting is
-// the centre of the span where the sharpness exceeds half its peak.
+// the centre of the span where the sharpness exceeds half its peak. A table holds one such
+// setting per zoom for one distance.
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,14 +24,27 @@ double imageSharpness(const cv::Mat& image, const cv::Rect& region = {});
 // Throws CalibrationError for fewer than 3 samples or mismatched sizes.
 std::optional<double> sharpestFocus(const std::vector<double>& focus, const std::vector<double>& sharpness);
 
-struct FocusTableEntry {
-  double zoom = 0, distance = 0, focus = 0;  // distance: of the object in focus, m
+// One sweep: the focus stepped over its range at one zoom, the object held still at the
+// table's distance, and each image's sharpness.
+struct FocusSweep {
+  double zoom = 0;
+  std::vector<double> focus, sharpness;  // focus in increasing order
 };
 
-// The focus per zoom, interpolated linearly between the entries (held beyond them).
+// Willson's table for one object distance: each sweep's sharpest focus, and the tracking line
+// focus = a + b zoom fitted to those by least squares. The line is what the lens is driven by:
+// at one distance the in-focus setting changes smoothly with zoom, and the line averages out
+// the sweeps' jitter, which Eq. 1's fit would otherwise read as focus varying on its own.
 struct FocusTable {
-  std::vector<FocusTableEntry> entries;  // increasing zoom
-  double focusAt(double zoom) const;
+  double distance = 0;                         // m, of the object brought into focus
+  std::vector<double> zoom;                    // per sweep
+  std::vector<std::optional<double>> sharpest; // per sweep; nothing where it found no peak
+  double a = 0, b = 0;
+  double residual_rms = 0;                     // of the sharpest settings about the line
+  double focusAt(double zoom) const;           // the line, within 0..1
 };
+
+// Throws CalibrationError (naming the zooms) when fewer than 2 sweeps found a peak.
+FocusTable fitFocusTable(double distance, const std::vector<FocusSweep>& sweeps);
 
 }  // namespace gazelab

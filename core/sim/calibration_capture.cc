@@ -7,10 +7,12 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "calibration/board.h"
 #include "calibration/calibration_file.h"
 #include "calibration/capture_folder.h"
+#include "calibration/focus_table.h"
 #include "calibration/robot_marker_poses.h"
 #include "devices/rgbd_camera.h"
 #include "sim/board_holder.h"
@@ -186,15 +188,54 @@ class Capture {
     });
   }
 
+  // Willson's procedure: the focus per zoom for one object distance, from a focus sweep at each
+  // zoom with the board held square-on at that distance; the table's line then sets the focus
+  // of each zoom's calibration views.
+  FocusSweep sweepFocus(double zoom, const BoardSpec& board) {
+    sim_.headSim().zoom = {zoom, zoom};
+    const double distance = o_.focus_distance;
+    BoardPlacement b = holderFor(board).board;
+    b.pose = sim_.activeHeadCameraPose(0) * poseFromXyzRpy({0, 0, distance}, {0, 0, 0}) * poseFromXyzRpy({0, 0, 0}, {kPi, 0, 0});
+    sim_.setBoard(b);
+    // The sharpness is measured over the board, where it is found at the nominal focus.
+    const double nominal = lab_.active_head.focusFor(zoom, distance);
+    sim_.headSim().focus = {nominal, nominal};
+    ImageFrame f;
+    sim_.renderHeadCamera(0, f);
+    cv::Rect region(f.image.cols / 3, f.image.rows / 3, f.image.cols / 3, f.image.rows / 3);
+    if (const auto corners = detectBoard(f.image, board)) region = cv::boundingRect(*corners);
+    FocusSweep sweep;
+    sweep.zoom = zoom;
+    for (int k = 0; k <= 20; ++k) {
+      const double focus = k / 20.0;
+      sim_.headSim().focus = {focus, focus};
+      sim_.renderHeadCamera(0, f);
+      sweep.focus.push_back(focus);
+      sweep.sharpness.push_back(imageSharpness(f.image, region));
+    }
+    return sweep;
+  }
+
   void zoom() {
     const BoardSpec board = captureBoard(0.02);
     summary_.board = "9x6 0.02";
-    std::string settings = "zoom,focus,folder\n";
     const int n = std::max(2, o_.zoom_settings);
+    sim_.headSim().q = {1.45, 0.0, 0.0, 0.0};  // turned to its left, where the lab is open
+    std::vector<FocusSweep> sweeps;
+    std::string sweep_rows = "distance,zoom,focus,sharpness\n";
     for (int s = 0; s < n; ++s) {
-      // Willson's procedure: one focus per zoom, for the board's distance at that zoom.
-      const double zoom = s / (n - 1.0), focus = 0.2 + 0.6 * zoom;
-      sim_.headSim().q = {1.45, 0.0, 0.0, 0.0};  // turned to its left, where the lab is open
+      sweeps.push_back(sweepFocus(s / (n - 1.0), board));
+      for (size_t k = 0; k < sweeps.back().focus.size(); ++k) {
+        char row[128];
+        std::snprintf(row, sizeof row, "%.4f,%.6f,%.4f,%.3f\n", o_.focus_distance, sweeps.back().zoom, sweeps.back().focus[k], sweeps.back().sharpness[k]);
+        sweep_rows += row;
+      }
+    }
+    writeText(root_ / "focus_sweeps.csv", sweep_rows);
+    const FocusTable table = fitFocusTable(o_.focus_distance, sweeps);
+    std::string settings = "zoom,focus,folder\n";
+    for (int s = 0; s < n; ++s) {
+      const double zoom = s / (n - 1.0), focus = table.focusAt(zoom);
       sim_.headSim().zoom = {zoom, zoom};
       sim_.headSim().focus = {focus, focus};
       const double nominal_fx = lab_.active_head.lens.fx(zoom, focus);

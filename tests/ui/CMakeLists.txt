@@ -10,12 +10,12 @@ target_compile_definitions(gazelab_ui_language_test PRIVATE GAZELAB_TRANSLATIONS
 add_test(NAME ui.Language COMMAND gazelab_ui_language_test)
 set_tests_properties(ui.Language PROPERTIES TIMEOUT 120)
 
-# The calibration wizards, one ctest per wizard chain so that they run side by side.
+# The calibration wizards, one ctest per wizard chain. They drive the live simulated lab, which
+# renders in real time on a core of its own; beside the suite's CPU-bound tests on two cores it
+# falls far behind, so each runs alone.
 add_executable(gazelab_ui_calibration_wizard_test calibration/calibration_wizard_test.cc)
 target_link_libraries(gazelab_ui_calibration_wizard_test PRIVATE gazelab_ui Qt6::Test)
 foreach(fn intrinsicsThenRobotMarker rgbdCancelThenSolve zoomStepsTheLens stereoPairFromTheHead)
   add_test(NAME ui.CalibrationWizard.${fn} COMMAND gazelab_ui_calibration_wizard_test ${fn})
-  # The wizards run on the live lab in real time; beside the rest of the suite on two cores a
-  # chain can take longer than QtTest's 5-minute watchdog.
-  set_tests_properties(ui.CalibrationWizard.${fn} PROPERTIES TIMEOUT 900 ENVIRONMENT QTEST_FUNCTION_TIMEOUT=840000)
+  set_tests_properties(ui.CalibrationWizard.${fn} PROPERTIES RUN_SERIAL TRUE TIMEOUT 900 ENVIRONMENT QTEST_FUNCTION_TIMEOUT=840000)
 endforeach()

@@ -263,8 +263,21 @@ void CalibrationWizard::addView(const BoardDetection& d) {
 bool CalibrationWizard::capture() {
   if (driver_ || page() != Page::Capture) return false;
   const std::optional<BoardDetection> d = detector_->latest();
-  if (!d || !board_in_view_) {
+  if (!d || !board_in_view_ || !d->corners[0]) {
     status_->setText(tr("No board in view: nothing captured."));
+    return false;
+  }
+  // As an operator would not: a board in motion (blurred on a real camera), or one held where
+  // a view already is (it adds nothing but weight to that place).
+  if (!d->still) {
+    status_->setText(tr("The board is moving: hold it still, then press Space."));
+    return false;
+  }
+  const cv::Size size = channelImage(d->snapshot, spec_.channels[0]).size();
+  const ViewPlace place = viewPlace(*d->corners[0], spec_.board, size);
+  for (const auto& v : views_) {
+    if (v.corners.empty() || v.corners[0].empty() || isNovel(place, {viewPlace(v.corners[0], spec_.board, size)}, 0.05)) continue;
+    status_->setText(tr("The board is where %1 was: move or tilt it, then press Space.").arg(v.name));
     return false;
   }
   addView(*d);

@@ -130,6 +130,11 @@ class RobotMarkerDriver : public WizardDriver {
         return Step::Wait;
       case Phase::Look:
         if (!fresh || fresh->snapshot.frame <= look_after_) return Step::Wait;
+        if (!fresh->corners[0] && ++look_ < kLooks) {
+          look_after_ = s.frame;  // look again, wider, on a frame taken from now on
+          return Step::Wait;
+        }
+        look_ = 0;
         arm_ = p.arm;
         ++k_;
         phase_ = Phase::Move;
@@ -141,9 +146,11 @@ class RobotMarkerDriver : public WizardDriver {
     return Step::Wait;
   }
 
+  // Where the plan predicts the marker, then twice as wide, then the whole image: the plan's
+  // camera and mount are nominal, and a tilted marker is found only in a tight region.
   std::optional<cv::Rect> searchRegion() const override {
-    if (k_ >= poses_.size()) return std::nullopt;
-    return markerSearchRegion(poses_[k_].predicted, image_, 90);
+    if (k_ >= poses_.size() || look_ + 1 >= kLooks) return std::nullopt;
+    return markerSearchRegion(poses_[k_].predicted, image_, 90 << look_);
   }
   void annotate(WizardView& v, const LabSnapshot& s) const override { v.base_from_hand = s.endpoint[static_cast<int>(arm_)]; }
   void missed() override {
@@ -168,6 +175,7 @@ class RobotMarkerDriver : public WizardDriver {
 
  private:
   enum class Phase { Move, Settle, Look, Done };
+  static constexpr int kLooks = 3;
   std::vector<MarkerHandPose> poses_;
   int wanted_;
   cv::Size image_;
@@ -175,6 +183,7 @@ class RobotMarkerDriver : public WizardDriver {
   Phase phase_ = Phase::Move;
   double commanded_at_ = 0, settled_since_ = -1;
   std::int64_t look_after_ = 0;
+  int look_ = 0;  // looks at this pose so far
   Arm arm_ = Arm::Right;
   int captured_ = 0, missed_ = 0;
 };

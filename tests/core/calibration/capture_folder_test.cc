@@ -130,5 +130,28 @@ TEST(CaptureFolder, RefusesZoomSettingsOutOfRange) {
   EXPECT_DOUBLE_EQ(ok[0].zoom, 0.5);
 }
 
+// focus_sweeps.csv: absent is no table; rows out of order, a second distance or a short sweep
+// are named by line and column; good rows group into one sweep per zoom.
+TEST(CaptureFolder, ReadsFocusSweepsAndRefusesBadRows) {
+  const fs::path dir = freshFolder("sweeps");
+  EXPECT_FALSE(loadFocusSweeps(dir.string()).has_value());
+  std::ofstream(dir / "focus_sweeps.csv") << "distance,zoom,focus,sharpness\n"
+                                             "1.2,0.5,0.0,10\n1.2,0.5,0.5,40\n1.2,0.5,0.4,30\n"
+                                             "1.3,1.0,0.0,10\n1.2,1.0,0.5,-1\n";
+  const std::string bad = refusal([&] { loadFocusSweeps(dir.string()); });
+  EXPECT_NE(bad.find("focus_sweeps.csv:4: focus: not above the row before's"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("focus_sweeps.csv:5: distance: differs from the first row's"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("focus_sweeps.csv:6: sharpness: must not be negative"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("focus_sweeps.csv:5: focus: the sweep at zoom 1.000000 has fewer than 3 rows"), std::string::npos) << bad;
+  std::ofstream(dir / "focus_sweeps.csv") << "distance,zoom,focus,sharpness\n"
+                                             "1.2,0.5,0.0,10\n1.2,0.5,0.5,40\n1.2,0.5,1.0,30\n"
+                                             "1.2,1.0,0.0,10\n1.2,1.0,0.5,20\n1.2,1.0,1.0,90\n";
+  const auto ok = loadFocusSweeps(dir.string());
+  ASSERT_TRUE(ok.has_value());
+  EXPECT_DOUBLE_EQ(ok->distance, 1.2);
+  ASSERT_EQ(ok->sweeps.size(), 2u);
+  EXPECT_EQ(ok->sweeps[1].sharpness, (std::vector<double>{10, 20, 90}));
+}
+
 }  // namespace
 }  // namespace gazelab

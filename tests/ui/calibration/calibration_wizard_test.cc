@@ -36,20 +36,41 @@ QPushButton* buttonLabelled(QWidget* w, const QString& text) {
   return nullptr;
 }
 
-// Presses Space whenever the board is in view and the assistant has had time to move it on.
-bool captureWithSpace(CalibrationWizard& w, size_t count, int timeout_ms = 120000) {
+// Waits, the event loop running, until `done` holds or `seconds` of wall time have passed. (QTRY's
+// timeouts count its polling steps, which stretch without bound on a loaded machine.)
+template <typename Predicate>
+bool waitFor(Predicate done, double seconds) {
   QElapsedTimer clock;
   clock.start();
-  qint64 last = -100000;
-  while (w.views().size() < count && clock.elapsed() < timeout_ms) {
-    QTest::qWait(100);
-    if (w.boardInView() && clock.elapsed() - last > 2100) {
-      const size_t before = w.views().size();
-      QTest::keyClick(&w, Qt::Key_Space);
-      if (w.views().size() > before) last = clock.elapsed();
-    }
-  }
-  return w.views().size() >= count;
+  while (!done() && clock.elapsed() < 1000 * seconds) QTest::qWait(50);
+  return done();
+}
+
+QString statusOf(QWidget* w) { return w->findChild<QLabel*>("status")->text(); }
+
+// Presses Space as an impatient operator would: every few tenths of a second while the board is
+// in view. The wizard takes a view only when the board is still and somewhere new; the first
+// press after a capture must be refused, the board not having moved.
+bool captureWithSpace(CalibrationWizard& w, size_t count, double seconds = 400) {
+  bool refusal_seen = false;
+  const bool got = waitFor(
+      [&] {
+        if (w.views().size() >= count) return true;
+        if (w.boardInView()) {
+          const size_t before = w.views().size();
+          QTest::keyClick(&w, Qt::Key_Space);
+          if (w.views().size() > before && !refusal_seen) {
+            QTest::keyClick(&w, Qt::Key_Space);
+            refusal_seen = w.views().size() == before + 1 && statusOf(&w).contains("where view");
+            if (!refusal_seen) std::printf("a second press at the same place was not refused: %s\n", qPrintable(statusOf(&w)));
+          }
+        }
+        QTest::qWait(250);
+        return false;
+      },
+      seconds);
+  if (!got) std::printf("%zu of %zu views after %.0f s: %s\n", w.views().size(), count, seconds, qPrintable(statusOf(&w)));
+  return got && refusal_seen;
 }
 
 Pose readPose(const std::string& file, const char* r_key, const char* t_key) {
@@ -109,7 +130,7 @@ class CalibrationWizardTest : public QObject {
     QVERIFY(c.progress[0] > 0.5 && c.progress[1] > 0.5);
     QVERIFY(calibrate->isEnabled());
     QTest::mouseClick(calibrate, Qt::LeftButton);
-    QTRY_VERIFY_WITH_TIMEOUT(w->page() == CalibrationWizard::Page::Result, 60000);
+    QVERIFY2(waitFor([&] { return w->page() == CalibrationWizard::Page::Result; }, 120), qPrintable(statusOf(w)));
     QVERIFY(w->solution());
     std::printf("intrinsics wizard: held-out %.3f px\n%s\n", w->solution()->held_out_rms, qPrintable(w->findChild<QLabel*>("summary")->text()));
     QVERIFY(w->solution()->held_out_rms > 0 && w->solution()->held_out_rms < 0.5);
@@ -125,9 +146,11 @@ class CalibrationWizardTest : public QObject {
     CalibrationWizard* r = main.openCalibration(MainWindow::Calibration::RobotMarker);
     QVERIFY(r);
     QVERIFY(!buttonLabelled(r, "Capture (Space)")->isVisible());
-    QTRY_VERIFY_WITH_TIMEOUT(r->views().size() >= 16, 150000);
+    // The pose set ends by itself; on a loaded machine the simulated lab runs slower than real time.
+  waitFor([&] { return r->views().size() >= 16 || statusOf(r).startsWith("Pose set done"); }, 600);
+  QVERIFY2(r->views().size() >= 16, qPrintable(statusOf(r)));
     QTest::mouseClick(buttonLabelled(r, "Calibrate"), Qt::LeftButton);
-    QTRY_VERIFY_WITH_TIMEOUT(r->page() == CalibrationWizard::Page::Result, 60000);
+    QVERIFY2(waitFor([&] { return r->page() == CalibrationWizard::Page::Result; }, 120), qPrintable(statusOf(r)));
     std::printf("robot-marker wizard: %zu poses, held-out %.3f px\n%s\n", r->views().size(), r->solution()->held_out_rms,
                 qPrintable(r->findChild<QLabel*>("summary")->text()));
     QTest::mouseClick(buttonLabelled(r, "Save"), Qt::LeftButton);
@@ -161,12 +184,12 @@ class CalibrationWizardTest : public QObject {
     QCOMPARE(w.page(), CalibrationWizard::Page::Solving);
     QTest::qWait(1500);
     QTest::mouseClick(buttonLabelled(&w, "Cancel"), Qt::LeftButton);
-    QTRY_VERIFY_WITH_TIMEOUT(w.page() == CalibrationWizard::Page::Capture, 60000);
+    QVERIFY2(waitFor([&] { return w.page() == CalibrationWizard::Page::Capture; }, 120), qPrintable(statusOf(&w)));
     QVERIFY(!w.solution());
     QCOMPARE(w.views().size(), size_t(19));
     QVERIFY2(w.findChild<QLabel*>("status")->text().contains("did not finish"), qPrintable(w.findChild<QLabel*>("status")->text()));
     QTest::mouseClick(buttonLabelled(&w, "Calibrate"), Qt::LeftButton);
-    QTRY_VERIFY_WITH_TIMEOUT(w.page() == CalibrationWizard::Page::Result, 240000);
+    QVERIFY2(waitFor([&] { return w.page() == CalibrationWizard::Page::Result; }, 480), qPrintable(statusOf(&w)));
     std::printf("%s\n", qPrintable(w.findChild<QLabel*>("summary")->text()));
     const QString file = dir_.filePath("rgbd_test.yaml");
     w.fileEdit()->setText(file);
@@ -196,9 +219,9 @@ class CalibrationWizardTest : public QObject {
     CalibrationWizard w(zoomWizard(lab), runner);  // 8 settings of 7 views
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QTRY_VERIFY_WITH_TIMEOUT(w.views().size() >= 8 * 7, 300000);
+    QVERIFY2(waitFor([&] { return w.views().size() >= 8 * 7; }, 600), qPrintable(statusOf(&w)));
     QTest::mouseClick(buttonLabelled(&w, "Calibrate"), Qt::LeftButton);
-    QTRY_VERIFY_WITH_TIMEOUT(w.page() == CalibrationWizard::Page::Result, 60000);
+    QVERIFY2(waitFor([&] { return w.page() == CalibrationWizard::Page::Result; }, 120), qPrintable(statusOf(&w)));
     std::printf("%s\n%s\n", qPrintable(w.findChild<QLabel*>("summary")->text()), qPrintable(w.findChild<QLabel*>("held_out")->text()));
     QVERIFY(w.solution()->held_out_rms < 0.02);  // leave-one-out fx error
     QTest::mouseClick(buttonLabelled(&w, "Save"), Qt::LeftButton);
@@ -230,9 +253,9 @@ class CalibrationWizardTest : public QObject {
     CalibrationWizard w(stereoWizard(lab), runner);  // 20 views
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QTRY_VERIFY_WITH_TIMEOUT(w.views().size() >= 20, 240000);
+    QVERIFY2(waitFor([&] { return w.views().size() >= 20; }, 480), qPrintable(statusOf(&w)));
     QTest::mouseClick(buttonLabelled(&w, "Calibrate"), Qt::LeftButton);
-    QTRY_VERIFY_WITH_TIMEOUT(w.page() == CalibrationWizard::Page::Result, 60000);
+    QVERIFY2(waitFor([&] { return w.page() == CalibrationWizard::Page::Result; }, 120), qPrintable(statusOf(&w)));
     std::printf("%s\n%s\n", qPrintable(w.findChild<QLabel*>("summary")->text()), qPrintable(w.findChild<QLabel*>("held_out")->text()));
     QVERIFY(w.solution()->held_out_rms > 0 && w.solution()->held_out_rms < 0.5);
     QTest::mouseClick(buttonLabelled(&w, "Save"), Qt::LeftButton);
