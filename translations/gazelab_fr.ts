@@ -104,62 +104,72 @@
         <translation>Aucune mire en vue : rien n&apos;a été saisi.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="271"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="273"/>
+        <source>The board is moving: hold it still, then press Space.</source>
+        <translation>La mire bouge : tenez-la immobile, puis appuyez sur Espace.</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="280"/>
+        <source>The board is where %1 was: move or tilt it, then press Space.</source>
+        <translation>La mire est là où était %1 : déplacez-la ou inclinez-la, puis appuyez sur Espace.</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="284"/>
         <source>Captured %1.</source>
         <translation>%1 saisie.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="289"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="302"/>
         <source>Needs at least %1 views in the fit</source>
         <translation>Il faut au moins %1 vues dans l&apos;ajustement</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="300"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="313"/>
         <source>held out</source>
         <translation>hors ajustement</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="300"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="313"/>
         <source>fit</source>
         <translation>ajustement</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="336"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="350"/>
         <source>Capture at least %1 views for the fit first (%2 so far).</source>
         <translation>Saisissez d&apos;abord au moins %1 vues pour l&apos;ajustement (%2 jusqu&apos;ici).</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="343"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="357"/>
         <source>Calibrating from %1 views…</source>
         <translation>Calibrage à partir de %1 vues…</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="356"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="370"/>
         <source>Cancelled.</source>
         <translation>Annulé.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="369"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="383"/>
         <source>The calibration did not finish: %1</source>
         <translation>Le calibrage n&apos;a pas abouti : %1</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="375"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="389"/>
         <source>Held-out check: no views were held out.</source>
         <translation>Contrôle hors ajustement : aucune vue n&apos;a été tenue à part.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="376"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="390"/>
         <source>Held-out check: %1 px over the views kept out of the fit.</source>
         <translation>Contrôle hors ajustement : %1 px sur les vues tenues hors de l&apos;ajustement.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="390"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="404"/>
         <source>Not saved: %1</source>
         <translation>Non enregistré : %1</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="397"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="411"/>
         <source>Saved to %1.</source>
         <translation>Enregistré dans %1.</translation>
     </message>
@@ -427,98 +437,108 @@ Fonctionne sur le laboratoire simulé.</translation>
 <context>
     <name>gazelab::WizardTexts</name>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="154"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="165"/>
         <source>Pose set done: %1 captured, %2 without the marker in view.</source>
         <translation>Série de poses terminée : %1 saisies, %2 sans le marqueur en vue.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="155"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="166"/>
         <source>looking for the marker</source>
         <translation>recherche du marqueur</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="156"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="167"/>
         <source>moving</source>
         <translation>en mouvement</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="157"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="168"/>
         <source>next pose</source>
         <translation>pose suivante</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="158"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="169"/>
         <source>Pose %1 of %2: %3. %4 captured, %5 without the marker in view.</source>
         <translation>Pose %1 sur %2 : %3. %4 saisies, %5 sans le marqueur en vue.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="262"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="289"/>
+        <source>Focus table for %1 m: focus = %2 %3 zoom. </source>
+        <translation>Table de mise au point pour %1 m : mise au point = %2 %3 zoom. </translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="291"/>
+        <source>No focus table (%1): the nominal focus law is used. </source>
+        <translation>Pas de table de mise au point (%1) : la loi de mise au point nominale est utilisée. </translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="292"/>
         <source>All lens settings done (%1 skipped).</source>
         <translation>Tous les réglages de l&apos;objectif sont faits (%1 sautés).</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="263"/>
-        <source>Lens setting %1 of %2 (zoom %3): %4</source>
-        <translation>Réglage %1 sur %2 (zoom %3) : %4</translation>
+        <location filename="../ui/calibration/wizard_specs.cc" line="293"/>
+        <source>Pointing the head to the open side of the lab.</source>
+        <translation>La tête se tourne vers le côté ouvert du laboratoire.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="264"/>
-        <source>pointing the head</source>
-        <translation>orientation de la tête</translation>
+        <location filename="../ui/calibration/wizard_specs.cc" line="295"/>
+        <source>Focus sweep %1 of %2 (zoom %3): hold the board square-on, %4 m from the camera.</source>
+        <translation>Balayage de mise au point %1 sur %2 (zoom %3) : tenez la mire de face, à %4 m de la caméra.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="264"/>
-        <source>%1 of %2 views</source>
-        <translation>%1 vues sur %2</translation>
+        <location filename="../ui/calibration/wizard_specs.cc" line="297"/>
+        <source>Lens setting %1 of %2 (zoom %3): %4 of %5 views</source>
+        <translation>Réglage d&apos;objectif %1 sur %2 (zoom %3) : %4 vues sur %5</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="313"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="411"/>
         <source>Setting the head up: straight ahead, verging, wide zoom.</source>
         <translation>Mise en place de la tête : droit devant, convergence, zoom large.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="314"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="412"/>
         <source>%1 of %2 views: a view is taken when the board is held still at a new place in both cameras.</source>
         <translation>%1 vues sur %2 : une vue est prise quand la mire est tenue immobile à un nouvel endroit dans les deux caméras.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="345"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="443"/>
         <source>Kinect colour</source>
         <translation>Kinect couleur</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="346"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="444"/>
         <source>Kinect IR</source>
         <translation>Kinect IR</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="347"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="445"/>
         <source>Active head, left camera</source>
         <translation>Tête active, caméra gauche</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="348"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="446"/>
         <source>Active head, right camera</source>
         <translation>Tête active, caméra droite</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="356"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="454"/>
         <source>Camera intrinsics: %1</source>
         <translation>Paramètres intrinsèques : %1</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="357"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="455"/>
         <source>Hold the 9x6 board (40 mm squares) in front of the camera: near and far, in every part of the image, tilted left, right, up and down. Press Space to capture a view when the corners are drawn. Every fifth view is held out of the fit to check it.</source>
         <translation>Tenez la mire 9x6 (carrés de 40 mm) devant la caméra : près et loin, dans chaque partie de l&apos;image, inclinée à gauche, à droite, vers le haut et vers le bas. Appuyez sur Espace pour saisir une vue quand les coins sont dessinés. Une vue sur cinq est tenue hors de l&apos;ajustement pour le vérifier.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="371"/>
-        <location filename="../ui/calibration/wizard_specs.cc" line="583"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="469"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="691"/>
         <source>Iteration %1, cost %2</source>
         <translation>Itération %1, coût %2</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="378"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="476"/>
         <source>RMS %1 px over %2 views
 
 </source>
@@ -527,34 +547,34 @@ Fonctionne sur le laboratoire simulé.</translation>
 </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="378"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="476"/>
         <source>camera</source>
         <translation>caméra</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="379"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="477"/>
         <source>
 one sigma: fx %1, fy %2, cx %3, cy %4 px</source>
         <translation>
 un écart-type : fx %1, fy %2, cx %3, cy %4 px</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="393"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="491"/>
         <source>Kinect colour and depth (RGB-D)</source>
         <translation>Kinect couleur et profondeur (RGB-D)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="394"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="492"/>
         <source>Hold the board in front of the Kinect at 0.5-1 m, tilted in every direction, so that the depth camera sees its plane. Press Space to capture: the colour image, the raw disparity and the IR image (projector covered) are taken together.</source>
         <translation>Tenez la mire devant la Kinect à 0,5-1 m, inclinée dans toutes les directions, pour que la caméra de profondeur voie son plan. Appuyez sur Espace pour saisir : l&apos;image couleur, la disparité brute et l&apos;image IR (projecteur couvert) sont prises ensemble.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="420"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="518"/>
         <source>Round %1 of %2, cost %3</source>
         <translation>Tour %1 sur %2, coût %3</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="426"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="524"/>
         <source>colour RMS %1 px, IR RMS %2 px over %3 views
 
 </source>
@@ -563,22 +583,22 @@ un écart-type : fx %1, fy %2, cx %3, cy %4 px</translation>
 </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="427"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="525"/>
         <source>colour</source>
         <translation>couleur</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="427"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="525"/>
         <source>depth</source>
         <translation>profondeur</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="427"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="525"/>
         <source>c&lt;-d</source>
         <translation>c&lt;-p</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="428"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="526"/>
         <source>
 disparity: c0 %1  c1 %2  alpha1 %3
 residual %4 with Ddelta, %5 without (disparity units)</source>
@@ -587,27 +607,27 @@ disparité : c0 %1  c1 %2  alpha1 %3
 résidu %4 avec Ddelta, %5 sans (unités de disparité)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="445"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="543"/>
         <source>Robot–camera (marker on Baxter&apos;s hand)</source>
         <translation>Robot–caméra (marqueur sur la main de Baxter)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="446"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="544"/>
         <source>Baxter moves its hands through a pose set planned in front of the Kinect; at each pose the marker (3x3 corners, 15 mm squares) is found and the hand&apos;s pose read. Keep clear of the arms. Every fifth pose is held out of the fit.</source>
         <translation>Baxter mène ses mains par une série de poses planifiées devant la Kinect ; à chaque pose le marqueur (3x3 coins, carrés de 15 mm) est trouvé et la pose de la main lue. Tenez-vous à l&apos;écart des bras. Une pose sur cinq est tenue hors de l&apos;ajustement.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="468"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="566"/>
         <source>Fitting the robot&apos;s base and the marker&apos;s mount…</source>
         <translation>Ajustement de la base du robot et de la fixation du marqueur…</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="488"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="586"/>
         <source>Held-out check: the marker&apos;s centre lands %1 px from where it was seen, over %2 poses kept out of the fit.</source>
         <translation>Contrôle hors ajustement : le centre du marqueur tombe à %1 px de là où il a été vu, sur %2 poses tenues hors de l&apos;ajustement.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="492"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="590"/>
         <source>RMS %1 px over %2 poses (closed form on the centres: %3 mm)
 
 </source>
@@ -616,59 +636,66 @@ résidu %4 avec Ddelta, %5 sans (unités de disparité)</translation>
 </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="493"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="591"/>
         <source>cam&lt;-base</source>
         <translation>cam&lt;-base</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="493"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="591"/>
         <source>hand&lt;-mk</source>
         <translation>main&lt;-mq</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="503"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="601"/>
         <source>Active head zoom-lens tables</source>
         <translation>Tables de zoom de la tête active</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="504"/>
-        <source>The head turns to the open side of the lab and steps its left camera&apos;s zoom through %1 settings, one focus per zoom; at each, hold the board (9x6, 20 mm squares) still at %2 places. Each setting is calibrated, then every intrinsic is fitted to Eq. 1.</source>
-        <translation>La tête se tourne vers le côté dégagé du laboratoire et fait passer le zoom de sa caméra gauche par %1 réglages, une mise au point par zoom ; à chacun, tenez la mire (9x6, carrés de 20 mm) immobile à %2 endroits. Chaque réglage est calibré, puis chaque paramètre intrinsèque est ajusté selon l&apos;éq. 1.</translation>
+        <location filename="../ui/calibration/wizard_specs.cc" line="602"/>
+        <source>The head turns to the open side of the lab and steps its left camera&apos;s zoom through %1 settings twice. First the focus table: at each zoom, hold the board (9x6, 20 mm squares) square-on and still, 1.2 m from the camera, while the focus is swept. Then, at each zoom with the table&apos;s focus, hold the board still at %2 places. Each setting is calibrated, then every intrinsic is fitted to Eq. 1.</source>
+        <translation>La tête se tourne vers le côté ouvert du laboratoire et passe deux fois le zoom de sa caméra gauche par %1 réglages. D&apos;abord la table de mise au point : à chaque zoom, tenez la mire (9x6, carrés de 20 mm) de face et immobile, à 1,2 m de la caméra, pendant le balayage de la mise au point. Puis, à chaque zoom avec la mise au point de la table, tenez la mire immobile à %2 endroits. Chaque réglage est calibré, puis chaque paramètre intrinsèque est ajusté à l&apos;éq. 1.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="525"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="627"/>
         <source>Calibrating zoom %1</source>
         <translation>Calibrage du zoom %1</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="543"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="647"/>
         <source>
 Eq. 1 fit: rank %1, residual fx %2 px, ox %3 px, oy %4 px</source>
         <translation>
 Ajustement de l&apos;éq. 1 : rang %1, résidu fx %2 px, ox %3 px, oy %4 px</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="545"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="649"/>
         <source>Held-out check: leaving each setting out, fx is predicted within %1% (worst).</source>
         <translation>Contrôle hors ajustement : en laissant de côté chaque réglage, fx est prédit à %1 % près (au pire).</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="555"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="653"/>
+        <source>Focus table for %1 m: focus = %2 %3 zoom, %4 RMS about the line.
+</source>
+        <translation>Table de mise au point pour %1 m : mise au point = %2 %3 zoom, RMS %4 autour de la droite.
+</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="663"/>
         <source>Active head stereo pair</source>
         <translation>Paire stéréo de la tête active</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="556"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="664"/>
         <source>The head looks straight ahead with its cameras verging and zoomed out. Hold the board (9x6, 40 mm squares) 0.7-2 m in front of it, above the table, still at one place after another: a view is taken when both cameras see it. Every fifth view is held out of the fit.</source>
         <translation>La tête regarde droit devant, caméras convergentes et zoom au plus large. Tenez la mire (9x6, carrés de 40 mm) à 0,7-2 m devant elle, au-dessus de la table, immobile à un endroit après l&apos;autre : une vue est prise quand les deux caméras la voient. Une vue sur cinq est tenue hors de l&apos;ajustement.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="577"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="685"/>
         <source>Calibrating each camera, then the pair…</source>
         <translation>Calibrage de chaque caméra, puis de la paire…</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="593"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="701"/>
         <source>RMS %1 px over %2 pairs
 
 </source>
@@ -677,22 +704,22 @@ Ajustement de l&apos;éq. 1 : rang %1, résidu fx %2 px, ox %3 px, oy %4 px</tra
 </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="593"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="701"/>
         <source>left</source>
         <translation>gauche</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="594"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="702"/>
         <source>right</source>
         <translation>droite</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="594"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="702"/>
         <source>r&lt;-l</source>
         <translation>d&lt;-g</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="595"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="703"/>
         <source>
 baseline %1 mm; one sigma %2 deg, %3 mm</source>
         <translation>

@@ -257,6 +257,8 @@ int calibrateZoomVerb(const Args& a) {
   const std::vector<ZoomSetting> settings = loadZoomSettings(a.get("images"));
   const std::optional<FocusSweeps> sweeps = loadFocusSweeps(a.get("images"));
   std::vector<ZoomCalibrationSample> samples;
+  CameraCalibrationOptions options;
+  options.zero_tangential_distortion = true;  // Eq. 1's lens model: radial distortion only
   try {
     std::optional<FocusTable> table;
     if (sweeps) {
@@ -274,7 +276,7 @@ int calibrateZoomVerb(const Args& a) {
       for (const auto& v : f.views) views.push_back({board.objectPoints(), v.corners});
       CameraCalibration c;
       try {
-        c = calibrateCamera(views, f.image_size);
+        c = calibrateCamera(views, f.image_size, options);
       } catch (const CalibrationError& e) {
         throw CalibrationError(s.folder + " (zoom " + std::to_string(s.zoom) + "): " + e.what());
       }

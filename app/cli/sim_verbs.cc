@@ -24,12 +24,15 @@ void printSummary(const SimRecordSummary& s, const std::string& dir) {
 
 int simCapture(const Args& a) {
   if (a.has("help") || a.positional.size() < 2) {
-    std::puts("usage: gazelab-cli sim capture KIND --out DIR [--seed S] [--views N] [--settings N] [--lab FILE]\n"
+    std::puts("usage: gazelab-cli sim capture KIND --out DIR [--seed S] [--views N] [--settings N] [--focus-distance M]\n"
+              "                              [--lab FILE]\n"
               "  records a calibration capture on the simulated lab into DIR, the folder `gazelab-cli calibrate KIND`\n"
               "  reads. KIND: camera (the Kinect's colour camera), stereo (the active head's pair), rgbd (Kinect\n"
               "  colour, raw disparity and IR), zoom (the head's left camera at N lens settings, default 9) or\n"
               "  robot-marker (Baxter's hand marker seen by the Kinect at planned hand poses). N views per camera\n"
-              "  (default 20). The simulator's true values go to DIR/truth.yaml, for evaluation only.");
+              "  (default 20). For zoom, a focus sweep per setting first, with the board at M metres (default 1.2),\n"
+              "  gives the focus table (DIR/focus_sweeps.csv) the views are taken at. The simulator's true values\n"
+              "  go to DIR/truth.yaml, for evaluation only.");
     return a.has("help") ? 0 : 2;
   }
   if (!a.has("out")) throw std::runtime_error("sim capture: --out DIR is required");
@@ -43,6 +46,8 @@ int simCapture(const Args& a) {
   o.seed = static_cast<std::uint64_t>(number(a, "seed", 1));
   o.views = static_cast<int>(number(a, "views", 20));
   o.zoom_settings = static_cast<int>(number(a, "settings", 9));
+  o.focus_distance = number(a, "focus-distance", 1.2);
+  if (!(o.focus_distance >= 0.5 && o.focus_distance <= 5)) throw std::runtime_error("sim capture: --focus-distance must lie in 0.5..5 m");
   if (o.views < 1 || o.views > 500) throw std::runtime_error("sim capture: --views must lie in 1..500");
   if (o.zoom_settings < 7 || o.zoom_settings > 50) throw std::runtime_error("sim capture: --settings must lie in 7..50 (Eq. 1 has six terms)");
   o.progress = [](double f) { std::fprintf(stderr, "\rcapturing %3.0f%%", 100 * f); };

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <optional>
 
 #include <cmath>
 
@@ -170,33 +171,34 @@ void saveRobotMarkerCalibration(const std::string& path, const RobotMarkerCalibr
   });
 }
 
-CameraFile loadCameraCalibration(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw FileError({{path, 0, "", "cannot be opened"}});
-  cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_AUTO);
-  } catch (const cv::Exception& e) {
-    throw FileError({{path, 0, "", "is not a readable OpenCV YAML/XML file: " + e.err}});
+namespace {
+
+// Reads a calibration file's fields, collecting every problem with its field before throwing.
+class FieldReader {
+ public:
+  explicit FieldReader(const std::string& path) : path_(path) {
+    if (!std::filesystem::is_regular_file(path)) throw FileError({{path, 0, "", "cannot be opened"}});
+    try {
+      fs_.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_AUTO);
+    } catch (const cv::Exception& e) {
+      throw FileError({{path, 0, "", "is not a readable OpenCV YAML/XML file: " + e.err}});
+    }
+    if (!fs_.isOpened()) throw FileError({{path, 0, "", "is not a readable OpenCV YAML/XML file"}});
   }
-  if (!fs.isOpened()) throw FileError({{path, 0, "", "is not a readable OpenCV YAML/XML file"}});
 
-  CameraFile out;
-  std::vector<FileIssue> issues;
-  auto issue = [&](const std::string& field, const std::string& message) { issues.push_back({path, 0, field, message}); };
-  auto readSize = [&](const char* key, int& v) {
-    const cv::FileNode n = fs[key];
-    if (n.empty()) issue(key, "missing required field");
-    else if (!n.isInt() || static_cast<int>(n) <= 0) issue(key, "must be a positive whole number of pixels");
-    else v = static_cast<int>(n);
-  };
-  readSize("image_width", out.camera.width);
-  readSize("image_height", out.camera.height);
+  void issue(const std::string& field, const std::string& message) { issues_.push_back({path_, 0, field, message}); }
+  bool has(const std::string& key) const { return !fs_[key].empty(); }
+  void finish() const {
+    if (!issues_.empty()) throw FileError(issues_);
+  }
 
-  auto readMat = [&](const char* key, cv::Mat& m) -> bool {
-    const cv::FileNode n = fs[key];
+  // An opencv-matrix as CV_64F; empty (and said so when required) where it is not one.
+  cv::Mat matrix(const std::string& key, bool required = true) {
+    const cv::FileNode n = fs_[key];
+    cv::Mat m;
     if (n.empty()) {
-      issue(key, "missing required field");
-      return false;
+      if (required) issue(key, "missing required field");
+      return m;
     }
     try {
       n >> m;
@@ -205,66 +207,217 @@ CameraFile loadCameraCalibration(const std::string& path) {
     }
     if (m.empty()) {
       issue(key, "must be an opencv-matrix");
-      return false;
+      return m;
     }
     m.convertTo(m, CV_64F);
-    return true;
-  };
-  cv::Mat K, D;
-  if (readMat("camera_matrix", K)) {
-    if (K.rows != 3 || K.cols != 3) {
-      issue("camera_matrix", "must be 3x3, is " + std::to_string(K.rows) + "x" + std::to_string(K.cols));
-    } else {
-      const double fx = K.at<double>(0, 0), fy = K.at<double>(1, 1);
-      if (!(fx > 0) || !(fy > 0)) issue("camera_matrix", "focal lengths fx, fy must be positive");
-      if (K.at<double>(0, 1) != 0) issue("camera_matrix", "has skew; GazeLab's camera model has none");
-      if (K.at<double>(1, 0) != 0 || K.at<double>(2, 0) != 0 || K.at<double>(2, 1) != 0 || K.at<double>(2, 2) != 1)
-        issue("camera_matrix", "is not an intrinsic matrix (bottom row 0 0 1, zero below the diagonal)");
-      out.camera.fx = fx;
-      out.camera.fy = fy;
-      out.camera.cx = K.at<double>(0, 2);
-      out.camera.cy = K.at<double>(1, 2);
-      if (out.camera.cx < 0 || out.camera.cx > out.camera.width || out.camera.cy < 0 || out.camera.cy > out.camera.height)
-        issue("camera_matrix", "principal point lies outside the image");
-    }
+    for (size_t i = 0; i < m.total(); ++i)
+      if (!std::isfinite(m.ptr<double>()[i])) {
+        issue(key, "holds a value that is not a number");
+        return cv::Mat();
+      }
+    return m;
   }
-  if (readMat("distortion_coefficients", D)) {
-    const int n = static_cast<int>(D.total());
-    if ((D.rows != 1 && D.cols != 1) || (n != 4 && n != 5)) {
-      issue("distortion_coefficients", "must hold 4 or 5 values (k1 k2 p1 p2 [k3]), holds " + std::to_string(n));
-    } else {
-      const double* d = D.ptr<double>();
-      out.camera.k1 = d[0];
-      out.camera.k2 = d[1];
-      out.camera.p1 = d[2];
-      out.camera.p2 = d[3];
-      out.camera.k3 = n == 5 ? d[4] : 0.0;
-      for (int i = 0; i < n; ++i)
-        if (!std::isfinite(d[i])) issue("distortion_coefficients", "holds a value that is not a number");
+
+  // A row or column of exactly `n` numbers (any count when n is 0).
+  std::optional<std::vector<double>> values(const std::string& key, size_t n, bool required = true) {
+    const cv::Mat m = matrix(key, required);
+    if (m.empty()) return std::nullopt;
+    if ((m.rows != 1 && m.cols != 1) || (n > 0 && m.total() != n)) {
+      issue(key, n > 0 ? "must hold " + std::to_string(n) + " values in a row or column, holds " + std::to_string(m.rows) + "x" + std::to_string(m.cols)
+                       : "must be a row or column of numbers");
+      return std::nullopt;
     }
+    return std::vector<double>(m.ptr<double>(), m.ptr<double>() + m.total());
   }
-  const cv::FileNode avg = fs["avg_reprojection_error"];
-  if (!avg.empty()) {
-    if (!avg.isReal() && !avg.isInt()) issue("avg_reprojection_error", "must be a number");
-    else if (static_cast<double>(avg) < 0) issue("avg_reprojection_error", "must not be negative");
-    else out.avg_reprojection_error = static_cast<double>(avg);
-  }
-  const cv::FileNode per = fs["per_view_reprojection_errors"];
-  if (!per.empty()) {
-    cv::Mat p;
-    try {
-      per >> p;
-    } catch (const cv::Exception&) {
-      p.release();
+
+  std::optional<double> number(const std::string& key, bool required = true) {
+    const cv::FileNode n = fs_[key];
+    if (n.empty()) {
+      if (required) issue(key, "missing required field");
+      return std::nullopt;
     }
-    if (p.empty() || (p.rows != 1 && p.cols != 1)) {
-      issue("per_view_reprojection_errors", "must be a column of numbers");
-    } else {
-      p.convertTo(p, CV_64F);
-      out.per_view_reprojection_errors.assign(p.ptr<double>(), p.ptr<double>() + p.total());
+    if ((!n.isReal() && !n.isInt()) || !std::isfinite(static_cast<double>(n))) {
+      issue(key, "must be a number");
+      return std::nullopt;
     }
+    return static_cast<double>(n);
   }
-  if (!issues.empty()) throw FileError(issues);
+
+  int size(const std::string& key) {
+    const cv::FileNode n = fs_[key];
+    if (n.empty()) issue(key, "missing required field");
+    else if (!n.isInt() || static_cast<int>(n) <= 0) issue(key, "must be a positive whole number of pixels");
+    else return static_cast<int>(n);
+    return 0;
+  }
+
+  // A camera: its image size, 3x3 intrinsic matrix and k1 k2 p1 p2 [k3].
+  CameraModel camera(const std::string& width_key, const std::string& height_key, const std::string& k_key, const std::string& d_key) {
+    CameraModel c;
+    c.width = size(width_key);
+    c.height = size(height_key);
+    const cv::Mat K = matrix(k_key);
+    if (!K.empty()) {
+      if (K.rows != 3 || K.cols != 3) {
+        issue(k_key, "must be 3x3, is " + std::to_string(K.rows) + "x" + std::to_string(K.cols));
+      } else {
+        c.fx = K.at<double>(0, 0);
+        c.fy = K.at<double>(1, 1);
+        c.cx = K.at<double>(0, 2);
+        c.cy = K.at<double>(1, 2);
+        if (!(c.fx > 0) || !(c.fy > 0)) issue(k_key, "focal lengths fx, fy must be positive");
+        if (K.at<double>(0, 1) != 0) issue(k_key, "has skew; GazeLab's camera model has none");
+        if (K.at<double>(1, 0) != 0 || K.at<double>(2, 0) != 0 || K.at<double>(2, 1) != 0 || K.at<double>(2, 2) != 1)
+          issue(k_key, "is not an intrinsic matrix (bottom row 0 0 1, zero below the diagonal)");
+        if (c.width > 0 && c.height > 0 && (c.cx < 0 || c.cx > c.width || c.cy < 0 || c.cy > c.height))
+          issue(k_key, "principal point lies outside the image");
+      }
+    }
+    const cv::Mat D = matrix(d_key);
+    if (!D.empty()) {
+      const int n = static_cast<int>(D.total());
+      if ((D.rows != 1 && D.cols != 1) || (n != 4 && n != 5)) {
+        issue(d_key, "must hold 4 or 5 values (k1 k2 p1 p2 [k3]), holds " + std::to_string(n));
+      } else {
+        const double* d = D.ptr<double>();
+        c.k1 = d[0];
+        c.k2 = d[1];
+        c.p1 = d[2];
+        c.p2 = d[3];
+        c.k3 = n == 5 ? d[4] : 0.0;
+      }
+    }
+    return c;
+  }
+
+  // A rigid transform: R a rotation matrix (orthonormal within 1e-6, determinant +1), T 3 values.
+  Pose pose(const std::string& r_key, const std::string& t_key) {
+    Pose p = Pose::Identity();
+    const cv::Mat R = matrix(r_key);
+    if (!R.empty()) {
+      if (R.rows != 3 || R.cols != 3) {
+        issue(r_key, "must be 3x3, is " + std::to_string(R.rows) + "x" + std::to_string(R.cols));
+      } else {
+        Eigen::Matrix3d r;
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) r(i, j) = R.at<double>(i, j);
+        if ((r.transpose() * r - Eigen::Matrix3d::Identity()).norm() > 1e-6 || r.determinant() < 0)
+          issue(r_key, "is not a rotation matrix (orthonormal, determinant +1)");
+        p.linear() = r;
+      }
+    }
+    if (const auto t = values(t_key, 3)) p.translation() = Eigen::Vector3d((*t)[0], (*t)[1], (*t)[2]);
+    return p;
+  }
+
+  // The optional non-negative error and per-view errors most files carry.
+  double error(const std::string& key) {
+    const auto v = number(key, false);
+    if (v && *v < 0) issue(key, "must not be negative");
+    return v && *v >= 0 ? *v : -1;
+  }
+  std::vector<double> errors(const std::string& key) { return values(key, 0, false).value_or(std::vector<double>{}); }
+
+ private:
+  std::string path_;
+  cv::FileStorage fs_;
+  std::vector<FileIssue> issues_;
+};
+
+}  // namespace
+
+CameraFile loadCameraCalibration(const std::string& path) {
+  FieldReader in(path);
+  CameraFile out;
+  out.camera = in.camera("image_width", "image_height", "camera_matrix", "distortion_coefficients");
+  out.avg_reprojection_error = in.error("avg_reprojection_error");
+  out.per_view_reprojection_errors = in.errors("per_view_reprojection_errors");
+  in.finish();
+  return out;
+}
+
+StereoCalibration loadStereoCalibration(const std::string& path) {
+  FieldReader in(path);
+  StereoCalibration out;
+  out.left_camera = in.camera("image_width", "image_height", "M1", "D1");
+  out.right_camera = in.camera("image_width", "image_height", "M2", "D2");
+  out.right_from_left = in.pose("R", "T");
+  out.rms = in.error("avg_reprojection_error");
+  out.per_view_rms = in.errors("per_view_reprojection_errors");
+  out.rotation_sd_deg = in.error("rotation_sd_deg");
+  out.translation_sd_m = in.error("translation_sd_m");
+  in.finish();
+  return out;
+}
+
+RgbdCalibration loadRgbdCalibration(const std::string& path) {
+  FieldReader in(path);
+  RgbdCalibration out;
+  out.color = in.camera("image_width", "image_height", "camera_matrix", "distortion_coefficients");
+  out.depth = in.camera("depth_image_width", "depth_image_height", "depth_camera_matrix", "depth_distortion_coefficients");
+  out.depth_to_color = in.pose("R", "T");
+  const auto c0 = in.number("disparity_c0"), c1 = in.number("disparity_c1");
+  const auto alpha0 = in.number("disparity_alpha0"), alpha1 = in.number("disparity_alpha1");
+  if (c0) out.disparity.c0 = *c0;
+  if (c1) {
+    if (*c1 == 0) in.issue("disparity_c1", "must not be 0 (z = 1 / (c1 d + c0))");
+    out.disparity.c1 = *c1;
+  }
+  if (alpha0) out.disparity.alpha0 = *alpha0;
+  if (alpha1) out.disparity.alpha1 = *alpha1;
+  const cv::Mat D = in.matrix("disparity_distortion", false);
+  if (!D.empty()) {
+    if (D.cols != out.depth.width || D.rows != out.depth.height)
+      in.issue("disparity_distortion", "must be the depth image's size, " + std::to_string(out.depth.width) + "x" + std::to_string(out.depth.height) +
+                                           ", is " + std::to_string(D.cols) + "x" + std::to_string(D.rows));
+    else D.convertTo(out.disparity.distortion, CV_32F);
+  }
+  out.color_rms = in.error("avg_reprojection_error");
+  out.disparity_rms = in.error("disparity_rms");
+  out.ir_rms = in.error("ir_reprojection_error");
+  in.finish();
+  return out;
+}
+
+ZoomLensFile loadZoomLensFit(const std::string& path) {
+  FieldReader in(path);
+  ZoomLensFile out;
+  const std::pair<const char*, ZoomPolynomial*> terms[] = {{"fx", &out.lens.fx}, {"fy", &out.lens.fy}, {"ox", &out.lens.ox}, {"oy", &out.lens.oy},
+                                                           {"k1", &out.lens.k1}, {"k2", &out.lens.k2}, {"k3", &out.lens.k3}};
+  for (const auto& [name, poly] : terms)
+    if (const auto k = in.values(name, 6))
+      for (int i = 0; i < 6; ++i) poly->k(i) = (*k)[static_cast<size_t>(i)];
+  if (in.has("focus_table_line")) {
+    FocusTable t;
+    const auto distance = in.number("focus_table_distance");
+    if (distance && *distance <= 0) in.issue("focus_table_distance", "must be positive (m)");
+    t.distance = distance.value_or(0);
+    if (const auto line = in.values("focus_table_line", 2)) {
+      t.a = (*line)[0];
+      t.b = (*line)[1];
+    }
+    t.residual_rms = std::max(0.0, in.error("focus_table_residual_rms"));
+    const auto zoom = in.values("focus_table_zoom", 0), sharpest = in.values("focus_table_sharpest", 0);
+    if (zoom && sharpest && zoom->size() != sharpest->size()) in.issue("focus_table_sharpest", "must hold one value per focus_table_zoom");
+    else if (zoom && sharpest) {
+      t.zoom = *zoom;
+      for (double f : *sharpest) t.sharpest.push_back(f < 0 ? std::nullopt : std::optional<double>(f));
+    }
+    out.focus_table = t;
+  }
+  in.finish();
+  return out;
+}
+
+RobotMarkerCalibration loadRobotMarkerCalibration(const std::string& path) {
+  FieldReader in(path);
+  RobotMarkerCalibration out;
+  out.camera_from_base = in.pose("R_camera_from_base", "T_camera_from_base");
+  out.hand_from_marker = in.pose("R_hand_from_marker", "T_hand_from_marker");
+  if (const auto c = in.values("marker_centre_in_hand", 3)) out.marker_centre_in_hand = Eigen::Vector3d((*c)[0], (*c)[1], (*c)[2]);
+  out.rms = in.error("avg_reprojection_error");
+  out.per_sample_rms = in.errors("per_view_reprojection_errors");
+  in.finish();
   return out;
 }
 

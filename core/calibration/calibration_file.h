@@ -9,6 +9,7 @@
 
 #include "calibration/focus_table.h"
 #include "camera/camera_model.h"
+#include "config/lab_config.h"
 
 namespace cv {
 class FileStorage;
@@ -55,8 +56,18 @@ void saveRgbdCalibration(const std::string& path, const RgbdCalibration& calibra
 void saveZoomLensFit(const std::string& path, const ZoomLensFit& fit, const std::vector<ZoomCalibrationSample>& samples,
                      const std::optional<FocusTable>& focus_table = std::nullopt);
 void saveRobotMarkerCalibration(const std::string& path, const RobotMarkerCalibration& calibration, const CalibrationFileNotes& notes);
-// Reads and validates every field; throws FileError listing each problem with its field.
+// The loaders read and validate every field; each throws FileError listing every problem with
+// its field, and returns nothing half-read. Errors the file does not carry read as -1.
 CameraFile loadCameraCalibration(const std::string& path);
+StereoCalibration loadStereoCalibration(const std::string& path);
+// Also what loadCameraCalibration reads of an RGB-D file: its colour camera.
+RgbdCalibration loadRgbdCalibration(const std::string& path);
+struct ZoomLensFile {
+  ZoomLens lens;
+  std::optional<FocusTable> focus_table;
+};
+ZoomLensFile loadZoomLensFit(const std::string& path);
+RobotMarkerCalibration loadRobotMarkerCalibration(const std::string& path);
 // ROS camera_info YAML (camera_calibration_parsers' format, plumb_bob model), atomically.
 void exportRosCameraInfo(const std::string& path, const CameraModel& camera, const std::string& camera_name);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <string>
 
@@ -55,7 +56,9 @@ FocusTable fitFocusTable(double distance, const std::vector<FocusSweep>& sweeps)
     t.zoom.push_back(s.zoom);
     t.sharpest.push_back(sharpestFocus(s.focus, s.sharpness));
     if (!t.sharpest.back()) {
-      flat += (flat.empty() ? "" : ", ") + std::to_string(s.zoom).substr(0, 4);
+      char zoom[32];
+      std::snprintf(zoom, sizeof zoom, "%s%.2f", flat.empty() ? "" : ", ", s.zoom);
+      flat += zoom;
       continue;
     }
     A.conservativeResize(A.rows() + 1, 2);

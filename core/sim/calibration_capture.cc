@@ -231,8 +231,8 @@ class Capture {
         sweep_rows += row;
       }
     }
+    const FocusTable table = fitFocusTable(o_.focus_distance, sweeps);  // before anything is written
     writeText(root_ / "focus_sweeps.csv", sweep_rows);
-    const FocusTable table = fitFocusTable(o_.focus_distance, sweeps);
     std::string settings = "zoom,focus,folder\n";
     for (int s = 0; s < n; ++s) {
       const double zoom = s / (n - 1.0), focus = table.focusAt(zoom);

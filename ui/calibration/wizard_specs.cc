@@ -4,9 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
+
+#include <opencv2/imgproc.hpp>
 
 #include "calibration/calibration_file.h"
 #include "calibration/camera_calibration.h"
+#include "calibration/focus_table.h"
 #include "calibration/rgbd_calibration.h"
 #include "calibration/robot_marker.h"
 #include "calibration/robot_marker_poses.h"
@@ -204,62 +208,76 @@ bool driveHeadTo(LabRunner& lab, const LabSnapshot& s, const std::array<double, 
   return there;
 }
 
-// Steps the head's left camera through the lens settings; at each the assistant shows the
-// board and a view is taken whenever it is held still at a new place.
+// Willson's procedure on the head's left camera, in two passes over the zoom settings. First the
+// focus table: at each zoom the assistant holds the board square-on at the table's distance
+// and the focus is swept, each image's sharpness measured over the board. Then the calibration
+// views: at each zoom, the focus from the table's line, a view whenever the assistant holds the
+// board still at a new place.
 class ZoomDriver : public WizardDriver {
  public:
-  ZoomDriver(const LabConfig& lab, int settings, int per_setting) : lab_(lab), settings_(settings), per_setting_(per_setting) {}
+  ZoomDriver(const LabConfig& lab, int settings, int per_setting, std::shared_ptr<std::optional<FocusTable>> table)
+      : lab_(lab), settings_(settings), per_setting_(per_setting), table_(std::move(table)) {}
 
   void start(LabRunner&) override { phase_ = Phase::Point; }
 
   Step step(LabRunner& lab, const LabSnapshot& s, const BoardDetection* fresh) override {
-    if (setting_ >= settings_) {
-      if (phase_ != Phase::Done) {
-        lab.setAssistant(std::nullopt);
-        lab.command([](Robot&, ActiveHead& h) { h.stop(); });
-        phase_ = Phase::Done;
-      }
-      return Step::Done;
-    }
-    const double zoom = setting_ / (settings_ - 1.0), focus = 0.2 + 0.6 * zoom;
+    if (phase_ == Phase::Done) return Step::Done;
     if (phase_ == Phase::Point) {
       // Turned to its left, where the lab is open; the other joints at zero.
       if (!driveHeadTo(lab, s, {1.45, 0, 0, 0})) return Step::Wait;
-      lab.command([zoom, focus](Robot&, ActiveHead& h) { h.setZoomFocus(HeadCamera::Left, zoom, focus); });
-      AssistantRequest a;
-      a.facing = AssistantRequest::Facing::HeadLeft;
-      a.seed = 100 + static_cast<std::uint64_t>(setting_);
-      BoardHolderOptions& h = a.holder;
-      h.board.cols = 10;
-      h.board.rows = 7;
-      h.board.square = 0.02;
-      const double nominal_fx = lab_.active_head.lens.fx(zoom, focus);
-      const double d = std::max(0.5, 0.0011 * nominal_fx);  // farther at higher zoom, the board filling the view alike
-      h.near = 0.9 * d;
-      h.far = 1.15 * d;
-      h.spread_x = h.spread_y = 0.08 * 320.0 / nominal_fx;
-      h.max_tilt_deg = 35;
-      h.max_roll_deg = 15;
-      h.hold_s = 0.7;
-      h.move_s = 0.5;
-      lab.setAssistant(a);
-      places_.clear();
-      collect_from_ = s.sim_time;
-      phase_ = Phase::Collect;
+      setting_ = 0;
+      startSweep(lab, s);
       return Step::Wait;
     }
-    if (s.sim_time - collect_from_ > 45) {  // the board never showed enough: next setting
+    const double zoom = zoomAt(setting_);
+    if (phase_ == Phase::SweepRegion) {
+      // The board's outline at the nominal focus, or the image's centre if it is not found.
+      const bool found = fresh && fresh->still && fresh->corners[0] && fresh->snapshot.sim_time > phase_from_ + 0.3;
+      if (!found && s.sim_time < phase_from_ + 3) return Step::Wait;
+      const cv::Mat& image = s.head_raw[0];
+      region_ = found ? cv::boundingRect(*fresh->corners[0]) : cv::Rect(image.cols / 3, image.rows / 3, image.cols / 3, image.rows / 3);
+      sweep_ = {zoom, {}, {}};
+      setFocus(lab, s, 0);
+      phase_ = Phase::Sweep;
+      return Step::Wait;
+    }
+    if (phase_ == Phase::Sweep) {
+      const double focus = focusStep(sweep_.focus.size());
+      if (s.frame <= commanded_frame_ || s.head_raw[0].empty() || std::abs(s.head.focus[0] - focus) > 1e-9 || std::abs(s.head.zoom[0] - zoom) > 1e-9)
+        return Step::Wait;
+      sweep_.focus.push_back(focus);
+      sweep_.sharpness.push_back(imageSharpness(s.head_raw[0], region_));
+      if (sweep_.focus.size() < kSweepSteps) {
+        setFocus(lab, s, sweep_.focus.size());
+        return Step::Wait;
+      }
+      sweeps_.push_back(sweep_);
+      if (++setting_ < settings_) {
+        startSweep(lab, s);
+        return Step::Wait;
+      }
+      try {
+        *table_ = fitFocusTable(kDistance, sweeps_);
+      } catch (const CalibrationError& e) {
+        table_error_ = QString::fromStdString(e.what());  // the nominal focus law stands in
+      }
+      setting_ = 0;
+      startCollect(lab, s);
+      return Step::Wait;
+    }
+    // Collect.
+    if (s.sim_time - phase_from_ > 45) {  // the board never showed enough: next setting
       ++skipped_;
-      next();
+      nextCollect(lab, s);
       return Step::Wait;
     }
     if (!fresh || !fresh->still || !fresh->corners[0] || std::abs(fresh->snapshot.head.zoom[0] - zoom) > 1e-9 ||
-        fresh->snapshot.sim_time < collect_from_ + 0.2)
+        fresh->snapshot.sim_time < phase_from_ + 0.2)
       return Step::Wait;
     const ViewPlace place = viewPlace(*fresh->corners[0], board_, channelImage(fresh->snapshot, WizardChannel::HeadLeft).size());
     if (!isNovel(place, places_, 0.05)) return Step::Wait;
     places_.push_back(place);
-    if (static_cast<int>(places_.size()) >= per_setting_) next();
+    if (static_cast<int>(places_.size()) >= per_setting_) nextCollect(lab, s);
     return Step::Capture;
   }
 
@@ -268,9 +286,16 @@ class ZoomDriver : public WizardDriver {
     v.focus = s.head.focus[0];
   }
   QString status() const override {
-    if (phase_ == Phase::Done) return WizardTexts::tr("All lens settings done (%1 skipped).").arg(skipped_);
-    return WizardTexts::tr("Lens setting %1 of %2 (zoom %3): %4").arg(setting_ + 1).arg(settings_).arg(setting_ / (settings_ - 1.0), 0, 'f', 2)
-        .arg(phase_ == Phase::Point ? WizardTexts::tr("pointing the head") : WizardTexts::tr("%1 of %2 views").arg(places_.size()).arg(per_setting_));
+    const QString table = *table_ ? WizardTexts::tr("Focus table for %1 m: focus = %2 %3 zoom. ").arg(kDistance, 0, 'f', 2).arg((*table_)->a, 0, 'f', 3)
+                                        .arg((*table_)->b, 0, 'f', 3)
+                                  : table_error_.isEmpty() ? QString() : WizardTexts::tr("No focus table (%1): the nominal focus law is used. ").arg(table_error_);
+    if (phase_ == Phase::Done) return table + WizardTexts::tr("All lens settings done (%1 skipped).").arg(skipped_);
+    if (phase_ == Phase::Point) return WizardTexts::tr("Pointing the head to the open side of the lab.");
+    if (phase_ == Phase::SweepRegion || phase_ == Phase::Sweep)
+      return WizardTexts::tr("Focus sweep %1 of %2 (zoom %3): hold the board square-on, %4 m from the camera.")
+          .arg(setting_ + 1).arg(settings_).arg(zoomAt(setting_), 0, 'f', 2).arg(kDistance, 0, 'f', 2);
+    return table + WizardTexts::tr("Lens setting %1 of %2 (zoom %3): %4 of %5 views").arg(setting_ + 1).arg(settings_).arg(zoomAt(setting_), 0, 'f', 2)
+        .arg(places_.size()).arg(per_setting_);
   }
   void stop(LabRunner& lab) override {
     lab.setAssistant(std::nullopt);
@@ -278,16 +303,84 @@ class ZoomDriver : public WizardDriver {
   }
 
  private:
-  void next() {
-    ++setting_;
-    phase_ = Phase::Point;
+  static constexpr size_t kSweepSteps = 21;  // focus 0, 0.05, .. 1
+  static constexpr double kDistance = 1.2;    // m: where the participant sits from the head
+  double zoomAt(int setting) const { return setting / (settings_ - 1.0); }
+  static double focusStep(size_t k) { return static_cast<double>(k) / (kSweepSteps - 1); }
+
+  static void setLens(LabRunner& lab, double zoom, double focus) {
+    lab.command([zoom, focus](Robot&, ActiveHead& h) { h.setZoomFocus(HeadCamera::Left, zoom, focus); });
   }
-  enum class Phase { Point, Collect, Done };
+  void setFocus(LabRunner& lab, const LabSnapshot& s, size_t k) {
+    setLens(lab, zoomAt(setting_), focusStep(k));
+    commanded_frame_ = s.frame;
+  }
+  // The assistant with the board (9x6 corners, 20 mm squares) facing the left camera; a seed per
+  // setting and pass.
+  AssistantRequest assistant(std::uint64_t seed_base) const {
+    AssistantRequest a;
+    a.facing = AssistantRequest::Facing::HeadLeft;
+    a.seed = seed_base + static_cast<std::uint64_t>(setting_);
+    a.holder.board.cols = 10;
+    a.holder.board.rows = 7;
+    a.holder.board.square = 0.02;
+    return a;
+  }
+  void startSweep(LabRunner& lab, const LabSnapshot& s) {
+    const double zoom = zoomAt(setting_);
+    setLens(lab, zoom, lab_.active_head.focusFor(zoom, kDistance));
+    AssistantRequest a = assistant(200);
+    BoardHolderOptions& h = a.holder;
+    h.near = h.far = kDistance;
+    h.spread_x = h.spread_y = 0;
+    h.max_tilt_deg = h.max_roll_deg = 0;
+    h.hold_s = 1e6;  // still for the whole sweep
+    lab.setAssistant(a);
+    phase_ = Phase::SweepRegion;
+    phase_from_ = s.sim_time;
+  }
+  void startCollect(LabRunner& lab, const LabSnapshot& s) {
+    const double zoom = zoomAt(setting_);
+    const double focus = *table_ ? (*table_)->focusAt(zoom) : lab_.active_head.focusFor(zoom, kDistance);
+    setLens(lab, zoom, focus);
+    AssistantRequest a = assistant(100);
+    BoardHolderOptions& h = a.holder;
+    const double nominal_fx = lab_.active_head.lens.fx(zoom, focus);
+    const double d = std::max(0.5, 0.0011 * nominal_fx);  // farther at higher zoom, the board filling the view alike
+    h.near = 0.9 * d;
+    h.far = 1.15 * d;
+    h.spread_x = h.spread_y = 0.08 * 320.0 / nominal_fx;
+    h.max_tilt_deg = 35;
+    h.max_roll_deg = 15;
+    h.hold_s = 0.7;
+    h.move_s = 0.5;
+    lab.setAssistant(a);
+    places_.clear();
+    phase_ = Phase::Collect;
+    phase_from_ = s.sim_time;
+  }
+  void nextCollect(LabRunner& lab, const LabSnapshot& s) {
+    if (++setting_ < settings_) {
+      startCollect(lab, s);
+      return;
+    }
+    lab.setAssistant(std::nullopt);
+    lab.command([](Robot&, ActiveHead& h) { h.stop(); });
+    phase_ = Phase::Done;
+  }
+
+  enum class Phase { Point, SweepRegion, Sweep, Collect, Done };
   LabConfig lab_;
   int settings_, per_setting_;
+  std::shared_ptr<std::optional<FocusTable>> table_;  // shared with the solve, which saves it
+  QString table_error_;
   int setting_ = 0, skipped_ = 0;
   Phase phase_ = Phase::Point;
-  double collect_from_ = 0;
+  double phase_from_ = 0;
+  std::int64_t commanded_frame_ = 0;
+  cv::Rect region_;
+  FocusSweep sweep_;
+  std::vector<FocusSweep> sweeps_;
   std::vector<ViewPlace> places_;
   BoardSpec board_ = board9x6(0.02);
 };
@@ -510,9 +603,10 @@ WizardSpec robotMarkerWizard(const LabConfig& lab, const CameraModel& camera) {
 WizardSpec zoomWizard(const LabConfig& lab, int settings, int views_per_setting) {
   WizardSpec spec;
   spec.title = WizardTexts::tr("Active head zoom-lens tables");
-  spec.instructions = WizardTexts::tr("The head turns to the open side of the lab and steps its left camera's zoom through %1 settings, "
-                         "one focus per zoom; at each, hold the board (9x6, 20 mm squares) still at %2 places. Each setting is "
-                         "calibrated, then every intrinsic is fitted to Eq. 1.")
+  spec.instructions = WizardTexts::tr("The head turns to the open side of the lab and steps its left camera's zoom through %1 settings "
+                         "twice. First the focus table: at each zoom, hold the board (9x6, 20 mm squares) square-on and still, "
+                         "1.2 m from the camera, while the focus is swept. Then, at each zoom with the table's focus, hold the "
+                         "board still at %2 places. Each setting is calibrated, then every intrinsic is fitted to Eq. 1.")
                          .arg(settings)
                          .arg(views_per_setting);
   spec.channels = {WizardChannel::HeadLeft};
@@ -521,9 +615,12 @@ WizardSpec zoomWizard(const LabConfig& lab, int settings, int views_per_setting)
   spec.hold_out_every = 0;
   spec.show_coverage = false;
   spec.default_file = "head_left_zoom.yaml";
-  spec.driver = [lab, settings, views_per_setting] { return std::unique_ptr<WizardDriver>(new ZoomDriver(lab, settings, views_per_setting)); };
+  auto measured_table = std::make_shared<std::optional<FocusTable>>();  // the driver's sweeps, saved by the solve
+  spec.driver = [lab, settings, views_per_setting, measured_table] {
+    return std::unique_ptr<WizardDriver>(new ZoomDriver(lab, settings, views_per_setting, measured_table));
+  };
   const BoardSpec board = spec.board;
-  spec.solve = [board](const std::vector<WizardView>& fit, const std::vector<WizardView>&, const SolveProgress& progress) {
+  spec.solve = [board, measured_table](const std::vector<WizardView>& fit, const std::vector<WizardView>&, const SolveProgress& progress) {
     std::map<std::pair<double, double>, std::vector<WizardView>> by_setting;
     for (const auto& v : fit) by_setting[{v.zoom, v.focus}].push_back(v);
     std::vector<ZoomCalibrationSample> samples;
@@ -535,7 +632,9 @@ WizardSpec zoomWizard(const LabConfig& lab, int settings, int views_per_setting)
         throw CalibrationError("stopped");
       CameraCalibration c;
       try {
-        c = calibrateCamera(planar(views, board), views.front().images[0].size());
+        CameraCalibrationOptions options;
+        options.zero_tangential_distortion = true;  // Eq. 1's lens model: radial distortion only
+        c = calibrateCamera(planar(views, board), views.front().images[0].size(), options);
       } catch (const CalibrationError& e) {
         throw CalibrationError("zoom " + std::to_string(setting.first) + ": " + e.what());
       }
@@ -553,7 +652,11 @@ WizardSpec zoomWizard(const LabConfig& lab, int settings, int views_per_setting)
                             .arg(f.residual_rms[2], 0, 'f', 3).arg(f.residual_rms[3], 0, 'f', 3);
     s.held_out = WizardTexts::tr("Held-out check: leaving each setting out, fx is predicted within %1% (worst).").arg(100 * f.leave_one_out_fx_max, 0, 'f', 2);
     s.held_out_rms = f.leave_one_out_fx_max;
-    s.save = [f, samples](const std::string& path) { saveZoomLensFit(path, f, samples); };
+    const std::optional<FocusTable> focus_table = *measured_table;
+    if (focus_table)
+      s.summary = WizardTexts::tr("Focus table for %1 m: focus = %2 %3 zoom, %4 RMS about the line.\n").arg(focus_table->distance, 0, 'f', 2)
+                      .arg(focus_table->a, 0, 'f', 4).arg(focus_table->b, 0, 'f', 4).arg(focus_table->residual_rms, 0, 'f', 4) + s.summary;
+    s.save = [f, samples, focus_table](const std::string& path) { saveZoomLensFit(path, f, samples, focus_table); };
     return s;
   };
   return spec;

@@ -18,6 +18,6 @@ WizardSpec robotMarkerWizard(const LabConfig& lab, const CameraModel& camera);
 constexpr double kStereoVergence = -0.12;  // left joint, rad; the right one's is its negative
 WizardSpec stereoWizard(const LabConfig& lab, int views = 20);
 // The head's left camera calibrated at lens settings across the zoom range, then Eq. 1 fitted.
-WizardSpec zoomWizard(const LabConfig& lab, int settings = 8, int views_per_setting = 7);
+WizardSpec zoomWizard(const LabConfig& lab, int settings = 8, int views_per_setting = 9);
 
 }  // namespace gazelab

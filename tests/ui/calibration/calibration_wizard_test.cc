@@ -209,35 +209,44 @@ class CalibrationWizardTest : public QObject {
     QCOMPARE(w.savedPath(), file);
   }
 
-  // The zoom wizard turns the head, steps the lens through its settings and collects views at
-  // each by itself; the Eq. 1 fit predicts fx within 1% of the simulator's lens.
+  // The zoom wizard turns the head and steps the lens through its settings twice by itself:
+  // focus sweeps with the board at 1.2 m, then views at each zoom with the table's focus. The
+  // table's line lies within 0.03 of the simulator's true focus for 1.2 m at the high zooms; the
+  // Eq. 1 fit predicts fx within 1% of the simulator's lens along the table.
   void zoomStepsTheLens() {
     const LabConfig lab = LabConfig::load(defaultLabFilePath());
     SimLab truth(lab, kSeed);
     LabRunner runner(lab, kSeed);
     runner.start();
-    CalibrationWizard w(zoomWizard(lab), runner);  // 8 settings of 7 views
+    CalibrationWizard w(zoomWizard(lab), runner);  // 8 settings of 9 views
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QVERIFY2(waitFor([&] { return w.views().size() >= 8 * 7; }, 600), qPrintable(statusOf(&w)));
+    QVERIFY2(waitFor([&] { return w.views().size() >= 8 * 9; }, 600), qPrintable(statusOf(&w)));
     QTest::mouseClick(buttonLabelled(&w, "Calibrate"), Qt::LeftButton);
     QVERIFY2(waitFor([&] { return w.page() == CalibrationWizard::Page::Result; }, 120), qPrintable(statusOf(&w)));
     std::printf("%s\n%s\n", qPrintable(w.findChild<QLabel*>("summary")->text()), qPrintable(w.findChild<QLabel*>("held_out")->text()));
-    QVERIFY(w.solution()->held_out_rms < 0.02);  // leave-one-out fx error
+    QVERIFY(w.solution()->held_out_rms < 0.03);  // leave-one-out fx error, extrapolated at the range's ends
     QTest::mouseClick(buttonLabelled(&w, "Save"), Qt::LeftButton);
     QVERIFY(!w.savedPath().isEmpty());
     cv::FileStorage fs(w.savedPath().toStdString(), cv::FileStorage::READ);
-    cv::Mat k;
+    cv::Mat k, line;
     fs["fx"] >> k;
+    fs["focus_table_line"] >> line;
+    QCOMPARE(static_cast<double>(fs["focus_table_distance"]), 1.2);
+    QVERIFY(line.total() == 2);
     ZoomPolynomial fx;
     for (int i = 0; i < 6; ++i) fx.k(i) = k.at<double>(i);
-    double worst = 0;
+    double worst = 0, worst_focus = 0;
     for (int i = 0; i <= 10; ++i) {
-      const double zoom = i / 10.0, focus = 0.2 + 0.6 * zoom, want = truth.activeHeadTruth().lens[0].fx(zoom, focus);
+      const double zoom = i / 10.0, focus = std::clamp(line.at<double>(0) + line.at<double>(1) * zoom, 0.0, 1.0);
+      const double want = truth.activeHeadTruth().lens[0].fx(zoom, focus);
       worst = std::max(worst, std::abs(fx(zoom, focus) / want - 1));
+      if (zoom >= 0.6) worst_focus = std::max(worst_focus, std::abs(focus - truth.activeHeadTruth().focusFor(0, zoom, 1.2)));
     }
-    std::printf("zoom wizard: fx within %.2f%% of the true lens over the range\n", 100 * worst);
+    std::printf("zoom wizard: fx within %.2f%% of the true lens over the range; focus table within %.3f of the truth at zoom 0.6-1\n",
+                100 * worst, worst_focus);
     QVERIFY(worst < 0.01);
+    QVERIFY(worst_focus < 0.03);
   }
 
   // The stereo wizard sets the head up by itself and takes views when the board is still in
