@@ -1,4 +1,4 @@
-// gazelab-cli: the headless workstation. Verbs: sim, demo, check-lab, calibrate, bench.
+// gazelab-cli: the headless workstation. Verbs: sim, demo, check-lab, calibrate, skin, bench.
 #include <cstdio>
 #include <string>
 
@@ -18,7 +18,9 @@ verbs:
   demo       record a short simulated session into a temporary folder and summarise it
   check-lab  validate a lab file and list what it holds
   calibrate  camera, stereo, RGB-D, zoom-lens and robot-marker calibrations (calibrate --help)
-  bench      time the simulated lab (bench sim) or the camera calibration (bench calibration)
+  skin       the skin chroma chart (skin chart) and skin-colour face detection (skin detect)
+  bench      time the simulated lab (bench sim), the camera calibration (bench calibration) or
+             skin-colour face detection (bench skin)
 )";
 
 }  // namespace
@@ -36,6 +38,7 @@ int main(int argc, char** argv) {
     if (verb == "check-lab") return cmdCheckLab(a);
     if (verb == "bench") return cmdBench(a);
     if (verb == "calibrate") return cmdCalibrate(a);
+    if (verb == "skin") return cmdSkin(a);
     std::fprintf(stderr, "gazelab-cli: unknown verb '%s'\n\n%s", verb.c_str(), kUsage);
     return 2;
   } catch (const gazelab::FileError& e) {

@@ -31,6 +31,8 @@ add_library(gazelab_core STATIC
   recording/session_writer.cc
   recording/session_reader.cc
   recording/sim_recorder.cc
+  tracking/chroma_chart.cc
+  tracking/skin_face_detector.cc
 )
 target_include_directories(gazelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gazelab_core PUBLIC GAZELAB_RESOURCE_DIR="${GAZELAB_RESOURCE_DIR}")

@@ -26,6 +26,7 @@ add_executable(gazelab_core_tests
   core/calibration/view_coverage_test.cc
   core/devices/baxter_kinematics_test.cc
   core/recording/session_writer_test.cc
+  core/tracking/skin_face_detector_test.cc
 )
 target_link_libraries(gazelab_core_tests PRIVATE gazelab_core opencv_calib3d GTest::gtest GTest::gtest_main)
 target_compile_definitions(gazelab_core_tests PRIVATE GAZELAB_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data"
@@ -92,3 +93,9 @@ add_test(NAME app.cli.CalibrateRgbdRefusesEightBitDisparityAndWritesNothing
           $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_capture_bad_rgbd)
 set_tests_properties(app.cli.CalibrateRgbdRefusesEightBitDisparityAndWritesNothing PROPERTIES TIMEOUT 300
   PASS_REGULAR_EXPRESSION "disparity/view_002.png: is 8-bit; raw Kinect disparity needs 16 bits.*no-file")
+# The skin chart's samples: a region beyond the image is refused, naming the file; nothing written.
+add_test(NAME app.cli.SkinChartRefusesARegionOutsideTheImage
+  COMMAND sh -c "rm -f \"$1\"; \"$0\" skin chart \"$2@0,0,9999,10\" --out \"$1\"; test ! -e \"$1\""
+          $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_skin_chart.png ${CMAKE_SOURCE_DIR}/resources/tracking/skin_chart.png)
+set_tests_properties(app.cli.SkinChartRefusesARegionOutsideTheImage PROPERTIES
+  PASS_REGULAR_EXPRESSION "skin_chart.png: the region 0,0,9999,10 reaches outside the image")

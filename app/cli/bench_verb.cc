@@ -1,5 +1,5 @@
-// gazelab-cli bench: the simulated lab's frame rate, and the camera calibration's solve time
-// against OpenCV's on the same corners.
+// gazelab-cli bench: the simulated lab's frame rate, the camera calibration's solve time against
+// OpenCV's on the same corners, and skin-colour face detection's time per frame.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -7,12 +7,14 @@
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "calibration/board.h"
 #include "calibration/camera_calibration.h"
 #include "cli/cli_args.h"
 #include "devices/rgbd_camera.h"
 #include "sim/sim_lab.h"
+#include "tracking/skin_face_detector.h"
 
 namespace gazelab::cli {
 
@@ -120,13 +122,53 @@ int benchCalibration(const Args& a) {
   return 0;
 }
 
+int benchSkin(const Args& a) {
+  if (a.has("help")) {
+    std::puts("usage: gazelab-cli bench skin [--frames N] [--seed S]\n"
+              "  times skin-colour face detection (default chart, every 4th pixel) on N simulated Kinect\n"
+              "  frames (default 60) at 640x480 and halved to 320x240, one thread, each frame 20 times; prints\n"
+              "  the median and fastest time per frame against the 1 ms floor at 320x240.");
+    return 0;
+  }
+  const int frames = std::max(1, static_cast<int>(number(a, "frames", 60)));
+  cv::setNumThreads(0);
+  SimLab sim(loadLab(a), static_cast<std::uint64_t>(number(a, "seed", 1)));
+  std::vector<cv::Mat> full, half;
+  for (int i = 0; i < frames; ++i) {
+    sim.step(0.25);
+    RgbdFrame f;
+    sim.renderKinect(f);
+    full.push_back(f.color);
+    cv::Mat h;
+    cv::resize(f.color, h, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
+    half.push_back(h);
+  }
+  const SkinFaceDetector detector(ChromaChart::defaultChart());
+  std::printf("skin-colour face detection benchmark (%d simulated frames, every 4th pixel, one thread)\n", frames);
+  for (const auto* set : {&half, &full}) {
+    std::vector<double> per_frame;
+    int found = 0;
+    for (const cv::Mat& image : *set) {
+      const auto t0 = Clock::now();
+      for (int r = 0; r < 20; ++r) found += detector.detect(image).has_value();
+      per_frame.push_back(seconds(t0, Clock::now()) / 20);
+    }
+    std::sort(per_frame.begin(), per_frame.end());
+    std::printf("  %dx%d  median %.3f ms  fastest %.3f ms per frame  (face found in %d%% of runs)\n", set->front().cols, set->front().rows,
+                1e3 * per_frame[per_frame.size() / 2], 1e3 * per_frame.front(), 100 * found / (20 * frames));
+    if (set == &half) std::printf("  ratio to the 1 ms floor at 320x240: %.2f\n", 1e3 * per_frame[per_frame.size() / 2]);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int cmdBench(const Args& a) {
   const std::string what = a.positional.empty() ? "sim" : a.positional[0];
   if (what == "sim") return benchSim(a);
   if (what == "calibration") return benchCalibration(a);
-  throw std::runtime_error("bench: unknown subject '" + what + "' (sim or calibration)");
+  if (what == "skin") return benchSkin(a);
+  throw std::runtime_error("bench: unknown subject '" + what + "' (sim, calibration or skin)");
 }
 
 }  // namespace gazelab::cli

@@ -30,5 +30,6 @@ int cmdDemo(const Args& a);
 int cmdCheckLab(const Args& a);
 int cmdBench(const Args& a);
 int cmdCalibrate(const Args& a);
+int cmdSkin(const Args& a);
 
 }  // namespace gazelab::cli

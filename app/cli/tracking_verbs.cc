@@ -1,0 +1,97 @@
+// gazelab-cli skin: the skin chroma chart (train one from skin samples) and skin-colour face
+// detection on images.
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "cli/cli_args.h"
+#include "config/key_value_file.h"
+#include "tracking/chroma_chart.h"
+#include "tracking/skin_face_detector.h"
+
+namespace gazelab::cli {
+
+namespace {
+
+// "FILE" or "FILE@x,y,w,h".
+std::pair<std::string, cv::Rect> sampleSpec(const std::string& word) {
+  const size_t at = word.rfind('@');
+  if (at == std::string::npos) return {word, cv::Rect()};
+  cv::Rect r;
+  if (std::sscanf(word.c_str() + at + 1, "%d,%d,%d,%d", &r.x, &r.y, &r.width, &r.height) != 4 || r.width <= 0 || r.height <= 0)
+    throw std::runtime_error("skin chart: '" + word + "': the region after @ must be x,y,width,height in pixels");
+  return {word.substr(0, at), r};
+}
+
+cv::Mat readColour(const std::string& file) {
+  const cv::Mat m = cv::imread(file, cv::IMREAD_COLOR);
+  if (m.empty()) throw FileError({{file, 0, "", "is not a readable image"}});
+  return m;
+}
+
+int skinChart(const Args& a) {
+  if (a.has("help") || a.positional.size() < 2 || !a.has("out")) {
+    std::puts("usage: gazelab-cli skin chart SAMPLE... --out CHART.png [--sigma BINS]\n"
+              "  builds the skin chroma chart of seed 000 §3 from skin samples: SAMPLE is an image, or\n"
+              "  IMAGE@x,y,w,h for a region of it that is skin only. Their CIE Lab a and b are accumulated,\n"
+              "  convolved with a Gaussian of BINS (default 2.5) and normalised; written as a 16-bit PNG.");
+    return a.has("help") ? 0 : 2;
+  }
+  ChromaChart chart;
+  for (size_t i = 1; i < a.positional.size(); ++i) {
+    const auto [file, region] = sampleSpec(a.positional[i]);
+    const cv::Mat image = readColour(file);
+    if (region.area() > 0 && (region & cv::Rect(0, 0, image.cols, image.rows)) != region)
+      throw FileError({{file, 0, "", "the region " + a.positional[i].substr(file.size() + 1) + " reaches outside the image"}});
+    chart.accumulate(image, region);
+  }
+  chart.finish(number(a, "sigma", 2.5));
+  chart.save(a.get("out"));
+  std::printf("chart        %zu skin pixels from %zu samples\nwrote        %s\n", chart.samples(), a.positional.size() - 1, a.get("out").c_str());
+  return 0;
+}
+
+int skinDetect(const Args& a) {
+  if (a.has("help") || a.positional.size() < 2) {
+    std::puts("usage: gazelab-cli skin detect IMAGE... [--chart CHART.png] [--threshold P] [--step N] [--mask OUT.png]\n"
+              "  finds the face in each image as the largest face-shaped patch of skin (seed 000 §3) and\n"
+              "  prints its box (x y width height) and centre; default chart: resources/tracking/skin_chart.png.\n"
+              "  --mask writes the last image's sampled skin pixels (white) for a look at what the chart takes.");
+    return a.has("help") ? 0 : 2;
+  }
+  const ChromaChart chart = a.has("chart") ? ChromaChart::load(a.get("chart")) : ChromaChart::defaultChart();
+  SkinFaceOptions o;
+  o.threshold = number(a, "threshold", o.threshold);
+  o.step = static_cast<int>(number(a, "step", o.step));
+  if (!(o.threshold > 0 && o.threshold <= 1) || o.step < 1 || o.step > 32)
+    throw std::runtime_error("skin detect: --threshold must lie in (0, 1] and --step in 1..32");
+  const SkinFaceDetector detector(chart, o);
+  int found = 0;
+  for (size_t i = 1; i < a.positional.size(); ++i) {
+    const cv::Mat image = readColour(a.positional[i]);
+    const auto face = detector.detect(image);
+    if (a.has("mask") && i + 1 == a.positional.size() && !cv::imwrite(a.get("mask"), detector.skinMask(image)))
+      throw FileError({{a.get("mask"), 0, "", "cannot be written"}});
+    if (face) {
+      ++found;
+      std::printf("%s  face %d %d %d %d  centre %.1f %.1f  fill %.2f\n", a.positional[i].c_str(), face->box.x, face->box.y, face->box.width,
+                  face->box.height, face->centre.x, face->centre.y, face->fill);
+    } else {
+      std::printf("%s  no face: no face-shaped patch of skin\n", a.positional[i].c_str());
+    }
+  }
+  return found > 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int cmdSkin(const Args& a) {
+  if (!a.positional.empty() && a.positional[0] == "chart") return skinChart(a);
+  if (!a.positional.empty() && a.positional[0] == "detect") return skinDetect(a);
+  std::puts("usage: gazelab-cli skin chart|detect ... (skin chart --help, skin detect --help)");
+  return a.has("help") ? 0 : 2;
+}
+
+}  // namespace gazelab::cli

@@ -1,0 +1,62 @@
+#include "tracking/skin_face_detector.h"
+
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+namespace gazelab {
+
+SkinFaceDetector::SkinFaceDetector(const ChromaChart& chart, const SkinFaceOptions& options)
+    : table_(chart.skinTable(options.threshold)), options_(options) {
+  if (!chart.ready()) throw std::invalid_argument("skin face detector: the chroma chart is not finished");
+  if (options.step < 1) throw std::invalid_argument("skin face detector: step must be at least 1");
+}
+
+cv::Mat SkinFaceDetector::skinMask(const cv::Mat& image) const {
+  if (image.type() != CV_8UC3) throw std::invalid_argument("skin face detector: needs an 8-bit colour image");
+  // One sample per step x step block, its mean: as cheap as skipping pixels, and the sensor's
+  // noise, which scatters single pixels' chroma off the chart, averages out.
+  cv::Mat sampled = image;
+  if (options_.step > 1) cv::resize(image, sampled, cv::Size(image.cols / options_.step, image.rows / options_.step), 0, 0, cv::INTER_AREA);
+  cv::Mat lab;
+  cv::cvtColor(sampled, lab, cv::COLOR_BGR2Lab);
+  cv::Mat mask(lab.size(), CV_8U);
+  for (int y = 0; y < lab.rows; ++y) {
+    const cv::Vec3b* p = lab.ptr<cv::Vec3b>(y);
+    uchar* m = mask.ptr<uchar>(y);
+    for (int x = 0; x < lab.cols; ++x) m[x] = table_.at<uchar>(p[x][1], p[x][2]);
+  }
+  return mask;
+}
+
+std::optional<SkinFace> SkinFaceDetector::detect(const cv::Mat& image) const {
+  cv::Mat mask = skinMask(image);
+  // Closed, so that the eyes, brows and mouth do not cut the face's patch apart.
+  cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  int best = -1, best_area = options_.min_pixels - 1;
+  double best_fill = 0;
+  for (int i = 1; i < n; ++i) {
+    const int area = stats.at<int>(i, cv::CC_STAT_AREA);
+    const double fill = static_cast<double>(area) / (stats.at<int>(i, cv::CC_STAT_WIDTH) * stats.at<int>(i, cv::CC_STAT_HEIGHT));
+    if (area > best_area && fill <= options_.max_fill) {
+      best = i;
+      best_area = area;
+      best_fill = fill;
+    }
+  }
+  if (best < 0) return std::nullopt;
+  const double sx = static_cast<double>(image.cols) / mask.cols, sy = static_cast<double>(image.rows) / mask.rows;
+  SkinFace f;
+  const int left = stats.at<int>(best, cv::CC_STAT_LEFT), top = stats.at<int>(best, cv::CC_STAT_TOP);
+  const int width = stats.at<int>(best, cv::CC_STAT_WIDTH), height = stats.at<int>(best, cv::CC_STAT_HEIGHT);
+  f.box = cv::Rect(cv::Point(static_cast<int>(left * sx), static_cast<int>(top * sy)),
+                   cv::Point(static_cast<int>((left + width) * sx), static_cast<int>((top + height) * sy)));
+  f.centre = cv::Point2d(f.box.x + 0.5 * f.box.width, f.box.y + 0.5 * f.box.height);
+  f.pixels = best_area;
+  f.fill = best_fill;
+  return f;
+}
+
+}  // namespace gazelab

@@ -1,0 +1,43 @@
+#pragma once
+// Skin-colour face detection (seed 000 §3): every `step`-th pixel of each row and column is
+// looked up in the chroma chart; pixels at or above the threshold are skin; the largest
+// face-shaped patch of skin is the face, its centre the centre of its bounding rectangle. It
+// also keeps the active head on the face when the gaze tracker drops out.
+#include <optional>
+
+#include <opencv2/core/mat.hpp>
+
+#include "tracking/chroma_chart.h"
+
+namespace gazelab {
+
+struct SkinFaceOptions {
+  double threshold = 0.3;  // chart probability from which a pixel is skin
+  int step = 4;            // pixel skipping: one pixel in `step` along rows and columns
+  int min_pixels = 12;     // sampled pixels a patch needs to be a face
+  // A face with its neck fills an ellipse-like outline, under 0.88 of its bounding rectangle;
+  // patches that fill more are flat rectangles (posters, boxes) of skin colour, not faces.
+  double max_fill = 0.88;
+};
+
+struct SkinFace {
+  cv::Rect box;         // in image pixels
+  cv::Point2d centre;   // of the box
+  int pixels = 0;       // sampled skin pixels in the patch
+  double fill = 0;      // of the box by the patch
+};
+
+class SkinFaceDetector {
+ public:
+  explicit SkinFaceDetector(const ChromaChart& chart, const SkinFaceOptions& options = {});
+  // Nothing when no patch qualifies. `image`: 8-bit BGR.
+  std::optional<SkinFace> detect(const cv::Mat& image) const;
+  // The sampled skin mask of the last call's size (for overlays and tests): 255 = skin.
+  cv::Mat skinMask(const cv::Mat& image) const;
+
+ private:
+  cv::Mat table_;  // [a][b] -> 255 skin
+  SkinFaceOptions options_;
+};
+
+}  // namespace gazelab
