@@ -46,7 +46,7 @@ int simCapture(const Args& a) {
   o.seed = static_cast<std::uint64_t>(number(a, "seed", 1));
   o.views = static_cast<int>(number(a, "views", 20));
   o.zoom_settings = static_cast<int>(number(a, "settings", 9));
-  o.focus_distance = number(a, "focus-distance", 1.2);
+  o.focus_distance = number(a, "focus-distance", kFocusTableDistance);
   if (!(o.focus_distance >= 0.5 && o.focus_distance <= 5)) throw std::runtime_error("sim capture: --focus-distance must lie in 0.5..5 m");
   if (o.views < 1 || o.views > 500) throw std::runtime_error("sim capture: --views must lie in 1..500");
   if (o.zoom_settings < 7 || o.zoom_settings > 50) throw std::runtime_error("sim capture: --settings must lie in 7..50 (Eq. 1 has six terms)");

@@ -44,6 +44,17 @@ std::optional<double> sharpestFocus(const std::vector<double>& f, const std::vec
   return 0.5 * (left + right);
 }
 
+std::vector<double> focusSweepSettings() {
+  std::vector<double> f;
+  for (int k = 0; k <= 20; ++k) f.push_back(k / 20.0);
+  return f;
+}
+
+cv::Rect sweepRegion(cv::Size image, const std::vector<cv::Point2f>* corners) {
+  if (corners && !corners->empty()) return cv::boundingRect(*corners);
+  return cv::Rect(image.width / 3, image.height / 3, image.width / 3, image.height / 3);
+}
+
 double FocusTable::focusAt(double z) const { return std::clamp(a + b * z, 0.0, 1.0); }
 
 FocusTable fitFocusTable(double distance, const std::vector<FocusSweep>& sweeps) {

@@ -24,6 +24,14 @@ double imageSharpness(const cv::Mat& image, const cv::Rect& region = {});
 // Throws CalibrationError for fewer than 3 samples or mismatched sizes.
 std::optional<double> sharpestFocus(const std::vector<double>& focus, const std::vector<double>& sharpness);
 
+// The distance a focus table is made for by default: where the participant sits from the head, m.
+constexpr double kFocusTableDistance = 1.2;
+// The settings a sweep steps the focus through: 0, 0.05, .., 1.
+std::vector<double> focusSweepSettings();
+// Where a sweep measures sharpness: the board's outline where it was found, else the image's
+// middle third.
+cv::Rect sweepRegion(cv::Size image, const std::vector<cv::Point2f>* board_corners);
+
 // One sweep: the focus stepped over its range at one zoom, the object held still at the
 // table's distance, and each image's sharpness.
 struct FocusSweep {

@@ -1,5 +1,6 @@
 #include "sim/board_holder.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "util/random.h"
@@ -52,6 +53,21 @@ BoardPlacement BoardHolder::placement(const Pose& camera_in_lab, double seconds)
   BoardPlacement b = options_.board;
   b.pose = camera_in_lab * at(seconds);
   return b;
+}
+
+BoardHolderOptions zoomViewHolder(const ActiveHeadConfig& head, double zoom, double focus) {
+  BoardHolderOptions h;
+  h.board.cols = 10;
+  h.board.rows = 7;
+  h.board.square = 0.02;
+  const double nominal_fx = head.lens.fx(zoom, focus);
+  const double d = std::max(0.5, 0.0011 * nominal_fx);
+  h.near = 0.9 * d;
+  h.far = 1.15 * d;
+  h.spread_x = h.spread_y = 0.08 * 320.0 / nominal_fx;  // offsets that keep the board in view
+  h.max_tilt_deg = 35;
+  h.max_roll_deg = 15;
+  return h;
 }
 
 }  // namespace gazelab

@@ -40,4 +40,8 @@ class BoardHolder {
   mutable std::vector<Pose> places_;  // drawn on demand, in order, so place(k) never changes
 };
 
+// The zoom calibration's views: the 9x6 board of 20 mm squares held farther at higher zoom, so
+// that it fills the view of the head's camera at (zoom, focus) alike, tilted up to 35 degrees.
+BoardHolderOptions zoomViewHolder(const ActiveHeadConfig& head, double zoom, double focus);
+
 }  // namespace gazelab

@@ -7,7 +7,6 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "calibration/board.h"
 #include "calibration/calibration_file.h"
@@ -202,12 +201,11 @@ class Capture {
     sim_.headSim().focus = {nominal, nominal};
     ImageFrame f;
     sim_.renderHeadCamera(0, f);
-    cv::Rect region(f.image.cols / 3, f.image.rows / 3, f.image.cols / 3, f.image.rows / 3);
-    if (const auto corners = detectBoard(f.image, board)) region = cv::boundingRect(*corners);
+    const auto corners = detectBoard(f.image, board);
+    const cv::Rect region = sweepRegion(f.image.size(), corners ? &*corners : nullptr);
     FocusSweep sweep;
     sweep.zoom = zoom;
-    for (int k = 0; k <= 20; ++k) {
-      const double focus = k / 20.0;
+    for (const double focus : focusSweepSettings()) {
       sim_.headSim().focus = {focus, focus};
       sim_.renderHeadCamera(0, f);
       sweep.focus.push_back(focus);
@@ -238,15 +236,7 @@ class Capture {
       const double zoom = s / (n - 1.0), focus = table.focusAt(zoom);
       sim_.headSim().zoom = {zoom, zoom};
       sim_.headSim().focus = {focus, focus};
-      const double nominal_fx = lab_.active_head.lens.fx(zoom, focus);
-      BoardHolderOptions h = holderFor(board);
-      const double d = std::max(0.5, 0.0011 * nominal_fx);  // farther at higher zoom, filling the view alike
-      h.near = 0.9 * d;
-      h.far = 1.15 * d;
-      h.spread_x = h.spread_y = 0.08 * 320.0 / nominal_fx;
-      h.max_tilt_deg = 35;
-      h.max_roll_deg = 15;
-      BoardHolder holder(h, o_.seed * 100 + static_cast<std::uint64_t>(s));
+      BoardHolder holder(zoomViewHolder(lab_.active_head, zoom, focus), o_.seed * 100 + static_cast<std::uint64_t>(s));
       const std::string folder = "zoom_" + std::to_string(s);
       makeDir(root_ / folder);
       const Pose cam = sim_.activeHeadCameraPose(0);

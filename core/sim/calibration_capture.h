@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 
+#include "calibration/focus_table.h"
 #include "config/lab_config.h"
 
 namespace gazelab {
@@ -22,7 +23,7 @@ struct SimCaptureOptions {
   std::uint64_t seed = 1;
   int views = 20;             // per camera (per lens setting for zoom, per hand pose for robot-marker)
   int zoom_settings = 9;      // zoom: settings over 0..1
-  double focus_distance = 1.2;  // zoom: m, the distance the focus table brings into focus
+  double focus_distance = kFocusTableDistance;  // zoom: m, the distance the focus table brings into focus
   std::function<void(double fraction)> progress;
 };
 

@@ -6,8 +6,6 @@
 #include <map>
 #include <memory>
 
-#include <opencv2/imgproc.hpp>
-
 #include "calibration/calibration_file.h"
 #include "calibration/camera_calibration.h"
 #include "calibration/focus_table.h"
@@ -234,20 +232,19 @@ class ZoomDriver : public WizardDriver {
       // The board's outline at the nominal focus, or the image's centre if it is not found.
       const bool found = fresh && fresh->still && fresh->corners[0] && fresh->snapshot.sim_time > phase_from_ + 0.3;
       if (!found && s.sim_time < phase_from_ + 3) return Step::Wait;
-      const cv::Mat& image = s.head_raw[0];
-      region_ = found ? cv::boundingRect(*fresh->corners[0]) : cv::Rect(image.cols / 3, image.rows / 3, image.cols / 3, image.rows / 3);
+      region_ = sweepRegion(s.head_raw[0].size(), found ? &*fresh->corners[0] : nullptr);
       sweep_ = {zoom, {}, {}};
       setFocus(lab, s, 0);
       phase_ = Phase::Sweep;
       return Step::Wait;
     }
     if (phase_ == Phase::Sweep) {
-      const double focus = focusStep(sweep_.focus.size());
+      const double focus = sweep_focus_[sweep_.focus.size()];
       if (s.frame <= commanded_frame_ || s.head_raw[0].empty() || std::abs(s.head.focus[0] - focus) > 1e-9 || std::abs(s.head.zoom[0] - zoom) > 1e-9)
         return Step::Wait;
       sweep_.focus.push_back(focus);
       sweep_.sharpness.push_back(imageSharpness(s.head_raw[0], region_));
-      if (sweep_.focus.size() < kSweepSteps) {
+      if (sweep_.focus.size() < sweep_focus_.size()) {
         setFocus(lab, s, sweep_.focus.size());
         return Step::Wait;
       }
@@ -303,39 +300,34 @@ class ZoomDriver : public WizardDriver {
   }
 
  private:
-  static constexpr size_t kSweepSteps = 21;  // focus 0, 0.05, .. 1
-  static constexpr double kDistance = 1.2;    // m: where the participant sits from the head
+  static constexpr double kDistance = kFocusTableDistance;
   double zoomAt(int setting) const { return setting / (settings_ - 1.0); }
-  static double focusStep(size_t k) { return static_cast<double>(k) / (kSweepSteps - 1); }
 
   static void setLens(LabRunner& lab, double zoom, double focus) {
     lab.command([zoom, focus](Robot&, ActiveHead& h) { h.setZoomFocus(HeadCamera::Left, zoom, focus); });
   }
   void setFocus(LabRunner& lab, const LabSnapshot& s, size_t k) {
-    setLens(lab, zoomAt(setting_), focusStep(k));
+    setLens(lab, zoomAt(setting_), sweep_focus_[k]);
     commanded_frame_ = s.frame;
   }
-  // The assistant with the board (9x6 corners, 20 mm squares) facing the left camera; a seed per
-  // setting and pass.
-  AssistantRequest assistant(std::uint64_t seed_base) const {
+  // The assistant facing the left camera with `holder`'s board; a seed per setting and pass.
+  AssistantRequest assistant(const BoardHolderOptions& holder, std::uint64_t seed_base) const {
     AssistantRequest a;
     a.facing = AssistantRequest::Facing::HeadLeft;
     a.seed = seed_base + static_cast<std::uint64_t>(setting_);
-    a.holder.board.cols = 10;
-    a.holder.board.rows = 7;
-    a.holder.board.square = 0.02;
+    a.holder = holder;
     return a;
   }
   void startSweep(LabRunner& lab, const LabSnapshot& s) {
-    const double zoom = zoomAt(setting_);
-    setLens(lab, zoom, lab_.active_head.focusFor(zoom, kDistance));
-    AssistantRequest a = assistant(200);
-    BoardHolderOptions& h = a.holder;
+    const double zoom = zoomAt(setting_), focus = lab_.active_head.focusFor(zoom, kDistance);
+    setLens(lab, zoom, focus);
+    BoardHolderOptions h;
+    h.board = zoomViewHolder(lab_.active_head, zoom, focus).board;  // the zoom calibration's board
     h.near = h.far = kDistance;
     h.spread_x = h.spread_y = 0;
     h.max_tilt_deg = h.max_roll_deg = 0;
     h.hold_s = 1e6;  // still for the whole sweep
-    lab.setAssistant(a);
+    lab.setAssistant(assistant(h, 200));
     phase_ = Phase::SweepRegion;
     phase_from_ = s.sim_time;
   }
@@ -343,15 +335,8 @@ class ZoomDriver : public WizardDriver {
     const double zoom = zoomAt(setting_);
     const double focus = *table_ ? (*table_)->focusAt(zoom) : lab_.active_head.focusFor(zoom, kDistance);
     setLens(lab, zoom, focus);
-    AssistantRequest a = assistant(100);
+    AssistantRequest a = assistant(zoomViewHolder(lab_.active_head, zoom, focus), 100);
     BoardHolderOptions& h = a.holder;
-    const double nominal_fx = lab_.active_head.lens.fx(zoom, focus);
-    const double d = std::max(0.5, 0.0011 * nominal_fx);  // farther at higher zoom, the board filling the view alike
-    h.near = 0.9 * d;
-    h.far = 1.15 * d;
-    h.spread_x = h.spread_y = 0.08 * 320.0 / nominal_fx;
-    h.max_tilt_deg = 35;
-    h.max_roll_deg = 15;
     h.hold_s = 0.7;
     h.move_s = 0.5;
     lab.setAssistant(a);
@@ -370,6 +355,7 @@ class ZoomDriver : public WizardDriver {
   }
 
   enum class Phase { Point, SweepRegion, Sweep, Collect, Done };
+  const std::vector<double> sweep_focus_ = focusSweepSettings();  // each sweep's settings
   LabConfig lab_;
   int settings_, per_setting_;
   std::shared_ptr<std::optional<FocusTable>> table_;  // shared with the solve, which saves it
