@@ -33,6 +33,15 @@ add_library(gazelab_core STATIC
   recording/sim_recorder.cc
   tracking/chroma_chart.cc
   tracking/skin_face_detector.cc
+  tracking/face_features.cc
+  tracking/registered_depth.cc
+  tracking/gaze_sample.cc
+  tracking/gaze_tracker.cc
+  tracking/eye_model_fit.cc
+  tracking/gaze_overlay.cc
+  attention/lab_targets.cc
+  attention/bias_correction.cc
+  analysis/gaze_evaluation.cc
 )
 target_include_directories(gazelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gazelab_core PUBLIC GAZELAB_RESOURCE_DIR="${GAZELAB_RESOURCE_DIR}")

@@ -27,6 +27,7 @@ add_executable(gazelab_core_tests
   core/devices/baxter_kinematics_test.cc
   core/recording/session_writer_test.cc
   core/tracking/skin_face_detector_test.cc
+  core/tracking/eye_model_fit_test.cc
 )
 target_link_libraries(gazelab_core_tests PRIVATE gazelab_core opencv_calib3d GTest::gtest GTest::gtest_main)
 target_compile_definitions(gazelab_core_tests PRIVATE GAZELAB_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data"

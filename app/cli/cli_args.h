@@ -31,5 +31,7 @@ int cmdCheckLab(const Args& a);
 int cmdBench(const Args& a);
 int cmdCalibrate(const Args& a);
 int cmdSkin(const Args& a);
+int cmdEvaluate(const Args& a);
+int cmdTrack(const Args& a);
 
 }  // namespace gazelab::cli

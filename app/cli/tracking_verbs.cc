@@ -1,6 +1,8 @@
 // gazelab-cli skin: the skin chroma chart (train one from skin samples) and skin-colour face
 // detection on images.
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -10,6 +12,10 @@
 #include "config/key_value_file.h"
 #include "tracking/chroma_chart.h"
 #include "tracking/skin_face_detector.h"
+#include "analysis/gaze_evaluation.h"
+#include "recording/session_reader.h"
+#include "tracking/gaze_overlay.h"
+#include "tracking/gaze_tracker.h"
 
 namespace gazelab::cli {
 
@@ -86,6 +92,48 @@ int skinDetect(const Args& a) {
 }
 
 }  // namespace
+
+int cmdTrack(const Args& a) {
+  if (a.has("help") || a.positional.size() != 1) {
+    std::puts("usage: gazelab-cli track SESSION [--out GAZE.csv] [--overlay DIR] [--from N] [--to N] [--chart CHART.png] [--rgbd RGBD.yaml]\n"
+              "  runs the tracking pipeline (face, eyes, head pose, gaze) on a session's Kinect frames and writes\n"
+              "  one gaze sample per frame: t_ns, source (eyes, head, none), reason, confidence, head position and\n"
+              "  forward axis, gaze origin and direction (lab frame). --overlay writes each frame with what was found.");
+    return a.has("help") ? 0 : 2;
+  }
+  const std::string dir = a.positional[0];
+  const SessionReader session(dir);
+  const SessionTrackingSetup setup = sessionTrackingSetup(dir, a.get("chart"), a.get("rgbd"));
+  GazeTracker tracker(setup.chart, setup.kinect, setup.camera_to_lab);
+  const size_t from = static_cast<size_t>(number(a, "from", 0));
+  const size_t to = std::min(session.kinectFrameCount(), static_cast<size_t>(number(a, "to", double(session.kinectFrameCount()))));
+  std::FILE* out = a.has("out") ? std::fopen(a.get("out").c_str(), "w") : stdout;
+  if (!out) throw FileError({{a.get("out"), 0, "", "cannot be written"}});
+  if (a.has("overlay")) std::filesystem::create_directories(a.get("overlay"));
+  std::fputs("t_ns,source,reason,confidence,head_x,head_y,head_z,head_fx,head_fy,head_fz,gaze_ox,gaze_oy,gaze_oz,gaze_dx,gaze_dy,gaze_dz\n", out);
+  int with_gaze = 0;
+  for (size_t i = from; i < to; ++i) {
+    const RgbdFrame frame = session.kinectFrame(i);
+    const GazeSample s = tracker.process(frame);
+    with_gaze += s.hasGaze();
+    const Eigen::Vector3d hp = s.head_pose.translation(), hf = s.head_pose.linear().col(0);
+    std::fprintf(out, "%lld,%s,\"%s\",%.3f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f\n", static_cast<long long>(s.stamp),
+                 gazeSourceName(s.source), s.reason.c_str(), s.confidence, hp.x(), hp.y(), hp.z(), hf.x(), hf.y(), hf.z(), s.gaze.origin.x(),
+                 s.gaze.origin.y(), s.gaze.origin.z(), s.gaze.direction.x(), s.gaze.direction.y(), s.gaze.direction.z());
+    if (a.has("overlay")) {
+      cv::Mat view = frame.color.clone();
+      drawGazeOverlay(view, s, setup.kinect.color, setup.camera_to_lab);
+      char name[32];
+      std::snprintf(name, sizeof name, "/%06zu.png", i);
+      if (!cv::imwrite(a.get("overlay") + name, view)) throw FileError({{a.get("overlay") + name, 0, "", "cannot be written"}});
+    }
+  }
+  if (out != stdout) {
+    std::fclose(out);
+    std::printf("tracked      %zu frames, %d with gaze\nwrote        %s\n", to - from, with_gaze, a.get("out").c_str());
+  }
+  return 0;
+}
 
 int cmdSkin(const Args& a) {
   if (!a.positional.empty() && a.positional[0] == "chart") return skinChart(a);

@@ -5,16 +5,6 @@
 
 namespace gazelab {
 
-const char* gazeEventName(GazeEvent e) {
-  switch (e) {
-    case GazeEvent::Fixation: return "fixation";
-    case GazeEvent::Saccade: return "saccade";
-    case GazeEvent::Pursuit: return "pursuit";
-    case GazeEvent::Blink: return "blink";
-  }
-  return "?";
-}
-
 namespace {
 
 Eigen::Vector2d panTiltDelta(const Eigen::Vector2d& to, const Eigen::Vector2d& from) {

@@ -13,13 +13,12 @@
 
 #include "config/lab_config.h"
 #include "geometry/pose.h"
+#include "tracking/gaze_sample.h"
 #include "util/clock.h"
 #include "util/random.h"
 
 namespace gazelab {
 
-enum class GazeEvent { Fixation = 0, Saccade = 1, Pursuit = 2, Blink = 3 };
-const char* gazeEventName(GazeEvent e);
 
 struct ParticipantTraits {
   double eyeball_radius = 0.012;   // m

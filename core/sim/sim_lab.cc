@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/core/hal/intrin.hpp>
 
+#include "attention/lab_targets.h"
 #include "devices/sim/sim_devices.h"
 #include "sim/sim_lab_internal.h"
 
@@ -211,32 +212,16 @@ Robot& SimLab::robot() { return *robot_device_; }
 ActiveHead& SimLab::activeHead() { return *head_device_; }
 
 std::optional<Eigen::Vector3d> SimLab::targetPoint(const std::string& target) const {
-  if (target == "robot_face") return kinematics_->screenPose(robot_sim_ ? robot_sim_->head_pan : 0.0).translation();
-  if (target == "left_hand" || target == "right_hand") {
-    const Arm arm = target == "left_hand" ? Arm::Left : Arm::Right;
-    const ArmJoints q = robot_sim_ ? robot_sim_->q[static_cast<int>(arm)] : kBaxterNeutral;
-    return kinematics_->forward(arm, q) * lab_.hand_marker_offset;
+  RobotPosture posture;
+  if (robot_sim_) {
+    posture.left = robot_sim_->q[static_cast<int>(Arm::Left)];
+    posture.right = robot_sim_->q[static_cast<int>(Arm::Right)];
+    posture.head_pan = robot_sim_->head_pan;
   }
-  if (target == "screen") return lab_.screen_center;
-  const auto colon = target.find(':');
-  if (colon != std::string::npos) {
-    const std::string kind = target.substr(0, colon), name = target.substr(colon + 1);
-    if (kind == "marker")
-      for (const auto& m : lab_.markers)
-        if (m.name == name) return m.position;
-    if (kind == "object")
-      for (const auto& o : lab_.objects)
-        if (o.name == name) return o.position + Eigen::Vector3d(0, 0, o.size.z() * 0.25);
-  }
-  return std::nullopt;
+  return labTargetPoint(lab_, *kinematics_, posture, target);
 }
 
-std::vector<std::string> SimLab::targetNames() const {
-  std::vector<std::string> names = {"robot_face", "left_hand", "right_hand", "screen"};
-  for (const auto& m : lab_.markers) names.push_back("marker:" + m.name);
-  for (const auto& o : lab_.objects) names.push_back("object:" + o.name);
-  return names;
-}
+std::vector<std::string> SimLab::targetNames() const { return labTargetNames(lab_); }
 
 void SimLab::setGazeGoal(const std::string& target) {
   if (targetPoint(target)) goal_ = target;

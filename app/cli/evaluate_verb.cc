@@ -1,0 +1,55 @@
+// gazelab-cli evaluate: gaze accuracy of a simulated session before and after bias correction.
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "analysis/gaze_evaluation.h"
+#include "cli/cli_args.h"
+#include "config/key_value_file.h"
+#include "recording/session_reader.h"
+
+namespace gazelab::cli {
+
+int cmdEvaluate(const Args& a) {
+  if (a.has("help") || a.positional.size() != 1) {
+    std::puts("usage: gazelab-cli evaluate SESSION [--json FILE] [--outliers SHARE] [--calibration-share SHARE]\n"
+              "                           [--chart CHART.png] [--rgbd RGBD.yaml] [--profile OUT] [--method mean|median|lmeds]\n"
+              "  runs the tracking pipeline on a simulated session's Kinect frames and measures the gaze\n"
+              "  against the session's truth: the first SHARE (default 0.4) of the frames calibrates the\n"
+              "  participant's bias (seed 001 Eq. 55-59: mean, median, LMedS) on fixations of known targets,\n"
+              "  the rest tests. Prints the angular error before and after, and the accuracy of the looked-at\n"
+              "  target at tau = 5, 10, 15, 20 deg (Eq. 18). --outliers gives that share of the calibration\n"
+              "  frames a wrong target; --profile saves the participant's profile of --method (default lmeds).");
+    return a.has("help") ? 0 : 2;
+  }
+  GazeEvaluationOptions o;
+  o.chart_file = a.get("chart");
+  o.rgbd_calibration = a.get("rgbd");
+  o.outlier_share = number(a, "outliers", 0.0);
+  o.calibration_share = number(a, "calibration-share", 0.4);
+  if (o.outlier_share < 0 || o.outlier_share >= 1) throw std::runtime_error("--outliers: a share in [0, 1) is needed");
+  if (o.calibration_share <= 0 || o.calibration_share >= 1) throw std::runtime_error("--calibration-share: a share in (0, 1) is needed");
+  const std::string method = a.get("method", "lmeds");
+  if (!biasMethodFromName(method)) throw std::runtime_error("--method: '" + method + "' is not mean, median or lmeds");
+  o.progress = [](double f) { std::fprintf(stderr, "\rtracking %3.0f%%", 100 * f); };
+  const GazeEvaluation e = evaluateGazeSession(a.positional[0], o);
+  std::fprintf(stderr, "\n");
+  std::fputs(gazeEvaluationTable(e).c_str(), stdout);
+  if (a.has("json")) {
+    const std::string path = a.get("json");
+    std::ofstream out(path);
+    out << gazeEvaluationJson(e);
+    if (!out.flush()) throw FileError({{path, 0, "", "cannot be written"}});
+    std::printf("wrote        %s\n", path.c_str());
+  }
+  if (a.has("profile")) {
+    for (const GazeMethodResult& m : e.methods)
+      if (m.method == method) {
+        saveGazeProfile(a.get("profile"), {SessionReader(a.positional[0]).metadata("participant"), method, m.bias});
+        std::printf("wrote        %s (%s profile)\n", a.get("profile").c_str(), method.c_str());
+      }
+  }
+  return 0;
+}
+
+}  // namespace gazelab::cli

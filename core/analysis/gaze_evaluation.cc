@@ -1,0 +1,315 @@
+#include "analysis/gaze_evaluation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+
+#include "attention/lab_targets.h"
+#include "calibration/calibration_file.h"
+#include "config/lab_config.h"
+#include "recording/session_reader.h"
+#include "tracking/gaze_tracker.h"
+#include "util/random.h"
+
+namespace gazelab {
+
+namespace {
+
+double cell(const CsvTable& t, const std::vector<std::string>& row, const char* column) {
+  const int c = t.column(column);
+  if (c < 0) throw std::runtime_error(std::string("missing column ") + column);
+  return std::stod(row[static_cast<size_t>(c)]);
+}
+
+std::string text(const CsvTable& t, const std::vector<std::string>& row, const char* column) {
+  const int c = t.column(column);
+  if (c < 0) throw std::runtime_error(std::string("missing column ") + column);
+  return row[static_cast<size_t>(c)];
+}
+
+struct TruthRow {
+  Eigen::Vector3d gaze = Eigen::Vector3d::UnitX();
+  Eigen::Matrix3d head = Eigen::Matrix3d::Identity();
+  std::string target;
+  std::string event;
+};
+
+GazeErrorStats stats(std::vector<double> errors_deg, const std::vector<double>& correct, const std::vector<int>& with_target) {
+  GazeErrorStats s;
+  s.frames = static_cast<int>(errors_deg.size());
+  if (!errors_deg.empty()) {
+    double sum = 0, sq = 0;
+    for (double e : errors_deg) {
+      sum += e;
+      sq += e * e;
+    }
+    s.mean_deg = sum / s.frames;
+    s.std_deg = std::sqrt(std::max(0.0, sq / s.frames - s.mean_deg * s.mean_deg));
+    std::nth_element(errors_deg.begin(), errors_deg.begin() + s.frames / 2, errors_deg.end());
+    s.median_deg = errors_deg[static_cast<size_t>(s.frames / 2)];
+  }
+  for (size_t k = 0; k < correct.size(); ++k) s.accuracy.push_back(with_target[k] ? correct[k] / with_target[k] : 0.0);
+  return s;
+}
+
+}  // namespace
+
+SessionTrackingSetup sessionTrackingSetup(const std::string& dir, const std::string& chart_file, const std::string& rgbd_calibration) {
+  const SessionReader session(dir);
+  std::string lab_file = session.metadata("lab_file");
+  if (lab_file.empty() || !std::filesystem::exists(lab_file)) lab_file = defaultLabFilePath();
+  SessionTrackingSetup s{LabConfig::load(lab_file), chart_file.empty() ? ChromaChart::defaultChart() : ChromaChart::load(chart_file), {}, {}};
+  s.kinect = rgbd_calibration.empty() ? nominalRgbdCalibration(s.lab.kinect) : loadRgbdCalibration(rgbd_calibration);
+  s.camera_to_lab = cameraLookAt(s.lab.kinect.position, s.lab.kinect.look_at);
+  return s;
+}
+
+GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationOptions& o) {
+  GazeEvaluation ev;
+  ev.session = dir;
+  ev.tau_deg = o.tau_deg;
+  const SessionReader session(dir);
+  const SessionTrackingSetup setup = sessionTrackingSetup(dir, o.chart_file, o.rgbd_calibration);
+  const LabConfig& lab = setup.lab;
+  std::string urdf = lab.robot_urdf;
+  if (!urdf.empty() && urdf.front() != '/') urdf = resourceDirectory() + "/" + urdf;
+  const BaxterKinematics kinematics(urdf);
+  GazeTracker tracker(setup.chart, setup.kinect, setup.camera_to_lab);
+
+  // The truth, by time stamp; the robot's posture over time (for where its face and hands are).
+  const std::string truth_file = dir + "/truth/ground_truth.csv";
+  if (!std::filesystem::exists(truth_file)) throw std::runtime_error(truth_file + ": missing (evaluation needs a simulated session's truth)");
+  const CsvTable truth = readCsv(truth_file);
+  std::map<std::int64_t, TruthRow> truth_at;
+  for (size_t i = 0; i < truth.rows.size(); ++i) {
+    const auto& r = truth.rows[i];
+    try {
+      TruthRow t;
+      t.gaze = Eigen::Vector3d(cell(truth, r, "gaze_dx"), cell(truth, r, "gaze_dy"), cell(truth, r, "gaze_dz")).normalized();
+      t.head = Eigen::Quaterniond(cell(truth, r, "head_qw"), cell(truth, r, "head_qx"), cell(truth, r, "head_qy"), cell(truth, r, "head_qz"))
+                   .normalized()
+                   .toRotationMatrix();
+      t.target = text(truth, r, "target");
+      t.event = text(truth, r, "event");
+      truth_at[static_cast<std::int64_t>(cell(truth, r, "t_ns"))] = t;
+    } catch (const std::exception& e) {
+      throw std::runtime_error(truth_file + ":" + std::to_string(i + 2) + ": " + e.what());
+    }
+  }
+  const std::string robot_file = dir + "/streams/robot_state.csv";
+  std::vector<std::pair<std::int64_t, RobotPosture>> postures;
+  if (std::filesystem::exists(robot_file)) {
+    const CsvTable rs = readCsv(robot_file);
+    static const char* kLeft[] = {"left_s0", "left_s1", "left_e0", "left_e1", "left_w0", "left_w1", "left_w2"};
+    static const char* kRight[] = {"right_s0", "right_s1", "right_e0", "right_e1", "right_w0", "right_w1", "right_w2"};
+    for (size_t i = 0; i < rs.rows.size(); ++i) {
+      try {
+        RobotPosture p;
+        for (int j = 0; j < 7; ++j) {
+          p.left[static_cast<size_t>(j)] = cell(rs, rs.rows[i], kLeft[j]);
+          p.right[static_cast<size_t>(j)] = cell(rs, rs.rows[i], kRight[j]);
+        }
+        p.head_pan = cell(rs, rs.rows[i], "head_pan");
+        postures.emplace_back(static_cast<std::int64_t>(cell(rs, rs.rows[i], "t_ns")), p);
+      } catch (const std::exception& e) {
+        throw std::runtime_error(robot_file + ":" + std::to_string(i + 2) + ": " + e.what());
+      }
+    }
+  }
+  auto postureAt = [&](std::int64_t t) {
+    RobotPosture p;
+    for (const auto& [ts, q] : postures) {
+      if (ts > t) break;
+      p = q;
+    }
+    return p;
+  };
+  const std::vector<std::string> names = labTargetNames(lab);
+
+  // Track every frame.
+  const size_t n = session.kinectFrameCount();
+  ev.frames = static_cast<int>(n);
+  std::vector<const TruthRow*> truth_of(n, nullptr);
+  double head_err_sum = 0;
+  int head_err_n = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (o.should_stop && o.should_stop()) {
+      ev.stopped = true;
+      break;
+    }
+    const GazeSample s = tracker.process(session.kinectFrame(i));
+    ev.samples.push_back(s);
+    if (auto it = truth_at.find(s.stamp); it != truth_at.end()) truth_of[i] = &it->second;
+    if (s.hasGaze()) {
+      ++ev.with_gaze;
+      (s.source == GazeSource::Eyes ? ev.from_eyes : ev.from_head)++;
+    } else {
+      ++ev.no_gaze_reasons[s.reason];
+    }
+    if (s.has_head_pose && truth_of[i]) {
+      head_err_sum += rad2deg(angleBetween(s.head_pose.linear().col(0), truth_of[i]->head.col(0)));
+      ++head_err_n;
+    }
+    if (o.progress) o.progress(static_cast<double>(i + 1) / static_cast<double>(n));
+  }
+  ev.head_forward_error_mean_deg = head_err_n ? head_err_sum / head_err_n : 0.0;
+
+  // Targets seen from the measured eyes: name -> unit direction, lab frame.
+  auto targetDirections = [&](const GazeSample& s) {
+    std::vector<std::pair<std::string, Eigen::Vector3d>> dirs;
+    const RobotPosture posture = postureAt(s.stamp);
+    for (const std::string& name : names)
+      if (const auto p = labTargetPoint(lab, kinematics, posture, name)) dirs.emplace_back(name, (*p - s.gaze.origin).normalized());
+    return dirs;
+  };
+
+  // Calibration frames: fixations on a known target, gaze from the eyes.
+  const size_t split = static_cast<size_t>(o.calibration_share * static_cast<double>(ev.samples.size()));
+  std::vector<BiasFrame> calibration;
+  Random rng(o.outlier_seed);
+  for (size_t i = 0; i < split; ++i) {
+    const GazeSample& s = ev.samples[i];
+    const TruthRow* t = truth_of[i];
+    if (!t || s.source != GazeSource::Eyes || t->event != "fixation" || t->target.empty()) continue;
+    std::string target = t->target;
+    if (o.outlier_share > 0 && rng.bernoulli(o.outlier_share)) {
+      std::string other;
+      do other = names[static_cast<size_t>(rng.uniformInt(0, static_cast<int>(names.size()) - 1))];
+      while (other == target);
+      target = other;
+      ++ev.outlier_frames;
+    }
+    const auto p = labTargetPoint(lab, kinematics, postureAt(s.stamp), target);
+    if (!p) continue;
+    const Eigen::Matrix3d Rt = s.head_pose.linear().transpose();
+    calibration.push_back({Rt * s.gaze.direction, Rt * (*p - s.gaze.origin).normalized()});
+  }
+  ev.calibration_frames = static_cast<int>(calibration.size());
+
+  // Each method on the test frames (fixations and pursuit, where the gaze is on something).
+  std::vector<std::pair<std::string, std::optional<GazeBias>>> methods = {{"none", std::nullopt}};
+  if (!calibration.empty())
+    for (BiasMethod m : {BiasMethod::Mean, BiasMethod::Median, BiasMethod::LMedS})
+      methods.emplace_back(biasMethodName(m), estimateGazeBias(calibration, m));
+  for (const auto& [name, bias] : methods) {
+    std::vector<double> errors;
+    std::vector<double> correct(o.tau_deg.size(), 0.0);
+    std::vector<int> with_target(o.tau_deg.size(), 0);
+    for (size_t i = split; i < ev.samples.size(); ++i) {
+      const GazeSample& s = ev.samples[i];
+      const TruthRow* t = truth_of[i];
+      if (!t || !s.hasGaze() || (t->event != "fixation" && t->event != "pursuit")) continue;
+      Eigen::Vector3d dir = s.gaze.direction;
+      if (bias && s.source == GazeSource::Eyes) dir = s.head_pose.linear() * correctGaze(s.head_pose.linear().transpose() * dir, *bias);
+      errors.push_back(rad2deg(angleBetween(dir, t->gaze)));
+      if (t->target.empty()) continue;
+      // Seed 001 Eq. 18: the target at the smallest angle, if below tau.
+      std::string best;
+      double best_err = 1e9;
+      for (const auto& [target, u] : targetDirections(s)) {
+        const double e = rad2deg(angleBetween(dir, u));
+        if (e < best_err) {
+          best_err = e;
+          best = target;
+        }
+      }
+      for (size_t k = 0; k < o.tau_deg.size(); ++k) {
+        ++with_target[k];
+        if (best_err < o.tau_deg[k] && best == t->target) correct[k] += 1;
+      }
+    }
+    GazeMethodResult r;
+    r.method = name;
+    if (bias) r.bias = *bias;
+    r.test = stats(errors, correct, with_target);
+    ev.methods.push_back(r);
+  }
+  return ev;
+}
+
+std::string gazeEvaluationTable(const GazeEvaluation& e) {
+  std::string out;
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "session      %s: %d Kinect frames%s\n", e.session.c_str(), e.frames, e.stopped ? " (stopped early)" : "");
+  out += buf;
+  std::snprintf(buf, sizeof buf, "tracking     %d with gaze (%d from the eyes, %d from the head pose), %d without\n", e.with_gaze, e.from_eyes,
+                e.from_head, e.frames - e.with_gaze);
+  out += buf;
+  for (const auto& [reason, count] : e.no_gaze_reasons) {
+    std::snprintf(buf, sizeof buf, "  no gaze    %5d  %s\n", count, reason.c_str());
+    out += buf;
+  }
+  std::snprintf(buf, sizeof buf, "head pose    forward axis error %.2f deg (mean)\n", e.head_forward_error_mean_deg);
+  out += buf;
+  std::snprintf(buf, sizeof buf, "calibration  %d frames (fixations on known targets in the first part)%s\n", e.calibration_frames,
+                e.outlier_frames ? (", " + std::to_string(e.outlier_frames) + " of them given a wrong target").c_str() : "");
+  out += buf;
+  out += "method   bias_pan  bias_tilt  inliers  test_frames  mean_err  median_err  std_err";
+  for (double t : e.tau_deg) {
+    std::snprintf(buf, sizeof buf, "  acc@%-3g", t);
+    out += buf;
+  }
+  out += "\n";
+  for (const GazeMethodResult& m : e.methods) {
+    if (m.method == "none") std::snprintf(buf, sizeof buf, "%-7s  %8s  %9s  %7s", m.method.c_str(), "-", "-", "-");
+    else std::snprintf(buf, sizeof buf, "%-7s  %8.2f  %9.2f  %7d", m.method.c_str(), rad2deg(m.bias.pan), rad2deg(m.bias.tilt), m.bias.inliers);
+    out += buf;
+    std::snprintf(buf, sizeof buf, "  %11d  %8.2f  %10.2f  %7.2f", m.test.frames, m.test.mean_deg, m.test.median_deg, m.test.std_deg);
+    out += buf;
+    for (double a : m.test.accuracy) {
+      std::snprintf(buf, sizeof buf, "  %7.2f", a);
+      out += buf;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string gazeEvaluationJson(const GazeEvaluation& e) {
+  auto esc = [](const std::string& s) {
+    std::string o;
+    for (char c : s) {
+      if (c == '"' || c == '\\') o += '\\';
+      if (static_cast<unsigned char>(c) >= 0x20) o += c;
+    }
+    return o;
+  };
+  std::string out = "{\n";
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "  \"session\": \"%s\",\n  \"frames\": %d,\n  \"with_gaze\": %d,\n  \"from_eyes\": %d,\n  \"from_head\": %d,\n",
+                esc(e.session).c_str(), e.frames, e.with_gaze, e.from_eyes, e.from_head);
+  out += buf;
+  out += "  \"no_gaze_reasons\": {";
+  bool first = true;
+  for (const auto& [reason, count] : e.no_gaze_reasons) {
+    out += (first ? "" : ", ") + ("\"" + esc(reason) + "\": " + std::to_string(count));
+    first = false;
+  }
+  out += "},\n";
+  std::snprintf(buf, sizeof buf, "  \"head_forward_error_mean_deg\": %.4f,\n  \"calibration_frames\": %d,\n  \"outlier_frames\": %d,\n  \"tau_deg\": [",
+                e.head_forward_error_mean_deg, e.calibration_frames, e.outlier_frames);
+  out += buf;
+  for (size_t k = 0; k < e.tau_deg.size(); ++k) out += (k ? ", " : "") + std::to_string(e.tau_deg[k]);
+  out += "],\n  \"methods\": [\n";
+  for (size_t i = 0; i < e.methods.size(); ++i) {
+    const GazeMethodResult& m = e.methods[i];
+    std::snprintf(buf, sizeof buf,
+                  "    {\"method\": \"%s\", \"bias_pan_deg\": %.4f, \"bias_tilt_deg\": %.4f, \"inliers\": %d, \"test_frames\": %d, "
+                  "\"mean_error_deg\": %.4f, \"median_error_deg\": %.4f, \"std_error_deg\": %.4f, \"accuracy\": [",
+                  m.method.c_str(), rad2deg(m.bias.pan), rad2deg(m.bias.tilt), m.bias.inliers, m.test.frames, m.test.mean_deg, m.test.median_deg,
+                  m.test.std_deg);
+    out += buf;
+    for (size_t k = 0; k < m.test.accuracy.size(); ++k) {
+      std::snprintf(buf, sizeof buf, "%s%.4f", k ? ", " : "", m.test.accuracy[k]);
+      out += buf;
+    }
+    out += std::string("]}") + (i + 1 < e.methods.size() ? "," : "") + "\n";
+  }
+  out += "  ]\n}\n";
+  return out;
+}
+
+}  // namespace gazelab

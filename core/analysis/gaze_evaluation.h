@@ -1,0 +1,75 @@
+#pragma once
+// Gaze accuracy of a recorded session against the simulator's ground truth (truth/): the tracking
+// pipeline runs on the session's Kinect frames as it would live; the first part of the session
+// calibrates each bias-correction method on frames whose target is known (the annotations: the
+// truth's target column), and the rest measures the angular error of the gaze before and after
+// correction, and the accuracy of the looked-at target at thresholds tau (seed 001 Fig. 11).
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "attention/bias_correction.h"
+#include "calibration/rgbd_calibration.h"
+#include "config/lab_config.h"
+#include "tracking/chroma_chart.h"
+#include "tracking/gaze_sample.h"
+
+namespace gazelab {
+
+struct GazeEvaluationOptions {
+  std::string chart_file;           // empty: the default skin chart
+  std::string rgbd_calibration;     // empty: the lab file's factory Kinect values
+  double calibration_share = 0.4;   // the first share of the session calibrates, the rest tests
+  double outlier_share = 0.0;       // calibration frames given a wrong target (an annotation error)
+  std::uint64_t outlier_seed = 1;
+  std::vector<double> tau_deg = {5, 10, 15, 20};
+  std::function<void(double)> progress;
+  std::function<bool()> should_stop;
+};
+
+struct GazeErrorStats {
+  int frames = 0;
+  double mean_deg = 0, median_deg = 0, std_deg = 0;
+  std::vector<double> accuracy;  // per tau: the share of test frames whose target is the true one
+};
+
+struct GazeMethodResult {
+  std::string method;  // "none", "mean", "median", "lmeds"
+  GazeBias bias;
+  GazeErrorStats test;
+};
+
+struct GazeEvaluation {
+  std::string session;
+  int frames = 0;
+  int with_gaze = 0, from_eyes = 0, from_head = 0;
+  std::map<std::string, int> no_gaze_reasons;
+  double head_forward_error_mean_deg = 0;  // estimated head forward axis against the truth's
+  int calibration_frames = 0, outlier_frames = 0;
+  std::vector<GazeMethodResult> methods;   // "none" first
+  std::vector<double> tau_deg;
+  std::vector<GazeSample> samples;         // every frame's sample, in order
+  bool stopped = false;
+};
+
+// What tracking a recorded session needs: its lab file (session.json's lab_file, or the default
+// lab), the skin chart, the Kinect's calibration (a calibration file, or the lab's factory
+// values) and the colour camera's placement in the lab (the lab file's).
+struct SessionTrackingSetup {
+  LabConfig lab;
+  ChromaChart chart;
+  RgbdCalibration kinect;
+  Pose camera_to_lab = Pose::Identity();
+};
+SessionTrackingSetup sessionTrackingSetup(const std::string& session_dir, const std::string& chart_file,
+                                          const std::string& rgbd_calibration);
+
+// Throws std::runtime_error naming the file when the session, its lab file or its truth is
+// missing or unreadable.
+GazeEvaluation evaluateGazeSession(const std::string& session_dir, const GazeEvaluationOptions& options = {});
+
+std::string gazeEvaluationTable(const GazeEvaluation& e);
+std::string gazeEvaluationJson(const GazeEvaluation& e);
+
+}  // namespace gazelab

@@ -1,0 +1,63 @@
+#pragma once
+// Per-participant gaze bias correction (seed 001 §3-4, Eq. 19 and 54-59). The calibration
+// function is G(g, w) = g + w on the gaze angles g = (pan, tilt), taken in the head frame, where a
+// personal bias (the eye's kappa angle, an appearance model's person-specific error) stays
+// constant while the head moves. w is fitted on frames whose target is known:
+//  - mean   (L2, Eq. 54-56): w = mean(u - g);
+//  - median (L1, Eq. 57-58): w = the median of u - g, per angle;
+//  - LMedS  (Eq. 59): the w whose squared residuals have the smallest median, refined by least
+//    squares over the frames within 2.5 robust sigmas of it (Rousseeuw's reweighting), so up to
+//    half of the frames may be outliers (looking elsewhere, tracking errors).
+// (Eq. 56 and 58 print g - u: with G = g + w the minimiser is u - g.)
+// Supervised frames come from annotations (the target looked at); the speaker-based variant
+// takes the frames from about 1 s after the robot starts to speak, before the listener's gaze
+// aversion, as looking at the robot's face.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/pose.h"
+
+namespace gazelab {
+
+enum class BiasMethod { Mean, Median, LMedS };
+const char* biasMethodName(BiasMethod m);
+std::optional<BiasMethod> biasMethodFromName(const std::string& name);
+
+struct GazeBias {
+  double pan = 0, tilt = 0;  // rad, added to the measured head-frame gaze angles
+  int frames = 0;            // calibration frames it was fitted on
+  int inliers = 0;           // of them, the ones the fit kept (all for mean and median)
+};
+
+// One calibration frame: the measured gaze and the direction to the known target from the
+// measured eye position, both as unit vectors in the head frame.
+struct BiasFrame {
+  Eigen::Vector3d measured;
+  Eigen::Vector3d target;
+};
+
+// Throws std::invalid_argument for no frames.
+GazeBias estimateGazeBias(const std::vector<BiasFrame>& frames, BiasMethod method);
+// The corrected head-frame direction.
+Eigen::Vector3d correctGaze(const Eigen::Vector3d& measured_in_head, const GazeBias& bias);
+
+// Speaker-based frame selection: the time windows [onset + start, onset + end] (seconds) after
+// each speech onset (nanoseconds), in which a listener looks at the speaker.
+struct SpeakerWindowOptions {
+  double start_s = 1.0;
+  double end_s = 2.2;
+};
+std::vector<std::pair<std::int64_t, std::int64_t>> speakerWindows(const std::vector<std::int64_t>& speech_onsets_ns,
+                                                                  const SpeakerWindowOptions& options = {});
+
+// A participant's calibration profile, saved as key = value lines (the lab's other files' form).
+struct GazeProfile {
+  std::string participant;
+  std::string method;
+  GazeBias bias;
+};
+void saveGazeProfile(const std::string& path, const GazeProfile& profile);
+GazeProfile loadGazeProfile(const std::string& path);  // throws FileError naming the field
+
+}  // namespace gazelab

@@ -1,0 +1,30 @@
+#include "attention/lab_targets.h"
+
+namespace gazelab {
+
+std::vector<std::string> labTargetNames(const LabConfig& lab) {
+  std::vector<std::string> names = {"robot_face", "left_hand", "right_hand", "screen"};
+  for (const auto& m : lab.markers) names.push_back("marker:" + m.name);
+  for (const auto& o : lab.objects) names.push_back("object:" + o.name);
+  return names;
+}
+
+std::optional<Eigen::Vector3d> labTargetPoint(const LabConfig& lab, const BaxterKinematics& kinematics,
+                                              const RobotPosture& robot, const std::string& name) {
+  if (name == "robot_face") return kinematics.screenPose(robot.head_pan).translation();
+  if (name == "left_hand") return kinematics.forward(Arm::Left, robot.left) * lab.hand_marker_offset;
+  if (name == "right_hand") return kinematics.forward(Arm::Right, robot.right) * lab.hand_marker_offset;
+  if (name == "screen") return lab.screen_center;
+  const auto colon = name.find(':');
+  if (colon == std::string::npos) return std::nullopt;
+  const std::string kind = name.substr(0, colon), item = name.substr(colon + 1);
+  if (kind == "marker")
+    for (const auto& m : lab.markers)
+      if (m.name == item) return m.position;
+  if (kind == "object")
+    for (const auto& o : lab.objects)  // a quarter of the way up: where the eye lands on a solid
+      if (o.name == item) return o.position + Eigen::Vector3d(0, 0, o.size.z() * 0.25);
+  return std::nullopt;
+}
+
+}  // namespace gazelab

@@ -1,0 +1,25 @@
+#pragma once
+// The things a participant may look at, by name, and where they are: the robot's face (Baxter's
+// screen, which turns with the head pan), its hands (the hand markers, from the joint angles),
+// the lab's screen, the table markers and the objects. Names: "robot_face", "left_hand",
+// "right_hand", "screen", "marker:NAME", "object:NAME".
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/lab_config.h"
+#include "devices/baxter_kinematics.h"
+
+namespace gazelab {
+
+struct RobotPosture {
+  ArmJoints left = kBaxterNeutral, right = kBaxterNeutral;
+  double head_pan = 0;
+};
+
+std::vector<std::string> labTargetNames(const LabConfig& lab);
+// Nothing for a name the lab does not have.
+std::optional<Eigen::Vector3d> labTargetPoint(const LabConfig& lab, const BaxterKinematics& kinematics,
+                                              const RobotPosture& robot, const std::string& name);
+
+}  // namespace gazelab

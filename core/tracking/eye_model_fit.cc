@@ -1,0 +1,161 @@
+#include "tracking/eye_model_fit.h"
+
+#include <cmath>
+
+#include <ceres/ceres.h>
+#include <Eigen/Dense>
+#include <opencv2/core/mat.hpp>
+
+#include "geometry/pose.h"
+
+namespace gazelab {
+
+namespace {
+
+// One pixel of the opening: where its sub-pixel rays meet the eyeball (unit vectors from the
+// centre, head frame) and the lightness seen.
+struct PixelSamples {
+  std::vector<Eigen::Vector3d> w;
+  Eigen::Vector3d mean_w = Eigen::Vector3d::Zero();  // the surface normal, averaged over the pixel
+  double lightness = 0;
+};
+
+template <typename T>
+T sigmoid(const T& x) {
+  using std::exp;
+  return T(1.0) / (T(1.0) + exp(-x));
+}
+
+// Share of a pixel's samples inside the iris and inside the pupil for axis angles (pan, tilt).
+template <typename T>
+void coverage(const PixelSamples& p, const T* angles, double cos_iris, double cos_pupil, double softness, T& iris, T& pupil) {
+  using std::cos;
+  using std::sin;
+  const T g[3] = {cos(angles[1]) * cos(angles[0]), cos(angles[1]) * sin(angles[0]), sin(angles[1])};
+  iris = T(0);
+  pupil = T(0);
+  for (const Eigen::Vector3d& w : p.w) {
+    const T c = g[0] * w.x() + g[1] * w.y() + g[2] * w.z();
+    iris += sigmoid((c - cos_iris) / softness);
+    pupil += sigmoid((c - cos_pupil) / softness);
+  }
+  iris /= static_cast<double>(p.w.size());
+  pupil /= static_cast<double>(p.w.size());
+}
+
+struct EyePixelResidual {
+  const PixelSamples* p;
+  double cos_iris, cos_pupil, softness, shade;
+  template <typename T>
+  bool operator()(const T* angles, const T* levels, T* r) const {
+    T iris, pupil;
+    coverage(*p, angles, cos_iris, cos_pupil, softness, iris, pupil);
+    // sclera, minus what the iris takes off, minus what the pupil takes off the iris
+    (void)pupil;
+    r[0] = T(p->lightness) - (levels[0] - (levels[0] - levels[1]) * iris + shade * (levels[2] * p->mean_w.y() + levels[3] * p->mean_w.z()));
+    return true;
+  }
+};
+
+}  // namespace
+
+EyeModelFit fitEyeModel(const cv::Mat& L, const cv::Point& origin, const std::vector<cv::Point>& opening, const CameraModel& camera,
+                        const Eigen::Vector3d& centre, double radius, const Eigen::Matrix3d& head, const EyeModelOptions& o) {
+  EyeModelFit fit;
+  // Rays through each pixel's sub-samples, onto the sphere.
+  std::vector<PixelSamples> pixels;
+  const int n = std::max(1, o.samples);
+  for (const cv::Point& q : opening) {
+    const cv::Point local = q - origin;
+    if (local.x < 0 || local.y < 0 || local.x >= L.cols || local.y >= L.rows) continue;
+    PixelSamples p;
+    p.lightness = L.at<float>(local.y, local.x);
+    for (int iy = 0; iy < n; ++iy)
+      for (int ix = 0; ix < n; ++ix) {
+        const Eigen::Vector3d d = camera.pixelRay({q.x + (ix + 0.5) / n - 0.5, q.y + (iy + 0.5) / n - 0.5});
+        const double b = d.dot(centre), disc = b * b - centre.squaredNorm() + radius * radius;
+        if (disc < 0) continue;  // past the eyeball's rim: the socket, not the eye
+        p.w.push_back(head.transpose() * ((d * (b - std::sqrt(disc)) - centre) / radius));
+      }
+    if (static_cast<int>(p.w.size()) * 2 <= n * n) continue;
+    for (const auto& w : p.w) p.mean_w += w;
+    p.mean_w /= static_cast<double>(p.w.size());
+    pixels.push_back(std::move(p));
+  }
+  fit.pixels = static_cast<int>(pixels.size());
+  if (pixels.size() < 6) return fit;
+  const double cos_iris = std::cos(std::asin(std::min(1.0, o.iris_radius / radius)));
+  const double cos_pupil = std::cos(std::asin(std::min(1.0, o.pupil_radius / radius)));
+  const double softness = std::sin(std::asin(std::min(1.0, o.iris_radius / radius))) * deg2rad(o.edge_softness_deg);
+
+  // Coarse grid: for each axis the levels are linear, solved by least squares.
+  // The robust cost of a residual (Cauchy, as in the refinement): the eye's corners, where the
+  // socket shows past the eyeball, are outliers to the model.
+  const double scale = o.robust_scale;
+  auto robust = [&](double r2) { return scale * scale * std::log1p(r2 / (scale * scale)); };
+  std::vector<double> cover(pixels.size());
+  const double shade = o.shading ? 1.0 : 0.0;
+  auto basis = [&](const PixelSamples& p, double iris) { return Eigen::Vector4d(1.0 - iris, iris, shade * p.mean_w.y(), shade * p.mean_w.z()); };
+  auto levelsFor = [&](const double* angles, Eigen::Vector4d& levels) {
+    // L = sclera (1 - iris) + iris_level iris + shading, linear in the four unknowns.
+    Eigen::Matrix4d AtA = Eigen::Matrix4d::Identity() * 1e-6;
+    Eigen::Vector4d Atb = Eigen::Vector4d::Zero();
+    for (size_t i = 0; i < pixels.size(); ++i) {
+      double iris, pupil;
+      coverage(pixels[i], angles, cos_iris, cos_pupil, softness, iris, pupil);
+      cover[i] = iris;
+      const Eigen::Vector4d a = basis(pixels[i], iris);
+      AtA += a * a.transpose();
+      Atb += a * pixels[i].lightness;
+    }
+    levels = AtA.ldlt().solve(Atb);
+    double cost = 0;
+    for (size_t i = 0; i < pixels.size(); ++i) cost += robust(std::pow(pixels[i].lightness - basis(pixels[i], cover[i]).dot(levels), 2));
+    return cost;
+  };
+  double best = 1e300;
+  double angles[2] = {0, 0};
+  Eigen::Vector4d levels(200, 80, 0, 0);
+  for (double tilt = -o.search_deg; tilt <= o.search_deg + 1e-9; tilt += o.grid_step_deg)
+    for (double pan = -o.search_deg; pan <= o.search_deg + 1e-9; pan += o.grid_step_deg) {
+      const double a[2] = {deg2rad(pan), deg2rad(tilt)};
+      Eigen::Vector4d lv;
+      const double cost = levelsFor(a, lv);
+      if (cost < best && lv(0) > lv(1)) {  // the sclera is lighter than the iris
+        best = cost;
+        angles[0] = a[0];
+        angles[1] = a[1];
+        levels = lv;
+      }
+    }
+  if (best >= 1e300) return fit;
+
+  double lv[4] = {levels(0), levels(1), levels(2), levels(3)};
+  ceres::Problem problem;
+  // Without shading its two levels are not observed: held at zero.
+  for (const PixelSamples& p : pixels)
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<EyePixelResidual, 1, 2, 4>(new EyePixelResidual{&p, cos_iris, cos_pupil, softness, shade}),
+                             new ceres::CauchyLoss(scale), angles, lv);
+  if (!o.shading) problem.SetManifold(lv, new ceres::SubsetManifold(4, {2, 3}));
+  const double limit = deg2rad(o.search_deg + 10);
+  for (int k = 0; k < 2; ++k) {
+    problem.SetParameterLowerBound(angles, k, -limit);
+    problem.SetParameterUpperBound(angles, k, limit);
+  }
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = 30;
+  so.num_threads = 1;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+
+  fit.ok = summary.IsSolutionUsable() && lv[0] > lv[1];
+  fit.angles = Eigen::Vector2d(angles[0], angles[1]);
+  fit.axis = head * directionFromPanTilt(angles[0], angles[1]);
+  fit.sclera = lv[0];
+  fit.iris = lv[1];
+  fit.rms = std::sqrt(2.0 * summary.final_cost / static_cast<double>(pixels.size()));
+  return fit;
+}
+
+}  // namespace gazelab

@@ -1,0 +1,204 @@
+#include "tracking/face_features.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+namespace gazelab {
+
+namespace {
+
+struct Patch {
+  int label = 0;
+  cv::Rect box;
+  cv::Point2d centroid;
+  int area = 0;
+  bool border = false;
+  int bright = 0, dark = 0;  // pixels lighter than the skin around them, and much darker
+};
+
+double median(std::vector<float> v) {
+  if (v.empty()) return 0;
+  const size_t m = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(m), v.end());
+  return v[m];
+}
+
+// The iris centre: a darkness-weighted centroid inside a disc of the iris's radius, moved to the
+// centroid until it settles. Skin-coloured lids weigh nothing (they are as light as the skin
+// around them), sclera nothing (lighter), and the dark corners stay outside the disc.
+cv::Point2d irisCentre(const cv::Mat& L, const cv::Mat& skin_light, cv::Point2d c, double radius, int iterations) {
+  const int r = static_cast<int>(std::ceil(radius));
+  for (int it = 0; it < iterations; ++it) {
+    double sw = 0, sx = 0, sy = 0;
+    const int cx = static_cast<int>(std::lround(c.x)), cy = static_cast<int>(std::lround(c.y));
+    for (int y = std::max(0, cy - r); y <= std::min(L.rows - 1, cy + r); ++y)
+      for (int x = std::max(0, cx - r); x <= std::min(L.cols - 1, cx + r); ++x) {
+        if ((x - c.x) * (x - c.x) + (y - c.y) * (y - c.y) > radius * radius) continue;
+        const double w = std::max(0.0, 0.92 * skin_light.at<float>(y, x) - L.at<float>(y, x));
+        sw += w;
+        sx += w * x;
+        sy += w * y;
+      }
+    if (sw <= 0) break;
+    const cv::Point2d next(sx / sw, sy / sw);
+    const double moved = std::hypot(next.x - c.x, next.y - c.y);
+    c = next;
+    if (moved < 0.01) break;
+  }
+  return c;
+}
+
+}  // namespace
+
+FaceFeatures findFaceFeatures(const cv::Mat& bgr, const cv::Rect& face, const FaceFeatureOptions& o) {
+  FaceFeatures out;
+  out.face = face & cv::Rect(0, 0, bgr.cols, bgr.rows);
+  const cv::Rect R = out.face;
+  if (R.width < 16 || R.height < 16) {
+    out.reason = "the face is too small for its eyes to be found (" + std::to_string(R.width) + " px wide)";
+    return out;
+  }
+  cv::Mat lab8, L;
+  cv::cvtColor(bgr(R), lab8, cv::COLOR_BGR2Lab);
+  cv::extractChannel(lab8, L, 0);
+  L.convertTo(L, CV_32F);
+  // Chromaticity (each channel's share of the sum, in percent): the shading across a face
+  // scales all three channels alike and leaves it unchanged, where CIE a, b would scale with it.
+  cv::Mat rgb;
+  bgr(R).convertTo(rgb, CV_32FC3);
+  std::vector<cv::Mat> ch;
+  cv::split(rgb, ch);
+  const cv::Mat sum = ch[0] + ch[1] + ch[2] + 1.0;
+  for (cv::Mat& c : ch) c = 100.0 * c / sum;
+
+  // The skin's chromaticity: the median of the middle of the face, where features are few.
+  std::vector<float> med[3];
+  for (int y = R.height / 5; y < R.height * 4 / 5; ++y)
+    for (int x = R.width / 5; x < R.width * 4 / 5; ++x)
+      for (int k = 0; k < 3; ++k) med[k].push_back(ch[static_cast<size_t>(k)].at<float>(y, x));
+  cv::Mat chroma = cv::Mat::zeros(R.size(), CV_32F);
+  for (int k = 0; k < 3; ++k) {
+    const cv::Mat d = ch[static_cast<size_t>(k)] - median(med[k]);
+    chroma += d.mul(d);
+  }
+  cv::sqrt(chroma, chroma);
+
+  // The skin's lightness around each pixel (shading changes it across the face): a Gaussian
+  // average over skin-chromaticity pixels only.
+  cv::Mat skin = chroma < o.chroma_distance;
+  cv::Mat skin_f;
+  skin.convertTo(skin_f, CV_32F, 1.0 / 255);
+  const double sigma = std::max(1.5, R.width / 10.0);
+  cv::Mat num, den, skin_light;
+  cv::GaussianBlur(L.mul(skin_f), num, cv::Size(), sigma);
+  cv::GaussianBlur(skin_f, den, cv::Size(), sigma);
+  skin_light = num / cv::max(den, 1e-3);
+
+  cv::Mat feature = (chroma >= o.chroma_distance) | (L < o.darker * skin_light);
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(feature, labels, stats, centroids, 8, CV_32S);
+  std::vector<Patch> patches(static_cast<size_t>(n));
+  for (int i = 1; i < n; ++i) {
+    Patch& p = patches[static_cast<size_t>(i)];
+    p.label = i;
+    p.box = cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP), stats.at<int>(i, cv::CC_STAT_WIDTH),
+                     stats.at<int>(i, cv::CC_STAT_HEIGHT));
+    p.area = stats.at<int>(i, cv::CC_STAT_AREA);
+    p.centroid = cv::Point2d(centroids.at<double>(i, 0), centroids.at<double>(i, 1));
+    p.border = p.box.x == 0 || p.box.y == 0 || p.box.br().x == R.width || p.box.br().y == R.height;
+  }
+  for (int y = 0; y < R.height; ++y)
+    for (int x = 0; x < R.width; ++x) {
+      const int l = labels.at<int>(y, x);
+      if (l == 0) continue;
+      const float v = L.at<float>(y, x), s = skin_light.at<float>(y, x);
+      if (v > 1.04f * s) ++patches[static_cast<size_t>(l)].bright;
+      if (v < 0.62f * s) ++patches[static_cast<size_t>(l)].dark;
+    }
+
+  // Eye candidates: white and dark together, inside the face, in its upper part.
+  const double w = R.width;
+  std::vector<const Patch*> eyes;
+  for (int i = 1; i < n; ++i) {
+    const Patch& p = patches[static_cast<size_t>(i)];
+    if (p.border || p.area < 4 || p.area > 0.05 * w * w || p.bright < 1 || p.dark < 1) continue;
+    if (p.centroid.y > std::min(0.65 * R.height, 0.9 * w)) continue;
+    eyes.push_back(&p);
+  }
+  double best = 0;
+  const Patch *e0 = nullptr, *e1 = nullptr;
+  for (size_t i = 0; i < eyes.size(); ++i)
+    for (size_t j = 0; j < eyes.size(); ++j) {
+      const Patch &a = *eyes[i], &b = *eyes[j];
+      const double dx = b.centroid.x - a.centroid.x, dy = std::abs(b.centroid.y - a.centroid.y);
+      if (dx < 0.25 * w || dx > 0.7 * w || dy > 0.15 * w) continue;
+      if (std::max(a.area, b.area) > 4 * std::min(a.area, b.area)) continue;
+      const double off_centre = std::abs(0.5 * (a.centroid.x + b.centroid.x) - 0.5 * w) / w;
+      const double score = std::min(a.area, b.area) * (1.0 - off_centre) * (1.0 - dy / w);
+      if (score > best) {
+        best = score;
+        e0 = &a;
+        e1 = &b;
+      }
+    }
+  if (!e0) {
+    out.reason = eyes.empty() ? "no open eye in the face (closed, or turned away)" : "no pair of eyes at one height in the face";
+    return out;
+  }
+
+  const cv::Point2d origin(R.x, R.y);
+  const Patch* pair[2] = {e0, e1};
+  for (int k = 0; k < 2; ++k) {
+    const Patch& p = *pair[k];
+    EyeFeature& e = out.eye[k];
+    e.box = p.box + R.tl();
+    e.width = p.box.width;
+    e.height = p.box.height;
+    // The opening is an almond, convex along each row: every pixel between a row's first and
+    // last feature pixel belongs to it (sclera as pale as the skin would otherwise leave holes).
+    double lmax = 0, lmin = 255, sx = 0, sy = 0;
+    for (int y = p.box.y; y < p.box.y + p.box.height; ++y) {
+      int first = -1, last = -1;
+      for (int x = p.box.x; x < p.box.x + p.box.width; ++x)
+        if (labels.at<int>(y, x) == p.label) {
+          if (first < 0) first = x;
+          last = x;
+        }
+      for (int x = first; first >= 0 && x <= last; ++x) {
+        e.pixels.emplace_back(x + R.x, y + R.y);
+        sx += x;
+        sy += y;
+        lmax = std::max(lmax, static_cast<double>(L.at<float>(y, x)));
+        lmin = std::min(lmin, static_cast<double>(L.at<float>(y, x)));
+      }
+    }
+    e.opening = cv::Point2d(sx / e.pixels.size(), sy / e.pixels.size());
+    e.contrast = lmax > 0 ? std::clamp((lmax - lmin) / lmax, 0.0, 1.0) : 0.0;
+    e.iris = irisCentre(L, skin_light, e.opening, std::max(1.5, 1.3 * o.iris_to_opening * e.width), o.iris_iterations) + origin;
+    e.opening += origin;
+  }
+
+  // The mouth: the largest feature patch below the eyes and between them.
+  const double eye_y = 0.5 * (e0->centroid.y + e1->centroid.y);
+  const double span = e1->centroid.x - e0->centroid.x;
+  int mouth_area = 0;
+  for (int i = 1; i < n; ++i) {
+    const Patch& p = patches[static_cast<size_t>(i)];
+    if (p.border || p.label == e0->label || p.label == e1->label) continue;
+    const double below = p.centroid.y - eye_y;
+    if (below < 0.8 * span || below > 2.2 * span) continue;
+    if (p.centroid.x < e0->centroid.x || p.centroid.x > e1->centroid.x) continue;
+    if (p.area > mouth_area) {
+      mouth_area = p.area;
+      out.mouth = p.centroid + origin;
+      out.has_mouth = true;
+    }
+  }
+  out.found = true;
+  return out;
+}
+
+}  // namespace gazelab

@@ -1,0 +1,42 @@
+#pragma once
+// One gaze sample per frame: what the tracking pipeline gives every consumer (the recorder, the
+// VFOA models, the GUI overlays, the evaluation).
+#include <optional>
+#include <string>
+
+#include <opencv2/core/types.hpp>
+
+#include "geometry/pose.h"
+#include "util/clock.h"
+
+namespace gazelab {
+
+enum class GazeEvent { Fixation = 0, Saccade = 1, Pursuit = 2, Blink = 3 };
+const char* gazeEventName(GazeEvent e);
+
+// Where a sample's gaze direction came from: the eyes, or the head pose standing in for them
+// when the eyes' confidence is below the threshold (seed 000 §6).
+enum class GazeSource { None = 0, Eyes = 1, Head = 2 };
+const char* gazeSourceName(GazeSource s);
+
+struct GazeSample {
+  TimestampNs stamp = 0;
+  GazeSource source = GazeSource::None;  // None: no gaze, and `reason` says why
+  std::string reason;
+  bool has_head_pose = false;
+  Pose head_pose = Pose::Identity();  // head frame (x forward, y left, z up, origin between the eyes), lab frame
+  Ray gaze;                           // lab frame
+  double confidence = 0;              // of the eyes' direction, 0..1
+  std::optional<Eigen::Vector3d> point;  // where the gaze meets the lab (screen, table, a target)
+  std::string target;                 // what is looked at; "" when nothing is within the threshold
+  GazeEvent event = GazeEvent::Fixation;
+
+  // Image evidence, for overlays (pixels of the colour image; empty when not found).
+  cv::Rect face;
+  cv::Point2d iris[2] = {{-1, -1}, {-1, -1}};
+  cv::Point2d mouth{-1, -1};
+
+  bool hasGaze() const { return source != GazeSource::None; }
+};
+
+}  // namespace gazelab

@@ -1,0 +1,63 @@
+#pragma once
+// The tracking pipeline on the Kinect (seed 000 §3, §6): the face by skin colour, its eyes and
+// mouth, their 3D points from the registered depth, the head pose from those points, and the
+// gaze of each eye from a geometric eyeball model: the eyeball's centre sits behind the eye
+// opening along the head's forward axis, and the iris centre seen in the image lies on the
+// eyeball's sphere, so the eye looks along centre -> iris. The two eyes are combined; when
+// their confidence is below the threshold the head's forward axis stands in for the gaze.
+#include <memory>
+
+#include "devices/samples.h"
+#include "tracking/chroma_chart.h"
+#include "tracking/eye_model_fit.h"
+#include "tracking/face_features.h"
+#include "tracking/gaze_sample.h"
+#include "tracking/registered_depth.h"
+#include "tracking/skin_face_detector.h"
+
+namespace gazelab {
+
+// A plane fitted to the face's depth points: its normal (towards the camera) is the face's
+// forward axis. Nothing for fewer than 30 points.
+struct FacePlane {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::UnitZ();
+  double rms = 0;  // m, of the points kept
+  int points = 0;
+};
+std::optional<FacePlane> fitFacePlane(std::vector<Eigen::Vector3d> points);
+
+// Human averages, not any one participant's: a personal calibration corrects the rest.
+struct EyeballModel {
+  double radius = 0.012;          // m
+  double centre_behind = 0.011;   // m, from the eye opening back to the eyeball's centre
+};
+
+struct GazeTrackerOptions {
+  SkinFaceOptions skin;
+  FaceFeatureOptions features;
+  EyeballModel eyeball;
+  EyeModelOptions eye_model;
+  double min_confidence = 0.3;    // below it, the head pose stands in for the eyes (seed 000 §6)
+  double max_eye_disagreement_deg = 25.0;  // the two eyes' directions this far apart: confidence 0
+};
+
+class GazeTracker {
+ public:
+  // `camera_to_lab`: the Kinect colour camera's pose in the lab (the robot-camera calibration,
+  // or the lab file's nominal placement).
+  GazeTracker(const ChromaChart& chart, const RgbdCalibration& kinect, const Pose& camera_to_lab,
+              const GazeTrackerOptions& options = {});
+  ~GazeTracker();
+
+  GazeSample process(const RgbdFrame& frame);
+  const FaceFeatures& lastFeatures() const { return features_; }
+
+ private:
+  GazeTrackerOptions options_;
+  SkinFaceDetector detector_;
+  RegisteredDepth depth_;
+  Pose camera_to_lab_;
+  FaceFeatures features_;
+};
+
+}  // namespace gazelab

@@ -1,0 +1,85 @@
+#include "tracking/registered_depth.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace gazelab {
+
+RgbdCalibration nominalRgbdCalibration(const KinectConfig& k) {
+  RgbdCalibration c;
+  c.color = k.color;
+  c.depth = k.depth;
+  c.depth_to_color = Pose::Identity();
+  c.depth_to_color.translation() = k.depth_to_color_translation;
+  c.disparity = k.disparity;
+  c.disparity.distortion.release();  // the pattern is what calibration measures; nominal is none
+  return c;
+}
+
+RegisteredDepth::RegisteredDepth(const RgbdCalibration& calibration) : cal_(calibration) {
+  depth_rays_.create(cal_.depth.height, cal_.depth.width, CV_32FC2);
+  for (int v = 0; v < cal_.depth.height; ++v)
+    for (int u = 0; u < cal_.depth.width; ++u) {
+      const Eigen::Vector2d xn = cal_.depth.undistortPixel({u, v});
+      depth_rays_.at<cv::Vec2f>(v, u) = cv::Vec2f(static_cast<float>(xn.x()), static_cast<float>(xn.y()));
+    }
+}
+
+void RegisteredDepth::update(const cv::Mat& disparity, const cv::Rect& roi) {
+  roi_ = roi & cv::Rect(0, 0, cal_.color.width, cal_.color.height);
+  z_ = cv::Mat::zeros(roi_.size(), CV_32F);
+  if (roi_.empty() || disparity.empty() || disparity.type() != CV_16UC1 || disparity.size() != depth_rays_.size()) return;
+  // The colour and depth cameras sit centimetres apart: a margin of 48 px holds the shift at
+  // every depth beyond 0.3 m.
+  const cv::Rect search = cv::Rect(roi_.x - 48, roi_.y - 48, roi_.width + 96, roi_.height + 96) & cv::Rect(0, 0, disparity.cols, disparity.rows);
+  const Eigen::Matrix3d R = cal_.depth_to_color.linear();
+  const Eigen::Vector3d t = cal_.depth_to_color.translation();
+  for (int v = search.y; v < search.br().y; ++v) {
+    const auto* d = disparity.ptr<std::uint16_t>(v);
+    const auto* ray = depth_rays_.ptr<cv::Vec2f>(v);
+    for (int u = search.x; u < search.br().x; ++u) {
+      if (d[u] >= KinectDisparityModel::kInvalid) continue;
+      const double z = cal_.disparity.depthFromRaw(d[u], u, v);
+      if (!(z > 0.2 && z < 12.0)) continue;
+      const Eigen::Vector3d p = R * Eigen::Vector3d(ray[u][0] * z, ray[u][1] * z, z) + t;
+      if (p.z() <= 0) continue;
+      const Eigen::Vector2d px = cal_.color.distortNormalized({p.x() / p.z(), p.y() / p.z()});
+      const int cu = static_cast<int>(std::lround(px.x())) - roi_.x, cv_ = static_cast<int>(std::lround(px.y())) - roi_.y;
+      if (cu < 0 || cv_ < 0 || cu >= roi_.width || cv_ >= roi_.height) continue;
+      float& cell = z_.at<float>(cv_, cu);
+      if (cell == 0 || p.z() < cell) cell = static_cast<float>(p.z());  // the nearer surface hides the farther
+    }
+  }
+}
+
+Eigen::Vector3d RegisteredDepth::pointFromDepth(const cv::Point2d& pixel, double z) const {
+  const Eigen::Vector2d xn = cal_.color.undistortPixel({pixel.x, pixel.y});
+  return Eigen::Vector3d(xn.x() * z, xn.y() * z, z);
+}
+
+std::optional<Eigen::Vector3d> RegisteredDepth::pointAt(const cv::Point2d& pixel, double radius) const {
+  std::vector<float> zs;
+  const int r = static_cast<int>(std::ceil(radius));
+  const int cx = static_cast<int>(std::lround(pixel.x)) - roi_.x, cy = static_cast<int>(std::lround(pixel.y)) - roi_.y;
+  for (int y = std::max(0, cy - r); y <= std::min(z_.rows - 1, cy + r); ++y)
+    for (int x = std::max(0, cx - r); x <= std::min(z_.cols - 1, cx + r); ++x) {
+      const float z = z_.at<float>(y, x);
+      if (z > 0 && (x - cx) * (x - cx) + (y - cy) * (y - cy) <= radius * radius) zs.push_back(z);
+    }
+  if (zs.size() < 3) return std::nullopt;
+  const size_t m = zs.size() / 2;
+  std::nth_element(zs.begin(), zs.begin() + static_cast<long>(m), zs.end());
+  return pointFromDepth(pixel, zs[m]);
+}
+
+std::vector<Eigen::Vector3d> RegisteredDepth::pointsIn(const cv::Rect& rect) const {
+  std::vector<Eigen::Vector3d> out;
+  const cv::Rect r = (rect - roi_.tl()) & cv::Rect(0, 0, z_.cols, z_.rows);
+  for (int y = r.y; y < r.br().y; ++y)
+    for (int x = r.x; x < r.br().x; ++x)
+      if (const float z = z_.at<float>(y, x); z > 0) out.push_back(pointFromDepth({double(x + roi_.x), double(y + roi_.y)}, z));
+  return out;
+}
+
+}  // namespace gazelab

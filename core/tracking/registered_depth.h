@@ -1,0 +1,41 @@
+#pragma once
+// The Kinect's depth seen from its colour camera: raw disparity turned into depth (Herrera's
+// model, seed 001 Eq. 43-45), each depth pixel moved into the colour camera's frame and
+// projected into the colour image. Done only inside a region of interest (the face), which keeps
+// it well under a millisecond.
+#include <optional>
+
+#include <Eigen/Core>
+#include <opencv2/core/mat.hpp>
+
+#include "calibration/rgbd_calibration.h"
+#include "config/lab_config.h"
+
+namespace gazelab {
+
+// The factory values of a lab file's [kinect] section, for when no RGB-D calibration is loaded.
+RgbdCalibration nominalRgbdCalibration(const KinectConfig& kinect);
+
+class RegisteredDepth {
+ public:
+  explicit RegisteredDepth(const RgbdCalibration& calibration);
+
+  // Depth of the colour pixels in `roi` (colour image pixels) from a raw 11-bit disparity image.
+  void update(const cv::Mat& disparity, const cv::Rect& roi);
+  // The point seen at a colour pixel, colour camera frame: the median depth of the registered
+  // pixels within `radius` px (nothing when fewer than 3 have depth).
+  std::optional<Eigen::Vector3d> pointAt(const cv::Point2d& pixel, double radius) const;
+  // Every registered point in a colour-image rectangle (colour camera frame).
+  std::vector<Eigen::Vector3d> pointsIn(const cv::Rect& rect) const;
+  const RgbdCalibration& calibration() const { return cal_; }
+
+ private:
+  Eigen::Vector3d pointFromDepth(const cv::Point2d& pixel, double z) const;
+
+  RgbdCalibration cal_;
+  cv::Mat depth_rays_;  // CV_32FC2: undistorted normalised x, y of each depth pixel
+  cv::Rect roi_;
+  cv::Mat z_;           // CV_32F over roi_, depth along the colour camera's axis; 0 = none
+};
+
+}  // namespace gazelab

@@ -1,0 +1,98 @@
+#include "tracking/eye_model_fit.h"
+
+#include <cstdio>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include "config/lab_config.h"
+#include "sim/sim_lab.h"
+#include "tracking/face_features.h"
+
+namespace gazelab {
+namespace {
+
+struct EyeErrors {
+  std::vector<double> pan, tilt;  // fitted minus true optical axis, head frame, deg
+  std::vector<double> true_pan, true_tilt;
+};
+
+// Renders the simulated participant looking at each target and fits the eye model to each eye
+// with the true eyeball centre and radius: what is left is the model's and the image's own error.
+EyeErrors fitWithTrueEyeballs(std::uint64_t seed, bool true_radius) {
+  SimLab lab(LabConfig::load(defaultLabFilePath()), seed);
+  lab.setFreeViewing(false);
+  EyeErrors out;
+  for (const std::string target : {"robot_face", "marker:m1", "marker:m2", "marker:m3", "object:mug", "object:ball", "screen"}) {
+    lab.setGazeGoal(target);
+    lab.step(1.5);
+    for (int k = 0; k < 4; ++k) {
+      lab.step(0.1);
+      const GroundTruth gt = lab.groundTruth();
+      if (gt.event != GazeEvent::Fixation || gt.eyelid < 1.0) continue;
+      RgbdFrame frame;
+      lab.renderKinect(frame);
+      const FaceFeatures f = findFaceFeatures(frame.color, cv::Rect(gt.face_box));
+      if (!f.found) continue;
+      cv::Mat lab8, L;
+      cv::cvtColor(frame.color, lab8, cv::COLOR_BGR2Lab);
+      cv::extractChannel(lab8, L, 0);
+      L.convertTo(L, CV_32F);
+      const Pose cam_inv = lab.kinectColorPose().inverse();
+      const ParticipantState& st = lab.participantState();
+      const ParticipantTraits& tr = lab.participantTraits();
+      const Eigen::Matrix3d head = cam_inv.linear() * st.headPose().linear();
+      for (int eye = 0; eye < 2; ++eye) {
+        const Eigen::Vector3d c = cam_inv * st.eyeCenter(tr, eye);
+        const EyeModelFit fit = fitEyeModel(L, {0, 0}, f.eye[eye].pixels, lab.kinectTruth().color, c, true_radius ? tr.eyeball_radius : 0.012, head);
+        if (!fit.ok) continue;
+        const Eigen::Vector2d truth = panTiltFromDirection(head.transpose() * (cam_inv.linear() * st.opticalAxis(tr, eye)));
+        out.pan.push_back(rad2deg(fit.angles.x() - truth.x()));
+        out.tilt.push_back(rad2deg(fit.angles.y() - truth.y()));
+        out.true_pan.push_back(rad2deg(truth.x()));
+        out.true_tilt.push_back(rad2deg(truth.y()));
+      }
+    }
+  }
+  return out;
+}
+
+double slope(const std::vector<double>& x, const std::vector<double>& y) {
+  double mx = 0, my = 0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    mx += x[i];
+    my += y[i];
+  }
+  mx /= x.size();
+  my /= y.size();
+  double sxy = 0, sxx = 0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    sxy += (x[i] - mx) * (y[i] - my);
+    sxx += (x[i] - mx) * (x[i] - mx);
+  }
+  return sxy / sxx;
+}
+
+// On the Kinect's 640x480 image an eye is 10x4 px: the axis is found within a few degrees (the
+// iris's centre within about half a pixel), and not moved by the lids, which hide the iris's top
+// and bottom (the error does not grow with the true angle by more than a third of it).
+TEST(EyeModelFit, RecoversTheOpticalAxisOfSimulatedEyesGivenTheEyeball) {
+  for (std::uint64_t seed : {2, 5}) {
+    const EyeErrors e = fitWithTrueEyeballs(seed, true);
+    ASSERT_GE(e.pan.size(), 20u);
+    double sp = 0, st = 0;
+    for (size_t i = 0; i < e.pan.size(); ++i) {
+      sp += std::abs(e.pan[i]);
+      st += std::abs(e.tilt[i]);
+    }
+    std::printf("seed %d: %zu eyes, mean |error| pan %.2f tilt %.2f deg; error slope against the true angle: pan %.2f, tilt %.2f\n", int(seed),
+                e.pan.size(), sp / e.pan.size(), st / e.pan.size(), slope(e.true_pan, e.pan), slope(e.true_tilt, e.tilt));
+    EXPECT_LT(sp / e.pan.size(), 4.0);
+    EXPECT_LT(st / e.tilt.size(), 6.0);
+    EXPECT_LT(std::abs(slope(e.true_pan, e.pan)), 0.35);
+    EXPECT_LT(std::abs(slope(e.true_tilt, e.tilt)), 0.4);
+  }
+}
+
+}  // namespace
+}  // namespace gazelab
