@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   }
   const std::string verb = argv[1];
   try {
-    const Args a = parseArgs(argc, argv, 2, {"no-head-cameras", "png", "fix-aspect", "zero-tangent", "fix-k3", "fix-intrinsics"});
+    const Args a = parseArgs(argc, argv, 2, {"no-head-cameras", "fixed-head", "kinect-only", "png", "fix-aspect", "zero-tangent", "fix-k3", "fix-intrinsics"});
     if (verb == "sim") return cmdSim(a);
     if (verb == "demo") return cmdDemo(a);
     if (verb == "check-lab") return cmdCheckLab(a);

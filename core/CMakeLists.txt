@@ -21,6 +21,7 @@ add_library(gazelab_core STATIC
   config/key_value_file.cc
   config/lab_config.cc
   devices/baxter_kinematics.cc
+  devices/active_head_kinematics.cc
   devices/sim/sim_devices.cc
   sim/participant.cc
   sim/scene.cc
@@ -39,8 +40,11 @@ add_library(gazelab_core STATIC
   tracking/gaze_tracker.cc
   tracking/eye_model_fit.cc
   tracking/gaze_overlay.cc
+  tracking/face_locator.cc
+  control/head_face_follower.cc
   attention/lab_targets.cc
   attention/bias_correction.cc
+  attention/gaze_events.cc
   analysis/gaze_evaluation.cc
 )
 target_include_directories(gazelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

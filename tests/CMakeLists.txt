@@ -28,6 +28,8 @@ add_executable(gazelab_core_tests
   core/recording/session_writer_test.cc
   core/tracking/skin_face_detector_test.cc
   core/tracking/eye_model_fit_test.cc
+  core/attention/bias_correction_test.cc
+  core/attention/gaze_events_test.cc
 )
 target_link_libraries(gazelab_core_tests PRIVATE gazelab_core opencv_calib3d GTest::gtest GTest::gtest_main)
 target_compile_definitions(gazelab_core_tests PRIVATE GAZELAB_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data"
@@ -46,6 +48,18 @@ set_tests_properties(app.cli.RefusesABadLabFileNamingLineAndField PROPERTIES
 add_test(NAME app.cli.SimRecordsASession
   COMMAND sh -c "rm -rf \"$1\" && \"$0\" sim --seconds 1 --seed 3 --out \"$1\" && test -s \"$1/kinect/disparity/000029.png\"" $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_session)
 set_tests_properties(app.cli.SimRecordsASession PROPERTIES TIMEOUT 300)
+# The tracking pipeline on a recorded session, as an operator runs it: the active head follows
+# the face while recording (so its zoomed images give the eyes), and the evaluation against the
+# truth prints the error before and after each bias correction.
+add_test(NAME app.cli.SimThenEvaluateGaze
+  COMMAND sh -c "rm -rf \"$1\" && \"$0\" sim --seconds 8 --seed 2 --bias-deg 5,10 --out \"$1\" && \"$0\" evaluate \"$1\" --json \"$1/eval.json\" && grep -q lmeds \"$1/eval.json\""
+          $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_gaze_session)
+set_tests_properties(app.cli.SimThenEvaluateGaze PROPERTIES TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "240 Kinect frames.*from the eyes, [1-9][0-9]+ of them in the active head's images.*events +[0-9.]+% of 240 frames.*none .*mean .*median .*lmeds .*wrote")
+add_test(NAME app.cli.EvaluateRefusesASessionWithoutTruth
+  COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && \"$0\" evaluate \"$1\"" $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_no_session)
+set_tests_properties(app.cli.EvaluateRefusesASessionWithoutTruth PROPERTIES WILL_FAIL FALSE
+  PASS_REGULAR_EXPRESSION "cli_no_session/session.json: not a GazeLab session")
 
 # Camera calibration from a folder, on OpenCV's real sample images (opencv-doc), with the
 # refinement window of OpenCV's own sample: the published calibration within 1 px.

@@ -64,9 +64,12 @@ int simCapture(const Args& a) {
 int cmdSim(const Args& a) {
   if (!a.positional.empty() && a.positional[0] == "capture") return simCapture(a);
   if (a.has("help")) {
-    std::puts("usage: gazelab-cli sim --seconds N --seed S --out DIR [--lab FILE] [--participant ID] [--no-head-cameras] [--png]\n"
+    std::puts("usage: gazelab-cli sim --seconds N --seed S --out DIR [--lab FILE] [--participant ID] [--no-head-cameras] [--fixed-head]\n"
+              "                      [--bias-deg LO,HI] [--png]\n"
               "  records N seconds of the simulated lab into DIR (a new folder): Kinect RGB + disparity,\n"
-              "  robot and head states, events, and the ground truth under DIR/truth/.");
+              "  robot and head states, events, and the ground truth under DIR/truth/. The active head\n"
+              "  follows the face unless --fixed-head; --bias-deg draws the participant's gaze bias\n"
+              "  magnitude from LO..HI degrees instead of the lab file's range.");
     return 0;
   }
   if (!a.has("out")) throw std::runtime_error("sim: --out DIR is required");
@@ -78,7 +81,14 @@ int cmdSim(const Args& a) {
   o.participant = a.get("participant", "P00");
   o.head_cameras = !a.has("no-head-cameras");
   o.color_format = a.has("png") ? "png" : "jpg";
-  const LabConfig lab = loadLab(a);
+  o.follow_face = !a.has("fixed-head");
+  LabConfig lab = loadLab(a);
+  if (a.has("bias-deg")) {
+    double lo = 0, hi = 0;
+    if (std::sscanf(a.get("bias-deg").c_str(), "%lf,%lf", &lo, &hi) != 2 || lo < 0 || hi < lo || hi > 45)
+      throw std::runtime_error("--bias-deg: LO,HI degrees with 0 <= LO <= HI <= 45 is needed, not '" + a.get("bias-deg") + "'");
+    lab.participant.bias_deg = Eigen::Vector2d(lo, hi);
+  }
   const SimRecordSummary s = recordSimSession(lab, o, [](double f) {
     std::fprintf(stderr, "\rrecording %3.0f%%", 100 * f);
   });

@@ -95,30 +95,32 @@ int skinDetect(const Args& a) {
 
 int cmdTrack(const Args& a) {
   if (a.has("help") || a.positional.size() != 1) {
-    std::puts("usage: gazelab-cli track SESSION [--out GAZE.csv] [--overlay DIR] [--from N] [--to N] [--chart CHART.png] [--rgbd RGBD.yaml]\n"
+    std::puts("usage: gazelab-cli track SESSION [--out GAZE.csv] [--overlay DIR] [--from N] [--to N] [--chart CHART.png] [--rgbd RGBD.yaml] [--kinect-only]\n"
               "  runs the tracking pipeline (face, eyes, head pose, gaze) on a session's Kinect frames and writes\n"
               "  one gaze sample per frame: t_ns, source (eyes, head, none), reason, confidence, head position and\n"
-              "  forward axis, gaze origin and direction (lab frame). --overlay writes each frame with what was found.");
+              "  forward axis, gaze origin and direction (lab frame). The eyes are read in the active head's images\n"
+              "  where the session has them, unless --kinect-only. --overlay writes each frame with what was found.");
     return a.has("help") ? 0 : 2;
   }
   const std::string dir = a.positional[0];
   const SessionReader session(dir);
   const SessionTrackingSetup setup = sessionTrackingSetup(dir, a.get("chart"), a.get("rgbd"));
-  GazeTracker tracker(setup.chart, setup.kinect, setup.camera_to_lab);
+  GazeTracker tracker(setup.chart, setup.kinect, setup.camera_to_lab, {}, a.has("kinect-only") ? nullptr : &setup.lab.active_head);
   const size_t from = static_cast<size_t>(number(a, "from", 0));
   const size_t to = std::min(session.kinectFrameCount(), static_cast<size_t>(number(a, "to", double(session.kinectFrameCount()))));
   std::FILE* out = a.has("out") ? std::fopen(a.get("out").c_str(), "w") : stdout;
   if (!out) throw FileError({{a.get("out"), 0, "", "cannot be written"}});
   if (a.has("overlay")) std::filesystem::create_directories(a.get("overlay"));
-  std::fputs("t_ns,source,reason,confidence,head_x,head_y,head_z,head_fx,head_fy,head_fz,gaze_ox,gaze_oy,gaze_oz,gaze_dx,gaze_dy,gaze_dz\n", out);
+  std::fputs("t_ns,source,eyes_camera,reason,confidence,head_x,head_y,head_z,head_fx,head_fy,head_fz,gaze_ox,gaze_oy,gaze_oz,gaze_dx,gaze_dy,gaze_dz\n", out);
   int with_gaze = 0;
   for (size_t i = from; i < to; ++i) {
     const RgbdFrame frame = session.kinectFrame(i);
-    const GazeSample s = tracker.process(frame);
+    const std::optional<ActiveHeadFrames> head = a.has("kinect-only") ? std::nullopt : session.headFrames(frame.stamp);
+    const GazeSample s = tracker.process(frame, head ? &*head : nullptr);
     with_gaze += s.hasGaze();
     const Eigen::Vector3d hp = s.head_pose.translation(), hf = s.head_pose.linear().col(0);
-    std::fprintf(out, "%lld,%s,\"%s\",%.3f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f\n", static_cast<long long>(s.stamp),
-                 gazeSourceName(s.source), s.reason.c_str(), s.confidence, hp.x(), hp.y(), hp.z(), hf.x(), hf.y(), hf.z(), s.gaze.origin.x(),
+    std::fprintf(out, "%lld,%s,%s,\"%s\",%.3f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f\n", static_cast<long long>(s.stamp),
+                 gazeSourceName(s.source), s.eyes_camera.c_str(), s.reason.c_str(), s.confidence, hp.x(), hp.y(), hp.z(), hf.x(), hf.y(), hf.z(), s.gaze.origin.x(),
                  s.gaze.origin.y(), s.gaze.origin.z(), s.gaze.direction.x(), s.gaze.direction.y(), s.gaze.direction.z());
     if (a.has("overlay")) {
       cv::Mat view = frame.color.clone();

@@ -7,6 +7,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "attention/gaze_events.h"
 #include "attention/lab_targets.h"
 #include "calibration/calibration_file.h"
 #include "config/lab_config.h"
@@ -77,7 +78,7 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
   std::string urdf = lab.robot_urdf;
   if (!urdf.empty() && urdf.front() != '/') urdf = resourceDirectory() + "/" + urdf;
   const BaxterKinematics kinematics(urdf);
-  GazeTracker tracker(setup.chart, setup.kinect, setup.camera_to_lab);
+  GazeTracker tracker(setup.chart, setup.kinect, setup.camera_to_lab, {}, o.use_head_cameras ? &lab.active_head : nullptr);
 
   // The truth, by time stamp; the robot's posture over time (for where its face and hands are).
   const std::string truth_file = dir + "/truth/ground_truth.csv";
@@ -140,12 +141,15 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
       ev.stopped = true;
       break;
     }
-    const GazeSample s = tracker.process(session.kinectFrame(i));
+    const RgbdFrame frame = session.kinectFrame(i);
+    const std::optional<ActiveHeadFrames> head = o.use_head_cameras ? session.headFrames(frame.stamp) : std::nullopt;
+    const GazeSample s = tracker.process(frame, head ? &*head : nullptr);
     ev.samples.push_back(s);
     if (auto it = truth_at.find(s.stamp); it != truth_at.end()) truth_of[i] = &it->second;
     if (s.hasGaze()) {
       ++ev.with_gaze;
       (s.source == GazeSource::Eyes ? ev.from_eyes : ev.from_head)++;
+      if (s.source == GazeSource::Eyes && s.eyes_camera == "head") ++ev.from_head_cameras;
     } else {
       ++ev.no_gaze_reasons[s.reason];
     }
@@ -156,6 +160,18 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
     if (o.progress) o.progress(static_cast<double>(i + 1) / static_cast<double>(n));
   }
   ev.head_forward_error_mean_deg = head_err_n ? head_err_sum / head_err_n : 0.0;
+
+  // Events against the truth's.
+  const std::vector<GazeEvent> events = classifyGazeEvents(ev.samples, o.events);
+  for (size_t i = 0; i < ev.samples.size(); ++i) {
+    ev.samples[i].event = events[i];
+    if (!truth_of[i]) continue;
+    ++ev.event_frames;
+    const std::string truth_event = truth_of[i]->event;
+    ev.event_agreement += truth_event == gazeEventName(events[i]);
+    ++ev.event_confusion[truth_event + " as " + gazeEventName(events[i])];
+  }
+  if (ev.event_frames) ev.event_agreement /= ev.event_frames;
 
   // Targets seen from the measured eyes: name -> unit direction, lab frame.
   auto targetDirections = [&](const GazeSample& s) {
@@ -235,8 +251,8 @@ std::string gazeEvaluationTable(const GazeEvaluation& e) {
   char buf[512];
   std::snprintf(buf, sizeof buf, "session      %s: %d Kinect frames%s\n", e.session.c_str(), e.frames, e.stopped ? " (stopped early)" : "");
   out += buf;
-  std::snprintf(buf, sizeof buf, "tracking     %d with gaze (%d from the eyes, %d from the head pose), %d without\n", e.with_gaze, e.from_eyes,
-                e.from_head, e.frames - e.with_gaze);
+  std::snprintf(buf, sizeof buf, "tracking     %d with gaze (%d from the eyes, %d of them in the active head's images; %d from the head pose), %d without\n",
+                e.with_gaze, e.from_eyes, e.from_head_cameras, e.from_head, e.frames - e.with_gaze);
   out += buf;
   for (const auto& [reason, count] : e.no_gaze_reasons) {
     std::snprintf(buf, sizeof buf, "  no gaze    %5d  %s\n", count, reason.c_str());
@@ -244,6 +260,12 @@ std::string gazeEvaluationTable(const GazeEvaluation& e) {
   }
   std::snprintf(buf, sizeof buf, "head pose    forward axis error %.2f deg (mean)\n", e.head_forward_error_mean_deg);
   out += buf;
+  std::snprintf(buf, sizeof buf, "events       %.1f%% of %d frames agree with the truth (I-VT/I-VVT)\n", 100 * e.event_agreement, e.event_frames);
+  out += buf;
+  for (const auto& [pair, count] : e.event_confusion) {
+    std::snprintf(buf, sizeof buf, "  %-24s %5d\n", pair.c_str(), count);
+    out += buf;
+  }
   std::snprintf(buf, sizeof buf, "calibration  %d frames (fixations on known targets in the first part)%s\n", e.calibration_frames,
                 e.outlier_frames ? (", " + std::to_string(e.outlier_frames) + " of them given a wrong target").c_str() : "");
   out += buf;
@@ -289,6 +311,8 @@ std::string gazeEvaluationJson(const GazeEvaluation& e) {
     first = false;
   }
   out += "},\n";
+  std::snprintf(buf, sizeof buf, "  \"event_agreement\": %.4f,\n  \"event_frames\": %d,\n", e.event_agreement, e.event_frames);
+  out += buf;
   std::snprintf(buf, sizeof buf, "  \"head_forward_error_mean_deg\": %.4f,\n  \"calibration_frames\": %d,\n  \"outlier_frames\": %d,\n  \"tau_deg\": [",
                 e.head_forward_error_mean_deg, e.calibration_frames, e.outlier_frames);
   out += buf;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "attention/bias_correction.h"
+#include "attention/gaze_events.h"
 #include "calibration/rgbd_calibration.h"
 #include "config/lab_config.h"
 #include "tracking/chroma_chart.h"
@@ -21,9 +22,11 @@ struct GazeEvaluationOptions {
   std::string chart_file;           // empty: the default skin chart
   std::string rgbd_calibration;     // empty: the lab file's factory Kinect values
   double calibration_share = 0.4;   // the first share of the session calibrates, the rest tests
+  bool use_head_cameras = true;     // read the eyes in the active head's images where there are any
   double outlier_share = 0.0;       // calibration frames given a wrong target (an annotation error)
   std::uint64_t outlier_seed = 1;
   std::vector<double> tau_deg = {5, 10, 15, 20};
+  GazeEventOptions events;
   std::function<void(double)> progress;
   std::function<bool()> should_stop;
 };
@@ -44,8 +47,12 @@ struct GazeEvaluation {
   std::string session;
   int frames = 0;
   int with_gaze = 0, from_eyes = 0, from_head = 0;
+  int from_head_cameras = 0;  // of from_eyes, the eyes read in the active head's images
   std::map<std::string, int> no_gaze_reasons;
   double head_forward_error_mean_deg = 0;  // estimated head forward axis against the truth's
+  double event_agreement = 0;              // share of frames whose event is the truth's
+  int event_frames = 0;
+  std::map<std::string, int> event_confusion;  // "truth as classified" -> frames
   int calibration_frames = 0, outlier_frames = 0;
   std::vector<GazeMethodResult> methods;   // "none" first
   std::vector<double> tau_deg;

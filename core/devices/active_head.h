@@ -21,6 +21,12 @@ struct ActiveHeadState {
   std::array<double, 2> focus{};     // 0 (near) .. 1 (far), per camera
 };
 
+// The head's two images of one moment and its joints, zoom and focus then.
+struct ActiveHeadFrames {
+  ActiveHeadState state;
+  ImageFrame left, right;
+};
+
 class ActiveHead {
  public:
   virtual ~ActiveHead() = default;

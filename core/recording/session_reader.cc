@@ -83,6 +83,53 @@ SessionReader::SessionReader(const std::string& directory) : dir_(directory) {
     meta_[(*it)[1]] = (*it)[3].matched ? (*it)[3].str() : (*it)[4].str();
   if (meta_["format"] != "gazelab-session") throw std::runtime_error(meta.string() + ": field 'format' is not gazelab-session");
   kinect_ = stream("streams/kinect.csv");
+  // The active head's streams, when it recorded (older sessions and --no-head-cameras have none).
+  const char* kHeadStreams[2] = {"streams/head_left.csv", "streams/head_right.csv"};
+  for (int k = 0; k < 2; ++k) {
+    if (!fs::exists(fs::path(directory) / kHeadStreams[k])) continue;
+    const CsvTable t = stream(kHeadStreams[k]);
+    const int ts = t.column("t_ns"), im = t.column("image");
+    if (ts < 0 || im < 0) throw std::runtime_error((fs::path(directory) / kHeadStreams[k]).string() + ": needs the columns t_ns and image");
+    for (const auto& row : t.rows) head_images_[k][std::stoll(row[static_cast<size_t>(ts)])] = row[static_cast<size_t>(im)];
+  }
+  if (fs::exists(fs::path(directory) / "streams/active_head.csv")) {
+    const CsvTable t = stream("streams/active_head.csv");
+    const char* cols[] = {"t_ns", "pan", "tilt", "vergence_left", "vergence_right", "zoom_left", "zoom_right", "focus_left", "focus_right"};
+    int c[9];
+    for (int i = 0; i < 9; ++i)
+      if ((c[i] = t.column(cols[i])) < 0) throw std::runtime_error((fs::path(directory) / "streams/active_head.csv").string() + ": no column " + cols[i]);
+    for (size_t r = 0; r < t.rows.size(); ++r) {
+      const auto& row = t.rows[r];
+      auto at = [&](int i) { return std::stod(row[static_cast<size_t>(c[i])]); };
+      try {
+        ActiveHeadState s;
+        s.stamp = std::stoll(row[static_cast<size_t>(c[0])]);
+        for (int j = 0; j < 4; ++j) s.position[static_cast<size_t>(j)] = at(1 + j);
+        s.zoom = {at(5), at(6)};
+        s.focus = {at(7), at(8)};
+        head_states_[s.stamp] = s;
+      } catch (const std::exception&) {
+        throw std::runtime_error((fs::path(directory) / "streams/active_head.csv").string() + ":" + std::to_string(r + 2) + ": not a number");
+      }
+    }
+  }
+}
+
+std::optional<ActiveHeadFrames> SessionReader::headFrames(TimestampNs stamp) const {
+  const auto l = head_images_[0].find(stamp), r = head_images_[1].find(stamp);
+  const auto st = head_states_.find(stamp);
+  if (l == head_images_[0].end() || r == head_images_[1].end() || st == head_states_.end()) return std::nullopt;
+  ActiveHeadFrames f;
+  f.state = st->second;
+  ImageFrame* img[2] = {&f.left, &f.right};
+  const std::string* rel[2] = {&l->second, &r->second};
+  for (int k = 0; k < 2; ++k) {
+    const std::string path = (fs::path(dir_) / *rel[k]).string();
+    img[k]->stamp = stamp;
+    img[k]->image = cv::imread(path, cv::IMREAD_COLOR);
+    if (img[k]->image.empty()) throw std::runtime_error(path + ": unreadable head camera frame");
+  }
+  return f;
 }
 
 std::string SessionReader::metadata(const std::string& key) const {

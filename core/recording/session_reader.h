@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "devices/active_head.h"
 #include "devices/samples.h"
 
 namespace gazelab {
@@ -29,11 +30,16 @@ class SessionReader {
   CsvTable stream(const std::string& relative_path) const;
   std::size_t kinectFrameCount() const { return kinect_.rows.size(); }
   RgbdFrame kinectFrame(std::size_t i) const;  // throws naming the file when unreadable
+  // The active head's images taken at `stamp` (both cameras) with its state then; nothing when
+  // the session has no head images at that moment. Throws naming a file that is unreadable.
+  std::optional<ActiveHeadFrames> headFrames(TimestampNs stamp) const;
 
  private:
   std::string dir_;
   std::map<std::string, std::string> meta_;
   CsvTable kinect_;
+  std::map<TimestampNs, std::string> head_images_[2];  // stamp -> image path, left and right
+  std::map<TimestampNs, ActiveHeadState> head_states_;
 };
 
 }  // namespace gazelab

@@ -207,9 +207,11 @@ void SessionWriter::writeImage(const std::string& camera, const ImageFrame& fram
     fs::create_directories(fs::path(dir_) / camera, ec);
     declareStream(stream, {"t_ns", "index", "image"});
   }
-  const std::string name = camera + "/" + frameName(index, "jpg");
+  // Lossless: the eyes are read in these images, and a JPEG's halved chroma would smear an
+  // iris's colour into the lids and brows around it.
+  const std::string name = camera + "/" + frameName(index, "png");
   enqueue([this, frame, name] {
-    writeImageAtomically(fs::path(dir_) / name, frame.image, {cv::IMWRITE_JPEG_QUALITY, 92});
+    writeImageAtomically(fs::path(dir_) / name, frame.image, {cv::IMWRITE_PNG_COMPRESSION, 1});
     ++frames_written_;
   });
   writeRow(stream, {format(frame.stamp), std::to_string(frame.index), name});

@@ -16,6 +16,9 @@ struct SimRecordOptions {
   std::string out_dir;
   std::string participant = "P00";
   bool head_cameras = true;  // also record the active head's two cameras (every 2nd frame)
+  // Keep the active head on the face (pan, tilt, vergence, zoom and focus), driven by the
+  // skin-colour face in the Kinect's frames, as the live pipeline does.
+  bool follow_face = true;
   std::string color_format = "jpg";
 };
 

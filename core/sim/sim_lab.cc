@@ -7,6 +7,7 @@
 #include <opencv2/core/hal/intrin.hpp>
 
 #include "attention/lab_targets.h"
+#include "devices/active_head_kinematics.h"
 #include "devices/sim/sim_devices.h"
 #include "sim/sim_lab_internal.h"
 
@@ -171,12 +172,7 @@ SimLab::SimLab(const LabConfig& lab, std::uint64_t seed) : lab_(lab), seed_(seed
                                                     k.y() * (1 + focus_rng.uniform(-hc.focus_spread, hc.focus_spread)), k.z());
   }
   // The active head starts looking at the seat.
-  const Eigen::Vector3d to_seat = Eigen::Vector3d(lab.participant.seat.x(), lab.participant.seat.y(), lab.participant.seat_eye_height) - hc.position;
-  head_sim_->q[0] = std::clamp(wrapAngle(std::atan2(to_seat.y(), to_seat.x()) - hc.yaw), hc.pan_limits.x(), hc.pan_limits.y());
-  head_sim_->q[1] = std::clamp(std::atan2(to_seat.z(), to_seat.head<2>().norm()), hc.tilt_limits.x(), hc.tilt_limits.y());
-  const double verge = std::atan2(hc.baseline / 2, to_seat.norm());
-  head_sim_->q[2] = std::clamp(-verge, hc.vergence_limits.x(), hc.vergence_limits.y());
-  head_sim_->q[3] = std::clamp(verge, hc.vergence_limits.x(), hc.vergence_limits.y());
+  head_sim_->q = activeHeadLookAt(hc, Eigen::Vector3d(lab.participant.seat.x(), lab.participant.seat.y(), lab.participant.seat_eye_height));
 
   kinect_color_view_ = std::make_unique<ViewRenderer>(kinect_truth_.color);
   kinect_depth_view_ = std::make_unique<ViewRenderer>(kinect_truth_.depth);
@@ -453,16 +449,7 @@ CameraModel SimLab::activeHeadCameraModel(int i) const {
 }
 
 Pose SimLab::activeHeadCameraPose(int i) const {
-  const ActiveHeadConfig& hc = lab_.active_head;
-  const auto& q = head_sim_->q;
-  // Base -> pan (about z) -> tilt (about y, positive up) -> joint on the baseline -> vergence (about z)
-  // -> the camera, slightly off the joint (camera_in_joint).
-  const Pose base = poseFromXyzRpy(hc.position, {0, 0, hc.yaw});
-  const Pose pan = poseFromXyzRpy({0, 0, 0}, {0, 0, q[0]});
-  const Pose tilt = poseFromXyzRpy({0, 0, 0}, {0, -q[1], 0});
-  const double side = i == 0 ? 1.0 : -1.0;  // left camera on +y
-  const Pose mount = poseFromXyzRpy({0, side * hc.baseline / 2, 0}, {0, 0, q[2 + i]});
-  return base * pan * tilt * mount * head_truth_.camera_in_joint[i];
+  return gazelab::activeHeadCameraPose(lab_.active_head, head_sim_->q, i, head_truth_.camera_in_joint[i]);
 }
 
 void SimLab::renderHeadCamera(int which, ImageFrame& out) {

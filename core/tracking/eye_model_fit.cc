@@ -52,7 +52,8 @@ struct EyePixelResidual {
     coverage(*p, angles, cos_iris, cos_pupil, softness, iris, pupil);
     // sclera, minus what the iris takes off, minus what the pupil takes off the iris
     (void)pupil;
-    r[0] = T(p->lightness) - (levels[0] - (levels[0] - levels[1]) * iris + shade * (levels[2] * p->mean_w.y() + levels[3] * p->mean_w.z()));
+    // Lambert's shading scales what the surface reflects: sclera and iris alike.
+    r[0] = T(p->lightness) - (levels[0] - (levels[0] - levels[1]) * iris) * (T(1.0) + shade * (levels[2] * p->mean_w.y() + levels[3] * p->mean_w.z()));
     return true;
   }
 };
@@ -95,7 +96,9 @@ EyeModelFit fitEyeModel(const cv::Mat& L, const cv::Point& origin, const std::ve
   auto robust = [&](double r2) { return scale * scale * std::log1p(r2 / (scale * scale)); };
   std::vector<double> cover(pixels.size());
   const double shade = o.shading ? 1.0 : 0.0;
-  auto basis = [&](const PixelSamples& p, double iris) { return Eigen::Vector4d(1.0 - iris, iris, shade * p.mean_w.y(), shade * p.mean_w.z()); };
+  // The grid leaves shading out (it would trade with the disc's place over a coarse grid); the
+  // refinement adds it.
+  auto basis = [&](const PixelSamples&, double iris) { return Eigen::Vector4d(1.0 - iris, iris, 0.0, 0.0); };
   auto levelsFor = [&](const double* angles, Eigen::Vector4d& levels) {
     // L = sclera (1 - iris) + iris_level iris + shading, linear in the four unknowns.
     Eigen::Matrix4d AtA = Eigen::Matrix4d::Identity() * 1e-6;
@@ -130,7 +133,7 @@ EyeModelFit fitEyeModel(const cv::Mat& L, const cv::Point& origin, const std::ve
     }
   if (best >= 1e300) return fit;
 
-  double lv[4] = {levels(0), levels(1), levels(2), levels(3)};
+  double lv[4] = {levels(0), levels(1), 0.0, 0.0};
   ceres::Problem problem;
   // Without shading its two levels are not observed: held at zero.
   for (const PixelSamples& p : pixels)

@@ -79,12 +79,18 @@ FaceFeatures findFaceFeatures(const cv::Mat& bgr, const cv::Rect& face, const Fa
   for (int y = R.height / 5; y < R.height * 4 / 5; ++y)
     for (int x = R.width / 5; x < R.width * 4 / 5; ++x)
       for (int k = 0; k < 3; ++k) med[k].push_back(ch[static_cast<size_t>(k)].at<float>(y, x));
-  cv::Mat chroma = cv::Mat::zeros(R.size(), CV_32F);
+  cv::Mat chroma = cv::Mat::zeros(R.size(), CV_32F), grey = cv::Mat::zeros(R.size(), CV_32F);
+  double skin_saturation = 0;
   for (int k = 0; k < 3; ++k) {
-    const cv::Mat d = ch[static_cast<size_t>(k)] - median(med[k]);
+    const double m = median(med[k]);
+    const cv::Mat d = ch[static_cast<size_t>(k)] - m, g = ch[static_cast<size_t>(k)] - 100.0 / 3;
     chroma += d.mul(d);
+    grey += g.mul(g);
+    skin_saturation += (m - 100.0 / 3) * (m - 100.0 / 3);
   }
   cv::sqrt(chroma, chroma);
+  cv::sqrt(grey, grey);  // distance from neutral grey
+  skin_saturation = std::sqrt(skin_saturation);
 
   // The skin's lightness around each pixel (shading changes it across the face): a Gaussian
   // average over skin-chromaticity pixels only.
@@ -98,16 +104,51 @@ FaceFeatures findFaceFeatures(const cv::Mat& bgr, const cv::Rect& face, const Fa
   skin_light = num / cv::max(den, 1e-3);
 
   cv::Mat feature = (chroma >= o.chroma_distance) | (L < o.darker * skin_light);
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(feature, labels, stats, centroids, 8, CV_32S);
+  // White of the eye: about as light as the skin around it or lighter, and nearer neutral grey
+  // than half the skin's own colourfulness.
+  auto sclera = [&](int y, int x) {
+    return L.at<float>(y, x) > 0.95f * skin_light.at<float>(y, x) && grey.at<float>(y, x) < 0.5 * skin_saturation;
+  };
+  // Patches are cut apart where they join by a pixel or two only (a brow two pixels above its
+  // eye, joined by the chroma a JPEG spreads): the mask thinned by one pixel up and down is
+  // labelled, and the labels grown back over the mask by two pixels.
+  cv::Mat core_mask, labels;
+  cv::erode(feature, core_mask, cv::getStructuringElement(cv::MORPH_RECT, {1, 3}));
+  const int n = cv::connectedComponents(core_mask, labels, 8, CV_32S);
+  for (int grow = 0; grow < 2; ++grow) {
+    const cv::Mat before = labels.clone();
+    for (int y = 0; y < R.height; ++y)
+      for (int x = 0; x < R.width; ++x) {
+        if (before.at<int>(y, x) != 0 || !feature.at<uchar>(y, x)) continue;
+        const int nb[4][2] = {{0, -1}, {0, 1}, {-1, 0}, {1, 0}};
+        for (const auto& d : nb) {
+          const int yy = y + d[1], xx = x + d[0];
+          if (yy < 0 || xx < 0 || yy >= R.height || xx >= R.width) continue;
+          if (const int l = before.at<int>(yy, xx)) {
+            labels.at<int>(y, x) = l;
+            break;
+          }
+        }
+      }
+  }
   std::vector<Patch> patches(static_cast<size_t>(n));
+  std::vector<cv::Point2d> sums(static_cast<size_t>(n), cv::Point2d(0, 0));
+  std::vector<cv::Point> lo(static_cast<size_t>(n), cv::Point(R.width, R.height)), hi(static_cast<size_t>(n), cv::Point(-1, -1));
+  for (int y = 0; y < R.height; ++y)
+    for (int x = 0; x < R.width; ++x)
+      if (const int l = labels.at<int>(y, x)) {
+        const size_t i = static_cast<size_t>(l);
+        ++patches[i].area;
+        sums[i] += cv::Point2d(x, y);
+        lo[i] = cv::Point(std::min(lo[i].x, x), std::min(lo[i].y, y));
+        hi[i] = cv::Point(std::max(hi[i].x, x), std::max(hi[i].y, y));
+      }
   for (int i = 1; i < n; ++i) {
     Patch& p = patches[static_cast<size_t>(i)];
     p.label = i;
-    p.box = cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP), stats.at<int>(i, cv::CC_STAT_WIDTH),
-                     stats.at<int>(i, cv::CC_STAT_HEIGHT));
-    p.area = stats.at<int>(i, cv::CC_STAT_AREA);
-    p.centroid = cv::Point2d(centroids.at<double>(i, 0), centroids.at<double>(i, 1));
+    if (p.area == 0) continue;
+    p.box = cv::Rect(lo[static_cast<size_t>(i)], hi[static_cast<size_t>(i)] + cv::Point(1, 1));
+    p.centroid = sums[static_cast<size_t>(i)] / p.area;
     p.border = p.box.x == 0 || p.box.y == 0 || p.box.br().x == R.width || p.box.br().y == R.height;
   }
   for (int y = 0; y < R.height; ++y)
@@ -115,7 +156,7 @@ FaceFeatures findFaceFeatures(const cv::Mat& bgr, const cv::Rect& face, const Fa
       const int l = labels.at<int>(y, x);
       if (l == 0) continue;
       const float v = L.at<float>(y, x), s = skin_light.at<float>(y, x);
-      if (v > 1.04f * s) ++patches[static_cast<size_t>(l)].bright;
+      if (sclera(y, x) || v > 1.04f * s) ++patches[static_cast<size_t>(l)].bright;  // white, or at least lighter than the skin
       if (v < 0.62f * s) ++patches[static_cast<size_t>(l)].dark;
     }
 
@@ -154,13 +195,28 @@ FaceFeatures findFaceFeatures(const cv::Mat& bgr, const cv::Rect& face, const Fa
   for (int k = 0; k < 2; ++k) {
     const Patch& p = *pair[k];
     EyeFeature& e = out.eye[k];
-    e.box = p.box + R.tl();
-    e.width = p.box.width;
-    e.height = p.box.height;
     // The opening is an almond, convex along each row: every pixel between a row's first and
     // last feature pixel belongs to it (sclera as pale as the skin would otherwise leave holes).
+    // Its rows are those of its white and a margin for the lids: a brow joined to the patch
+    // above (by the chroma a JPEG spreads) has no white and stays out.
+    // The white's rows: the band around the row with the most white, as far as rows have
+    // white (a stray light pixel at a brow's edge is not part of it).
+    std::vector<int> white(static_cast<size_t>(p.box.height), 0);
+    for (int y = p.box.y; y < p.box.br().y; ++y)
+      for (int x = p.box.x; x < p.box.br().x; ++x)
+        if (labels.at<int>(y, x) == p.label && sclera(y, x)) ++white[static_cast<size_t>(y - p.box.y)];
+    const int peak = static_cast<int>(std::max_element(white.begin(), white.end()) - white.begin());
+    int top = peak, bottom = peak;
+    while (top > 0 && white[static_cast<size_t>(top - 1)] > 0) --top;
+    while (bottom + 1 < p.box.height && white[static_cast<size_t>(bottom + 1)] > 0) ++bottom;
+    top += p.box.y;
+    bottom += p.box.y;
+    const int margin = std::max(2, static_cast<int>(std::lround(0.3 * p.box.width)));
+    top = std::max(p.box.y, top - margin);
+    bottom = std::min(p.box.br().y - 1, bottom + margin);
     double lmax = 0, lmin = 255, sx = 0, sy = 0;
-    for (int y = p.box.y; y < p.box.y + p.box.height; ++y) {
+    int x0 = p.box.br().x, x1 = -1;
+    for (int y = top; y <= bottom; ++y) {
       int first = -1, last = -1;
       for (int x = p.box.x; x < p.box.x + p.box.width; ++x)
         if (labels.at<int>(y, x) == p.label) {
@@ -174,7 +230,15 @@ FaceFeatures findFaceFeatures(const cv::Mat& bgr, const cv::Rect& face, const Fa
         lmax = std::max(lmax, static_cast<double>(L.at<float>(y, x)));
         lmin = std::min(lmin, static_cast<double>(L.at<float>(y, x)));
       }
+      if (first >= 0) {
+        x0 = std::min(x0, first);
+        x1 = std::max(x1, last);
+      }
     }
+    if (e.pixels.empty()) continue;
+    e.box = cv::Rect(x0 + R.x, top + R.y, x1 - x0 + 1, bottom - top + 1);
+    e.width = e.box.width;
+    e.height = e.box.height;
     e.opening = cv::Point2d(sx / e.pixels.size(), sy / e.pixels.size());
     e.contrast = lmax > 0 ? std::clamp((lmax - lmin) / lmax, 0.0, 1.0) : 0.0;
     e.iris = irisCentre(L, skin_light, e.opening, std::max(1.5, 1.3 * o.iris_to_opening * e.width), o.iris_iterations) + origin;

@@ -27,6 +27,7 @@ struct GazeSample {
   Pose head_pose = Pose::Identity();  // head frame (x forward, y left, z up, origin between the eyes), lab frame
   Ray gaze;                           // lab frame
   double confidence = 0;              // of the eyes' direction, 0..1
+  std::string eyes_camera;            // which camera's image the eyes were read in: "kinect" or "head"
   std::optional<Eigen::Vector3d> point;  // where the gaze meets the lab (screen, table, a target)
   std::string target;                 // what is looked at; "" when nothing is within the threshold
   GazeEvent event = GazeEvent::Fixation;

@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <opencv2/imgproc.hpp>
 
+#include "devices/active_head_kinematics.h"
 #include "tracking/eye_model_fit.h"
 
 namespace gazelab {
@@ -54,12 +55,14 @@ namespace {
 }  // namespace
 
 GazeTracker::GazeTracker(const ChromaChart& chart, const RgbdCalibration& kinect, const Pose& camera_to_lab,
-                         const GazeTrackerOptions& options)
-    : options_(options), detector_(chart, options.skin), depth_(kinect), camera_to_lab_(camera_to_lab) {}
+                         const GazeTrackerOptions& options, const ActiveHeadConfig* head)
+    : options_(options), detector_(chart, options.skin), depth_(kinect), camera_to_lab_(camera_to_lab) {
+  if (head) head_config_ = std::make_unique<ActiveHeadConfig>(*head);
+}
 
 GazeTracker::~GazeTracker() = default;
 
-GazeSample GazeTracker::process(const RgbdFrame& frame) {
+GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* head) {
   GazeSample s;
   s.stamp = frame.stamp;
   features_ = FaceFeatures();
@@ -116,53 +119,163 @@ GazeSample GazeTracker::process(const RgbdFrame& frame) {
   s.head_pose = camera_to_lab_ * head_cam;
   s.has_head_pose = true;
 
-  // Each eye: the eyeball's centre behind its opening, its axis posed to match the opening's
-  // pixels (eye_model_fit.h).
-  cv::Rect eyes_box = features_.eye[0].box | features_.eye[1].box;
-  eyes_box = cv::Rect(eyes_box.x - 2, eyes_box.y - 2, eyes_box.width + 4, eyes_box.height + 4) & image;
-  cv::Mat lab, lightness;
-  cv::cvtColor(frame.color(eyes_box), lab, cv::COLOR_BGR2Lab);
-  cv::extractChannel(lab, lightness, 0);
-  lightness.convertTo(lightness, CV_32F);
-  Eigen::Vector3d g[2], c[2];
-  double fit_quality = 1.0;
-  for (int k = 0; k < 2; ++k) {
-    const EyeFeature& e = features_.eye[k];
-    const Eigen::Vector3d& p = k == 0 ? e0 : e1;
-    c[k] = p - x * options_.eyeball.centre_behind;
-    const EyeModelFit fit = fitEyeModel(lightness, eyes_box.tl(), e.pixels, cam, c[k], options_.eyeball.radius, head_cam.linear(), options_.eye_model);
-    if (!fit.ok) {
-      s.reason = "the eye model does not fit the eye opening";
-      fit_quality = 0;
-      g[k] = x;
-      continue;
+  // The face plane and the head's axes in the lab: what every camera's eye fit starts from.
+  const FacePlane plane_lab{camera_to_lab_ * plane->point, camera_to_lab_.linear() * plane->normal, plane->rms, plane->points};
+
+  // The eyes: from the active head's zoomed cameras when they see them (an eye there is 20-30 px
+  // wide, against 10 px in the Kinect's image), else from the Kinect.
+  std::vector<EyeAxis> axes;
+  bool head_saw_face = false;
+  if (head) {
+    for (int k = 0; k < 2; ++k) {
+      const ImageFrame& img = k == 0 ? head->left : head->right;
+      if (img.image.empty() || img.image.type() != CV_8UC3) continue;
+      const CameraModel model = head_config_->lens.at(head->state.zoom[static_cast<size_t>(k)], head->state.focus[static_cast<size_t>(k)],
+                                                      head_config_->width, head_config_->height);
+      const Pose pose = activeHeadCameraPose(*head_config_, head->state.position, k);
+      // Where the face is in this camera: the Kinect's face (between the eyes, the head's axes)
+      // projected, brows to chin and cheek to cheek, with a margin for the head's calibration.
+      const Pose to_camera = pose.inverse() * s.head_pose;
+      double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
+      bool behind = false;
+      for (double y : {-0.085, 0.085})
+        for (double z : {0.06, -0.11}) {
+          const auto px = model.project(to_camera * Eigen::Vector3d(0.0, y, z));
+          if (!px) {
+            behind = true;
+            continue;
+          }
+          u0 = std::min(u0, px->x());
+          u1 = std::max(u1, px->x());
+          v0 = std::min(v0, px->y());
+          v1 = std::max(v1, px->y());
+        }
+      if (behind) continue;
+      const cv::Rect hbox = cv::Rect(cvRound(u0), cvRound(v0), cvRound(u1 - u0), cvRound(v1 - v0)) & cv::Rect(0, 0, img.image.cols, img.image.rows);
+      if (hbox.width < 40 || hbox.height < 40) continue;  // mostly outside the image
+      head_saw_face = true;
+      const FaceFeatures hf = findFaceFeatures(img.image, hbox, options_.features);
+      if (!hf.found) continue;
+      for (const EyeAxis& a : eyeAxes(img.image, hf, model, pose, plane_lab, s.head_pose.linear())) axes.push_back(a);
     }
-    g[k] = fit.axis;
-    // A fit whose residual is large against the iris's contrast has not found the iris.
-    fit_quality = std::min(fit_quality, clamp01(1.0 - fit.rms / (0.5 * (fit.sclera - fit.iris))));
+    s.eyes_camera = axes.empty() ? "" : "head";
   }
-  const Eigen::Vector3d gaze_cam = (g[0] + g[1]).normalized();
-
-  // Confidence: each eye's openness (a closing lid flattens it) and iris contrast, and the
-  // two eyes' agreement.
-  double conf = fit_quality;
-  for (const EyeFeature& e : features_.eye) {
-    const double openness = e.width > 0 ? e.height / e.width : 0.0;
-    conf = std::min(conf, clamp01((openness - 0.12) / 0.18) * clamp01(e.contrast / 0.45));
+  // The zoomed cameras saw the face and no open eye in it: the lids are closed (the Kinect's
+  // 10-pixel eyes are not asked), until the head's next frames.
+  const bool recent = held_.stamp > 0 && frame.stamp - held_.stamp <= fromSeconds(options_.max_hold_s);
+  if (head && head_saw_face && axes.empty()) {
+    held_ = Held{frame.stamp, {}, true};
   }
-  const double disagreement = rad2deg(angleBetween(g[0], g[1]));
-  conf *= clamp01(1.0 - disagreement / options_.max_eye_disagreement_deg);
-  s.confidence = conf;
+  const bool closed = (head && head_saw_face && axes.empty()) || (!head && recent && held_.closed);
+  if (closed) {
+    s.source = GazeSource::Head;
+    s.reason = "eyes closed (the active head's cameras see the face but no open eye)";
+    s.gaze = {s.head_pose.translation(), s.head_pose.linear().col(0)};
+    return s;
+  }
+  if (axes.empty() && recent && !held_.closed) {
+    // The head's cameras run at half the Kinect's rate: between their frames, the last eye
+    // directions they gave, held in the head frame, turned with the head pose of now.
+    for (EyeAxis a : held_.axes) {
+      a.axis = s.head_pose.linear() * a.axis;
+      a.centre = s.head_pose * a.centre;
+      axes.push_back(a);
+    }
+    s.eyes_camera = "head";
+  }
+  if (!s.eyes_camera.empty() && head && !axes.empty()) {
+    held_.stamp = frame.stamp;
+    held_.closed = false;
+    held_.axes = axes;
+    const Pose to_head = s.head_pose.inverse();
+    for (EyeAxis& a : held_.axes) {
+      a.axis = to_head.linear() * a.axis;
+      a.centre = to_head * a.centre;
+    }
+  }
+  if (axes.empty()) {
+    axes = eyeAxes(frame.color, features_, cam, camera_to_lab_, plane_lab, s.head_pose.linear());
+    s.eyes_camera = "kinect";
+  }
 
-  const Eigen::Vector3d origin = 0.5 * (c[0] + c[1]);
-  if (conf >= options_.min_confidence) {
+  // Each eye's axis is the mean over the cameras that saw it; the gaze is the two eyes' mean.
+  Eigen::Vector3d g[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}, c[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  double quality[2] = {0, 0};
+  int seen[2] = {0, 0};
+  for (const EyeAxis& a : axes) {
+    g[a.eye] += a.axis;
+    c[a.eye] += a.centre;
+    quality[a.eye] = std::max(quality[a.eye], a.quality);
+    ++seen[a.eye];
+  }
+  const Eigen::Vector3d forward = s.head_pose.linear().col(0);
+  for (int k = 0; k < 2; ++k) {
+    if (seen[k]) {
+      g[k].normalize();
+      c[k] /= seen[k];
+    }
+  }
+  s.confidence = 0;
+  Eigen::Vector3d gaze = forward, origin = s.head_pose.translation();
+  if (seen[0] && seen[1]) {
+    gaze = (g[0] + g[1]).normalized();
+    origin = 0.5 * (c[0] + c[1]);
+    const double disagreement = rad2deg(angleBetween(g[0], g[1]));
+    s.confidence = std::min(quality[0], quality[1]) * clamp01(1.0 - disagreement / options_.max_eye_disagreement_deg);
+  } else if (seen[0] || seen[1]) {
+    const int k = seen[0] ? 0 : 1;
+    gaze = g[k];
+    s.confidence = 0.7 * quality[k];  // one eye: no check against the other
+  } else {
+    s.reason = "the eye model fits neither eye";
+  }
+  if (s.confidence >= options_.min_confidence) {
     s.source = GazeSource::Eyes;
-    s.gaze = {camera_to_lab_ * origin, (camera_to_lab_.linear() * gaze_cam).normalized()};
+    s.gaze = {origin, gaze};
   } else {
     s.source = GazeSource::Head;
-    s.gaze = {camera_to_lab_ * origin, (camera_to_lab_.linear() * x).normalized()};
+    s.gaze = {origin, forward};
   }
   return s;
+}
+
+std::vector<GazeTracker::EyeAxis> GazeTracker::eyeAxes(const cv::Mat& image, const FaceFeatures& f, const CameraModel& camera,
+                                                       const Pose& camera_to_lab, const FacePlane& plane_lab, const Eigen::Matrix3d& head_lab) const {
+  std::vector<EyeAxis> out;
+  const Pose lab_to_camera = camera_to_lab.inverse();
+  const Eigen::Vector3d n = lab_to_camera.linear() * plane_lab.normal, q = lab_to_camera * plane_lab.point;
+  const Eigen::Matrix3d head = lab_to_camera.linear() * head_lab;
+  cv::Rect box = f.eye[0].box | f.eye[1].box;
+  box = cv::Rect(box.x - 2, box.y - 2, box.width + 4, box.height + 4) & cv::Rect(0, 0, image.cols, image.rows);
+  cv::Mat lab, lightness;
+  cv::cvtColor(image(box), lab, cv::COLOR_BGR2Lab);
+  cv::extractChannel(lab, lightness, 0);
+  lightness.convertTo(lightness, CV_32F);
+  for (int k = 0; k < 2; ++k) {
+    const EyeFeature& e = f.eye[k];
+    // Openness (a closing lid flattens the opening) and the iris's contrast bound the quality.
+    const double openness = e.width > 0 ? e.height / e.width : 0.0;
+    const double shape = clamp01((openness - 0.12) / 0.18) * clamp01(e.contrast / 0.45);
+    if (shape <= 0) continue;
+    // The eyeball's centre: behind the opening's centre, seen on the face plane.
+    const Eigen::Vector3d d = camera.pixelRay({e.opening.x, e.opening.y});
+    const double along = n.dot(d);
+    if (std::abs(along) < 1e-6) continue;
+    const Eigen::Vector3d centre = d * (n.dot(q) / along) - head.col(0) * options_.eyeball.centre_behind;
+    EyeModelOptions mo = options_.eye_model;
+    if (e.pixels.size() > 80) {
+      // A large eye: enough pixels to place the disc with fewer rays each, and to measure the
+      // light's gradient across the eyeball (which a 10-pixel eye cannot tell from the disc).
+      mo.samples = 2;
+      mo.shading = true;
+    }
+    const EyeModelFit fit = fitEyeModel(lightness, box.tl(), e.pixels, camera, centre, options_.eyeball.radius, head, mo);
+    if (!fit.ok) continue;
+    // A fit whose residual is large against the iris's contrast has not found the iris.
+    const double quality = shape * clamp01(1.0 - fit.rms / (0.5 * (fit.sclera - fit.iris)));
+    out.push_back({k, camera_to_lab.linear() * fit.axis, camera_to_lab * centre, quality});
+  }
+  return out;
 }
 
 }  // namespace gazelab

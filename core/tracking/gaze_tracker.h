@@ -7,6 +7,8 @@
 // their confidence is below the threshold the head's forward axis stands in for the gaze.
 #include <memory>
 
+#include "config/lab_config.h"
+#include "devices/active_head.h"
 #include "devices/samples.h"
 #include "tracking/chroma_chart.h"
 #include "tracking/eye_model_fit.h"
@@ -39,25 +41,44 @@ struct GazeTrackerOptions {
   EyeModelOptions eye_model;
   double min_confidence = 0.3;    // below it, the head pose stands in for the eyes (seed 000 §6)
   double max_eye_disagreement_deg = 25.0;  // the two eyes' directions this far apart: confidence 0
+  double max_hold_s = 0.07;       // how long the head cameras' last eyes stand for the present
 };
 
 class GazeTracker {
  public:
   // `camera_to_lab`: the Kinect colour camera's pose in the lab (the robot-camera calibration,
-  // or the lab file's nominal placement).
+  // or the lab file's nominal placement). `head`: the active head's lab file section, for its
+  // cameras (nominal lens and kinematics); null when there is no active head.
   GazeTracker(const ChromaChart& chart, const RgbdCalibration& kinect, const Pose& camera_to_lab,
-              const GazeTrackerOptions& options = {});
+              const GazeTrackerOptions& options = {}, const ActiveHeadConfig* head = nullptr);
   ~GazeTracker();
 
-  GazeSample process(const RgbdFrame& frame);
+  // `head`: the active head's frames of the same moment, when there are any.
+  GazeSample process(const RgbdFrame& frame, const ActiveHeadFrames* head = nullptr);
   const FaceFeatures& lastFeatures() const { return features_; }
 
  private:
+  struct EyeAxis {
+    int eye = 0;                 // 0 right, 1 left
+    Eigen::Vector3d axis;        // lab frame
+    Eigen::Vector3d centre;      // the eyeball's centre, lab frame
+    double quality = 0;
+  };
+  // Both eyes' optical axes as one camera sees them, the eyeballs placed on the face plane.
+  std::vector<EyeAxis> eyeAxes(const cv::Mat& image, const FaceFeatures& features, const CameraModel& camera, const Pose& camera_to_lab,
+                               const FacePlane& plane_lab, const Eigen::Matrix3d& head_lab) const;
+
   GazeTrackerOptions options_;
   SkinFaceDetector detector_;
   RegisteredDepth depth_;
   Pose camera_to_lab_;
   FaceFeatures features_;
+  std::unique_ptr<ActiveHeadConfig> head_config_;
+  struct Held {
+    TimestampNs stamp = 0;
+    std::vector<EyeAxis> axes;  // head frame
+    bool closed = false;        // the head's cameras saw the lids closed
+  } held_;
 };
 
 }  // namespace gazelab

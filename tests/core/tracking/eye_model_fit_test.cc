@@ -1,12 +1,15 @@
 #include "tracking/eye_model_fit.h"
 
 #include <cstdio>
+#include <cstdlib>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
 #include "config/lab_config.h"
 #include "sim/sim_lab.h"
+#include "devices/active_head_kinematics.h"
+#include "sim/sim_lab_internal.h"
 #include "tracking/face_features.h"
 
 namespace gazelab {
@@ -19,7 +22,7 @@ struct EyeErrors {
 
 // Renders the simulated participant looking at each target and fits the eye model to each eye
 // with the true eyeball centre and radius: what is left is the model's and the image's own error.
-EyeErrors fitWithTrueEyeballs(std::uint64_t seed, bool true_radius) {
+EyeErrors fitWithTrueEyeballs(std::uint64_t seed, bool true_radius, bool head_camera = false, const EyeModelOptions& options = {}) {
   SimLab lab(LabConfig::load(defaultLabFilePath()), seed);
   lab.setFreeViewing(false);
   EyeErrors out;
@@ -31,20 +34,50 @@ EyeErrors fitWithTrueEyeballs(std::uint64_t seed, bool true_radius) {
       const GroundTruth gt = lab.groundTruth();
       if (gt.event != GazeEvent::Fixation || gt.eyelid < 1.0) continue;
       RgbdFrame frame;
-      lab.renderKinect(frame);
-      const FaceFeatures f = findFaceFeatures(frame.color, cv::Rect(gt.face_box));
+      CameraModel model = lab.kinectTruth().color;
+      Pose cam_pose = lab.kinectColorPose();
+      cv::Rect face_box(gt.face_box);
+      if (head_camera) {
+        // The active head's left camera, zoomed in on the face and focused on it.
+        const ActiveHeadConfig& hc = lab.config().active_head;
+        const Eigen::Vector3d face = lab.participantState().cyclopeanEye(lab.participantTraits());
+        lab.headSim().q = activeHeadLookAt(hc, face);
+        lab.headSim().zoom = {0.7, 0.7};
+        lab.headSim().focus = {lab.activeHeadTruth().focusFor(0, 0.7, (face - hc.position).norm()), 0.5};
+        ImageFrame img;
+        lab.renderHeadCamera(0, img);
+        frame.color = img.image;
+        model = lab.activeHeadCameraModel(0);
+        cam_pose = lab.activeHeadCameraPose(0);
+        // The face's region from its true pose (the tracker projects the Kinect's estimate).
+        const Pose to_cam = cam_pose.inverse() * lab.participantState().headPose();
+        const Eigen::Vector3d eyes = lab.participantState().headPose().inverse() * face;
+        double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
+        for (double y : {-0.085, 0.085})
+          for (double z : {0.06, -0.11})
+            if (const auto px = model.project(to_cam * (eyes + Eigen::Vector3d(0, y, z)))) {
+              u0 = std::min(u0, px->x());
+              u1 = std::max(u1, px->x());
+              v0 = std::min(v0, px->y());
+              v1 = std::max(v1, px->y());
+            }
+        face_box = cv::Rect(cv::Point(int(u0), int(v0)), cv::Point(int(u1), int(v1))) & cv::Rect(0, 0, frame.color.cols, frame.color.rows);
+      } else {
+        lab.renderKinect(frame);
+      }
+      const FaceFeatures f = findFaceFeatures(frame.color, face_box);
       if (!f.found) continue;
       cv::Mat lab8, L;
       cv::cvtColor(frame.color, lab8, cv::COLOR_BGR2Lab);
       cv::extractChannel(lab8, L, 0);
       L.convertTo(L, CV_32F);
-      const Pose cam_inv = lab.kinectColorPose().inverse();
+      const Pose cam_inv = cam_pose.inverse();
       const ParticipantState& st = lab.participantState();
       const ParticipantTraits& tr = lab.participantTraits();
       const Eigen::Matrix3d head = cam_inv.linear() * st.headPose().linear();
       for (int eye = 0; eye < 2; ++eye) {
         const Eigen::Vector3d c = cam_inv * st.eyeCenter(tr, eye);
-        const EyeModelFit fit = fitEyeModel(L, {0, 0}, f.eye[eye].pixels, lab.kinectTruth().color, c, true_radius ? tr.eyeball_radius : 0.012, head);
+        const EyeModelFit fit = fitEyeModel(L, {0, 0}, f.eye[eye].pixels, model, c, true_radius ? tr.eyeball_radius : 0.012, head, options);
         if (!fit.ok) continue;
         const Eigen::Vector2d truth = panTiltFromDirection(head.transpose() * (cam_inv.linear() * st.opticalAxis(tr, eye)));
         out.pan.push_back(rad2deg(fit.angles.x() - truth.x()));
@@ -91,6 +124,29 @@ TEST(EyeModelFit, RecoversTheOpticalAxisOfSimulatedEyesGivenTheEyeball) {
     EXPECT_LT(st / e.tilt.size(), 6.0);
     EXPECT_LT(std::abs(slope(e.true_pan, e.pan)), 0.35);
     EXPECT_LT(std::abs(slope(e.true_tilt, e.tilt)), 0.4);
+  }
+}
+
+// In the active head's zoomed camera an eye is 25-30 px wide: the axis within 1-3 degrees, and
+// no gain error (the error does not grow with the angle by more than a fifth of it).
+TEST(EyeModelFit, RecoversTheOpticalAxisInTheActiveHeadsZoomedImage) {
+  for (std::uint64_t seed : {2, 5}) {
+    EyeModelOptions mo;
+    mo.shading = true;  // as the tracker fits eyes this large
+    mo.samples = 2;
+    const EyeErrors e = fitWithTrueEyeballs(seed, true, true, mo);
+    ASSERT_GE(e.pan.size(), 20u);
+    double sp = 0, st = 0;
+    for (size_t i = 0; i < e.pan.size(); ++i) {
+      sp += std::abs(e.pan[i]);
+      st += std::abs(e.tilt[i]);
+    }
+    std::printf("head camera, seed %d: %zu eyes, mean |error| pan %.2f tilt %.2f deg; error slope against the true angle: pan %.2f, tilt %.2f\n",
+                int(seed), e.pan.size(), sp / e.pan.size(), st / e.pan.size(), slope(e.true_pan, e.pan), slope(e.true_tilt, e.tilt));
+    EXPECT_LT(sp / e.pan.size(), 2.0);
+    EXPECT_LT(st / e.tilt.size(), 3.5);
+    EXPECT_LT(std::abs(slope(e.true_pan, e.pan)), 0.2);
+    EXPECT_LT(std::abs(slope(e.true_tilt, e.tilt)), 0.2);
   }
 }
 

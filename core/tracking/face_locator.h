@@ -1,0 +1,25 @@
+#pragma once
+// The skin-colour tracker of seed 000 §3 and §5: where the face is in the lab, from the largest
+// face-shaped skin patch of the Kinect's colour image and the depth at its upper middle (where
+// the eyes are), for keeping the active head on the face when nothing better is to be had.
+#include <optional>
+
+#include "devices/samples.h"
+#include "tracking/registered_depth.h"
+#include "tracking/skin_face_detector.h"
+
+namespace gazelab {
+
+class FaceLocator {
+ public:
+  FaceLocator(const ChromaChart& chart, const RgbdCalibration& kinect, const Pose& camera_to_lab);
+  // The face's centre between the eyes (lab frame), or nothing without a face or its depth.
+  std::optional<Eigen::Vector3d> locate(const RgbdFrame& frame);
+
+ private:
+  SkinFaceDetector detector_;
+  RegisteredDepth depth_;
+  Pose camera_to_lab_;
+};
+
+}  // namespace gazelab

@@ -1,0 +1,88 @@
+#include "attention/bias_correction.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "config/key_value_file.h"
+#include "util/random.h"
+
+namespace gazelab {
+namespace {
+
+// Frames looking at targets spread over +-30 deg, measured with a constant bias and noise; a
+// share of them looking somewhere else entirely (outliers).
+std::vector<BiasFrame> framesWithBias(const Eigen::Vector2d& bias, double noise_deg, double outliers, std::uint64_t seed) {
+  Random rng(seed);
+  std::vector<BiasFrame> f;
+  for (int i = 0; i < 200; ++i) {
+    const double pan = deg2rad(rng.uniform(-30, 30)), tilt = deg2rad(rng.uniform(-25, 10));
+    Eigen::Vector2d measured(pan - bias.x() + deg2rad(rng.normal(0, noise_deg)), tilt - bias.y() + deg2rad(rng.normal(0, noise_deg)));
+    if (rng.bernoulli(outliers)) measured = Eigen::Vector2d(deg2rad(rng.uniform(-60, 60)), deg2rad(rng.uniform(-40, 30)));
+    f.push_back({directionFromPanTilt(measured.x(), measured.y()), directionFromPanTilt(pan, tilt)});
+  }
+  return f;
+}
+
+TEST(GazeBias, MeanMedianAndLMedSRecoverAConstantBias) {
+  const Eigen::Vector2d bias(deg2rad(7.0), deg2rad(-4.0));
+  for (BiasMethod m : {BiasMethod::Mean, BiasMethod::Median, BiasMethod::LMedS}) {
+    const GazeBias b = estimateGazeBias(framesWithBias(bias, 2.0, 0.0, 3), m);
+    EXPECT_NEAR(rad2deg(b.pan), 7.0, 0.6) << biasMethodName(m);
+    EXPECT_NEAR(rad2deg(b.tilt), -4.0, 0.6) << biasMethodName(m);
+  }
+}
+
+// With 40% of the frames looking elsewhere the mean is dragged off; LMedS still finds the bias.
+TEST(GazeBias, LMedSIgnoresFortyPercentOutliers) {
+  const Eigen::Vector2d bias(deg2rad(7.0), deg2rad(-4.0));
+  const auto frames = framesWithBias(bias, 2.0, 0.4, 5);
+  const GazeBias mean = estimateGazeBias(frames, BiasMethod::Mean), lmeds = estimateGazeBias(frames, BiasMethod::LMedS);
+  std::printf("40%% outliers: mean %.2f %.2f, LMedS %.2f %.2f deg (true 7, -4), LMedS kept %d of %d\n", rad2deg(mean.pan), rad2deg(mean.tilt),
+              rad2deg(lmeds.pan), rad2deg(lmeds.tilt), lmeds.inliers, lmeds.frames);
+  EXPECT_NEAR(rad2deg(lmeds.pan), 7.0, 0.8);
+  EXPECT_NEAR(rad2deg(lmeds.tilt), -4.0, 0.8);
+  EXPECT_GT(std::hypot(rad2deg(mean.pan) - 7.0, rad2deg(mean.tilt) + 4.0), 1.5);
+  EXPECT_LT(lmeds.inliers, 160);
+  // Corrected frames land on their targets again.
+  const BiasFrame& f = frames.front();
+  EXPECT_LT(rad2deg(angleBetween(correctGaze(f.measured, lmeds), f.target)), 8.0);
+}
+
+TEST(GazeBias, NoFramesIsRefused) { EXPECT_THROW(estimateGazeBias({}, BiasMethod::Mean), std::invalid_argument); }
+
+TEST(GazeBias, SpeakerWindowsFollowEachOnset) {
+  const auto w = speakerWindows({2'000'000'000, 9'500'000'000});
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_EQ(w[0].first, 3'000'000'000);
+  EXPECT_EQ(w[0].second, 4'200'000'000);
+  EXPECT_EQ(w[1].first, 10'500'000'000);
+}
+
+TEST(GazeBias, ProfileRoundTripAndBadFieldsNamed) {
+  const std::string path = (std::filesystem::temp_directory_path() / "gazelab_profile_test.txt").string();
+  GazeProfile p{"P07", "lmeds", {deg2rad(6.5), deg2rad(-3.25), 120, 90}};
+  saveGazeProfile(path, p);
+  const GazeProfile q = loadGazeProfile(path);
+  EXPECT_EQ(q.participant, "P07");
+  EXPECT_EQ(q.method, "lmeds");
+  EXPECT_NEAR(rad2deg(q.bias.pan), 6.5, 1e-6);
+  EXPECT_NEAR(rad2deg(q.bias.tilt), -3.25, 1e-6);
+  EXPECT_EQ(q.bias.inliers, 90);
+  std::ofstream(path) << "[gaze_profile]\nparticipant = P07\nmethod = guess\nbias_pan_deg = 6.5\nbias_tilt_deg = x\nframes = 10\ninliers = 5\n";
+  try {
+    loadGazeProfile(path);
+    FAIL() << "a bad profile was accepted";
+  } catch (const FileError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("method"), std::string::npos) << what;
+    EXPECT_NE(what.find("bias_tilt_deg"), std::string::npos) << what;
+    EXPECT_NE(what.find(":5: [gaze_profile] bias_tilt_deg"), std::string::npos) << what;
+  }
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace gazelab

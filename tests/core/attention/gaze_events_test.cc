@@ -1,0 +1,64 @@
+#include "attention/gaze_events.h"
+
+#include <gtest/gtest.h>
+
+#include "util/random.h"
+
+namespace gazelab {
+namespace {
+
+// A 30 Hz gaze track with a known script: fixation, a 20-degree saccade, fixation, a blink
+// (no eyes for 5 frames), pursuit at 25 deg/s, fixation; each sample with 0.7 deg of noise.
+TEST(GazeEvents, ClassifiesAScriptedTrack) {
+  Random rng(4);
+  std::vector<GazeSample> s;
+  std::vector<GazeEvent> truth;
+  double pan = 0;
+  auto add = [&](GazeEvent e, bool eyes) {
+    GazeSample g;
+    g.stamp = fromSeconds(s.size() / 30.0);
+    g.source = eyes ? GazeSource::Eyes : GazeSource::None;
+    g.gaze.direction = directionFromPanTilt(deg2rad(pan + rng.normal(0, 0.7)), deg2rad(rng.normal(0, 0.7)));
+    s.push_back(g);
+    truth.push_back(e);
+  };
+  for (int i = 0; i < 30; ++i) add(GazeEvent::Fixation, true);
+  pan += 10;
+  add(GazeEvent::Saccade, true);
+  pan += 10;
+  add(GazeEvent::Saccade, true);
+  for (int i = 0; i < 30; ++i) add(GazeEvent::Fixation, true);
+  for (int i = 0; i < 5; ++i) add(GazeEvent::Blink, false);
+  for (int i = 0; i < 30; ++i) add(GazeEvent::Fixation, true);
+  for (int i = 0; i < 45; ++i) {
+    pan += 25.0 / 30;
+    add(GazeEvent::Pursuit, true);
+  }
+  for (int i = 0; i < 30; ++i) add(GazeEvent::Fixation, true);
+  const std::vector<GazeEvent> ev = classifyGazeEvents(s);
+  ASSERT_EQ(ev.size(), truth.size());
+  int agree = 0, saccades = 0, blinks = 0, pursuit = 0;
+  for (size_t i = 0; i < ev.size(); ++i) {
+    agree += ev[i] == truth[i];
+    saccades += ev[i] == GazeEvent::Saccade && truth[i] == GazeEvent::Saccade;
+    blinks += ev[i] == GazeEvent::Blink && truth[i] == GazeEvent::Blink;
+    pursuit += ev[i] == GazeEvent::Pursuit && truth[i] == GazeEvent::Pursuit;
+  }
+  EXPECT_GE(agree, 0.9 * ev.size()) << agree << " of " << ev.size();
+  EXPECT_EQ(saccades, 2);
+  EXPECT_EQ(blinks, 5);
+  EXPECT_GE(pursuit, 35);
+}
+
+// Lost for a second: not a blink.
+TEST(GazeEvents, ALongGapIsNoBlink) {
+  std::vector<GazeSample> s(90);
+  for (size_t i = 0; i < s.size(); ++i) {
+    s[i].stamp = fromSeconds(i / 30.0);
+    s[i].source = i >= 30 && i < 60 ? GazeSource::None : GazeSource::Eyes;
+  }
+  for (GazeEvent e : classifyGazeEvents(s)) EXPECT_NE(e, GazeEvent::Blink);
+}
+
+}  // namespace
+}  // namespace gazelab
