@@ -21,8 +21,8 @@ verbs:
   skin       the skin chroma chart (skin chart) and skin-colour face detection (skin detect)
   track      run face, head-pose and gaze tracking on a session's Kinect frames
   evaluate   gaze accuracy of a simulated session before and after bias correction
-  bench      time the simulated lab (bench sim), the camera calibration (bench calibration) or
-             skin-colour face detection (bench skin)
+  bench      time the simulated lab (bench sim), the camera calibration (bench calibration),
+             skin-colour face detection (bench skin) or the gaze pipeline (bench gaze)
 )";
 
 }  // namespace

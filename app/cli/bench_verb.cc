@@ -1,5 +1,6 @@
 // gazelab-cli bench: the simulated lab's frame rate, the camera calibration's solve time against
-// OpenCV's on the same corners, and skin-colour face detection's time per frame.
+// OpenCV's on the same corners, skin-colour face detection's and the whole gaze pipeline's time
+// per frame.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include "cli/cli_args.h"
 #include "devices/rgbd_camera.h"
 #include "sim/sim_lab.h"
+#include "tracking/gaze_tracker.h"
 #include "tracking/skin_face_detector.h"
 
 namespace gazelab::cli {
@@ -161,6 +163,58 @@ int benchSkin(const Args& a) {
   return 0;
 }
 
+int benchGaze(const Args& a) {
+  if (a.has("help")) {
+    std::puts("usage: gazelab-cli bench gaze [--frames N] [--seed S]\n"
+              "  times the whole tracking pipeline per frame on one thread: skin-colour face, eye and mouth\n"
+              "  features, registered depth, face plane and head pose, and the eye model fits, on N simulated\n"
+              "  Kinect frames at 640x480 (default 60), alone and with the active head's two 320x240 images\n"
+              "  (the head held on the face, zoomed in). Prints the median and fastest time per frame against\n"
+              "  the 8 ms floor (twice seed 000's 60 Hz) and the 4 ms aim.");
+    return 0;
+  }
+  const int frames = std::max(1, static_cast<int>(number(a, "frames", 60)));
+  cv::setNumThreads(0);
+  const LabConfig lab = loadLab(a);
+  SimLab sim(lab, static_cast<std::uint64_t>(number(a, "seed", 1)));
+  std::vector<RgbdFrame> kinect;
+  std::vector<ActiveHeadFrames> head;
+  for (int i = 0; i < frames; ++i) {
+    sim.step(0.25);
+    // The bench's harness points the head at the face (the recorder's follower does it live).
+    sim.aimActiveHead(sim.participantState().cyclopeanEye(sim.participantTraits()), 0.7);
+    RgbdFrame f;
+    sim.renderKinect(f);
+    kinect.push_back(f);
+    ActiveHeadFrames h;
+    h.state = sim.activeHead().state();
+    sim.renderHeadCamera(0, h.left);
+    sim.renderHeadCamera(1, h.right);
+    h.left.stamp = h.right.stamp = f.stamp;
+    head.push_back(h);
+  }
+  std::printf("gaze tracking benchmark (%d simulated frames, one thread)\n", frames);
+  for (bool with_head : {false, true}) {
+    GazeTracker tracker(ChromaChart::defaultChart(), nominalRgbdCalibration(lab.kinect), cameraLookAt(lab.kinect.position, lab.kinect.look_at), {},
+                        with_head ? &lab.active_head : nullptr);
+    std::vector<double> per_frame;
+    int eyes = 0;
+    for (int r = 0; r < 3; ++r)
+      for (size_t i = 0; i < kinect.size(); ++i) {
+        const auto t0 = Clock::now();
+        const GazeSample g = tracker.process(kinect[i], with_head ? &head[i] : nullptr);
+        per_frame.push_back(seconds(t0, Clock::now()));
+        eyes += g.source == GazeSource::Eyes;
+      }
+    std::sort(per_frame.begin(), per_frame.end());
+    const double median = 1e3 * per_frame[per_frame.size() / 2];
+    std::printf("  %-34s median %.2f ms  fastest %.2f ms per frame  (gaze from the eyes in %d%%)  ratio to the 8 ms floor %.2f\n",
+                with_head ? "Kinect 640x480 + head 2x320x240" : "Kinect 640x480", median, 1e3 * per_frame.front(),
+                100 * eyes / static_cast<int>(per_frame.size()), median / 8.0);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int cmdBench(const Args& a) {
@@ -168,7 +222,8 @@ int cmdBench(const Args& a) {
   if (what == "sim") return benchSim(a);
   if (what == "calibration") return benchCalibration(a);
   if (what == "skin") return benchSkin(a);
-  throw std::runtime_error("bench: unknown subject '" + what + "' (sim, calibration or skin)");
+  if (what == "gaze") return benchGaze(a);
+  throw std::runtime_error("bench: unknown subject '" + what + "' (sim, calibration, skin or gaze)");
 }
 
 }  // namespace gazelab::cli

@@ -172,6 +172,7 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
     ++ev.event_confusion[truth_event + " as " + gazeEventName(events[i])];
   }
   if (ev.event_frames) ev.event_agreement /= ev.event_frames;
+  smoothFixations(ev.samples, events, o.smooth_fixations_s);
 
   // Targets seen from the measured eyes: name -> unit direction, lab frame.
   auto targetDirections = [&](const GazeSample& s) {

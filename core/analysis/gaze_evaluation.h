@@ -27,6 +27,7 @@ struct GazeEvaluationOptions {
   std::uint64_t outlier_seed = 1;
   std::vector<double> tau_deg = {5, 10, 15, 20};
   GazeEventOptions events;
+  double smooth_fixations_s = 0.1;  // the fixation filter's half window (0: each sample as tracked)
   std::function<void(double)> progress;
   std::function<bool()> should_stop;
 };

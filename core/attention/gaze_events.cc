@@ -75,4 +75,19 @@ std::vector<GazeEvent> classifyGazeEvents(const std::vector<GazeSample>& s, cons
   return ev;
 }
 
+void smoothFixations(std::vector<GazeSample>& s, const std::vector<GazeEvent>& ev, double half_window_s) {
+  if (half_window_s <= 0 || ev.size() != s.size()) return;
+  const std::vector<GazeSample> raw = s;
+  const TimestampNs half = fromSeconds(half_window_s);
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (ev[i] != GazeEvent::Fixation || raw[i].source != GazeSource::Eyes) continue;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (size_t k = i; k < s.size() && ev[k] == GazeEvent::Fixation && raw[k].stamp - raw[i].stamp <= half; ++k)
+      if (raw[k].source == GazeSource::Eyes) sum += raw[k].gaze.direction;
+    for (size_t k = i; k-- > 0 && ev[k] == GazeEvent::Fixation && raw[i].stamp - raw[k].stamp <= half;)
+      if (raw[k].source == GazeSource::Eyes) sum += raw[k].gaze.direction;
+    s[i].gaze.direction = sum.normalized();
+  }
+}
+
 }  // namespace gazelab

@@ -27,4 +27,10 @@ struct GazeEventOptions {
 // One event per sample, in order. Samples must be in time order.
 std::vector<GazeEvent> classifyGazeEvents(const std::vector<GazeSample>& samples, const GazeEventOptions& options = {});
 
+// A fixation filter: each fixation sample's gaze direction becomes the mean of the eye samples
+// of the same fixation within +-half_window_s (the run of fixation samples it belongs to), so
+// that the samples' noise averages out where the eyes are still; saccades, pursuit and blinks
+// are left as they are.
+void smoothFixations(std::vector<GazeSample>& samples, const std::vector<GazeEvent>& events, double half_window_s);
+
 }  // namespace gazelab

@@ -448,6 +448,16 @@ CameraModel SimLab::activeHeadCameraModel(int i) const {
   return head_truth_.lens[i].at(head_sim_->zoom[i], head_sim_->focus[i], hc.width, hc.height);
 }
 
+void SimLab::aimActiveHead(const Eigen::Vector3d& point, double zoom) {
+  head_sim_->q = activeHeadLookAt(lab_.active_head, point);
+  head_sim_->v = {};
+  const double distance = (point - lab_.active_head.position).norm();
+  for (int i = 0; i < 2; ++i) {
+    head_sim_->zoom[static_cast<size_t>(i)] = zoom;
+    head_sim_->focus[static_cast<size_t>(i)] = std::clamp(head_truth_.focusFor(i, zoom, distance), 0.0, 1.0);
+  }
+}
+
 Pose SimLab::activeHeadCameraPose(int i) const {
   return gazelab::activeHeadCameraPose(lab_.active_head, head_sim_->q, i, head_truth_.camera_in_joint[i]);
 }

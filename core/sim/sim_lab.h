@@ -121,6 +121,9 @@ class SimLab {
   RobotSim& robotSim() { return *robot_sim_; }
   HeadSim& headSim() { return *head_sim_; }
   double kinectTilt() const { return tilt_deg_; }
+  // Harness for tests and benchmarks: puts the active head's joints at once where they look at a
+  // lab point (nominal kinematics), both cameras at `zoom` and focused on the point.
+  void aimActiveHead(const Eigen::Vector3d& point, double zoom);
   void setKinectTiltTarget(double deg);
 
  private:

@@ -24,7 +24,7 @@ struct EyeModelOptions {
   double pupil_radius = 0.002;
   double edge_softness_deg = 3.0;  // the disc's edge, as an angle on the eyeball
   double search_deg = 45.0;      // the coarse grid's half range about the head's forward axis
-  double grid_step_deg = 5.0;
+  double grid_step_deg = 5.0;    // 9 on eyes of more than 80 pixels, whose cost has a wider basin
   double robust_scale = 15.0;    // lightness residual (8-bit L) beyond which a pixel counts less (Cauchy)
   int samples = 3;               // per pixel, along each axis
   bool shading = false;

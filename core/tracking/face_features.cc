@@ -236,6 +236,21 @@ FaceFeatures findFaceFeatures(const cv::Mat& bgr, const cv::Rect& face, const Fa
       }
     }
     if (e.pixels.empty()) continue;
+    // The corners: the opening's first and last columns, at the mean row of their pixels.
+    double ly = 0, ry = 0;
+    int ln = 0, rn = 0;
+    for (const cv::Point& q : e.pixels) {
+      if (q.x - R.x == x0) {
+        ly += q.y;
+        ++ln;
+      }
+      if (q.x - R.x == x1) {
+        ry += q.y;
+        ++rn;
+      }
+    }
+    e.corners[0] = cv::Point2d(x0 + R.x, ly / ln);
+    e.corners[1] = cv::Point2d(x1 + R.x, ry / rn);
     e.box = cv::Rect(x0 + R.x, top + R.y, x1 - x0 + 1, bottom - top + 1);
     e.width = e.box.width;
     e.height = e.box.height;

@@ -25,6 +25,7 @@ struct FaceFeatureOptions {
 struct EyeFeature {
   cv::Rect box;               // the opening's bounding box
   cv::Point2d opening;        // centroid of the opening (lids, sclera, iris)
+  cv::Point2d corners[2];     // the opening's ends (the eye's corners, canthi): image left, right
   cv::Point2d iris;           // iris centre, sub-pixel
   double width = 0, height = 0;  // opening, px
   double contrast = 0;        // sclera minus iris lightness / sclera lightness, 0..1

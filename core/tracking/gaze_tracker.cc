@@ -1,6 +1,7 @@
 #include "tracking/gaze_tracker.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
@@ -117,10 +118,37 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
   head_cam.linear() << x, y, z;
   head_cam.translation() = 0.5 * (e0 + e1);
   s.head_pose = camera_to_lab_ * head_cam;
+  // The head turns smoothly: between frames a small change of the estimate is mostly the depth's
+  // noise, a large one the head moving. Each frame moves the estimate a share of the way from the
+  // last, the larger the change the larger the share (all of it from the filter's turn limit on).
+  if (filtered_head_stamp_ > 0 && frame.stamp > filtered_head_stamp_ && frame.stamp - filtered_head_stamp_ <= fromSeconds(0.1)) {
+    const Eigen::Quaterniond last(filtered_head_.linear()), now(s.head_pose.linear());
+    const double change = last.angularDistance(now);
+    const double share = options_.head_filter_deg > 0 ? std::clamp(change / deg2rad(options_.head_filter_deg), 0.3, 1.0) : 1.0;
+    s.head_pose.linear() = last.slerp(share, now).toRotationMatrix();
+  }
+  filtered_head_ = s.head_pose;
+  filtered_head_stamp_ = frame.stamp;
   s.has_head_pose = true;
 
   // The face plane and the head's axes in the lab: what every camera's eye fit starts from.
   const FacePlane plane_lab{camera_to_lab_ * plane->point, camera_to_lab_.linear() * plane->normal, plane->rms, plane->points};
+  // Each eye's own surface: the plane through the face's middle lies millimetres in front of the
+  // eyes (the face curves back towards its sides), which would put the eyeballs' centres too far
+  // forward; the median depth of the eye's own pixels, along the normal, places each eye's plane.
+  std::array<Eigen::Vector3d, 2> eye_surface;
+  for (int k = 0; k < 2; ++k) {
+    const cv::Rect& b = features_.eye[k].box;
+    std::vector<double> along;
+    for (const Eigen::Vector3d& p : depth_.pointsIn(cv::Rect(b.x - 1, b.y - 1, b.width + 2, b.height + 2)))
+      along.push_back(plane->normal.dot(p - plane->point));
+    double offset = 0;
+    if (along.size() >= 5) {
+      std::nth_element(along.begin(), along.begin() + static_cast<long>(along.size() / 2), along.end());
+      offset = std::clamp(along[along.size() / 2], -0.015, 0.015);
+    }
+    eye_surface[static_cast<size_t>(k)] = camera_to_lab_ * (plane->point + offset * plane->normal);
+  }
 
   // The eyes: from the active head's zoomed cameras when they see them (an eye there is 20-30 px
   // wide, against 10 px in the Kinect's image), else from the Kinect.
@@ -156,7 +184,7 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
       head_saw_face = true;
       const FaceFeatures hf = findFaceFeatures(img.image, hbox, options_.features);
       if (!hf.found) continue;
-      for (const EyeAxis& a : eyeAxes(img.image, hf, model, pose, plane_lab, s.head_pose.linear())) axes.push_back(a);
+      for (const EyeAxis& a : eyeAxes(img.image, hf, model, pose, plane_lab.normal, eye_surface, s.head_pose.linear())) axes.push_back(a);
     }
     s.eyes_camera = axes.empty() ? "" : "head";
   }
@@ -194,7 +222,7 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
     }
   }
   if (axes.empty()) {
-    axes = eyeAxes(frame.color, features_, cam, camera_to_lab_, plane_lab, s.head_pose.linear());
+    axes = eyeAxes(frame.color, features_, cam, camera_to_lab_, plane_lab.normal, eye_surface, s.head_pose.linear());
     s.eyes_camera = "kinect";
   }
 
@@ -240,10 +268,11 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
 }
 
 std::vector<GazeTracker::EyeAxis> GazeTracker::eyeAxes(const cv::Mat& image, const FaceFeatures& f, const CameraModel& camera,
-                                                       const Pose& camera_to_lab, const FacePlane& plane_lab, const Eigen::Matrix3d& head_lab) const {
+                                                       const Pose& camera_to_lab, const Eigen::Vector3d& normal_lab,
+                                                       const std::array<Eigen::Vector3d, 2>& eye_surface_lab, const Eigen::Matrix3d& head_lab) const {
   std::vector<EyeAxis> out;
   const Pose lab_to_camera = camera_to_lab.inverse();
-  const Eigen::Vector3d n = lab_to_camera.linear() * plane_lab.normal, q = lab_to_camera * plane_lab.point;
+  const Eigen::Vector3d n = lab_to_camera.linear() * normal_lab;
   const Eigen::Matrix3d head = lab_to_camera.linear() * head_lab;
   cv::Rect box = f.eye[0].box | f.eye[1].box;
   box = cv::Rect(box.x - 2, box.y - 2, box.width + 4, box.height + 4) & cv::Rect(0, 0, image.cols, image.rows);
@@ -257,17 +286,27 @@ std::vector<GazeTracker::EyeAxis> GazeTracker::eyeAxes(const cv::Mat& image, con
     const double openness = e.width > 0 ? e.height / e.width : 0.0;
     const double shape = clamp01((openness - 0.12) / 0.18) * clamp01(e.contrast / 0.45);
     if (shape <= 0) continue;
-    // The eyeball's centre: behind the opening's centre, seen on the face plane.
-    const Eigen::Vector3d d = camera.pixelRay({e.opening.x, e.opening.y});
-    const double along = n.dot(d);
-    if (std::abs(along) < 1e-6) continue;
-    const Eigen::Vector3d centre = d * (n.dot(q) / along) - head.col(0) * options_.eyeball.centre_behind;
+    // The eyeball's centre: behind the middle of the eye's two corners, which sit level with it
+    // either side (the opening's centroid is not: the lids are not symmetric about the eye, and a
+    // view from the side foreshortens one half), the corners seen on the eye's plane.
+    const Eigen::Vector3d q = lab_to_camera * eye_surface_lab[static_cast<size_t>(k)];
+    Eigen::Vector3d corner[2];
+    bool seen = true;
+    for (int c = 0; c < 2; ++c) {
+      const Eigen::Vector3d d = camera.pixelRay({e.corners[c].x, e.corners[c].y});
+      const double along = n.dot(d);
+      if (std::abs(along) < 1e-6) seen = false;
+      else corner[c] = d * (n.dot(q) / along);
+    }
+    if (!seen) continue;
+    const Eigen::Vector3d centre = 0.5 * (corner[0] + corner[1]) - head.col(0) * options_.eyeball.centre_behind;
     EyeModelOptions mo = options_.eye_model;
     if (e.pixels.size() > 80) {
       // A large eye: enough pixels to place the disc with fewer rays each, and to measure the
       // light's gradient across the eyeball (which a 10-pixel eye cannot tell from the disc).
       mo.samples = 2;
       mo.shading = true;
+      mo.grid_step_deg = 9.0;
     }
     const EyeModelFit fit = fitEyeModel(lightness, box.tl(), e.pixels, camera, centre, options_.eyeball.radius, head, mo);
     if (!fit.ok) continue;

@@ -5,6 +5,7 @@
 // opening along the head's forward axis, and the iris centre seen in the image lies on the
 // eyeball's sphere, so the eye looks along centre -> iris. The two eyes are combined; when
 // their confidence is below the threshold the head's forward axis stands in for the gaze.
+#include <array>
 #include <memory>
 
 #include "config/lab_config.h"
@@ -42,6 +43,7 @@ struct GazeTrackerOptions {
   double min_confidence = 0.3;    // below it, the head pose stands in for the eyes (seed 000 §6)
   double max_eye_disagreement_deg = 25.0;  // the two eyes' directions this far apart: confidence 0
   double max_hold_s = 0.07;       // how long the head cameras' last eyes stand for the present
+  double head_filter_deg = 6.0;   // a head pose change this large is taken whole; smaller ones in part (0: no filter)
 };
 
 class GazeTracker {
@@ -64,9 +66,11 @@ class GazeTracker {
     Eigen::Vector3d centre;      // the eyeball's centre, lab frame
     double quality = 0;
   };
-  // Both eyes' optical axes as one camera sees them, the eyeballs placed on the face plane.
+  // Both eyes' optical axes as one camera sees them, each eyeball behind its opening on the plane
+  // with the face's normal through that eye's surface (lab frame).
   std::vector<EyeAxis> eyeAxes(const cv::Mat& image, const FaceFeatures& features, const CameraModel& camera, const Pose& camera_to_lab,
-                               const FacePlane& plane_lab, const Eigen::Matrix3d& head_lab) const;
+                               const Eigen::Vector3d& normal_lab, const std::array<Eigen::Vector3d, 2>& eye_surface_lab,
+                               const Eigen::Matrix3d& head_lab) const;
 
   GazeTrackerOptions options_;
   SkinFaceDetector detector_;
@@ -74,6 +78,8 @@ class GazeTracker {
   Pose camera_to_lab_;
   FaceFeatures features_;
   std::unique_ptr<ActiveHeadConfig> head_config_;
+  Pose filtered_head_ = Pose::Identity();
+  TimestampNs filtered_head_stamp_ = 0;
   struct Held {
     TimestampNs stamp = 0;
     std::vector<EyeAxis> axes;  // head frame

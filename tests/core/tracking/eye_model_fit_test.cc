@@ -8,8 +8,6 @@
 
 #include "config/lab_config.h"
 #include "sim/sim_lab.h"
-#include "devices/active_head_kinematics.h"
-#include "sim/sim_lab_internal.h"
 #include "tracking/face_features.h"
 
 namespace gazelab {
@@ -39,11 +37,8 @@ EyeErrors fitWithTrueEyeballs(std::uint64_t seed, bool true_radius, bool head_ca
       cv::Rect face_box(gt.face_box);
       if (head_camera) {
         // The active head's left camera, zoomed in on the face and focused on it.
-        const ActiveHeadConfig& hc = lab.config().active_head;
         const Eigen::Vector3d face = lab.participantState().cyclopeanEye(lab.participantTraits());
-        lab.headSim().q = activeHeadLookAt(hc, face);
-        lab.headSim().zoom = {0.7, 0.7};
-        lab.headSim().focus = {lab.activeHeadTruth().focusFor(0, 0.7, (face - hc.position).norm()), 0.5};
+        lab.aimActiveHead(face, 0.7);
         ImageFrame img;
         lab.renderHeadCamera(0, img);
         frame.color = img.image;
@@ -134,6 +129,7 @@ TEST(EyeModelFit, RecoversTheOpticalAxisInTheActiveHeadsZoomedImage) {
     EyeModelOptions mo;
     mo.shading = true;  // as the tracker fits eyes this large
     mo.samples = 2;
+    mo.grid_step_deg = 9.0;
     const EyeErrors e = fitWithTrueEyeballs(seed, true, true, mo);
     ASSERT_GE(e.pan.size(), 20u);
     double sp = 0, st = 0;
