@@ -17,9 +17,10 @@ std::vector<GazeEvent> classifyGazeEvents(const std::vector<GazeSample>& s, cons
       continue;
     }
     size_t j = i;
-    while (j < n && !eyes(j)) ++j;
+    bool closed = false;
+    while (j < n && !eyes(j)) closed |= s[j++].lids_closed;
     const bool bounded = i > 0 && j < n;
-    if (bounded && seconds(i - 1, j) <= o.max_blink_s)
+    if (bounded && closed && seconds(i - 1, j) <= o.max_blink_s)
       for (size_t k = i; k < j; ++k) ev[k] = GazeEvent::Blink;
     i = j;
   }

@@ -1,8 +1,8 @@
 #pragma once
 // Fixation, saccade, smooth pursuit and blink for each gaze sample (Salvucci and Goldberg's
 // velocity threshold, I-VT, with Komogortsev's second velocity band for pursuit, I-VVT):
-//  - a blink is a gap in the eyes' samples (lids closed: no eye found, or its confidence below
-//    the threshold) no longer than a blink lasts;
+//  - a blink is a gap in the eyes' samples no longer than a blink lasts in which the face was
+//    seen with its lids closed (a gap where the tracker lost the face or its features is not);
 //  - a saccade is a sample whose angular velocity from the previous eye sample exceeds the
 //    saccade threshold;
 //  - pursuit is a sample whose gaze, averaged over a window either side, moves steadily at

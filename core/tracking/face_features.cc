@@ -187,6 +187,7 @@ FaceFeatures findFaceFeatures(const cv::Mat& bgr, const cv::Rect& face, const Fa
     }
   if (!e0) {
     out.reason = eyes.empty() ? "no open eye in the face (closed, or turned away)" : "no pair of eyes at one height in the face";
+    out.no_open_eye = eyes.empty();
     return out;
   }
 

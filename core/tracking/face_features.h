@@ -35,6 +35,7 @@ struct EyeFeature {
 struct FaceFeatures {
   bool found = false;
   std::string reason;          // why not, when not found
+  bool no_open_eye = false;    // not found because no patch in the face looked like an open eye
   EyeFeature eye[2];           // 0: the participant's right eye (left in the image), 1: left eye
   cv::Point2d mouth;
   bool has_mouth = false;

@@ -28,6 +28,7 @@ struct GazeSample {
   Ray gaze;                           // lab frame
   double confidence = 0;              // of the eyes' direction, 0..1
   std::string eyes_camera;            // which camera's image the eyes were read in: "kinect" or "head"
+  bool lids_closed = false;           // the face was seen with no open eye in it (a blink, or eyes shut)
   std::optional<Eigen::Vector3d> point;  // where the gaze meets the lab (screen, table, a target)
   std::string target;                 // what is looked at; "" when nothing is within the threshold
   GazeEvent event = GazeEvent::Fixation;

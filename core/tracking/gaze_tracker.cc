@@ -85,6 +85,7 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
   features_ = findFaceFeatures(frame.color, face->box, options_.features);
   if (!features_.found) {
     s.reason = features_.reason;
+    s.lids_closed = features_.no_open_eye;
     return s;
   }
   for (int k = 0; k < 2; ++k) s.iris[k] = features_.eye[k].iris;
@@ -198,6 +199,7 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
   if (closed) {
     s.source = GazeSource::Head;
     s.reason = "eyes closed (the active head's cameras see the face but no open eye)";
+    s.lids_closed = true;
     s.gaze = {s.head_pose.translation(), s.head_pose.linear().col(0)};
     return s;
   }

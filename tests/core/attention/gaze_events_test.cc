@@ -18,6 +18,7 @@ TEST(GazeEvents, ClassifiesAScriptedTrack) {
     GazeSample g;
     g.stamp = fromSeconds(s.size() / 30.0);
     g.source = eyes ? GazeSource::Eyes : GazeSource::None;
+    g.lids_closed = !eyes;
     g.gaze.direction = directionFromPanTilt(deg2rad(pan + rng.normal(0, 0.7)), deg2rad(rng.normal(0, 0.7)));
     s.push_back(g);
     truth.push_back(e);
@@ -56,6 +57,17 @@ TEST(GazeEvents, ALongGapIsNoBlink) {
   for (size_t i = 0; i < s.size(); ++i) {
     s[i].stamp = fromSeconds(i / 30.0);
     s[i].source = i >= 30 && i < 60 ? GazeSource::None : GazeSource::Eyes;
+    s[i].lids_closed = s[i].source == GazeSource::None;
+  }
+  for (GazeEvent e : classifyGazeEvents(s)) EXPECT_NE(e, GazeEvent::Blink);
+}
+
+// A short gap where the face's features were lost (not its lids seen closed): not a blink either.
+TEST(GazeEvents, ALostTrackIsNoBlink) {
+  std::vector<GazeSample> s(60);
+  for (size_t i = 0; i < s.size(); ++i) {
+    s[i].stamp = fromSeconds(i / 30.0);
+    s[i].source = i >= 30 && i < 34 ? GazeSource::None : GazeSource::Eyes;
   }
   for (GazeEvent e : classifyGazeEvents(s)) EXPECT_NE(e, GazeEvent::Blink);
 }
