@@ -45,6 +45,7 @@ add_library(gazelab_core STATIC
   attention/lab_targets.cc
   attention/bias_correction.cc
   attention/gaze_events.cc
+  attention/gaze_target.cc
   analysis/gaze_evaluation.cc
 )
 target_include_directories(gazelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

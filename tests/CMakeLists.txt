@@ -31,6 +31,7 @@ add_executable(gazelab_core_tests
   core/tracking/gaze_tracker_test.cc
   core/attention/bias_correction_test.cc
   core/attention/gaze_events_test.cc
+  core/attention/gaze_target_test.cc
 )
 target_link_libraries(gazelab_core_tests PRIVATE gazelab_core opencv_calib3d GTest::gtest GTest::gtest_main)
 target_compile_definitions(gazelab_core_tests PRIVATE GAZELAB_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data"

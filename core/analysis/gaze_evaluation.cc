@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "attention/gaze_events.h"
+#include "attention/gaze_target.h"
 #include "attention/lab_targets.h"
 #include "calibration/calibration_file.h"
 #include "config/lab_config.h"
@@ -175,13 +176,20 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
   smoothFixations(ev.samples, events, o.smooth_fixations_s);
 
   // Targets seen from the measured eyes: name -> unit direction, lab frame.
-  auto targetDirections = [&](const GazeSample& s) {
-    std::vector<std::pair<std::string, Eigen::Vector3d>> dirs;
-    const RobotPosture posture = postureAt(s.stamp);
+  auto targetsAt = [&](TimestampNs t) {
+    std::vector<NamedTarget> targets;
+    const RobotPosture posture = postureAt(t);
     for (const std::string& name : names)
-      if (const auto p = labTargetPoint(lab, kinematics, posture, name)) dirs.emplace_back(name, (*p - s.gaze.origin).normalized());
-    return dirs;
+      if (const auto p = labTargetPoint(lab, kinematics, posture, name)) targets.push_back({name, *p});
+    return targets;
   };
+  // Each sample's gaze point and looked-at target (Eq. 18, tau = the evaluation's second).
+  const double tau_sample = deg2rad(o.tau_deg.size() > 1 ? o.tau_deg[1] : 10.0);
+  for (GazeSample& s : ev.samples) {
+    if (!s.hasGaze()) continue;
+    s.point = gazePoint(s.gaze, lab);
+    if (const auto t = nearestTarget(s.gaze, targetsAt(s.stamp)); t && t->angle < tau_sample) s.target = t->name;
+  }
 
   // Calibration frames: fixations on a known target, gaze from the eyes.
   const size_t split = static_cast<size_t>(o.calibration_share * static_cast<double>(ev.samples.size()));
@@ -224,18 +232,10 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
       errors.push_back(rad2deg(angleBetween(dir, t->gaze)));
       if (t->target.empty()) continue;
       // Seed 001 Eq. 18: the target at the smallest angle, if below tau.
-      std::string best;
-      double best_err = 1e9;
-      for (const auto& [target, u] : targetDirections(s)) {
-        const double e = rad2deg(angleBetween(dir, u));
-        if (e < best_err) {
-          best_err = e;
-          best = target;
-        }
-      }
+      const auto best = nearestTarget({s.gaze.origin, dir}, targetsAt(s.stamp));
       for (size_t k = 0; k < o.tau_deg.size(); ++k) {
         ++with_target[k];
-        if (best_err < o.tau_deg[k] && best == t->target) correct[k] += 1;
+        if (best && rad2deg(best->angle) < o.tau_deg[k] && best->name == t->target) correct[k] += 1;
       }
     }
     GazeMethodResult r;
