@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <map>
 #include <stdexcept>
 
@@ -121,13 +122,10 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
       }
     }
   }
+  // The last posture at or before t (the rows are in time order).
   auto postureAt = [&](std::int64_t t) {
-    RobotPosture p;
-    for (const auto& [ts, q] : postures) {
-      if (ts > t) break;
-      p = q;
-    }
-    return p;
+    const auto after = std::upper_bound(postures.begin(), postures.end(), t, [](std::int64_t v, const auto& row) { return v < row.first; });
+    return after == postures.begin() ? RobotPosture() : std::prev(after)->second;
   };
   const std::vector<std::string> names = labTargetNames(lab);
 
@@ -175,21 +173,24 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
   if (ev.event_frames) ev.event_agreement /= ev.event_frames;
   smoothFixations(ev.samples, events, o.smooth_fixations_s);
 
-  // Targets seen from the measured eyes: name -> unit direction, lab frame.
-  auto targetsAt = [&](TimestampNs t) {
-    std::vector<NamedTarget> targets;
-    const RobotPosture posture = postureAt(t);
-    for (const std::string& name : names)
-      if (const auto p = labTargetPoint(lab, kinematics, posture, name)) targets.push_back({name, *p});
-    return targets;
-  };
-  // Each sample's gaze point and looked-at target (Eq. 18, tau = the evaluation's second).
+  // Where every target is at each sample's time (the robot's face and hands move), once per
+  // sample; then each sample's gaze point and looked-at target (Eq. 18, tau = the second).
+  std::vector<std::vector<NamedTarget>> targets_of(ev.samples.size());
   const double tau_sample = deg2rad(o.tau_deg.size() > 1 ? o.tau_deg[1] : 10.0);
-  for (GazeSample& s : ev.samples) {
+  for (size_t i = 0; i < ev.samples.size(); ++i) {
+    GazeSample& s = ev.samples[i];
     if (!s.hasGaze()) continue;
+    const RobotPosture posture = postureAt(s.stamp);
+    for (const std::string& name : names)
+      if (const auto p = labTargetPoint(lab, kinematics, posture, name)) targets_of[i].push_back({name, *p});
     s.point = gazePoint(s.gaze, lab);
-    if (const auto t = nearestTarget(s.gaze, targetsAt(s.stamp)); t && t->angle < tau_sample) s.target = t->name;
+    if (const auto t = nearestTarget(s.gaze, targets_of[i]); t && t->angle < tau_sample) s.target = t->name;
   }
+  auto pointOf = [&](size_t i, const std::string& name) -> std::optional<Eigen::Vector3d> {
+    for (const NamedTarget& t : targets_of[i])
+      if (t.name == name) return t.point;
+    return std::nullopt;
+  };
 
   // Calibration frames: fixations on a known target, gaze from the eyes.
   const size_t split = static_cast<size_t>(o.calibration_share * static_cast<double>(ev.samples.size()));
@@ -207,7 +208,7 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
       target = other;
       ++ev.outlier_frames;
     }
-    const auto p = labTargetPoint(lab, kinematics, postureAt(s.stamp), target);
+    const auto p = pointOf(i, target);
     if (!p) continue;
     const Eigen::Matrix3d Rt = s.head_pose.linear().transpose();
     calibration.push_back({Rt * s.gaze.direction, Rt * (*p - s.gaze.origin).normalized()});
@@ -232,7 +233,7 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
       errors.push_back(rad2deg(angleBetween(dir, t->gaze)));
       if (t->target.empty()) continue;
       // Seed 001 Eq. 18: the target at the smallest angle, if below tau.
-      const auto best = nearestTarget({s.gaze.origin, dir}, targetsAt(s.stamp));
+      const auto best = nearestTarget({s.gaze.origin, dir}, targets_of[i]);
       for (size_t k = 0; k < o.tau_deg.size(); ++k) {
         ++with_target[k];
         if (best && rad2deg(best->angle) < o.tau_deg[k] && best->name == t->target) correct[k] += 1;

@@ -51,9 +51,20 @@ std::optional<FacePlane> fitFacePlane(std::vector<Eigen::Vector3d> points) {
   return plane;
 }
 
-namespace {
-
-}  // namespace
+cv::Rect projectedFaceRegion(const CameraModel& camera, const Pose& camera_to_lab, const Pose& head_lab) {
+  const Pose to_camera = camera_to_lab.inverse() * head_lab;
+  double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
+  for (double y : {-0.085, 0.085})
+    for (double z : {0.06, -0.11}) {
+      const auto px = camera.project(to_camera * Eigen::Vector3d(0.0, y, z));
+      if (!px) return {};
+      u0 = std::min(u0, px->x());
+      u1 = std::max(u1, px->x());
+      v0 = std::min(v0, px->y());
+      v1 = std::max(v1, px->y());
+    }
+  return cv::Rect(cvRound(u0), cvRound(v0), cvRound(u1 - u0), cvRound(v1 - v0)) & cv::Rect(0, 0, camera.width, camera.height);
+}
 
 GazeTracker::GazeTracker(const ChromaChart& chart, const RgbdCalibration& kinect, const Pose& camera_to_lab,
                          const GazeTrackerOptions& options, const ActiveHeadConfig* head)
@@ -66,7 +77,6 @@ GazeTracker::~GazeTracker() = default;
 GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* head) {
   GazeSample s;
   s.stamp = frame.stamp;
-  features_ = FaceFeatures();
   if (frame.color.empty() || frame.color.type() != CV_8UC3) {
     s.reason = "no colour image";
     return s;
@@ -82,23 +92,23 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
     s.reason = "the face is cut by the image edge";
     return s;
   }
-  features_ = findFaceFeatures(frame.color, face->box, options_.features);
-  if (!features_.found) {
-    s.reason = features_.reason;
-    s.lids_closed = features_.no_open_eye;
+  const FaceFeatures features = findFaceFeatures(frame.color, face->box, options_.features);
+  if (!features.found) {
+    s.reason = features.reason;
+    s.lids_closed = features.no_open_eye;
     return s;
   }
-  for (int k = 0; k < 2; ++k) s.iris[k] = features_.eye[k].iris;
-  if (features_.has_mouth) s.mouth = features_.mouth;
+  for (int k = 0; k < 2; ++k) s.iris[k] = features.eye[k].iris;
+  if (features.has_mouth) s.mouth = features.mouth;
 
   // The head pose from the face's surface: a plane fitted to the registered depth between the
   // brows and the mouth (its normal is the face's forward axis; thousands of points average the
   // Kinect's noise, which two or three landmark depths would not), and the line between the eyes.
   depth_.update(frame.disparity, face->box);
-  const EyeFeature &r_eye = features_.eye[0], &l_eye = features_.eye[1];
+  const EyeFeature &r_eye = features.eye[0], &l_eye = features.eye[1];
   const double span = l_eye.opening.x - r_eye.opening.x;
   const double eye_y = 0.5 * (r_eye.opening.y + l_eye.opening.y);
-  const double bottom = features_.has_mouth ? features_.mouth.y + 0.15 * span : eye_y + 1.4 * span;
+  const double bottom = features.has_mouth ? features.mouth.y + 0.15 * span : eye_y + 1.4 * span;
   const cv::Rect surface(cvRound(r_eye.opening.x - 0.35 * span), cvRound(eye_y - 0.25 * span), cvRound(1.7 * span), cvRound(bottom - eye_y + 0.25 * span));
   const std::optional<FacePlane> plane = fitFacePlane(depth_.pointsIn(surface));
   if (!plane) {
@@ -107,8 +117,8 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
   }
   const CameraModel& cam = depth_.calibration().color;
   auto onPlane = [&](const cv::Point2d& px) {
-    const Eigen::Vector3d d = cam.pixelRay({px.x, px.y});
-    return Eigen::Vector3d(d * (plane->normal.dot(plane->point) / plane->normal.dot(d)));
+    const Ray ray{Eigen::Vector3d::Zero(), cam.pixelRay({px.x, px.y})};
+    return Eigen::Vector3d(ray.direction * intersectPlane(ray, plane->normal, plane->normal.dot(plane->point)));
   };
   const Eigen::Vector3d e0 = onPlane(r_eye.opening), e1 = onPlane(l_eye.opening);
   const Eigen::Vector3d x = plane->normal;
@@ -132,14 +142,14 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
   filtered_head_stamp_ = frame.stamp;
   s.has_head_pose = true;
 
-  // The face plane and the head's axes in the lab: what every camera's eye fit starts from.
-  const FacePlane plane_lab{camera_to_lab_ * plane->point, camera_to_lab_.linear() * plane->normal, plane->rms, plane->points};
+  // The face's normal in the lab: what every camera's eye fit starts from.
+  const Eigen::Vector3d normal_lab = camera_to_lab_.linear() * plane->normal;
   // Each eye's own surface: the plane through the face's middle lies millimetres in front of the
   // eyes (the face curves back towards its sides), which would put the eyeballs' centres too far
   // forward; the median depth of the eye's own pixels, along the normal, places each eye's plane.
   std::array<Eigen::Vector3d, 2> eye_surface;
   for (int k = 0; k < 2; ++k) {
-    const cv::Rect& b = features_.eye[k].box;
+    const cv::Rect& b = features.eye[k].box;
     std::vector<double> along;
     for (const Eigen::Vector3d& p : depth_.pointsIn(cv::Rect(b.x - 1, b.y - 1, b.width + 2, b.height + 2)))
       along.push_back(plane->normal.dot(p - plane->point));
@@ -162,41 +172,22 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
       const CameraModel model = head_config_->lens.at(head->state.zoom[static_cast<size_t>(k)], head->state.focus[static_cast<size_t>(k)],
                                                       head_config_->width, head_config_->height);
       const Pose pose = activeHeadCameraPose(*head_config_, head->state.position, k);
-      // Where the face is in this camera: the Kinect's face (between the eyes, the head's axes)
-      // projected, brows to chin and cheek to cheek, with a margin for the head's calibration.
-      const Pose to_camera = pose.inverse() * s.head_pose;
-      double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
-      bool behind = false;
-      for (double y : {-0.085, 0.085})
-        for (double z : {0.06, -0.11}) {
-          const auto px = model.project(to_camera * Eigen::Vector3d(0.0, y, z));
-          if (!px) {
-            behind = true;
-            continue;
-          }
-          u0 = std::min(u0, px->x());
-          u1 = std::max(u1, px->x());
-          v0 = std::min(v0, px->y());
-          v1 = std::max(v1, px->y());
-        }
-      if (behind) continue;
-      const cv::Rect hbox = cv::Rect(cvRound(u0), cvRound(v0), cvRound(u1 - u0), cvRound(v1 - v0)) & cv::Rect(0, 0, img.image.cols, img.image.rows);
-      if (hbox.width < 40 || hbox.height < 40) continue;  // mostly outside the image
+      // Where the face is in this camera: the Kinect's head pose projected.
+      const cv::Rect hbox = projectedFaceRegion(model, pose, s.head_pose) & cv::Rect(0, 0, img.image.cols, img.image.rows);
+      if (hbox.width < 40 || hbox.height < 40) continue;  // behind the camera, or mostly outside the image
       head_saw_face = true;
       const FaceFeatures hf = findFaceFeatures(img.image, hbox, options_.features);
       if (!hf.found) continue;
-      for (const EyeAxis& a : eyeAxes(img.image, hf, model, pose, plane_lab.normal, eye_surface, s.head_pose.linear())) axes.push_back(a);
+      for (const EyeAxis& a : eyeAxes(img.image, hf, model, pose, normal_lab, eye_surface, s.head_pose.linear())) axes.push_back(a);
     }
     s.eyes_camera = axes.empty() ? "" : "head";
   }
   // The zoomed cameras saw the face and no open eye in it: the lids are closed (the Kinect's
   // 10-pixel eyes are not asked), until the head's next frames.
   const bool recent = held_.stamp > 0 && frame.stamp - held_.stamp <= fromSeconds(options_.max_hold_s);
-  if (head && head_saw_face && axes.empty()) {
-    held_ = Held{frame.stamp, {}, true};
-  }
-  const bool closed = (head && head_saw_face && axes.empty()) || (!head && recent && held_.closed);
-  if (closed) {
+  const bool head_sees_closed = head && head_saw_face && axes.empty();
+  if (head_sees_closed) held_ = Held{frame.stamp, {}, true};
+  if (head_sees_closed || (!head && recent && held_.closed)) {
     s.source = GazeSource::Head;
     s.reason = "eyes closed (the active head's cameras see the face but no open eye)";
     s.lids_closed = true;
@@ -224,7 +215,7 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
     }
   }
   if (axes.empty()) {
-    axes = eyeAxes(frame.color, features_, cam, camera_to_lab_, plane_lab.normal, eye_surface, s.head_pose.linear());
+    axes = eyeAxes(frame.color, features, cam, camera_to_lab_, normal_lab, eye_surface, s.head_pose.linear());
     s.eyes_camera = "kinect";
   }
 
@@ -295,10 +286,10 @@ std::vector<GazeTracker::EyeAxis> GazeTracker::eyeAxes(const cv::Mat& image, con
     Eigen::Vector3d corner[2];
     bool seen = true;
     for (int c = 0; c < 2; ++c) {
-      const Eigen::Vector3d d = camera.pixelRay({e.corners[c].x, e.corners[c].y});
-      const double along = n.dot(d);
-      if (std::abs(along) < 1e-6) seen = false;
-      else corner[c] = d * (n.dot(q) / along);
+      const Ray ray{Eigen::Vector3d::Zero(), camera.pixelRay({e.corners[c].x, e.corners[c].y})};
+      const double t = intersectPlane(ray, n, n.dot(q));
+      if (t <= 0) seen = false;
+      else corner[c] = t * ray.direction;
     }
     if (!seen) continue;
     const Eigen::Vector3d centre = 0.5 * (corner[0] + corner[1]) - head.col(0) * options_.eyeball.centre_behind;

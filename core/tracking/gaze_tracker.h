@@ -29,6 +29,10 @@ struct FacePlane {
 };
 std::optional<FacePlane> fitFacePlane(std::vector<Eigen::Vector3d> points);
 
+// The face's region in a camera's image: a head pose (lab frame, origin between the eyes, x
+// forward) projected, brows to chin and cheek to cheek; empty when some of it is behind the camera.
+cv::Rect projectedFaceRegion(const CameraModel& camera, const Pose& camera_to_lab, const Pose& head_lab);
+
 // Human averages, not any one participant's: a personal calibration corrects the rest.
 struct EyeballModel {
   double radius = 0.012;          // m
@@ -57,7 +61,6 @@ class GazeTracker {
 
   // `head`: the active head's frames of the same moment, when there are any.
   GazeSample process(const RgbdFrame& frame, const ActiveHeadFrames* head = nullptr);
-  const FaceFeatures& lastFeatures() const { return features_; }
 
  private:
   struct EyeAxis {
@@ -76,7 +79,6 @@ class GazeTracker {
   SkinFaceDetector detector_;
   RegisteredDepth depth_;
   Pose camera_to_lab_;
-  FaceFeatures features_;
   std::unique_ptr<ActiveHeadConfig> head_config_;
   Pose filtered_head_ = Pose::Identity();
   TimestampNs filtered_head_stamp_ = 0;

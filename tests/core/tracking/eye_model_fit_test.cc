@@ -9,6 +9,7 @@
 #include "config/lab_config.h"
 #include "sim/sim_lab.h"
 #include "tracking/face_features.h"
+#include "tracking/gaze_tracker.h"
 
 namespace gazelab {
 namespace {
@@ -45,18 +46,9 @@ EyeErrors fitWithTrueEyeballs(std::uint64_t seed, bool true_radius, bool head_ca
         model = lab.activeHeadCameraModel(0);
         cam_pose = lab.activeHeadCameraPose(0);
         // The face's region from its true pose (the tracker projects the Kinect's estimate).
-        const Pose to_cam = cam_pose.inverse() * lab.participantState().headPose();
-        const Eigen::Vector3d eyes = lab.participantState().headPose().inverse() * face;
-        double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
-        for (double y : {-0.085, 0.085})
-          for (double z : {0.06, -0.11})
-            if (const auto px = model.project(to_cam * (eyes + Eigen::Vector3d(0, y, z)))) {
-              u0 = std::min(u0, px->x());
-              u1 = std::max(u1, px->x());
-              v0 = std::min(v0, px->y());
-              v1 = std::max(v1, px->y());
-            }
-        face_box = cv::Rect(cv::Point(int(u0), int(v0)), cv::Point(int(u1), int(v1))) & cv::Rect(0, 0, frame.color.cols, frame.color.rows);
+        Pose head = lab.participantState().headPose();
+        head.translation() = face;
+        face_box = projectedFaceRegion(model, cam_pose, head);
       } else {
         lab.renderKinect(frame);
       }
