@@ -251,18 +251,20 @@ class CalibrationWizardTest : public QObject {
 
   // The stereo wizard sets the head up by itself and takes views when the board is still in
   // both cameras: the pair's pose within three of its reported standard deviations of the
-  // simulator's, and within 0.5 degree and 3 mm. (Its one sigma is about 0.13 degree and 0.7 mm
-  // here: boards at 0.7-2 m fill little of 320x240 images. Which views are taken depends on the
-  // timing of the live lab, so the error varies from run to run: 0.06-0.30 degree measured.)
+  // simulator's, and within 0.5 degree and 3 mm. The reported sigmas are the largest of each
+  // part's three axes, so the bound on the error's norm is 3 sqrt(3) of them. Which views are
+  // taken depends on the timing of the live lab, so the error varies from run to run (0.06-0.43
+  // degree and up to 2.6 mm with 20 views, the last on a loaded CI machine); 30 views keep the
+  // absolute bounds well clear of that spread.
   void stereoPairFromTheHead() {
     const LabConfig lab = LabConfig::load(defaultLabFilePath());
     SimLab truth(lab, kSeed);
     LabRunner runner(lab, kSeed);
     runner.start();
-    CalibrationWizard w(stereoWizard(lab), runner);  // 20 views
+    CalibrationWizard w(stereoWizard(lab, 30), runner);
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QVERIFY2(waitFor([&] { return w.views().size() >= 20; }, 480), qPrintable(statusOf(&w)));
+    QVERIFY2(waitFor([&] { return w.views().size() >= 30; }, 600), qPrintable(statusOf(&w)));
     QTest::mouseClick(buttonLabelled(&w, "Calibrate"), Qt::LeftButton);
     QVERIFY2(waitFor([&] { return w.page() == CalibrationWizard::Page::Result; }, 120), qPrintable(statusOf(&w)));
     std::printf("%s\n%s\n", qPrintable(w.findChild<QLabel*>("summary")->text()), qPrintable(w.findChild<QLabel*>("held_out")->text()));
@@ -279,7 +281,7 @@ class CalibrationWizardTest : public QObject {
     const double sd_deg = fs["rotation_sd_deg"], sd_mm = 1e3 * static_cast<double>(fs["translation_sd_m"]);
     std::printf("stereo wizard against the truth: %.4f deg, %.3f mm (one sigma %.4f deg, %.3f mm)\n", deg, mm, sd_deg, sd_mm);
     QVERIFY(sd_deg > 0 && sd_mm > 0);
-    QVERIFY(deg < 3 * sd_deg);
+    QVERIFY(deg < 3 * std::sqrt(3.0) * sd_deg);
     QVERIFY(mm < 3 * std::sqrt(3.0) * sd_mm);
     QVERIFY(deg < 0.5);
     QVERIFY(mm < 3.0);
