@@ -50,7 +50,7 @@ endif()
 
 if(GAZELAB_BUILD_UI)
   # Found here so that Qt's imported targets are visible to ui/, app/ and tests/ alike.
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets LinguistTools Test)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts LinguistTools Test)
 endif()
 
 add_subdirectory(core)

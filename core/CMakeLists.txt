@@ -42,6 +42,7 @@ add_library(gazelab_core STATIC
   tracking/gaze_overlay.cc
   tracking/face_locator.cc
   control/head_face_follower.cc
+  control/face_follow_loop.cc
   attention/lab_targets.cc
   attention/bias_correction.cc
   attention/gaze_events.cc

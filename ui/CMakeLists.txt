@@ -19,9 +19,11 @@ add_library(gazelab_ui STATIC
   calibration/live_board_detector.cc
   calibration/wizard_specs.cc
   i18n/language.cc
+  tracking/gaze_panel.cc
+  tracking/live_gaze_tracker.cc
 )
 target_include_directories(gazelab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gazelab_ui PUBLIC gazelab_core Qt6::Widgets ${VTK_LIBRARIES})
+target_link_libraries(gazelab_ui PUBLIC gazelab_core Qt6::Widgets Qt6::Charts ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS gazelab_ui MODULES ${VTK_LIBRARIES})
 
 # English source strings; each translations/*.ts is compiled to .qm and embedded under :/i18n.

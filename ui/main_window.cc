@@ -23,6 +23,10 @@
 #include "config/lab_config.h"
 #include "i18n/language.h"
 #include "lab/lab_runner.h"
+#include "tracking/gaze_overlay.h"
+#include "tracking/gaze_panel.h"
+#include "tracking/live_gaze_tracker.h"
+#include "tracking/registered_depth.h"
 #include "views/image_view.h"
 #include "views/scene_view.h"
 
@@ -52,6 +56,27 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
       addImageDock(tr("Active head right"), "dock_head_right", head_right_, Qt::RightDockWidgetArea),
       addImageDock(tr("Baxter head camera"), "dock_robot_camera", robot_cam_, Qt::RightDockWidgetArea),
   };
+  // The live gaze, on the newest saved RGB-D calibration, else the Kinect's factory values.
+  QString rgbd_note = tr("Kinect factory calibration");
+  RgbdCalibration rgbd = nominalRgbdCalibration(lab.kinect);
+  if (const QString f = QSettings().value("calibration/kinect_rgbd.yaml").toString(); !f.isEmpty() && QFileInfo::exists(f)) {
+    try {
+      rgbd = loadRgbdCalibration(f.toStdString());
+      rgbd_note = tr("RGB-D calibration %1").arg(f);
+    } catch (const FileError& e) {
+      rgbd_note = tr("Kinect factory calibration (%1 cannot be read: %2)").arg(f, e.what());
+    }
+  }
+  color_camera_ = rgbd.color;
+  color_to_lab_ = cameraLookAt(lab.kinect.position, lab.kinect.look_at);
+  gaze_ = std::make_unique<LiveGazeTracker>(lab, rgbd, color_to_lab_);
+  gaze_panel_ = new GazePanel(this);
+  gaze_panel_->setToolTip(rgbd_note);
+  auto* gaze_dock = new QDockWidget(tr("Gaze"), this);
+  gaze_dock->setObjectName("dock_gaze");
+  gaze_dock->setWidget(gaze_panel_);
+  addDockWidget(Qt::BottomDockWidgetArea, gaze_dock);
+
   status_ = new QTableWidget(0, 4);
   status_->setHorizontalHeaderLabels({tr("Device"), tr("Connected"), tr("Fault"), tr("Rate (Hz)")});
   status_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
@@ -63,6 +88,7 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
   addDockWidget(Qt::BottomDockWidgetArea, status_dock);
   for (QDockWidget* d : docks) view_menu->addAction(d->toggleViewAction());
   view_menu->addAction(status_dock->toggleViewAction());
+  view_menu->addAction(gaze_dock->toggleViewAction());
   QMenu* calibrate = menuBar()->addMenu(tr("&Calibrate"));
   const std::pair<QString, Calibration> wizards[] = {
       {tr("1. Camera intrinsics: Kinect colour…"), Calibration::KinectIntrinsics},
@@ -110,7 +136,10 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
   runner_->start();
 }
 
-MainWindow::~MainWindow() { runner_->stop(); }
+MainWindow::~MainWindow() {
+  runner_->stop();
+  gaze_.reset();
+}
 
 CalibrationWizard* MainWindow::openCalibration(Calibration which) {
   const LabConfig& lab = runner_->lab();
@@ -179,7 +208,20 @@ void MainWindow::refresh() {
   if (s.frame == last_frame_ || s.kinect_color.isNull()) return;
   last_frame_ = s.frame;
   ++frames_shown_;
-  kinect_->setImage(s.kinect_color);
+  gaze_->submit(s);
+  gaze_panel_->addSamples(gaze_->takeHistory());
+  // What the tracker saw, drawn on the colour image, while its newest sample is recent.
+  const std::optional<LiveGaze> g = gaze_->latest();
+  const bool recent = g && s.color_stamp - g->sample.stamp <= fromSeconds(0.25);
+  if (recent && !s.color_raw.empty()) {
+    cv::Mat shown = s.color_raw.clone();
+    drawGazeOverlay(shown, g->sample, color_camera_, color_to_lab_);
+    kinect_->setImage(toQImage(shown));
+  } else {
+    kinect_->setImage(s.kinect_color);
+  }
+  scene_->showTrackedGaze(recent && g->sample.hasGaze() ? std::optional<Ray>(g->sample.gaze) : std::nullopt,
+                          recent ? g->target_point : std::nullopt);
   depth_->setImage(s.kinect_depth);
   head_left_->setImage(s.head_left);
   head_right_->setImage(s.head_right);

@@ -4,6 +4,9 @@
 #include <QMainWindow>
 #include <memory>
 
+#include "camera/camera_model.h"
+#include "geometry/pose.h"
+
 class QTableWidget;
 class QLabel;
 class QTimer;
@@ -11,7 +14,9 @@ class QTimer;
 namespace gazelab {
 
 class CalibrationWizard;
+class GazePanel;
 class ImageView;
+class LiveGazeTracker;
 class LabRunner;
 class SceneView;
 struct LabConfig;
@@ -28,6 +33,8 @@ class MainWindow : public QMainWindow {
   ImageView* headRightView() const { return head_right_; }
   ImageView* robotCameraView() const { return robot_cam_; }
   SceneView* sceneView() const { return scene_; }
+  GazePanel* gazePanel() const { return gaze_panel_; }
+  LiveGazeTracker& gazeTracker() const { return *gaze_; }
   std::int64_t framesShown() const { return frames_shown_; }
   LabRunner& lab() const { return *runner_; }
 
@@ -45,6 +52,10 @@ class MainWindow : public QMainWindow {
   QDockWidget* addImageDock(const QString& title, const QString& name, ImageView* view, Qt::DockWidgetArea area);
 
   std::unique_ptr<LabRunner> runner_;
+  std::unique_ptr<LiveGazeTracker> gaze_;
+  GazePanel* gaze_panel_ = nullptr;
+  CameraModel color_camera_;          // the tracker's colour camera, for its overlay
+  Pose color_to_lab_ = Pose::Identity();
   SceneView* scene_ = nullptr;
   ImageView *kinect_, *depth_, *head_left_, *head_right_, *robot_cam_;
   QTableWidget* status_ = nullptr;

@@ -77,9 +77,7 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
   const SessionReader session(dir);
   const SessionTrackingSetup setup = sessionTrackingSetup(dir, o.chart_file, o.rgbd_calibration);
   const LabConfig& lab = setup.lab;
-  std::string urdf = lab.robot_urdf;
-  if (!urdf.empty() && urdf.front() != '/') urdf = resourceDirectory() + "/" + urdf;
-  const BaxterKinematics kinematics(urdf);
+  const BaxterKinematics kinematics(robotUrdfPath(lab));
   GazeTracker tracker(setup.chart, setup.kinect, setup.camera_to_lab, {}, o.use_head_cameras ? &lab.active_head : nullptr);
 
   // The truth, by time stamp; the robot's posture over time (for where its face and hands are).

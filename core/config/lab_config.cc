@@ -70,6 +70,11 @@ std::string resourceDirectory() {
   return GAZELAB_RESOURCE_DIR;
 }
 
+std::string robotUrdfPath(const LabConfig& lab) {
+  const std::string& urdf = lab.robot_urdf;
+  return urdf.empty() || urdf.front() == '/' ? urdf : resourceDirectory() + "/" + urdf;
+}
+
 std::string defaultLabFilePath() { return resourceDirectory() + "/labs/default.lab"; }
 
 namespace {

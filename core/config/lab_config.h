@@ -137,5 +137,7 @@ struct LabConfig {
 std::string defaultLabFilePath();
 // resources/ of the source tree, or GAZELAB_RESOURCES when set.
 std::string resourceDirectory();
+// The robot's URDF file: the lab file's `urdf`, relative to resources/ unless absolute.
+std::string robotUrdfPath(const LabConfig& lab);
 
 }  // namespace gazelab

@@ -5,7 +5,7 @@
 #include <memory>
 #include <sstream>
 
-#include "control/head_face_follower.h"
+#include "control/face_follow_loop.h"
 #include "devices/active_head.h"
 #include "devices/camera.h"
 #include "devices/rgbd_camera.h"
@@ -13,7 +13,6 @@
 #include "recording/session_writer.h"
 #include "sim/sim_lab.h"
 #include "sim/sim_lab_internal.h"
-#include "tracking/face_locator.h"
 
 namespace gazelab {
 
@@ -75,16 +74,8 @@ SimRecordSummary recordSimSession(const LabConfig& config, const SimRecordOption
   const double period = 1.0 / config.kinect.frame_rate;
   const auto frames = static_cast<std::int64_t>(std::floor(o.seconds * config.kinect.frame_rate + 1e-9));
   // The live pipeline's face following, on the devices' factory calibration.
-  std::unique_ptr<FaceLocator> locator;
-  std::unique_ptr<HeadFaceFollower> follower;
-  std::unique_ptr<SkinFaceDetector> head_faces;
-  std::optional<Eigen::Vector3d> kinect_face;
-  if (o.head_cameras && o.follow_face) {
-    head_faces = std::make_unique<SkinFaceDetector>(ChromaChart::defaultChart());
-    locator = std::make_unique<FaceLocator>(ChromaChart::defaultChart(), nominalRgbdCalibration(config.kinect),
-                                            cameraLookAt(config.kinect.position, config.kinect.look_at));
-    follower = std::make_unique<HeadFaceFollower>(config.active_head);
-  }
+  std::unique_ptr<FaceFollowLoop> follower;
+  if (o.head_cameras && o.follow_face) follower = std::make_unique<FaceFollowLoop>(config);
   SimRecordSummary s;
   std::string last_goal;
   size_t speech_seen = 0;
@@ -105,7 +96,7 @@ SimRecordSummary recordSimSession(const LabConfig& config, const SimRecordOption
     if (auto f = lab.kinect().grab()) {
       writer.writeKinectFrame(*f);
       ++s.kinect_frames;
-      if (follower) kinect_face = locator->locate(*f);
+      if (follower) follower->kinectFrame(*f);
     }
     const TiltState tilt = lab.kinect().tiltState();
     writer.writeRow("streams/kinect_tilt.csv", {F::format(tilt.stamp), F::format(tilt.tilt_deg), F::format(tilt.accelerometer.x()),
@@ -122,27 +113,13 @@ SimRecordSummary recordSimSession(const LabConfig& config, const SimRecordOption
                                                 F::format(hs.position[3]), F::format(hs.zoom[0]), F::format(hs.zoom[1]), F::format(hs.focus[0]),
                                                 F::format(hs.focus[1])});
     if (o.head_cameras && i % 2 == 0) {
-      std::optional<HeadFaceFollower::FaceInImage> seen[2];
+      std::optional<ImageFrame> images[2];
       for (HeadCamera c : {HeadCamera::Left, HeadCamera::Right})
-        if (auto img = lab.activeHead().camera(c)->grab()) {
-          writer.writeImage(c == HeadCamera::Left ? "head_left" : "head_right", *img);
+        if ((images[static_cast<int>(c)] = lab.activeHead().camera(c)->grab())) {
+          writer.writeImage(c == HeadCamera::Left ? "head_left" : "head_right", *images[static_cast<int>(c)]);
           ++s.head_frames;
-          if (follower)
-            if (const auto face = head_faces->detect(img->image))
-              seen[static_cast<int>(c)] = HeadFaceFollower::FaceInImage{{face->centre.x, face->box.y + 0.35 * face->box.width},
-                                                                        double(face->box.width), lab.activeHead().camera(c)->nominalModel()};
         }
-      // Both cameras on the face: the visual servo; else the Kinect's face points the head.
-      if (follower) {
-        const ActiveHeadState hs = lab.activeHead().state();
-        std::optional<double> distance;
-        if (kinect_face) distance = (*kinect_face - config.active_head.position).norm();
-        const HeadCommand cmd = seen[0] && seen[1] ? follower->updateFromImages(hs, *seen[0], *seen[1], distance, 2 * period)
-                                                   : follower->update(hs, kinect_face, 2 * period);
-        lab.activeHead().commandVelocity(cmd.velocity);
-        lab.activeHead().setZoomFocus(HeadCamera::Left, cmd.zoom[0], cmd.focus[0]);
-        lab.activeHead().setZoomFocus(HeadCamera::Right, cmd.zoom[1], cmd.focus[1]);
-      }
+      if (follower) follower->headFrames(lab.activeHead(), images[0] ? &*images[0] : nullptr, images[1] ? &*images[1] : nullptr, 2 * period);
     }
     const Eigen::Quaterniond q(gt.head_pose.linear());
     writer.writeRow("truth/ground_truth.csv",

@@ -122,9 +122,7 @@ void SimLab::HeadSim::step(const ActiveHeadConfig& cfg, double dt) {
 }
 
 SimLab::SimLab(const LabConfig& lab, std::uint64_t seed) : lab_(lab), seed_(seed), rng_(Random(seed).derive("lab")), noise_rng_(Random(seed).derive("render.noise")) {
-  std::string urdf = lab.robot_urdf;
-  if (!urdf.empty() && urdf.front() != '/') urdf = resourceDirectory() + "/" + urdf;
-  kinematics_ = std::make_unique<BaxterKinematics>(urdf);
+  kinematics_ = std::make_unique<BaxterKinematics>(robotUrdfPath(lab));
   static_scene_ = buildStaticScene(lab);
 
   Random root(seed);

@@ -130,13 +130,15 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
   head_cam.translation() = 0.5 * (e0 + e1);
   s.head_pose = camera_to_lab_ * head_cam;
   // The head turns smoothly: between frames a small change of the estimate is mostly the depth's
-  // noise, a large one the head moving. Each frame moves the estimate a share of the way from the
-  // last, the larger the change the larger the share (all of it from the filter's turn limit on).
+  // and the features' noise, a large one the head moving. Each frame moves the estimate a share
+  // of the way from the last, the larger the change the larger the share (all of it from the
+  // filter's limit on); rotation and position each so.
   if (filtered_head_stamp_ > 0 && frame.stamp > filtered_head_stamp_ && frame.stamp - filtered_head_stamp_ <= fromSeconds(0.1)) {
+    auto share = [](double change, double limit) { return limit > 0 ? std::clamp(change / limit, 0.3, 1.0) : 1.0; };
     const Eigen::Quaterniond last(filtered_head_.linear()), now(s.head_pose.linear());
-    const double change = last.angularDistance(now);
-    const double share = options_.head_filter_deg > 0 ? std::clamp(change / deg2rad(options_.head_filter_deg), 0.3, 1.0) : 1.0;
-    s.head_pose.linear() = last.slerp(share, now).toRotationMatrix();
+    s.head_pose.linear() = last.slerp(share(last.angularDistance(now), deg2rad(options_.head_filter_deg)), now).toRotationMatrix();
+    const Eigen::Vector3d moved = s.head_pose.translation() - filtered_head_.translation();
+    s.head_pose.translation() = filtered_head_.translation() + share(moved.norm(), options_.head_filter_m) * moved;
   }
   filtered_head_ = s.head_pose;
   filtered_head_stamp_ = frame.stamp;

@@ -48,6 +48,7 @@ struct GazeTrackerOptions {
   double max_eye_disagreement_deg = 25.0;  // the two eyes' directions this far apart: confidence 0
   double max_hold_s = 0.07;       // how long the head cameras' last eyes stand for the present
   double head_filter_deg = 6.0;   // a head pose change this large is taken whole; smaller ones in part (0: no filter)
+  double head_filter_m = 0.004;   // the same for the head's position
 };
 
 class GazeTracker {

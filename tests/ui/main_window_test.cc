@@ -1,11 +1,14 @@
 // QtTest under Xvfb: the main window shows live frames from the simulated lab, in the camera
-// views and in the 3D view, and they change over time.
+// views and in the 3D view, and they change over time; the live gaze tracker follows the
+// participant's gaze with the active head on the face.
 #include <QApplication>
 #include <QDockWidget>
 #include <QtTest/QtTest>
 
 #include "config/lab_config.h"
 #include "main_window.h"
+#include "tracking/gaze_panel.h"
+#include "tracking/live_gaze_tracker.h"
 #include "views/image_view.h"
 #include "views/scene_view.h"
 
@@ -40,6 +43,50 @@ double meanAbsDiff(const QImage& a, const QImage& b) {
 class MainWindowTest : public QObject {
   Q_OBJECT
  private slots:
+  // The head turns to the face by itself and the tracker reads the eyes in its images; the
+  // gaze dock plots the error against the target the simulated participant is on. Over 150
+  // samples (what a loaded machine gives in a minute or two): gaze in most, from the eyes in
+  // most of those, read in the head's images in some, and a median error a tracker without
+  // the participant's bias correction reaches (the default lab's biases are 2-6 deg). The window
+  // runs on the Kinect's factory calibration (no RGB-D file saved here): seed 3's Kinect is close
+  // to it. Seed 2's is not, and gives 21 deg live, as `gazelab-cli evaluate` does on its session
+  // without --rgbd (5.9 deg with its calibration).
+  void tracksTheGazeLive() {
+    const LabConfig lab = LabConfig::load(defaultLabFilePath());
+    MainWindow w(lab, 3);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    std::vector<LiveGaze> seen;
+    TimestampNs last = 0;
+    for (int i = 0; i < 3000 && seen.size() < 150; ++i) {
+      QTest::qWait(40);
+      const std::optional<LiveGaze> g = w.gazeTracker().latest();
+      if (!g || g->sample.stamp == last) continue;
+      last = g->sample.stamp;
+      seen.push_back(*g);
+    }
+    QVERIFY2(seen.size() >= 150, qPrintable(QString("only %1 samples").arg(seen.size())));
+    int with_gaze = 0, eyes = 0, head_camera = 0;
+    std::vector<double> errors;
+    for (const LiveGaze& g : seen) {
+      with_gaze += g.sample.hasGaze();
+      eyes += g.sample.source == GazeSource::Eyes;
+      head_camera += g.sample.eyes_camera == "head";
+      if (g.error_deg) errors.push_back(*g.error_deg);
+    }
+    QVERIFY(errors.size() > 50);
+    std::nth_element(errors.begin(), errors.begin() + static_cast<long>(errors.size() / 2), errors.end());
+    const double median = errors[errors.size() / 2];
+    std::printf("live gaze: %zu samples, %d with gaze, %d from the eyes, %d read in the head's images; median error %.1f deg\n", seen.size(),
+                with_gaze, eyes, head_camera, median);
+    QVERIFY(with_gaze > 0.8 * seen.size());
+    QVERIFY(eyes > 0.5 * with_gaze);
+    QVERIFY(head_camera > 0.2 * seen.size());
+    QVERIFY(median < 15.0);
+    QVERIFY(w.gazePanel()->plottedPoints() > 20);
+    QVERIFY(w.gazePanel()->stateText().startsWith("Gaze from") || w.gazePanel()->stateText().startsWith("No gaze"));
+  }
+
   void showsLiveFramesThatChange() {
     QSettings().clear();
     const LabConfig lab = LabConfig::load(defaultLabFilePath());

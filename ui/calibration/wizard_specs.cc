@@ -544,7 +544,7 @@ WizardSpec robotMarkerWizard(const LabConfig& lab, const CameraModel& camera) {
   spec.default_file = "robot_marker.yaml";
   const Pose camera_nominal = cameraLookAt(lab.kinect.position, lab.kinect.look_at);
   const Pose mount = poseFromXyzRpy(lab.hand_marker_offset, lab.hand_marker_rpy);
-  const std::string urdf = lab.robot_urdf.empty() || lab.robot_urdf.front() == '/' ? lab.robot_urdf : resourceDirectory() + "/" + lab.robot_urdf;
+  const std::string urdf = robotUrdfPath(lab);
   auto kinematics = std::make_shared<BaxterKinematics>(urdf);
   spec.driver = [kinematics, camera, camera_nominal, mount] {
     MarkerPosePlanOptions plan;

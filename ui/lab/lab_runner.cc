@@ -3,6 +3,7 @@
 #include <chrono>
 #include <opencv2/imgproc.hpp>
 
+#include "control/face_follow_loop.h"
 #include "devices/active_head.h"
 #include "devices/camera.h"
 #include "devices/rgbd_camera.h"
@@ -34,7 +35,7 @@ QImage disparityToColorMap(const cv::Mat& disparity) {
 }
 
 LabRunner::LabRunner(const LabConfig& lab, std::uint64_t seed, QObject* parent)
-    : QObject(parent), lab_(lab), seed_(seed), sim_(std::make_unique<SimLab>(lab, seed)) {}
+    : QObject(parent), lab_(lab), seed_(seed), sim_(std::make_unique<SimLab>(lab, seed)), follow_(std::make_unique<FaceFollowLoop>(lab)) {}
 
 LabRunner::~LabRunner() { stop(); }
 
@@ -72,7 +73,7 @@ void LabRunner::run() {
   const double period = 1.0 / lab_.kinect.frame_rate;
   auto last = clock::now();
   std::int64_t frame = 0;
-  double fps = 0;
+  double fps = 0, last_head_frames = -1;
   while (running_) {
     // Real time: the lab advances by the wall time that passed (at least one frame period).
     const auto now = clock::now();
@@ -113,17 +114,23 @@ void LabRunner::run() {
     s.kinect_depth = disparityToColorMap(f->disparity);
     s.color_raw = f->color;
     s.disparity_raw = f->disparity;
+    s.color_stamp = f->stamp;
+    if (free_viewing_) follow_->kinectFrame(*f);
     if (ir_wanted_) s.ir_raw = sim_->renderKinectIr();
     if (head_every_frame_ || frame % 3 == 0) {
-      if (auto l = sim_->activeHead().camera(HeadCamera::Left)->grab()) {
-        s.head_left = toQImage(l->image);
-        s.head_raw[0] = l->image;
-      }
-      if (auto r = sim_->activeHead().camera(HeadCamera::Right)->grab()) {
-        s.head_right = toQImage(r->image);
-        s.head_raw[1] = r->image;
-      }
+      ActiveHeadFrames h;
+      h.state = sim_->activeHead().state();
+      if (auto l = sim_->activeHead().camera(HeadCamera::Left)->grab()) h.left = *l;
+      if (auto r = sim_->activeHead().camera(HeadCamera::Right)->grab()) h.right = *r;
+      s.head_left = toQImage(h.left.image);
+      s.head_raw[0] = h.left.image;
+      s.head_right = toQImage(h.right.image);
+      s.head_raw[1] = h.right.image;
       if (auto c = sim_->robot().headCamera()->grab()) s.robot_camera = toQImage(c->image);
+      const double head_now = toSeconds(sim_->now());
+      if (free_viewing_) follow_->headFrames(sim_->activeHead(), &h.left, &h.right, last_head_frames < 0 ? 3 * period : head_now - last_head_frames);
+      last_head_frames = head_now;
+      s.head_frames = std::move(h);
     }
     s.robot = sim_->robot().state();
     s.endpoint[0] = sim_->robot().endpointPose(Arm::Left);
@@ -159,6 +166,7 @@ void LabRunner::run() {
         s.robot_camera = latest_.robot_camera;
         s.head_raw[0] = latest_.head_raw[0];
         s.head_raw[1] = latest_.head_raw[1];
+        s.head_frames = latest_.head_frames;
       }
       latest_ = std::move(s);
     }

@@ -21,6 +21,7 @@
 
 namespace gazelab {
 
+class FaceFollowLoop;
 class SimLab;
 
 struct LabSnapshot {
@@ -38,6 +39,10 @@ struct LabSnapshot {
   // The devices' own data, for calibration: images as grabbed, the raw disparity, the IR image
   // (when asked for), the robot's and the head's joint readings.
   cv::Mat color_raw, disparity_raw, ir_raw, head_raw[2];
+  TimestampNs color_stamp = 0;
+  // The head's newest images, with the head's state when they were taken (their stamps say
+  // how old they are: the head cameras run at a third of the Kinect's rate here).
+  std::optional<ActiveHeadFrames> head_frames;
   RobotState robot;
   Pose endpoint[2] = {Pose::Identity(), Pose::Identity()};  // hand poses in the robot's base, indexed by Arm
   ActiveHeadState head;
@@ -71,6 +76,7 @@ class LabRunner : public QObject {
   // The simulated lab's free viewing (the participant picks targets, the robot reaches
   // around); a calibration turns it off so that only its own commands move the devices.
   void setFreeViewing(bool on) { free_viewing_ = on; }
+  // While free viewing, the active head follows the participant's face (FaceFollowLoop).
   // Every frame renders the head cameras too (at a third of the rate otherwise).
   void setHeadCamerasEveryFrame(bool on) { head_every_frame_ = on; }
 
@@ -79,6 +85,7 @@ class LabRunner : public QObject {
   LabConfig lab_;
   std::uint64_t seed_;
   std::unique_ptr<SimLab> sim_;
+  std::unique_ptr<FaceFollowLoop> follow_;
   std::thread thread_;
   std::atomic<bool> running_{false};
   std::atomic<bool> ir_wanted_{false}, head_every_frame_{false}, free_viewing_{true};

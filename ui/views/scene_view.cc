@@ -77,6 +77,16 @@ SceneView::SceneView(const LabConfig& lab, QWidget* parent) : QWidget(parent) {
   gaze_actor_ = actorFor(gaze_->GetOutputPort(), {255, 230, 40});
   gaze_actor_->GetProperty()->SetLineWidth(3.0f);
   renderer_->AddActor(gaze_actor_);
+  tracked_ = vtkSmartPointer<vtkLineSource>::New();
+  tracked_actor_ = actorFor(tracked_->GetOutputPort(), {255, 120, 20});
+  tracked_actor_->GetProperty()->SetLineWidth(3.0f);
+  tracked_actor_->SetVisibility(false);
+  renderer_->AddActor(tracked_actor_);
+  auto ring = vtkSmartPointer<vtkSphereSource>::New();
+  ring->SetRadius(0.07);
+  target_actor_ = actorFor(ring->GetOutputPort(), {255, 120, 20}, 0.45);
+  target_actor_->SetVisibility(false);
+  renderer_->AddActor(target_actor_);
 
   arms_ = vtkSmartPointer<vtkPolyData>::New();
   auto tubes = vtkSmartPointer<vtkTubeFilter>::New();
@@ -111,6 +121,18 @@ vtkActor* SceneView::addSphere(const Eigen::Vector3d& c, double radius, const Rg
   auto actor = actorFor(src->GetOutputPort(), color);
   renderer_->AddActor(actor);
   return actor;
+}
+
+void SceneView::showTrackedGaze(const std::optional<Ray>& gaze, const std::optional<Eigen::Vector3d>& target) {
+  tracked_actor_->SetVisibility(gaze.has_value());
+  if (gaze) {
+    const Eigen::Vector3d a = gaze->origin, b = gaze->origin + 2.0 * gaze->direction;
+    tracked_->SetPoint1(a.x(), a.y(), a.z());
+    tracked_->SetPoint2(b.x(), b.y(), b.z());
+    tracked_->Modified();
+  }
+  target_actor_->SetVisibility(target.has_value());
+  if (target) target_actor_->SetPosition(target->x(), target->y(), target->z());
 }
 
 void SceneView::showSnapshot(const LabSnapshot& s) {

@@ -26,6 +26,9 @@ class SceneView : public QWidget {
   SceneView(const LabConfig& lab, QWidget* parent = nullptr);
   ~SceneView() override;
   void showSnapshot(const LabSnapshot& s);
+  // The tracker's gaze ray (orange, beside the lab's own in yellow) and the target it is on,
+  // highlighted; shown from the next snapshot on. Nothing hides them.
+  void showTrackedGaze(const std::optional<Ray>& gaze, const std::optional<Eigen::Vector3d>& target);
   const QImage& image() const { return image_; }
   QSize sizeHint() const override { return {800, 600}; }
 
@@ -49,6 +52,8 @@ class SceneView : public QWidget {
   vtkSmartPointer<vtkActor> head_;
   vtkSmartPointer<vtkLineSource> gaze_;
   vtkSmartPointer<vtkActor> gaze_actor_;
+  vtkSmartPointer<vtkLineSource> tracked_;
+  vtkSmartPointer<vtkActor> tracked_actor_, target_actor_;
   vtkSmartPointer<vtkPolyData> arms_, frusta_;
 };
 

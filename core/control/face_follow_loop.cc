@@ -1,0 +1,39 @@
+#include "control/face_follow_loop.h"
+
+#include "devices/camera.h"
+#include "geometry/pose.h"
+#include "tracking/chroma_chart.h"
+
+namespace gazelab {
+
+FaceFollowLoop::FaceFollowLoop(const LabConfig& lab, const FaceFollowerOptions& options)
+    : head_position_(lab.active_head.position),
+      locator_(ChromaChart::defaultChart(), nominalRgbdCalibration(lab.kinect), cameraLookAt(lab.kinect.position, lab.kinect.look_at)),
+      head_faces_(ChromaChart::defaultChart()),
+      follower_(lab.active_head, options) {}
+
+FaceFollowLoop::~FaceFollowLoop() = default;
+
+void FaceFollowLoop::kinectFrame(const RgbdFrame& frame) { kinect_face_ = locator_.locate(frame); }
+
+void FaceFollowLoop::headFrames(ActiveHead& head, const ImageFrame* left, const ImageFrame* right, double dt) {
+  std::optional<HeadFaceFollower::FaceInImage> seen[2];
+  const ImageFrame* frames[2] = {left, right};
+  for (HeadCamera c : {HeadCamera::Left, HeadCamera::Right}) {
+    const ImageFrame* f = frames[static_cast<int>(c)];
+    if (!f || f->image.empty()) continue;
+    // The servo's point is the eyes' level: a third of the face's width below its top.
+    if (const auto face = head_faces_.detect(f->image))
+      seen[static_cast<int>(c)] = HeadFaceFollower::FaceInImage{{face->centre.x, face->box.y + 0.35 * face->box.width}, double(face->box.width),
+                                                                head.camera(c)->nominalModel()};
+  }
+  const ActiveHeadState state = head.state();
+  std::optional<double> distance;
+  if (kinect_face_) distance = (*kinect_face_ - head_position_).norm();
+  const HeadCommand cmd = seen[0] && seen[1] ? follower_.updateFromImages(state, *seen[0], *seen[1], distance, dt) : follower_.update(state, kinect_face_, dt);
+  head.commandVelocity(cmd.velocity);
+  head.setZoomFocus(HeadCamera::Left, cmd.zoom[0], cmd.focus[0]);
+  head.setZoomFocus(HeadCamera::Right, cmd.zoom[1], cmd.focus[1]);
+}
+
+}  // namespace gazelab

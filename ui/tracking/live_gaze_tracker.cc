@@ -1,0 +1,114 @@
+#include "tracking/live_gaze_tracker.h"
+
+#include <chrono>
+
+#include "attention/gaze_target.h"
+#include "attention/lab_targets.h"
+#include "devices/baxter_kinematics.h"
+#include "tracking/chroma_chart.h"
+#include "tracking/gaze_tracker.h"
+#include "tracking/registered_depth.h"
+
+namespace gazelab {
+
+namespace {
+
+// The live lab's head cameras give a frame every third Kinect frame (10 Hz): their eyes stand
+// until the next.
+GazeTrackerOptions liveOptions() {
+  GazeTrackerOptions o;
+  o.max_hold_s = 0.11;
+  return o;
+}
+
+}  // namespace
+
+LiveGazeTracker::LiveGazeTracker(const LabConfig& lab, const RgbdCalibration& kinect, const Pose& camera_to_lab, double tau_deg)
+    : lab_(lab),
+      tau_deg_(tau_deg),
+      kinematics_(std::make_unique<BaxterKinematics>(robotUrdfPath(lab))),
+      tracker_(std::make_unique<GazeTracker>(ChromaChart::defaultChart(), kinect, camera_to_lab, liveOptions(), &lab_.active_head)),
+      thread_([this] { run(); }) {}
+
+LiveGazeTracker::~LiveGazeTracker() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    quit_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void LiveGazeTracker::submit(const LabSnapshot& s) {
+  if (s.color_raw.empty()) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_ = s;
+  }
+  wake_.notify_one();
+}
+
+std::optional<LiveGaze> LiveGazeTracker::latest() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return latest_;
+}
+
+std::vector<LiveGaze> LiveGazeTracker::takeHistory() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<LiveGaze> out(history_.begin(), history_.end());
+  history_.clear();
+  return out;
+}
+
+std::int64_t LiveGazeTracker::processed() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return processed_;
+}
+
+void LiveGazeTracker::run() {
+  const std::vector<std::string> names = labTargetNames(lab_);
+  for (;;) {
+    LabSnapshot s;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [&] { return quit_ || pending_.has_value(); });
+      if (quit_) return;
+      s = std::move(*pending_);
+      pending_.reset();
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    RgbdFrame frame;
+    frame.stamp = s.color_stamp;
+    frame.index = s.frame;
+    frame.color = s.color_raw;
+    frame.disparity = s.disparity_raw;
+    LiveGaze g;
+    // The head's images once each, on the first Kinect frame after them; the tracker holds their
+    // eyes until the next.
+    const bool fresh = s.head_frames && s.head_frames->left.stamp > last_head_stamp_;
+    if (fresh) last_head_stamp_ = s.head_frames->left.stamp;
+    g.sample = tracker_->process(frame, fresh ? &*s.head_frames : nullptr);
+    g.sim_time = s.sim_time;
+    g.known_target = s.target;
+    if (g.sample.hasGaze()) {
+      const RobotPosture posture{s.robot.arm[static_cast<int>(Arm::Left)], s.robot.arm[static_cast<int>(Arm::Right)], s.robot.head_pan};
+      std::vector<NamedTarget> targets;
+      for (const std::string& name : names)
+        if (const auto p = labTargetPoint(lab_, *kinematics_, posture, name)) targets.push_back({name, *p});
+      g.sample.point = gazePoint(g.sample.gaze, lab_);
+      if (const auto t = nearestTarget(g.sample.gaze, targets); t && t->angle < deg2rad(tau_deg_)) g.sample.target = t->name;
+      for (const NamedTarget& t : targets) {
+        if (t.name == g.known_target) g.error_deg = rad2deg(angleBetween(g.sample.gaze.direction, t.point - g.sample.gaze.origin));
+        if (t.name == g.sample.target) g.target_point = t.point;
+      }
+    }
+    g.process_ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::lock_guard<std::mutex> lock(mutex_);
+    latest_ = g;
+    history_.push_back(std::move(g));
+    while (history_.size() > 600) history_.pop_front();
+    ++processed_;
+  }
+}
+
+}  // namespace gazelab

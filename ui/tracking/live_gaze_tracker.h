@@ -1,0 +1,64 @@
+#pragma once
+// Runs the gaze tracker on the live lab's newest frames on its own thread, so the UI never waits
+// on it; frames that arrive while it is busy are dropped. Each sample also gets its looked-at
+// target (seed 001 Eq. 18) and, when the lab says which target the participant is on, the
+// angle between the gaze and that target: the live gaze error of seed 000 Fig. 8.
+#include <condition_variable>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "lab/lab_runner.h"
+#include "tracking/gaze_sample.h"
+
+namespace gazelab {
+
+class BaxterKinematics;
+class GazeTracker;
+struct RgbdCalibration;
+
+struct LiveGaze {
+  GazeSample sample;
+  double sim_time = 0;
+  std::string known_target;              // what the lab says the participant looks at ("" when in flight)
+  std::optional<double> error_deg;       // gaze against that target's direction, when both exist
+  std::optional<Eigen::Vector3d> target_point;  // where the looked-at target (sample.target) is
+  double process_ms = 0;                 // the tracker's time for this frame
+};
+
+class LiveGazeTracker {
+ public:
+  // `kinect`: the RGB-D calibration in use; `camera_to_lab`: the colour camera's pose.
+  LiveGazeTracker(const LabConfig& lab, const RgbdCalibration& kinect, const Pose& camera_to_lab, double tau_deg = 10.0);
+  ~LiveGazeTracker();
+  LiveGazeTracker(const LiveGazeTracker&) = delete;
+  LiveGazeTracker& operator=(const LiveGazeTracker&) = delete;
+
+  void submit(const LabSnapshot& s);
+  std::optional<LiveGaze> latest() const;
+  // The samples since the last call, oldest first (for plots and logs; at most the last 600).
+  std::vector<LiveGaze> takeHistory();
+  std::int64_t processed() const;
+
+ private:
+  void run();
+
+  LabConfig lab_;
+  double tau_deg_;
+  std::unique_ptr<BaxterKinematics> kinematics_;
+  std::unique_ptr<GazeTracker> tracker_;
+  TimestampNs last_head_stamp_ = 0;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::optional<LabSnapshot> pending_;
+  std::optional<LiveGaze> latest_;
+  std::deque<LiveGaze> history_;
+  std::int64_t processed_ = 0;
+  bool quit_ = false;
+  std::thread thread_;
+};
+
+}  // namespace gazelab
