@@ -198,238 +198,316 @@
     </message>
 </context>
 <context>
+    <name>gazelab::GazePanel</name>
+    <message>
+        <location filename="../ui/tracking/gaze_panel.cc" line="17"/>
+        <source>Gaze: waiting for the tracker</source>
+        <translation>Regard : en attente du suivi</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_panel.cc" line="26"/>
+        <source>Gaze error against the target looked at (deg)</source>
+        <translation>Erreur du regard par rapport à la cible regardée (°)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_panel.cc" line="30"/>
+        <source>lab time (s)</source>
+        <translation>temps du labo (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_panel.cc" line="33"/>
+        <source>error (deg)</source>
+        <translation>erreur (°)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_panel.cc" line="68"/>
+        <source>No gaze: %1</source>
+        <translation>Pas de regard : %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_panel.cc" line="70"/>
+        <source>Gaze from the %1 (%2 camera), confidence %3; looking at: %4</source>
+        <translation>Regard par %1 (caméra %2), confiance %3 ; regarde : %4</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_panel.cc" line="71"/>
+        <source>eyes</source>
+        <translation>les yeux</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_panel.cc" line="71"/>
+        <source>head pose</source>
+        <translation>la pose de la tête</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_panel.cc" line="74"/>
+        <source>nothing within tau</source>
+        <translation>rien sous tau</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_panel.cc" line="78"/>
+        <source>Target: %1 · mean error over %2 s: %3 · tracker %4 ms per frame</source>
+        <translation>Cible : %1 · erreur moyenne sur %2 s : %3 · suivi %4 ms par image</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_panel.cc" line="79"/>
+        <source>(in flight)</source>
+        <translation>(en mouvement)</translation>
+    </message>
+</context>
+<context>
     <name>gazelab::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cc" line="32"/>
+        <location filename="../ui/main_window.cc" line="36"/>
         <source>GazeLab — %1</source>
         <translation>GazeLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="39"/>
+        <location filename="../ui/main_window.cc" line="43"/>
         <source>Kinect colour: waiting for frames</source>
         <translation>Kinect couleur : en attente d&apos;images</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="40"/>
+        <location filename="../ui/main_window.cc" line="44"/>
         <source>Kinect depth: waiting for frames</source>
         <translation>Kinect profondeur : en attente d&apos;images</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="41"/>
+        <location filename="../ui/main_window.cc" line="45"/>
         <source>Active head, left camera</source>
         <translation>Tête active, caméra gauche</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="42"/>
+        <location filename="../ui/main_window.cc" line="46"/>
         <source>Active head, right camera</source>
         <translation>Tête active, caméra droite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="43"/>
+        <location filename="../ui/main_window.cc" line="47"/>
         <source>Baxter&apos;s head camera</source>
         <translation>Caméra de tête de Baxter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="44"/>
+        <location filename="../ui/main_window.cc" line="48"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="45"/>
+        <location filename="../ui/main_window.cc" line="49"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="47"/>
+        <location filename="../ui/main_window.cc" line="51"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="49"/>
+        <location filename="../ui/main_window.cc" line="53"/>
         <source>Kinect colour</source>
         <translation>Kinect couleur</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="50"/>
+        <location filename="../ui/main_window.cc" line="54"/>
         <source>Kinect depth</source>
         <translation>Kinect profondeur</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="51"/>
+        <location filename="../ui/main_window.cc" line="55"/>
         <source>Active head left</source>
         <translation>Tête active, gauche</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="52"/>
+        <location filename="../ui/main_window.cc" line="56"/>
         <source>Active head right</source>
         <translation>Tête active, droite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="53"/>
+        <location filename="../ui/main_window.cc" line="57"/>
         <source>Baxter head camera</source>
         <translation>Caméra de tête de Baxter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="56"/>
+        <location filename="../ui/main_window.cc" line="60"/>
+        <source>Kinect factory calibration</source>
+        <translation>Étalonnage d’usine de la Kinect</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="65"/>
+        <source>RGB-D calibration %1</source>
+        <translation>Étalonnage RGB-D %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="67"/>
+        <source>Kinect factory calibration (%1 cannot be read: %2)</source>
+        <translation>Étalonnage d’usine de la Kinect (%1 illisible : %2)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="75"/>
+        <source>Gaze</source>
+        <translation>Regard</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="81"/>
         <source>Device</source>
         <translation>Appareil</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="56"/>
+        <location filename="../ui/main_window.cc" line="81"/>
         <source>Connected</source>
         <translation>Connecté</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="56"/>
+        <location filename="../ui/main_window.cc" line="81"/>
         <source>Fault</source>
         <translation>Défaut</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="56"/>
+        <location filename="../ui/main_window.cc" line="81"/>
         <source>Rate (Hz)</source>
         <translation>Fréquence (Hz)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="60"/>
+        <location filename="../ui/main_window.cc" line="85"/>
         <source>Devices</source>
         <translation>Appareils</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="66"/>
+        <location filename="../ui/main_window.cc" line="92"/>
         <source>&amp;Calibrate</source>
         <translation>&amp;Calibrage</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="68"/>
+        <location filename="../ui/main_window.cc" line="94"/>
         <source>1. Camera intrinsics: Kinect colour…</source>
         <translation>1. Paramètres intrinsèques : Kinect couleur…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="69"/>
+        <location filename="../ui/main_window.cc" line="95"/>
         <source>2. Kinect colour and depth (RGB-D)…</source>
         <translation>2. Kinect couleur et profondeur (RGB-D)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="70"/>
+        <location filename="../ui/main_window.cc" line="96"/>
         <source>3. Robot–camera (marker on Baxter&apos;s hand)…</source>
         <translation>3. Robot–caméra (marqueur sur la main de Baxter)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="71"/>
+        <location filename="../ui/main_window.cc" line="97"/>
         <source>Camera intrinsics: active head left…</source>
         <translation>Paramètres intrinsèques : tête active, gauche…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="72"/>
+        <location filename="../ui/main_window.cc" line="98"/>
         <source>Camera intrinsics: active head right…</source>
         <translation>Paramètres intrinsèques : tête active, droite…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="73"/>
+        <location filename="../ui/main_window.cc" line="99"/>
         <source>Active head stereo pair…</source>
         <translation>Paire stéréo de la tête active…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="74"/>
+        <location filename="../ui/main_window.cc" line="100"/>
         <source>Active head zoom-lens tables…</source>
         <translation>Tables de zoom de la tête active…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="77"/>
+        <location filename="../ui/main_window.cc" line="103"/>
         <source>&amp;Settings</source>
         <translation>&amp;Réglages</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="78"/>
+        <location filename="../ui/main_window.cc" line="104"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="80"/>
+        <location filename="../ui/main_window.cc" line="106"/>
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="90"/>
+        <location filename="../ui/main_window.cc" line="116"/>
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="90"/>
+        <location filename="../ui/main_window.cc" line="116"/>
         <source>The new language takes effect the next time GazeLab starts.</source>
         <translation>La nouvelle langue prendra effet au prochain démarrage de GazeLab.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="92"/>
+        <location filename="../ui/main_window.cc" line="118"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="93"/>
+        <location filename="../ui/main_window.cc" line="119"/>
         <source>&amp;About GazeLab</source>
         <translation>À &amp;propos de GazeLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="94"/>
+        <location filename="../ui/main_window.cc" line="120"/>
         <source>About GazeLab</source>
         <translation>À propos de GazeLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="95"/>
+        <location filename="../ui/main_window.cc" line="121"/>
         <source>GazeLab: a workstation for gaze experiments in human-robot interaction.
 Running on the simulated lab.</source>
         <translation>GazeLab : un poste de travail pour les expériences de regard en interaction humain-robot.
 Fonctionne sur le laboratoire simulé.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="100"/>
+        <location filename="../ui/main_window.cc" line="126"/>
         <source>Simulated lab, seed %1</source>
         <translation>Laboratoire simulé, graine %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="135"/>
+        <location filename="../ui/main_window.cc" line="164"/>
         <source>Robot–camera</source>
         <translation>Robot–caméra</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="142"/>
+        <location filename="../ui/main_window.cc" line="171"/>
         <source>Calibrate the Kinect&apos;s colour camera first (Calibrate ▸ 1 or 2).</source>
         <translation>Calibrez d&apos;abord la caméra couleur de la Kinect (Calibrage ▸ 1 ou 2).</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="148"/>
+        <location filename="../ui/main_window.cc" line="177"/>
         <source>The colour camera&apos;s calibration cannot be read:
 %1</source>
         <translation>Le calibrage de la caméra couleur ne peut pas être lu :
 %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="151"/>
+        <location filename="../ui/main_window.cc" line="180"/>
         <source>Colour camera: %1</source>
         <translation>Caméra couleur : %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="191"/>
+        <location filename="../ui/main_window.cc" line="233"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="191"/>
+        <location filename="../ui/main_window.cc" line="233"/>
         <source>no</source>
         <translation>non</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="192"/>
+        <location filename="../ui/main_window.cc" line="234"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="200"/>
+        <location filename="../ui/main_window.cc" line="242"/>
         <source>lab time %1 s · frame %2 · looking at: %3</source>
         <translation>temps du labo %1 s · image %2 · regarde : %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="203"/>
+        <location filename="../ui/main_window.cc" line="245"/>
         <source>(in flight)</source>
         <translation>(en mouvement)</translation>
     </message>
@@ -437,108 +515,108 @@ Fonctionne sur le laboratoire simulé.</translation>
 <context>
     <name>gazelab::WizardTexts</name>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="165"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="163"/>
         <source>Pose set done: %1 captured, %2 without the marker in view.</source>
         <translation>Série de poses terminée : %1 saisies, %2 sans le marqueur en vue.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="166"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="164"/>
         <source>looking for the marker</source>
         <translation>recherche du marqueur</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="167"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="165"/>
         <source>moving</source>
         <translation>en mouvement</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="168"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="166"/>
         <source>next pose</source>
         <translation>pose suivante</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="169"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="167"/>
         <source>Pose %1 of %2: %3. %4 captured, %5 without the marker in view.</source>
         <translation>Pose %1 sur %2 : %3. %4 saisies, %5 sans le marqueur en vue.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="289"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="286"/>
         <source>Focus table for %1 m: focus = %2 %3 zoom. </source>
         <translation>Table de mise au point pour %1 m : mise au point = %2 %3 zoom. </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="291"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="288"/>
         <source>No focus table (%1): the nominal focus law is used. </source>
         <translation>Pas de table de mise au point (%1) : la loi de mise au point nominale est utilisée. </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="292"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="289"/>
         <source>All lens settings done (%1 skipped).</source>
         <translation>Tous les réglages de l&apos;objectif sont faits (%1 sautés).</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="293"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="290"/>
         <source>Pointing the head to the open side of the lab.</source>
         <translation>La tête se tourne vers le côté ouvert du laboratoire.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="295"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="292"/>
         <source>Focus sweep %1 of %2 (zoom %3): hold the board square-on, %4 m from the camera.</source>
         <translation>Balayage de mise au point %1 sur %2 (zoom %3) : tenez la mire de face, à %4 m de la caméra.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="297"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="294"/>
         <source>Lens setting %1 of %2 (zoom %3): %4 of %5 views</source>
         <translation>Réglage d&apos;objectif %1 sur %2 (zoom %3) : %4 vues sur %5</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="411"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="401"/>
         <source>Setting the head up: straight ahead, verging, wide zoom.</source>
         <translation>Mise en place de la tête : droit devant, convergence, zoom large.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="412"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="402"/>
         <source>%1 of %2 views: a view is taken when the board is held still at a new place in both cameras.</source>
         <translation>%1 vues sur %2 : une vue est prise quand la mire est tenue immobile à un nouvel endroit dans les deux caméras.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="443"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="433"/>
         <source>Kinect colour</source>
         <translation>Kinect couleur</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="444"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="434"/>
         <source>Kinect IR</source>
         <translation>Kinect IR</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="445"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="435"/>
         <source>Active head, left camera</source>
         <translation>Tête active, caméra gauche</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="446"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="436"/>
         <source>Active head, right camera</source>
         <translation>Tête active, caméra droite</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="454"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="444"/>
         <source>Camera intrinsics: %1</source>
         <translation>Paramètres intrinsèques : %1</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="455"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="445"/>
         <source>Hold the 9x6 board (40 mm squares) in front of the camera: near and far, in every part of the image, tilted left, right, up and down. Press Space to capture a view when the corners are drawn. Every fifth view is held out of the fit to check it.</source>
         <translation>Tenez la mire 9x6 (carrés de 40 mm) devant la caméra : près et loin, dans chaque partie de l&apos;image, inclinée à gauche, à droite, vers le haut et vers le bas. Appuyez sur Espace pour saisir une vue quand les coins sont dessinés. Une vue sur cinq est tenue hors de l&apos;ajustement pour le vérifier.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="469"/>
-        <location filename="../ui/calibration/wizard_specs.cc" line="691"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="459"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="681"/>
         <source>Iteration %1, cost %2</source>
         <translation>Itération %1, coût %2</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="476"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="466"/>
         <source>RMS %1 px over %2 views
 
 </source>
@@ -547,34 +625,34 @@ Fonctionne sur le laboratoire simulé.</translation>
 </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="476"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="466"/>
         <source>camera</source>
         <translation>caméra</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="477"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="467"/>
         <source>
 one sigma: fx %1, fy %2, cx %3, cy %4 px</source>
         <translation>
 un écart-type : fx %1, fy %2, cx %3, cy %4 px</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="491"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="481"/>
         <source>Kinect colour and depth (RGB-D)</source>
         <translation>Kinect couleur et profondeur (RGB-D)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="492"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="482"/>
         <source>Hold the board in front of the Kinect at 0.5-1 m, tilted in every direction, so that the depth camera sees its plane. Press Space to capture: the colour image, the raw disparity and the IR image (projector covered) are taken together.</source>
         <translation>Tenez la mire devant la Kinect à 0,5-1 m, inclinée dans toutes les directions, pour que la caméra de profondeur voie son plan. Appuyez sur Espace pour saisir : l&apos;image couleur, la disparité brute et l&apos;image IR (projecteur couvert) sont prises ensemble.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="518"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="508"/>
         <source>Round %1 of %2, cost %3</source>
         <translation>Tour %1 sur %2, coût %3</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="524"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="514"/>
         <source>colour RMS %1 px, IR RMS %2 px over %3 views
 
 </source>
@@ -583,22 +661,22 @@ un écart-type : fx %1, fy %2, cx %3, cy %4 px</translation>
 </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="525"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="515"/>
         <source>colour</source>
         <translation>couleur</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="525"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="515"/>
         <source>depth</source>
         <translation>profondeur</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="525"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="515"/>
         <source>c&lt;-d</source>
         <translation>c&lt;-p</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="526"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="516"/>
         <source>
 disparity: c0 %1  c1 %2  alpha1 %3
 residual %4 with Ddelta, %5 without (disparity units)</source>
@@ -607,27 +685,27 @@ disparité : c0 %1  c1 %2  alpha1 %3
 résidu %4 avec Ddelta, %5 sans (unités de disparité)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="543"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="533"/>
         <source>Robot–camera (marker on Baxter&apos;s hand)</source>
         <translation>Robot–caméra (marqueur sur la main de Baxter)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="544"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="534"/>
         <source>Baxter moves its hands through a pose set planned in front of the Kinect; at each pose the marker (3x3 corners, 15 mm squares) is found and the hand&apos;s pose read. Keep clear of the arms. Every fifth pose is held out of the fit.</source>
         <translation>Baxter mène ses mains par une série de poses planifiées devant la Kinect ; à chaque pose le marqueur (3x3 coins, carrés de 15 mm) est trouvé et la pose de la main lue. Tenez-vous à l&apos;écart des bras. Une pose sur cinq est tenue hors de l&apos;ajustement.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="566"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="556"/>
         <source>Fitting the robot&apos;s base and the marker&apos;s mount…</source>
         <translation>Ajustement de la base du robot et de la fixation du marqueur…</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="586"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="576"/>
         <source>Held-out check: the marker&apos;s centre lands %1 px from where it was seen, over %2 poses kept out of the fit.</source>
         <translation>Contrôle hors ajustement : le centre du marqueur tombe à %1 px de là où il a été vu, sur %2 poses tenues hors de l&apos;ajustement.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="590"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="580"/>
         <source>RMS %1 px over %2 poses (closed form on the centres: %3 mm)
 
 </source>
@@ -636,66 +714,66 @@ résidu %4 avec Ddelta, %5 sans (unités de disparité)</translation>
 </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="591"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="581"/>
         <source>cam&lt;-base</source>
         <translation>cam&lt;-base</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="591"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="581"/>
         <source>hand&lt;-mk</source>
         <translation>main&lt;-mq</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="601"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="591"/>
         <source>Active head zoom-lens tables</source>
         <translation>Tables de zoom de la tête active</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="602"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="592"/>
         <source>The head turns to the open side of the lab and steps its left camera&apos;s zoom through %1 settings twice. First the focus table: at each zoom, hold the board (9x6, 20 mm squares) square-on and still, 1.2 m from the camera, while the focus is swept. Then, at each zoom with the table&apos;s focus, hold the board still at %2 places. Each setting is calibrated, then every intrinsic is fitted to Eq. 1.</source>
         <translation>La tête se tourne vers le côté ouvert du laboratoire et passe deux fois le zoom de sa caméra gauche par %1 réglages. D&apos;abord la table de mise au point : à chaque zoom, tenez la mire (9x6, carrés de 20 mm) de face et immobile, à 1,2 m de la caméra, pendant le balayage de la mise au point. Puis, à chaque zoom avec la mise au point de la table, tenez la mire immobile à %2 endroits. Chaque réglage est calibré, puis chaque paramètre intrinsèque est ajusté à l&apos;éq. 1.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="627"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="617"/>
         <source>Calibrating zoom %1</source>
         <translation>Calibrage du zoom %1</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="647"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="637"/>
         <source>
 Eq. 1 fit: rank %1, residual fx %2 px, ox %3 px, oy %4 px</source>
         <translation>
 Ajustement de l&apos;éq. 1 : rang %1, résidu fx %2 px, ox %3 px, oy %4 px</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="649"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="639"/>
         <source>Held-out check: leaving each setting out, fx is predicted within %1% (worst).</source>
         <translation>Contrôle hors ajustement : en laissant de côté chaque réglage, fx est prédit à %1 % près (au pire).</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="653"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="643"/>
         <source>Focus table for %1 m: focus = %2 %3 zoom, %4 RMS about the line.
 </source>
         <translation>Table de mise au point pour %1 m : mise au point = %2 %3 zoom, RMS %4 autour de la droite.
 </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="663"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="653"/>
         <source>Active head stereo pair</source>
         <translation>Paire stéréo de la tête active</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="664"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="654"/>
         <source>The head looks straight ahead with its cameras verging and zoomed out. Hold the board (9x6, 40 mm squares) 0.7-2 m in front of it, above the table, still at one place after another: a view is taken when both cameras see it. Every fifth view is held out of the fit.</source>
         <translation>La tête regarde droit devant, caméras convergentes et zoom au plus large. Tenez la mire (9x6, carrés de 40 mm) à 0,7-2 m devant elle, au-dessus de la table, immobile à un endroit après l&apos;autre : une vue est prise quand les deux caméras la voient. Une vue sur cinq est tenue hors de l&apos;ajustement.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="685"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="675"/>
         <source>Calibrating each camera, then the pair…</source>
         <translation>Calibrage de chaque caméra, puis de la paire…</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="701"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="691"/>
         <source>RMS %1 px over %2 pairs
 
 </source>
@@ -704,22 +782,22 @@ Ajustement de l&apos;éq. 1 : rang %1, résidu fx %2 px, ox %3 px, oy %4 px</tra
 </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="701"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="691"/>
         <source>left</source>
         <translation>gauche</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="702"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="692"/>
         <source>right</source>
         <translation>droite</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="702"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="692"/>
         <source>r&lt;-l</source>
         <translation>d&lt;-g</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="703"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="693"/>
         <source>
 baseline %1 mm; one sigma %2 deg, %3 mm</source>
         <translation>
