@@ -19,14 +19,18 @@ std::optional<Eigen::Vector2d> CameraModel::project(const Eigen::Vector3d& p) co
 Eigen::Vector2d CameraModel::undistortPixel(const Eigen::Vector2d& pixel) const {
   const Eigen::Vector2d xd((pixel.x() - cx) / fx, (pixel.y() - cy) / fy);
   if (!hasDistortion()) return xd;
-  // Newton-free fixed point as in OpenCV's undistortPoints; converges for moderate distortion.
+  // Newton-free fixed point as in OpenCV's undistortPoints; converges for moderate distortion,
+  // to 1e-12 (a millionth of a pixel) in a handful of steps near the image's centre.
   Eigen::Vector2d x = xd;
   for (int i = 0; i < 20; ++i) {
     const double r2 = x.squaredNorm();
     const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
     const double dx = 2.0 * p1 * x.x() * x.y() + p2 * (r2 + 2.0 * x.x() * x.x());
     const double dy = p1 * (r2 + 2.0 * x.y() * x.y()) + 2.0 * p2 * x.x() * x.y();
-    x = Eigen::Vector2d((xd.x() - dx) / radial, (xd.y() - dy) / radial);
+    const Eigen::Vector2d next((xd.x() - dx) / radial, (xd.y() - dy) / radial);
+    const bool converged = (next - x).squaredNorm() < 1e-24;
+    x = next;
+    if (converged) break;
   }
   return x;
 }

@@ -26,39 +26,40 @@ T sigmoid(const T& x) {
   return T(1.0) / (T(1.0) + exp(-x));
 }
 
-// Share of a pixel's samples inside the iris and inside the pupil for axis angles (pan, tilt).
+// Share of a pixel's samples inside the iris for axis angles (pan, tilt). The pupil counts as
+// iris: at these resolutions the two are not told apart.
 template <typename T>
-void coverage(const PixelSamples& p, const T* angles, double cos_iris, double cos_pupil, double softness, T& iris, T& pupil) {
+T irisCoverage(const PixelSamples& p, const T* angles, double cos_iris, double softness) {
   using std::cos;
   using std::sin;
   const T g[3] = {cos(angles[1]) * cos(angles[0]), cos(angles[1]) * sin(angles[0]), sin(angles[1])};
-  iris = T(0);
-  pupil = T(0);
-  for (const Eigen::Vector3d& w : p.w) {
-    const T c = g[0] * w.x() + g[1] * w.y() + g[2] * w.z();
-    iris += sigmoid((c - cos_iris) / softness);
-    pupil += sigmoid((c - cos_pupil) / softness);
-  }
-  iris /= static_cast<double>(p.w.size());
-  pupil /= static_cast<double>(p.w.size());
+  T iris(0);
+  for (const Eigen::Vector3d& w : p.w) iris += sigmoid((g[0] * w.x() + g[1] * w.y() + g[2] * w.z() - cos_iris) / softness);
+  return iris / static_cast<double>(p.w.size());
 }
 
 struct EyePixelResidual {
   const PixelSamples* p;
-  double cos_iris, cos_pupil, softness, shade;
+  double cos_iris, softness, shade;
   template <typename T>
   bool operator()(const T* angles, const T* levels, T* r) const {
-    T iris, pupil;
-    coverage(*p, angles, cos_iris, cos_pupil, softness, iris, pupil);
-    // sclera, minus what the iris takes off, minus what the pupil takes off the iris
-    (void)pupil;
-    // Lambert's shading scales what the surface reflects: sclera and iris alike.
+    const T iris = irisCoverage(*p, angles, cos_iris, softness);
+    // The sclera, less what the iris takes off; Lambert's shading scales what the surface reflects: sclera and iris alike.
     r[0] = T(p->lightness) - (levels[0] - (levels[0] - levels[1]) * iris) * (T(1.0) + shade * (levels[2] * p->mean_w.y() + levels[3] * p->mean_w.z()));
     return true;
   }
 };
 
 }  // namespace
+
+EyeModelOptions eyeModelOptionsFor(size_t pixels, EyeModelOptions o) {
+  if (pixels > 80) {
+    o.samples = 1;
+    o.shading = true;
+    o.grid_step_deg = 9.0;
+  }
+  return o;
+}
 
 EyeModelFit fitEyeModel(const cv::Mat& L, const cv::Point& origin, const std::vector<cv::Point>& opening, const CameraModel& camera,
                         const Eigen::Vector3d& centre, double radius, const Eigen::Matrix3d& head, const EyeModelOptions& o) {
@@ -86,7 +87,6 @@ EyeModelFit fitEyeModel(const cv::Mat& L, const cv::Point& origin, const std::ve
   fit.pixels = static_cast<int>(pixels.size());
   if (pixels.size() < 6) return fit;
   const double cos_iris = std::cos(std::asin(std::min(1.0, o.iris_radius / radius)));
-  const double cos_pupil = std::cos(std::asin(std::min(1.0, o.pupil_radius / radius)));
   const double softness = std::sin(std::asin(std::min(1.0, o.iris_radius / radius))) * deg2rad(o.edge_softness_deg);
 
   // Coarse grid: for each axis the levels are linear, solved by least squares.
@@ -104,8 +104,7 @@ EyeModelFit fitEyeModel(const cv::Mat& L, const cv::Point& origin, const std::ve
     Eigen::Matrix4d AtA = Eigen::Matrix4d::Identity() * 1e-6;
     Eigen::Vector4d Atb = Eigen::Vector4d::Zero();
     for (size_t i = 0; i < pixels.size(); ++i) {
-      double iris, pupil;
-      coverage(pixels[i], angles, cos_iris, cos_pupil, softness, iris, pupil);
+      const double iris = irisCoverage(pixels[i], angles, cos_iris, softness);
       cover[i] = iris;
       const Eigen::Vector4d a = basis(pixels[i], iris);
       AtA += a * a.transpose();
@@ -119,25 +118,33 @@ EyeModelFit fitEyeModel(const cv::Mat& L, const cv::Point& origin, const std::ve
   double best = 1e300;
   double angles[2] = {0, 0};
   Eigen::Vector4d levels(200, 80, 0, 0);
-  for (double tilt = -o.search_deg; tilt <= o.search_deg + 1e-9; tilt += o.grid_step_deg)
-    for (double pan = -o.search_deg; pan <= o.search_deg + 1e-9; pan += o.grid_step_deg) {
-      const double a[2] = {deg2rad(pan), deg2rad(tilt)};
-      Eigen::Vector4d lv;
-      const double cost = levelsFor(a, lv);
-      if (cost < best && lv(0) > lv(1)) {  // the sclera is lighter than the iris
-        best = cost;
-        angles[0] = a[0];
-        angles[1] = a[1];
-        levels = lv;
+  // The grid, coarse to fine: steps of 15 deg over the whole range (the iris disc is 30 deg
+  // across, so some node always overlaps it), then the grid's own step about the best node.
+  auto search = [&](double pan0, double tilt0, double half, double step) {
+    const int k = static_cast<int>(std::floor(half / step + 1e-9));
+    for (int j = -k; j <= k; ++j)
+      for (int i = -k; i <= k; ++i) {
+        const double a[2] = {pan0 + deg2rad(i * step), tilt0 + deg2rad(j * step)};
+        Eigen::Vector4d lv;
+        const double cost = levelsFor(a, lv);
+        if (cost < best && lv(0) > lv(1)) {  // the sclera is lighter than the iris
+          best = cost;
+          angles[0] = a[0];
+          angles[1] = a[1];
+          levels = lv;
+        }
       }
-    }
+  };
+  const double coarse = std::max(o.grid_step_deg, 15.0);
+  search(0, 0, o.search_deg, coarse);
   if (best >= 1e300) return fit;
+  if (coarse > o.grid_step_deg) search(angles[0], angles[1], coarse, o.grid_step_deg);
 
   double lv[4] = {levels(0), levels(1), 0.0, 0.0};
   ceres::Problem problem;
   // Without shading its two levels are not observed: held at zero.
   for (const PixelSamples& p : pixels)
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<EyePixelResidual, 1, 2, 4>(new EyePixelResidual{&p, cos_iris, cos_pupil, softness, shade}),
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<EyePixelResidual, 1, 2, 4>(new EyePixelResidual{&p, cos_iris, softness, shade}),
                              new ceres::CauchyLoss(scale), angles, lv);
   if (!o.shading) problem.SetManifold(lv, new ceres::SubsetManifold(4, {2, 3}));
   const double limit = deg2rad(o.search_deg + 10);
@@ -146,8 +153,11 @@ EyeModelFit fitEyeModel(const cv::Mat& L, const cv::Point& origin, const std::ve
     problem.SetParameterUpperBound(angles, k, limit);
   }
   ceres::Solver::Options so;
-  so.linear_solver_type = ceres::DENSE_QR;
+  // Six unknowns against hundreds of pixels: the normal equations are small and well posed.
+  so.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
   so.max_num_iterations = 30;
+  so.function_tolerance = 1e-5;   // a hundred-thousandth of the cost: far below a tenth of a degree
+  so.parameter_tolerance = 1e-4;  // of the angles: hundredths of a degree
   so.num_threads = 1;
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);

@@ -20,8 +20,7 @@
 namespace gazelab {
 
 struct EyeModelOptions {
-  double iris_radius = 0.006;    // m, human average
-  double pupil_radius = 0.002;
+  double iris_radius = 0.006;    // m, human average (the pupil counts as iris)
   double edge_softness_deg = 3.0;  // the disc's edge, as an angle on the eyeball
   double search_deg = 45.0;      // the coarse grid's half range about the head's forward axis
   double grid_step_deg = 5.0;    // 9 on eyes of more than 80 pixels, whose cost has a wider basin
@@ -29,6 +28,11 @@ struct EyeModelOptions {
   int samples = 3;               // per pixel, along each axis
   bool shading = false;
 };
+
+// The options for an eye of `pixels` opening pixels: a large eye (over 80, as in the active
+// head's zoomed images) has enough pixels to place the disc with fewer rays each and to measure
+// the light's gradient across the eyeball, which a 10-pixel eye cannot tell from the disc.
+EyeModelOptions eyeModelOptionsFor(size_t pixels, EyeModelOptions base = {});
 
 struct EyeModelFit {
   bool ok = false;

@@ -98,10 +98,19 @@ FaceFeatures findFaceFeatures(const cv::Mat& bgr, const cv::Rect& face, const Fa
   cv::Mat skin_f;
   skin.convertTo(skin_f, CV_32F, 1.0 / 255);
   const double sigma = std::max(1.5, R.width / 10.0);
-  cv::Mat num, den, skin_light;
-  cv::GaussianBlur(L.mul(skin_f), num, cv::Size(), sigma);
-  cv::GaussianBlur(skin_f, den, cv::Size(), sigma);
+  cv::Mat num = L.mul(skin_f), den = skin_f, skin_light;
+  // A field this smooth is as well averaged at a few pixels per sample: on a large face
+  // (the head cameras') the blur runs on an image shrunk to a third of sigma's pixels.
+  const int shrink = std::max(1, static_cast<int>(sigma / 3.0));
+  if (shrink > 1) {
+    const cv::Size small((R.width + shrink - 1) / shrink, (R.height + shrink - 1) / shrink);
+    cv::resize(num, num, small, 0, 0, cv::INTER_AREA);
+    cv::resize(den, den, small, 0, 0, cv::INTER_AREA);
+  }
+  cv::GaussianBlur(num, num, cv::Size(), sigma / shrink);
+  cv::GaussianBlur(den, den, cv::Size(), sigma / shrink);
   skin_light = num / cv::max(den, 1e-3);
+  if (shrink > 1) cv::resize(skin_light, skin_light, R.size(), 0, 0, cv::INTER_LINEAR);
 
   cv::Mat feature = (chroma >= o.chroma_distance) | (L < o.darker * skin_light);
   // White of the eye: about as light as the skin around it or lighter, and nearer neutral grey

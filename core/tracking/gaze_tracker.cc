@@ -295,14 +295,7 @@ std::vector<GazeTracker::EyeAxis> GazeTracker::eyeAxes(const cv::Mat& image, con
     }
     if (!seen) continue;
     const Eigen::Vector3d centre = 0.5 * (corner[0] + corner[1]) - head.col(0) * options_.eyeball.centre_behind;
-    EyeModelOptions mo = options_.eye_model;
-    if (e.pixels.size() > 80) {
-      // A large eye: enough pixels to place the disc with fewer rays each, and to measure the
-      // light's gradient across the eyeball (which a 10-pixel eye cannot tell from the disc).
-      mo.samples = 2;
-      mo.shading = true;
-      mo.grid_step_deg = 9.0;
-    }
+    const EyeModelOptions mo = eyeModelOptionsFor(e.pixels.size(), options_.eye_model);
     const EyeModelFit fit = fitEyeModel(lightness, box.tl(), e.pixels, camera, centre, options_.eyeball.radius, head, mo);
     if (!fit.ok) continue;
     // A fit whose residual is large against the iris's contrast has not found the iris.

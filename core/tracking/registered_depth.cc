@@ -17,22 +17,37 @@ RgbdCalibration nominalRgbdCalibration(const KinectConfig& k) {
   return c;
 }
 
-RegisteredDepth::RegisteredDepth(const RgbdCalibration& calibration) : cal_(calibration) {
-  depth_rays_.create(cal_.depth.height, cal_.depth.width, CV_32FC2);
-  for (int v = 0; v < cal_.depth.height; ++v)
-    for (int u = 0; u < cal_.depth.width; ++u) {
-      const Eigen::Vector2d xn = cal_.depth.undistortPixel({u, v});
-      depth_rays_.at<cv::Vec2f>(v, u) = cv::Vec2f(static_cast<float>(xn.x()), static_cast<float>(xn.y()));
+namespace {
+
+cv::Mat normalisedRays(const CameraModel& camera) {
+  cv::Mat rays(camera.height, camera.width, CV_32FC2);
+  for (int v = 0; v < camera.height; ++v)
+    for (int u = 0; u < camera.width; ++u) {
+      const Eigen::Vector2d xn = camera.undistortPixel({u, v});
+      rays.at<cv::Vec2f>(v, u) = cv::Vec2f(static_cast<float>(xn.x()), static_cast<float>(xn.y()));
     }
+  return rays;
+}
+
+}  // namespace
+
+RegisteredDepth::RegisteredDepth(const RgbdCalibration& calibration)
+    : cal_(calibration), depth_rays_(normalisedRays(cal_.depth)), color_rays_(normalisedRays(cal_.color)) {
+  // The cameras sit centimetres apart: at 0.3 m, the nearest depth the Kinect reads, a point
+  // shifts by f t / 0.3 between the images; the cameras' different lenses and a small rotation
+  // add a few pixels more.
+  const Eigen::Vector3d& t = cal_.depth_to_color.translation();
+  const double turn = Eigen::AngleAxisd(cal_.depth_to_color.linear()).angle();
+  margin_ = cv::Point(static_cast<int>(std::ceil(cal_.color.fx * (std::abs(t.x()) / 0.3 + turn))) + 6,
+                      static_cast<int>(std::ceil(cal_.color.fy * (std::abs(t.y()) / 0.3 + turn))) + 6);
 }
 
 void RegisteredDepth::update(const cv::Mat& disparity, const cv::Rect& roi) {
   roi_ = roi & cv::Rect(0, 0, cal_.color.width, cal_.color.height);
   z_ = cv::Mat::zeros(roi_.size(), CV_32F);
   if (roi_.empty() || disparity.empty() || disparity.type() != CV_16UC1 || disparity.size() != depth_rays_.size()) return;
-  // The colour and depth cameras sit centimetres apart: a margin of 48 px holds the shift at
-  // every depth beyond 0.3 m.
-  const cv::Rect search = cv::Rect(roi_.x - 48, roi_.y - 48, roi_.width + 96, roi_.height + 96) & cv::Rect(0, 0, disparity.cols, disparity.rows);
+  const cv::Rect search =
+      cv::Rect(roi_.x - margin_.x, roi_.y - margin_.y, roi_.width + 2 * margin_.x, roi_.height + 2 * margin_.y) & cv::Rect(0, 0, disparity.cols, disparity.rows);
   const Eigen::Matrix3d R = cal_.depth_to_color.linear();
   const Eigen::Vector3d t = cal_.depth_to_color.translation();
   for (int v = search.y; v < search.br().y; ++v) {
@@ -78,7 +93,10 @@ std::vector<Eigen::Vector3d> RegisteredDepth::pointsIn(const cv::Rect& rect) con
   const cv::Rect r = (rect - roi_.tl()) & cv::Rect(0, 0, z_.cols, z_.rows);
   for (int y = r.y; y < r.br().y; ++y)
     for (int x = r.x; x < r.br().x; ++x)
-      if (const float z = z_.at<float>(y, x); z > 0) out.push_back(pointFromDepth({double(x + roi_.x), double(y + roi_.y)}, z));
+      if (const float z = z_.at<float>(y, x); z > 0) {
+        const cv::Vec2f& xn = color_rays_.at<cv::Vec2f>(y + roi_.y, x + roi_.x);
+        out.emplace_back(xn[0] * z, xn[1] * z, z);
+      }
   return out;
 }
 

@@ -34,6 +34,8 @@ class RegisteredDepth {
 
   RgbdCalibration cal_;
   cv::Mat depth_rays_;  // CV_32FC2: undistorted normalised x, y of each depth pixel
+  cv::Mat color_rays_;  // the same for each colour pixel
+  cv::Point margin_;    // px: how far a depth pixel lands from the same colour pixel, at most
   cv::Rect roi_;
   cv::Mat z_;           // CV_32F over roi_, depth along the colour camera's axis; 0 = none
 };

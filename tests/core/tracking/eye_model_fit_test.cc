@@ -118,10 +118,7 @@ TEST(EyeModelFit, RecoversTheOpticalAxisOfSimulatedEyesGivenTheEyeball) {
 // no gain error (the error does not grow with the angle by more than a fifth of it).
 TEST(EyeModelFit, RecoversTheOpticalAxisInTheActiveHeadsZoomedImage) {
   for (std::uint64_t seed : {2, 5}) {
-    EyeModelOptions mo;
-    mo.shading = true;  // as the tracker fits eyes this large
-    mo.samples = 2;
-    mo.grid_step_deg = 9.0;
+    const EyeModelOptions mo = eyeModelOptionsFor(1000);  // as the tracker fits eyes this large
     const EyeErrors e = fitWithTrueEyeballs(seed, true, true, mo);
     ASSERT_GE(e.pan.size(), 20u);
     double sp = 0, st = 0;
