@@ -198,6 +198,106 @@
     </message>
 </context>
 <context>
+    <name>gazelab::GazeCalibrationPage</name>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="20"/>
+        <source>Participant gaze calibration</source>
+        <translation>Étalonnage du regard du participant</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="22"/>
+        <source>Ask the participant to look at the targets the lab names (the robot&apos;s face, its hands, the table&apos;s markers) while the gaze is collected. The first 60% of the frames fit the bias, the rest measure it.</source>
+        <translation>Demandez au participant de regarder les cibles que le labo nomme (le visage du robot, ses mains, les marqueurs de la table) pendant la collecte du regard. Les premiers 60 % des images ajustent le biais, le reste le mesure.</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="32"/>
+        <source>Participant ID</source>
+        <translation>Identifiant du participant</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="36"/>
+        <source>Method</source>
+        <translation>Méthode</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="41"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="42"/>
+        <source>Collect for</source>
+        <translation>Collecter pendant</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="45"/>
+        <source>Profile file</source>
+        <translation>Fichier de profil</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="55"/>
+        <source>Press Collect when the participant is seated.</source>
+        <translation>Appuyez sur Collecter quand le participant est assis.</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="65"/>
+        <source>Collect</source>
+        <translation>Collecter</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="67"/>
+        <source>Save and apply</source>
+        <translation>Enregistrer et appliquer</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="70"/>
+        <source>Close</source>
+        <translation>Fermer</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="92"/>
+        <source>Collecting: the participant looks at the targets the lab names…</source>
+        <translation>Collecte : le participant regarde les cibles que le labo nomme…</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="109"/>
+        <source>Collecting: %1 frames on known targets</source>
+        <translation>Collecte : %1 images sur des cibles connues</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="119"/>
+        <source>Too few frames on known targets (%1): is the face tracked? Collect again.</source>
+        <translation>Trop peu d’images sur des cibles connues (%1) : le visage est-il suivi ? Collectez à nouveau.</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="134"/>
+        <source>Computed from %1 frames. Save to apply it to the live gaze.</source>
+        <translation>Calculé sur %1 images. Enregistrez pour l’appliquer au regard en direct.</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="135"/>
+        <source>Error on the last 40% (%1 frames): %2° before, %3° after (%4 on the first 60%: bias pan %5°, tilt %6°, %7 inliers).
+Profile (all frames): bias pan %8°, tilt %9°.</source>
+        <translation>Erreur sur les derniers 40 % (%1 images) : %2° avant, %3° après (%4 sur les premiers 60 % : biais en lacet %5°, en tangage %6°, %7 conservées).
+Profil (toutes les images) : biais en lacet %8°, en tangage %9°.</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="151"/>
+        <source>Not saved: the participant ID is letters, digits, &apos;-&apos; and &apos;_&apos; (a pseudonym, never a name).</source>
+        <translation>Non enregistré : l’identifiant du participant est fait de lettres, de chiffres, de « - » et de « _ » (un pseudonyme, jamais un nom).</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="160"/>
+        <source>Not saved: %1</source>
+        <translation>Non enregistré : %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="166"/>
+        <source>Saved to %1 and applied to the live gaze.</source>
+        <translation>Enregistré dans %1 et appliqué au regard en direct.</translation>
+    </message>
+</context>
+<context>
     <name>gazelab::GazePanel</name>
     <message>
         <location filename="../ui/tracking/gaze_panel.cc" line="17"/>
@@ -258,256 +358,266 @@
 <context>
     <name>gazelab::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cc" line="36"/>
+        <location filename="../ui/main_window.cc" line="38"/>
         <source>GazeLab — %1</source>
         <translation>GazeLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="43"/>
+        <location filename="../ui/main_window.cc" line="45"/>
         <source>Kinect colour: waiting for frames</source>
         <translation>Kinect couleur : en attente d&apos;images</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="44"/>
+        <location filename="../ui/main_window.cc" line="46"/>
         <source>Kinect depth: waiting for frames</source>
         <translation>Kinect profondeur : en attente d&apos;images</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="45"/>
+        <location filename="../ui/main_window.cc" line="47"/>
         <source>Active head, left camera</source>
         <translation>Tête active, caméra gauche</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="46"/>
+        <location filename="../ui/main_window.cc" line="48"/>
         <source>Active head, right camera</source>
         <translation>Tête active, caméra droite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="47"/>
+        <location filename="../ui/main_window.cc" line="49"/>
         <source>Baxter&apos;s head camera</source>
         <translation>Caméra de tête de Baxter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="48"/>
+        <location filename="../ui/main_window.cc" line="50"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="49"/>
+        <location filename="../ui/main_window.cc" line="51"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="51"/>
+        <location filename="../ui/main_window.cc" line="53"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="53"/>
+        <location filename="../ui/main_window.cc" line="55"/>
         <source>Kinect colour</source>
         <translation>Kinect couleur</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="54"/>
+        <location filename="../ui/main_window.cc" line="56"/>
         <source>Kinect depth</source>
         <translation>Kinect profondeur</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="55"/>
+        <location filename="../ui/main_window.cc" line="57"/>
         <source>Active head left</source>
         <translation>Tête active, gauche</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="56"/>
+        <location filename="../ui/main_window.cc" line="58"/>
         <source>Active head right</source>
         <translation>Tête active, droite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="57"/>
+        <location filename="../ui/main_window.cc" line="59"/>
         <source>Baxter head camera</source>
         <translation>Caméra de tête de Baxter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="60"/>
+        <location filename="../ui/main_window.cc" line="62"/>
         <source>Kinect factory calibration</source>
         <translation>Étalonnage d’usine de la Kinect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="65"/>
+        <location filename="../ui/main_window.cc" line="67"/>
         <source>RGB-D calibration %1</source>
         <translation>Étalonnage RGB-D %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="67"/>
+        <location filename="../ui/main_window.cc" line="69"/>
         <source>Kinect factory calibration (%1 cannot be read: %2)</source>
         <translation>Étalonnage d’usine de la Kinect (%1 illisible : %2)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="75"/>
+        <location filename="../ui/main_window.cc" line="77"/>
         <source>Gaze</source>
         <translation>Regard</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="81"/>
+        <location filename="../ui/main_window.cc" line="83"/>
         <source>Device</source>
         <translation>Appareil</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="81"/>
+        <location filename="../ui/main_window.cc" line="83"/>
         <source>Connected</source>
         <translation>Connecté</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="81"/>
+        <location filename="../ui/main_window.cc" line="83"/>
         <source>Fault</source>
         <translation>Défaut</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="81"/>
+        <location filename="../ui/main_window.cc" line="83"/>
         <source>Rate (Hz)</source>
         <translation>Fréquence (Hz)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="85"/>
+        <location filename="../ui/main_window.cc" line="87"/>
         <source>Devices</source>
         <translation>Appareils</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="92"/>
+        <location filename="../ui/main_window.cc" line="94"/>
         <source>&amp;Calibrate</source>
         <translation>&amp;Calibrage</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="94"/>
+        <location filename="../ui/main_window.cc" line="96"/>
         <source>1. Camera intrinsics: Kinect colour…</source>
         <translation>1. Paramètres intrinsèques : Kinect couleur…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="95"/>
+        <location filename="../ui/main_window.cc" line="97"/>
         <source>2. Kinect colour and depth (RGB-D)…</source>
         <translation>2. Kinect couleur et profondeur (RGB-D)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="96"/>
+        <location filename="../ui/main_window.cc" line="98"/>
         <source>3. Robot–camera (marker on Baxter&apos;s hand)…</source>
         <translation>3. Robot–caméra (marqueur sur la main de Baxter)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="97"/>
+        <location filename="../ui/main_window.cc" line="99"/>
         <source>Camera intrinsics: active head left…</source>
         <translation>Paramètres intrinsèques : tête active, gauche…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="98"/>
+        <location filename="../ui/main_window.cc" line="100"/>
         <source>Camera intrinsics: active head right…</source>
         <translation>Paramètres intrinsèques : tête active, droite…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="99"/>
+        <location filename="../ui/main_window.cc" line="101"/>
         <source>Active head stereo pair…</source>
         <translation>Paire stéréo de la tête active…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="100"/>
+        <location filename="../ui/main_window.cc" line="102"/>
         <source>Active head zoom-lens tables…</source>
         <translation>Tables de zoom de la tête active…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="103"/>
+        <location filename="../ui/main_window.cc" line="105"/>
+        <source>&amp;Participant</source>
+        <translation>&amp;Participant</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="106"/>
+        <source>&amp;Gaze calibration…</source>
+        <translation>Étalonnage du &amp;regard…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="107"/>
         <source>&amp;Settings</source>
         <translation>&amp;Réglages</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="104"/>
+        <location filename="../ui/main_window.cc" line="108"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="106"/>
+        <location filename="../ui/main_window.cc" line="110"/>
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="116"/>
+        <location filename="../ui/main_window.cc" line="120"/>
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="116"/>
+        <location filename="../ui/main_window.cc" line="120"/>
         <source>The new language takes effect the next time GazeLab starts.</source>
         <translation>La nouvelle langue prendra effet au prochain démarrage de GazeLab.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="118"/>
+        <location filename="../ui/main_window.cc" line="122"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="119"/>
+        <location filename="../ui/main_window.cc" line="123"/>
         <source>&amp;About GazeLab</source>
         <translation>À &amp;propos de GazeLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="120"/>
+        <location filename="../ui/main_window.cc" line="124"/>
         <source>About GazeLab</source>
         <translation>À propos de GazeLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="121"/>
+        <location filename="../ui/main_window.cc" line="125"/>
         <source>GazeLab: a workstation for gaze experiments in human-robot interaction.
 Running on the simulated lab.</source>
         <translation>GazeLab : un poste de travail pour les expériences de regard en interaction humain-robot.
 Fonctionne sur le laboratoire simulé.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="126"/>
+        <location filename="../ui/main_window.cc" line="130"/>
         <source>Simulated lab, seed %1</source>
         <translation>Laboratoire simulé, graine %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="164"/>
+        <location filename="../ui/main_window.cc" line="168"/>
         <source>Robot–camera</source>
         <translation>Robot–caméra</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="171"/>
+        <location filename="../ui/main_window.cc" line="175"/>
         <source>Calibrate the Kinect&apos;s colour camera first (Calibrate ▸ 1 or 2).</source>
         <translation>Calibrez d&apos;abord la caméra couleur de la Kinect (Calibrage ▸ 1 ou 2).</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="177"/>
+        <location filename="../ui/main_window.cc" line="181"/>
         <source>The colour camera&apos;s calibration cannot be read:
 %1</source>
         <translation>Le calibrage de la caméra couleur ne peut pas être lu :
 %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="180"/>
+        <location filename="../ui/main_window.cc" line="184"/>
         <source>Colour camera: %1</source>
         <translation>Caméra couleur : %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="233"/>
+        <location filename="../ui/main_window.cc" line="250"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="233"/>
+        <location filename="../ui/main_window.cc" line="250"/>
         <source>no</source>
         <translation>non</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="234"/>
+        <location filename="../ui/main_window.cc" line="251"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="242"/>
+        <location filename="../ui/main_window.cc" line="259"/>
         <source>lab time %1 s · frame %2 · looking at: %3</source>
         <translation>temps du labo %1 s · image %2 · regarde : %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="245"/>
+        <location filename="../ui/main_window.cc" line="262"/>
         <source>(in flight)</source>
         <translation>(en mouvement)</translation>
     </message>

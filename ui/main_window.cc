@@ -12,6 +12,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QTimer>
@@ -23,6 +24,7 @@
 #include "config/lab_config.h"
 #include "i18n/language.h"
 #include "lab/lab_runner.h"
+#include "tracking/gaze_calibration_page.h"
 #include "tracking/gaze_overlay.h"
 #include "tracking/gaze_panel.h"
 #include "tracking/live_gaze_tracker.h"
@@ -100,6 +102,8 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
       {tr("Active head zoom-lens tables…"), Calibration::Zoom},
   };
   for (const auto& [label, which] : wizards) calibrate->addAction(label, this, [this, which = which] { openCalibration(which); });
+  QMenu* participant = menuBar()->addMenu(tr("&Participant"));
+  participant->addAction(tr("&Gaze calibration…"), this, [this] { openGazeCalibration(); });
   QMenu* settings_menu = menuBar()->addMenu(tr("&Settings"));
   QMenu* language_menu = settings_menu->addMenu(tr("&Language"));
   auto* languages = new QActionGroup(this);
@@ -187,6 +191,17 @@ CalibrationWizard* MainWindow::openCalibration(Calibration which) {
   return w;
 }
 
+GazeCalibrationPage* MainWindow::openGazeCalibration() {
+  if (!gaze_calibration_) {
+    const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/profiles";
+    gaze_calibration_ = new GazeCalibrationPage(*gaze_, dir, this);
+    gaze_calibration_->setAttribute(Qt::WA_DeleteOnClose);
+  }
+  gaze_calibration_->show();
+  gaze_calibration_->raise();
+  return gaze_calibration_;
+}
+
 QDockWidget* MainWindow::addImageDock(const QString& title, const QString& name, ImageView* view, Qt::DockWidgetArea area) {
   auto* dock = new QDockWidget(title, this);
   dock->setObjectName(name);
@@ -209,7 +224,9 @@ void MainWindow::refresh() {
   last_frame_ = s.frame;
   ++frames_shown_;
   gaze_->submit(s);
-  gaze_panel_->addSamples(gaze_->takeHistory());
+  const std::vector<LiveGaze> fresh = gaze_->takeHistory();
+  gaze_panel_->addSamples(fresh);
+  if (gaze_calibration_) gaze_calibration_->addSamples(fresh);
   // What the tracker saw, drawn on the colour image, while its newest sample is recent.
   const std::optional<LiveGaze> g = gaze_->latest();
   const bool recent = g && s.color_stamp - g->sample.stamp <= fromSeconds(0.25);

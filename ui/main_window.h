@@ -2,6 +2,7 @@
 // The workstation's main window: live camera views and device status in docks around the 3D
 // view of the lab, updated from the lab runner at display rate.
 #include <QMainWindow>
+#include <QPointer>
 #include <memory>
 
 #include "camera/camera_model.h"
@@ -14,6 +15,7 @@ class QTimer;
 namespace gazelab {
 
 class CalibrationWizard;
+class GazeCalibrationPage;
 class GazePanel;
 class ImageView;
 class LiveGazeTracker;
@@ -43,6 +45,8 @@ class MainWindow : public QMainWindow {
   // RGB-D wizard); without one it says so and returns nullptr.
   enum class Calibration { KinectIntrinsics, HeadLeftIntrinsics, HeadRightIntrinsics, Rgbd, RobotMarker, HeadStereo, Zoom };
   CalibrationWizard* openCalibration(Calibration which);
+  // Participant ▸ Gaze calibration: the page (one at a time), fed with the live gaze.
+  GazeCalibrationPage* openGazeCalibration();
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -54,6 +58,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<LabRunner> runner_;
   std::unique_ptr<LiveGazeTracker> gaze_;
   GazePanel* gaze_panel_ = nullptr;
+  QPointer<GazeCalibrationPage> gaze_calibration_;
   CameraModel color_camera_;          // the tracker's colour camera, for its overlay
   Pose color_to_lab_ = Pose::Identity();
   SceneView* scene_ = nullptr;

@@ -208,8 +208,7 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
     }
     const auto p = pointOf(i, target);
     if (!p) continue;
-    const Eigen::Matrix3d Rt = s.head_pose.linear().transpose();
-    calibration.push_back({Rt * s.gaze.direction, Rt * (*p - s.gaze.origin).normalized()});
+    calibration.push_back(biasFrame(s.head_pose, s.gaze, *p));
   }
   ev.calibration_frames = static_cast<int>(calibration.size());
 
@@ -227,7 +226,7 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
       const TruthRow* t = truth_of[i];
       if (!t || !s.hasGaze() || (t->event != "fixation" && t->event != "pursuit")) continue;
       Eigen::Vector3d dir = s.gaze.direction;
-      if (bias && s.source == GazeSource::Eyes) dir = s.head_pose.linear() * correctGaze(s.head_pose.linear().transpose() * dir, *bias);
+      if (bias && s.source == GazeSource::Eyes) dir = correctGaze(s.head_pose, dir, *bias);
       errors.push_back(rad2deg(angleBetween(dir, t->gaze)));
       if (t->target.empty()) continue;
       // Seed 001 Eq. 18: the target at the smallest angle, if below tau.

@@ -103,6 +103,22 @@ Eigen::Vector3d correctGaze(const Eigen::Vector3d& measured_in_head, const GazeB
   return directionFromPanTilt(g.x() + bias.pan, g.y() + bias.tilt);
 }
 
+Eigen::Vector3d correctGaze(const Pose& head_pose, const Eigen::Vector3d& measured_lab, const GazeBias& bias) {
+  return head_pose.linear() * correctGaze(head_pose.linear().transpose() * measured_lab, bias);
+}
+
+BiasFrame biasFrame(const Pose& head_pose, const Ray& gaze, const Eigen::Vector3d& target) {
+  const Eigen::Matrix3d Rt = head_pose.linear().transpose();
+  return {Rt * gaze.direction, Rt * (target - gaze.origin).normalized()};
+}
+
+double meanGazeErrorDeg(const std::vector<BiasFrame>& frames, const std::optional<GazeBias>& bias) {
+  if (frames.empty()) return 0;
+  double sum = 0;
+  for (const BiasFrame& f : frames) sum += rad2deg(angleBetween(bias ? correctGaze(f.measured, *bias) : f.measured, f.target));
+  return sum / static_cast<double>(frames.size());
+}
+
 std::vector<std::pair<std::int64_t, std::int64_t>> speakerWindows(const std::vector<std::int64_t>& onsets,
                                                                   const SpeakerWindowOptions& o) {
   std::vector<std::pair<std::int64_t, std::int64_t>> w;

@@ -37,10 +37,18 @@ struct BiasFrame {
   Eigen::Vector3d target;
 };
 
+// The frame of a gaze sample (head pose and gaze ray, lab frame) whose target is at `target`.
+BiasFrame biasFrame(const Pose& head_pose, const Ray& gaze, const Eigen::Vector3d& target);
+
 // Throws std::invalid_argument for no frames.
 GazeBias estimateGazeBias(const std::vector<BiasFrame>& frames, BiasMethod method);
 // The corrected head-frame direction.
 Eigen::Vector3d correctGaze(const Eigen::Vector3d& measured_in_head, const GazeBias& bias);
+// The corrected lab-frame direction of a gaze measured with the head at `head_pose`.
+Eigen::Vector3d correctGaze(const Pose& head_pose, const Eigen::Vector3d& measured_lab, const GazeBias& bias);
+// Mean angle (deg) between each frame's gaze, corrected when a bias is given, and its target;
+// 0 for no frames.
+double meanGazeErrorDeg(const std::vector<BiasFrame>& frames, const std::optional<GazeBias>& bias);
 
 // Speaker-based frame selection: the time windows [onset + start, onset + end] (seconds) after
 // each speech onset (nanoseconds), in which a listener looks at the speaker.

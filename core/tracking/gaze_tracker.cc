@@ -93,74 +93,25 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
     return s;
   }
   const FaceFeatures features = findFaceFeatures(frame.color, face->box, options_.features);
-  if (!features.found) {
+  // Without the Kinect's eyes (10 px wide, they are lost when the lids lower as the participant
+  // looks down) the head pose of a moment ago stands in, if the head's cameras can look for the
+  // eyes themselves.
+  const bool head_pose_recent = filtered_head_stamp_ > 0 && frame.stamp >= filtered_head_stamp_ &&
+                                frame.stamp - filtered_head_stamp_ <= fromSeconds(options_.max_head_pose_age_s);
+  if (!features.found && !(head && head_pose_recent)) {
     s.reason = features.reason;
     s.lids_closed = features.no_open_eye;
     return s;
   }
-  for (int k = 0; k < 2; ++k) s.iris[k] = features.eye[k].iris;
-  if (features.has_mouth) s.mouth = features.mouth;
-
-  // The head pose from the face's surface: a plane fitted to the registered depth between the
-  // brows and the mouth (its normal is the face's forward axis; thousands of points average the
-  // Kinect's noise, which two or three landmark depths would not), and the line between the eyes.
-  depth_.update(frame.disparity, face->box);
-  const EyeFeature &r_eye = features.eye[0], &l_eye = features.eye[1];
-  const double span = l_eye.opening.x - r_eye.opening.x;
-  const double eye_y = 0.5 * (r_eye.opening.y + l_eye.opening.y);
-  const double bottom = features.has_mouth ? features.mouth.y + 0.15 * span : eye_y + 1.4 * span;
-  const cv::Rect surface(cvRound(r_eye.opening.x - 0.35 * span), cvRound(eye_y - 0.25 * span), cvRound(1.7 * span), cvRound(bottom - eye_y + 0.25 * span));
-  const std::optional<FacePlane> plane = fitFacePlane(depth_.pointsIn(surface));
-  if (!plane) {
-    s.reason = "no depth on the face";
-    return s;
-  }
-  const CameraModel& cam = depth_.calibration().color;
-  auto onPlane = [&](const cv::Point2d& px) {
-    const Ray ray{Eigen::Vector3d::Zero(), cam.pixelRay({px.x, px.y})};
-    return Eigen::Vector3d(ray.direction * intersectPlane(ray, plane->normal, plane->normal.dot(plane->point)));
-  };
-  const Eigen::Vector3d e0 = onPlane(r_eye.opening), e1 = onPlane(l_eye.opening);
-  const Eigen::Vector3d x = plane->normal;
-  Eigen::Vector3d y = e1 - e0;
-  y = (y - y.dot(x) * x).normalized();
-  const Eigen::Vector3d z = x.cross(y);
-  Pose head_cam = Pose::Identity();
-  head_cam.linear() << x, y, z;
-  head_cam.translation() = 0.5 * (e0 + e1);
-  s.head_pose = camera_to_lab_ * head_cam;
-  // The head turns smoothly: between frames a small change of the estimate is mostly the depth's
-  // and the features' noise, a large one the head moving. Each frame moves the estimate a share
-  // of the way from the last, the larger the change the larger the share (all of it from the
-  // filter's limit on); rotation and position each so.
-  if (filtered_head_stamp_ > 0 && frame.stamp > filtered_head_stamp_ && frame.stamp - filtered_head_stamp_ <= fromSeconds(0.1)) {
-    auto share = [](double change, double limit) { return limit > 0 ? std::clamp(change / limit, 0.3, 1.0) : 1.0; };
-    const Eigen::Quaterniond last(filtered_head_.linear()), now(s.head_pose.linear());
-    s.head_pose.linear() = last.slerp(share(last.angularDistance(now), deg2rad(options_.head_filter_deg)), now).toRotationMatrix();
-    const Eigen::Vector3d moved = s.head_pose.translation() - filtered_head_.translation();
-    s.head_pose.translation() = filtered_head_.translation() + share(moved.norm(), options_.head_filter_m) * moved;
-  }
-  filtered_head_ = s.head_pose;
-  filtered_head_stamp_ = frame.stamp;
-  s.has_head_pose = true;
-
-  // The face's normal in the lab: what every camera's eye fit starts from.
-  const Eigen::Vector3d normal_lab = camera_to_lab_.linear() * plane->normal;
-  // Each eye's own surface: the plane through the face's middle lies millimetres in front of the
-  // eyes (the face curves back towards its sides), which would put the eyeballs' centres too far
-  // forward; the median depth of the eye's own pixels, along the normal, places each eye's plane.
+  Eigen::Vector3d normal_lab;
   std::array<Eigen::Vector3d, 2> eye_surface;
-  for (int k = 0; k < 2; ++k) {
-    const cv::Rect& b = features.eye[k].box;
-    std::vector<double> along;
-    for (const Eigen::Vector3d& p : depth_.pointsIn(cv::Rect(b.x - 1, b.y - 1, b.width + 2, b.height + 2)))
-      along.push_back(plane->normal.dot(p - plane->point));
-    double offset = 0;
-    if (along.size() >= 5) {
-      std::nth_element(along.begin(), along.begin() + static_cast<long>(along.size() / 2), along.end());
-      offset = std::clamp(along[along.size() / 2], -0.015, 0.015);
-    }
-    eye_surface[static_cast<size_t>(k)] = camera_to_lab_ * (plane->point + offset * plane->normal);
+  if (features.found) {
+    if (!kinectHeadPose(frame, *face, features, s, normal_lab, eye_surface)) return s;
+  } else {
+    s.head_pose = filtered_head_;
+    s.has_head_pose = true;
+    normal_lab = s.head_pose.linear().col(0);
+    for (int k = 0; k < 2; ++k) eye_surface[static_cast<size_t>(k)] = s.head_pose * eye_surface_head_[static_cast<size_t>(k)];
   }
 
   // The eyes: from the active head's zoomed cameras when they see them (an eye there is 20-30 px
@@ -217,7 +168,15 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
     }
   }
   if (axes.empty()) {
-    axes = eyeAxes(frame.color, features, cam, camera_to_lab_, normal_lab, eye_surface, s.head_pose.linear());
+    if (!features.found) {
+      // Neither the Kinect nor the head's cameras have the eyes: the stand-in head pose is not
+      // this frame's own, so the sample has none.
+      s.reason = features.reason;
+      s.lids_closed = features.no_open_eye;
+      s.has_head_pose = false;
+      return s;
+    }
+    axes = eyeAxes(frame.color, features, depth_.calibration().color, camera_to_lab_, normal_lab, eye_surface, s.head_pose.linear());
     s.eyes_camera = "kinect";
   }
 
@@ -260,6 +219,75 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
     s.gaze = {origin, forward};
   }
   return s;
+}
+
+bool GazeTracker::kinectHeadPose(const RgbdFrame& frame, const SkinFace& face, const FaceFeatures& features, GazeSample& s, Eigen::Vector3d& normal_lab,
+                                 std::array<Eigen::Vector3d, 2>& eye_surface) {
+  for (int k = 0; k < 2; ++k) s.iris[k] = features.eye[k].iris;
+  if (features.has_mouth) s.mouth = features.mouth;
+  // The head pose from the face's surface: a plane fitted to the registered depth between the
+  // brows and the mouth (its normal is the face's forward axis; thousands of points average the
+  // Kinect's noise, which two or three landmark depths would not), and the line between the eyes.
+  depth_.update(frame.disparity, face.box);
+  const EyeFeature &r_eye = features.eye[0], &l_eye = features.eye[1];
+  const double span = l_eye.opening.x - r_eye.opening.x;
+  const double eye_y = 0.5 * (r_eye.opening.y + l_eye.opening.y);
+  const double bottom = features.has_mouth ? features.mouth.y + 0.15 * span : eye_y + 1.4 * span;
+  const cv::Rect surface(cvRound(r_eye.opening.x - 0.35 * span), cvRound(eye_y - 0.25 * span), cvRound(1.7 * span), cvRound(bottom - eye_y + 0.25 * span));
+  const std::optional<FacePlane> plane = fitFacePlane(depth_.pointsIn(surface));
+  if (!plane) {
+    s.reason = "no depth on the face";
+    return false;
+  }
+  const CameraModel& cam = depth_.calibration().color;
+  auto onPlane = [&](const cv::Point2d& px) {
+    const Ray ray{Eigen::Vector3d::Zero(), cam.pixelRay({px.x, px.y})};
+    return Eigen::Vector3d(ray.direction * intersectPlane(ray, plane->normal, plane->normal.dot(plane->point)));
+  };
+  const Eigen::Vector3d e0 = onPlane(r_eye.opening), e1 = onPlane(l_eye.opening);
+  const Eigen::Vector3d x = plane->normal;
+  Eigen::Vector3d y = e1 - e0;
+  y = (y - y.dot(x) * x).normalized();
+  const Eigen::Vector3d z = x.cross(y);
+  Pose head_cam = Pose::Identity();
+  head_cam.linear() << x, y, z;
+  head_cam.translation() = 0.5 * (e0 + e1);
+  s.head_pose = camera_to_lab_ * head_cam;
+  // The head turns smoothly: between frames a small change of the estimate is mostly the depth's
+  // and the features' noise, a large one the head moving. Each frame moves the estimate a share
+  // of the way from the last, the larger the change the larger the share (all of it from the
+  // filter's limit on); rotation and position each so.
+  if (filtered_head_stamp_ > 0 && frame.stamp > filtered_head_stamp_ && frame.stamp - filtered_head_stamp_ <= fromSeconds(0.1)) {
+    auto share = [](double change, double limit) { return limit > 0 ? std::clamp(change / limit, 0.3, 1.0) : 1.0; };
+    const Eigen::Quaterniond last(filtered_head_.linear()), now(s.head_pose.linear());
+    s.head_pose.linear() = last.slerp(share(last.angularDistance(now), deg2rad(options_.head_filter_deg)), now).toRotationMatrix();
+    const Eigen::Vector3d moved = s.head_pose.translation() - filtered_head_.translation();
+    s.head_pose.translation() = filtered_head_.translation() + share(moved.norm(), options_.head_filter_m) * moved;
+  }
+  filtered_head_ = s.head_pose;
+  filtered_head_stamp_ = frame.stamp;
+  s.has_head_pose = true;
+
+  // The face's normal in the lab: what every camera's eye fit starts from.
+  normal_lab = camera_to_lab_.linear() * plane->normal;
+  // Each eye's own surface: the plane through the face's middle lies millimetres in front of the
+  // eyes (the face curves back towards its sides), which would put the eyeballs' centres too far
+  // forward; the median depth of the eye's own pixels, along the normal, places each eye's plane.
+  for (int k = 0; k < 2; ++k) {
+    const cv::Rect& b = features.eye[k].box;
+    std::vector<double> along;
+    for (const Eigen::Vector3d& p : depth_.pointsIn(cv::Rect(b.x - 1, b.y - 1, b.width + 2, b.height + 2)))
+      along.push_back(plane->normal.dot(p - plane->point));
+    double offset = 0;
+    if (along.size() >= 5) {
+      std::nth_element(along.begin(), along.begin() + static_cast<long>(along.size() / 2), along.end());
+      offset = std::clamp(along[along.size() / 2], -0.015, 0.015);
+    }
+    eye_surface[static_cast<size_t>(k)] = camera_to_lab_ * (plane->point + offset * plane->normal);
+    eye_surface_head_[static_cast<size_t>(k)] = s.head_pose.inverse() * eye_surface[static_cast<size_t>(k)];
+  }
+  return true;
+
 }
 
 std::vector<GazeTracker::EyeAxis> GazeTracker::eyeAxes(const cv::Mat& image, const FaceFeatures& f, const CameraModel& camera,

@@ -47,6 +47,7 @@ struct GazeTrackerOptions {
   double min_confidence = 0.3;    // below it, the head pose stands in for the eyes (seed 000 §6)
   double max_eye_disagreement_deg = 25.0;  // the two eyes' directions this far apart: confidence 0
   double max_hold_s = 0.07;       // how long the head cameras' last eyes stand for the present
+  double max_head_pose_age_s = 0.3;  // how long the last head pose stands in when the Kinect loses the eyes
   double head_filter_deg = 6.0;   // a head pose change this large is taken whole; smaller ones in part (0: no filter)
   double head_filter_m = 0.004;   // the same for the head's position
 };
@@ -76,6 +77,11 @@ class GazeTracker {
                                const Eigen::Vector3d& normal_lab, const std::array<Eigen::Vector3d, 2>& eye_surface_lab,
                                const Eigen::Matrix3d& head_lab) const;
 
+  // The head pose from the Kinect's depth and eyes, filtered (into s), with the face's normal
+  // and each eye's surface point (lab frame); false, with s.reason, without depth on the face.
+  bool kinectHeadPose(const RgbdFrame& frame, const SkinFace& face, const FaceFeatures& features, GazeSample& s, Eigen::Vector3d& normal_lab,
+                      std::array<Eigen::Vector3d, 2>& eye_surface);
+
   GazeTrackerOptions options_;
   SkinFaceDetector detector_;
   RegisteredDepth depth_;
@@ -83,6 +89,7 @@ class GazeTracker {
   std::unique_ptr<ActiveHeadConfig> head_config_;
   Pose filtered_head_ = Pose::Identity();
   TimestampNs filtered_head_stamp_ = 0;
+  std::array<Eigen::Vector3d, 2> eye_surface_head_{};  // each eye's surface point, head frame, last seen
   struct Held {
     TimestampNs stamp = 0;
     std::vector<EyeAxis> axes;  // head frame

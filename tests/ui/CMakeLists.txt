@@ -19,3 +19,9 @@ foreach(fn intrinsicsThenRobotMarker rgbdCancelThenSolve zoomStepsTheLens stereo
   add_test(NAME ui.CalibrationWizard.${fn} COMMAND gazelab_ui_calibration_wizard_test ${fn})
   set_tests_properties(ui.CalibrationWizard.${fn} PROPERTIES RUN_SERIAL TRUE TIMEOUT 900 ENVIRONMENT QTEST_FUNCTION_TIMEOUT=840000)
 endforeach()
+
+# The participant's gaze calibration page on the live simulated lab (30 s of lab time).
+add_executable(gazelab_ui_gaze_calibration_page_test tracking/gaze_calibration_page_test.cc)
+target_link_libraries(gazelab_ui_gaze_calibration_page_test PRIVATE gazelab_ui Qt6::Test)
+add_test(NAME ui.GazeCalibrationPage COMMAND gazelab_ui_gaze_calibration_page_test)
+set_tests_properties(ui.GazeCalibrationPage PROPERTIES TIMEOUT 600 ENVIRONMENT QTEST_FUNCTION_TIMEOUT=590000)

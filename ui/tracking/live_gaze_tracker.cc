@@ -65,6 +65,16 @@ std::int64_t LiveGazeTracker::processed() const {
   return processed_;
 }
 
+void LiveGazeTracker::setBias(const std::optional<GazeBias>& bias) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  bias_ = bias;
+}
+
+std::optional<GazeBias> LiveGazeTracker::bias() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return bias_;
+}
+
 void LiveGazeTracker::run() {
   const std::vector<std::string> names = labTargetNames(lab_);
   for (;;) {
@@ -90,6 +100,9 @@ void LiveGazeTracker::run() {
     g.sample = tracker_->process(frame, fresh ? &*s.head_frames : nullptr);
     g.sim_time = s.sim_time;
     g.known_target = s.target;
+    g.bias = bias();
+    g.measured = g.sample.gaze.direction;
+    if (g.bias && g.sample.source == GazeSource::Eyes) g.sample.gaze.direction = correctGaze(g.sample.head_pose, g.sample.gaze.direction, *g.bias);
     if (g.sample.hasGaze()) {
       const RobotPosture posture{s.robot.arm[static_cast<int>(Arm::Left)], s.robot.arm[static_cast<int>(Arm::Right)], s.robot.head_pan};
       std::vector<NamedTarget> targets;
@@ -98,7 +111,10 @@ void LiveGazeTracker::run() {
       g.sample.point = gazePoint(g.sample.gaze, lab_);
       if (const auto t = nearestTarget(g.sample.gaze, targets); t && t->angle < deg2rad(tau_deg_)) g.sample.target = t->name;
       for (const NamedTarget& t : targets) {
-        if (t.name == g.known_target) g.error_deg = rad2deg(angleBetween(g.sample.gaze.direction, t.point - g.sample.gaze.origin));
+        if (t.name == g.known_target) {
+          g.known_target_point = t.point;
+          g.error_deg = rad2deg(angleBetween(g.sample.gaze.direction, t.point - g.sample.gaze.origin));
+        }
         if (t.name == g.sample.target) g.target_point = t.point;
       }
     }

@@ -11,6 +11,7 @@
 #include <string>
 #include <thread>
 
+#include "attention/bias_correction.h"
 #include "lab/lab_runner.h"
 #include "tracking/gaze_sample.h"
 
@@ -26,6 +27,9 @@ struct LiveGaze {
   std::string known_target;              // what the lab says the participant looks at ("" when in flight)
   std::optional<double> error_deg;       // gaze against that target's direction, when both exist
   std::optional<Eigen::Vector3d> target_point;  // where the looked-at target (sample.target) is
+  std::optional<Eigen::Vector3d> known_target_point;  // where known_target is
+  std::optional<GazeBias> bias;          // the participant's correction applied to the eyes' gaze
+  Eigen::Vector3d measured = Eigen::Vector3d::UnitX();  // the gaze's direction before it (lab frame)
   double process_ms = 0;                 // the tracker's time for this frame
 };
 
@@ -42,6 +46,10 @@ class LiveGazeTracker {
   // The samples since the last call, oldest first (for plots and logs; at most the last 600).
   std::vector<LiveGaze> takeHistory();
   std::int64_t processed() const;
+  // The participant's bias correction, applied to every later sample whose gaze is from the
+  // eyes (seed 001 Eq. 55); nothing to measure uncorrected.
+  void setBias(const std::optional<GazeBias>& bias);
+  std::optional<GazeBias> bias() const;
 
  private:
   void run();
@@ -57,6 +65,7 @@ class LiveGazeTracker {
   std::optional<LiveGaze> latest_;
   std::deque<LiveGaze> history_;
   std::int64_t processed_ = 0;
+  std::optional<GazeBias> bias_;
   bool quit_ = false;
   std::thread thread_;
 };
