@@ -51,6 +51,52 @@ std::optional<FacePlane> fitFacePlane(std::vector<Eigen::Vector3d> points) {
   return plane;
 }
 
+std::optional<FacePlane> faceTangentPlane(const std::vector<Eigen::Vector3d>& points, const FacePlane& plane, const Eigen::Vector3d& at) {
+  // Heights over the plane as a quadric of the in-plane coordinates (u, v), least squares, twice
+  // more without the points beyond 2.5 sigma; its tangent plane at `at`.
+  const Eigen::Vector3d n = plane.normal;
+  const Eigen::Vector3d u = (std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(n).normalized();
+  const Eigen::Vector3d v = n.cross(u);
+  std::vector<Eigen::Vector3d> local;  // u, v, height
+  local.reserve(points.size());
+  for (const auto& p : points) {
+    const Eigen::Vector3d d = p - plane.point;
+    if (std::abs(d.dot(n)) < 0.03) local.emplace_back(d.dot(u), d.dot(v), d.dot(n));
+  }
+  Eigen::Matrix<double, 6, 1> q = Eigen::Matrix<double, 6, 1>::Zero();
+  double rms = 0;
+  auto basis = [](const Eigen::Vector3d& l) {
+    Eigen::Matrix<double, 6, 1> b;
+    b << 1.0, l.x(), l.y(), l.x() * l.x(), l.y() * l.y(), l.x() * l.y();
+    return b;
+  };
+  for (int round = 0; round < 3; ++round) {
+    if (local.size() < 60) return std::nullopt;
+    Eigen::Matrix<double, 6, 6> AtA = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> Atb = Eigen::Matrix<double, 6, 1>::Zero();
+    for (const auto& l : local) {
+      const auto b = basis(l);
+      AtA += b * b.transpose();
+      Atb += b * l.z();
+    }
+    q = AtA.ldlt().solve(Atb);
+    double sq = 0;
+    for (const auto& l : local) sq += std::pow(l.z() - basis(l).dot(q), 2);
+    rms = std::sqrt(sq / static_cast<double>(local.size()));
+    const double limit = std::max(2.5 * rms, 0.002);
+    local.erase(std::remove_if(local.begin(), local.end(), [&](const Eigen::Vector3d& l) { return std::abs(l.z() - basis(l).dot(q)) > limit; }), local.end());
+  }
+  const Eigen::Vector3d d = at - plane.point;
+  const double a = d.dot(u), b = d.dot(v);
+  const double du = q(1) + 2 * q(3) * a + q(5) * b, dv = q(2) + 2 * q(4) * b + q(5) * a;
+  FacePlane t;
+  t.normal = (n - du * u - dv * v).normalized();
+  t.point = plane.point + a * u + b * v + basis({a, b, 0}).dot(q) * n;
+  t.rms = rms;
+  t.points = static_cast<int>(local.size());
+  return t;
+}
+
 cv::Rect projectedFaceRegion(const CameraModel& camera, const Pose& camera_to_lab, const Pose& head_lab) {
   const Pose to_camera = camera_to_lab.inverse() * head_lab;
   double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
@@ -234,7 +280,8 @@ bool GazeTracker::kinectHeadPose(const RgbdFrame& frame, const SkinFace& face, c
   const double eye_y = 0.5 * (r_eye.opening.y + l_eye.opening.y);
   const double bottom = features.has_mouth ? features.mouth.y + 0.15 * span : eye_y + 1.4 * span;
   const cv::Rect surface(cvRound(r_eye.opening.x - 0.35 * span), cvRound(eye_y - 0.25 * span), cvRound(1.7 * span), cvRound(bottom - eye_y + 0.25 * span));
-  const std::optional<FacePlane> plane = fitFacePlane(depth_.pointsIn(surface));
+  const std::vector<Eigen::Vector3d> points = depth_.pointsIn(surface);
+  std::optional<FacePlane> plane = fitFacePlane(points);
   if (!plane) {
     s.reason = "no depth on the face";
     return false;
@@ -244,6 +291,18 @@ bool GazeTracker::kinectHeadPose(const RgbdFrame& frame, const SkinFace& face, c
     const Ray ray{Eigen::Vector3d::Zero(), cam.pixelRay({px.x, px.y})};
     return Eigen::Vector3d(ray.direction * intersectPlane(ray, plane->normal, plane->normal.dot(plane->point)));
   };
+  // The face curves: the plane's normal is the mean of the region's normals, which turns with
+  // where the region falls on the face (towards the camera by about a fifth of the angle between
+  // them). Between the eyes, on the face's symmetry plane, the surface's own normal turns with
+  // the head alone: the head's heading is that normal's, about the head's up axis; its pitch
+  // stays the plane's (the surface at the eyes' level leans up, by each face's own shape).
+  {
+    const Eigen::Vector3d a0 = onPlane(r_eye.opening), a1 = onPlane(l_eye.opening);
+    if (const auto tangent = faceTangentPlane(points, *plane, 0.5 * (a0 + a1))) {
+      const Eigen::Vector3d up = plane->normal.cross((a1 - a0).normalized()).normalized();
+      plane->normal = (tangent->normal - tangent->normal.dot(up) * up).normalized();
+    }
+  }
   const Eigen::Vector3d e0 = onPlane(r_eye.opening), e1 = onPlane(l_eye.opening);
   const Eigen::Vector3d x = plane->normal;
   Eigen::Vector3d y = e1 - e0;

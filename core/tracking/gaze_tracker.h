@@ -28,6 +28,9 @@ struct FacePlane {
   int points = 0;
 };
 std::optional<FacePlane> fitFacePlane(std::vector<Eigen::Vector3d> points);
+// The face's tangent plane at the point of its surface nearest `at` (along the plane's normal):
+// a quadric fitted to the points' heights over `plane`. Nothing for fewer than 60 points.
+std::optional<FacePlane> faceTangentPlane(const std::vector<Eigen::Vector3d>& points, const FacePlane& plane, const Eigen::Vector3d& at);
 
 // The face's region in a camera's image: a head pose (lab frame, origin between the eyes, x
 // forward) projected, brows to chin and cheek to cheek; empty when some of it is behind the camera.

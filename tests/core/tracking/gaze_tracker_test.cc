@@ -76,6 +76,32 @@ double mean(const std::vector<double>& v) {
   return v.empty() ? 0 : s / v.size();
 }
 
+// A patch of a sphere (radius 8 cm, 1 mm depth noise) that lies to one side of the query point:
+// the plane's normal is the patch's mean normal, degrees off the normal at the point; the
+// quadric's tangent plane has the point's own normal.
+TEST(FaceTangentPlane, GivesTheSurfacesNormalAtThePointNotTheRegionsMean) {
+  const Eigen::Vector3d centre(0.0, 0.0, 1.2);
+  const double radius = 0.08;
+  std::vector<Eigen::Vector3d> points;
+  unsigned seed = 7;
+  auto noise = [&] { seed = seed * 1103515245u + 12345u; return (static_cast<int>((seed >> 8) % 2001) - 1000) * 1e-6; };
+  for (double x = -0.005; x <= 0.055; x += 0.002)
+    for (double y = -0.03; y <= 0.03; y += 0.002)
+      points.emplace_back(x, y, centre.z() - std::sqrt(radius * radius - x * x - y * y) + noise());
+  const std::optional<FacePlane> plane = fitFacePlane(points);
+  ASSERT_TRUE(plane);
+  const Eigen::Vector3d at(0.0, 0.0, centre.z() - radius);
+  const Eigen::Vector3d truth = (at - centre).normalized();  // towards the camera
+  const std::optional<FacePlane> tangent = faceTangentPlane(points, *plane, at + 0.004 * plane->normal);
+  ASSERT_TRUE(tangent);
+  const double plane_deg = rad2deg(angleBetween(plane->normal, truth)), tangent_deg = rad2deg(angleBetween(tangent->normal, truth));
+  std::printf("normal at the point: plane %.2f deg off, tangent plane %.2f deg off; its point %.2f mm off\n", plane_deg, tangent_deg,
+              1e3 * (tangent->point - at).norm());
+  EXPECT_GT(plane_deg, 10.0);
+  EXPECT_LT(tangent_deg, 1.0);
+  EXPECT_LT((tangent->point - at).norm(), 0.001);
+}
+
 TEST(GazeTracker, PlacesTheEyeballsAndFollowsTheOpticalAxes) {
   // Seeds 4 and 5 are participants whose skin the default chart takes only in part: their faces
   // are not found (docs/tracking.md), so they are not in this test.
