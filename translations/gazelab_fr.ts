@@ -305,54 +305,59 @@ Profil (toutes les images) : biais en lacet %8°, en tangage %9°.</translation>
         <translation>Regard : en attente du suivi</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_panel.cc" line="26"/>
+        <location filename="../ui/tracking/gaze_panel.cc" line="30"/>
         <source>Gaze error against the target looked at (deg)</source>
         <translation>Erreur du regard par rapport à la cible regardée (°)</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_panel.cc" line="30"/>
+        <location filename="../ui/tracking/gaze_panel.cc" line="34"/>
         <source>lab time (s)</source>
         <translation>temps du labo (s)</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_panel.cc" line="33"/>
+        <location filename="../ui/tracking/gaze_panel.cc" line="37"/>
         <source>error (deg)</source>
         <translation>erreur (°)</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_panel.cc" line="68"/>
+        <location filename="../ui/tracking/gaze_panel.cc" line="72"/>
         <source>No gaze: %1</source>
         <translation>Pas de regard : %1</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_panel.cc" line="70"/>
+        <location filename="../ui/tracking/gaze_panel.cc" line="74"/>
         <source>Gaze from the %1 (%2 camera), confidence %3; looking at: %4</source>
         <translation>Regard par %1 (caméra %2), confiance %3 ; regarde : %4</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_panel.cc" line="71"/>
+        <location filename="../ui/tracking/gaze_panel.cc" line="75"/>
         <source>eyes</source>
         <translation>les yeux</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_panel.cc" line="71"/>
+        <location filename="../ui/tracking/gaze_panel.cc" line="75"/>
         <source>head pose</source>
         <translation>la pose de la tête</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_panel.cc" line="74"/>
+        <location filename="../ui/tracking/gaze_panel.cc" line="78"/>
         <source>nothing within tau</source>
         <translation>rien sous tau</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_panel.cc" line="78"/>
+        <location filename="../ui/tracking/gaze_panel.cc" line="82"/>
         <source>Target: %1 · mean error over %2 s: %3 · tracker %4 ms per frame</source>
         <translation>Cible : %1 · erreur moyenne sur %2 s : %3 · suivi %4 ms par image</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_panel.cc" line="79"/>
+        <location filename="../ui/tracking/gaze_panel.cc" line="83"/>
         <source>(in flight)</source>
         <translation>(en mouvement)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_panel.cc" line="90"/>
+        <source>%1: calibrate the Kinect (Calibrate ▸ 2) for an accurate gaze.</source>
+        <translation>%1 : étalonnez la Kinect (Calibrage ▸ 2) pour un regard précis.</translation>
     </message>
 </context>
 <context>
@@ -433,191 +438,191 @@ Profil (toutes les images) : biais en lacet %8°, en tangage %9°.</translation>
         <translation>Étalonnage d’usine de la Kinect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="67"/>
+        <location filename="../ui/main_window.cc" line="68"/>
         <source>RGB-D calibration %1</source>
         <translation>Étalonnage RGB-D %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="69"/>
+        <location filename="../ui/main_window.cc" line="71"/>
         <source>Kinect factory calibration (%1 cannot be read: %2)</source>
         <translation>Étalonnage d’usine de la Kinect (%1 illisible : %2)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="77"/>
+        <location filename="../ui/main_window.cc" line="79"/>
         <source>Gaze</source>
         <translation>Regard</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="83"/>
+        <location filename="../ui/main_window.cc" line="85"/>
         <source>Device</source>
         <translation>Appareil</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="83"/>
+        <location filename="../ui/main_window.cc" line="85"/>
         <source>Connected</source>
         <translation>Connecté</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="83"/>
+        <location filename="../ui/main_window.cc" line="85"/>
         <source>Fault</source>
         <translation>Défaut</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="83"/>
+        <location filename="../ui/main_window.cc" line="85"/>
         <source>Rate (Hz)</source>
         <translation>Fréquence (Hz)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="87"/>
+        <location filename="../ui/main_window.cc" line="89"/>
         <source>Devices</source>
         <translation>Appareils</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="94"/>
+        <location filename="../ui/main_window.cc" line="96"/>
         <source>&amp;Calibrate</source>
         <translation>&amp;Calibrage</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="96"/>
+        <location filename="../ui/main_window.cc" line="98"/>
         <source>1. Camera intrinsics: Kinect colour…</source>
         <translation>1. Paramètres intrinsèques : Kinect couleur…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="97"/>
+        <location filename="../ui/main_window.cc" line="99"/>
         <source>2. Kinect colour and depth (RGB-D)…</source>
         <translation>2. Kinect couleur et profondeur (RGB-D)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="98"/>
+        <location filename="../ui/main_window.cc" line="100"/>
         <source>3. Robot–camera (marker on Baxter&apos;s hand)…</source>
         <translation>3. Robot–caméra (marqueur sur la main de Baxter)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="99"/>
+        <location filename="../ui/main_window.cc" line="101"/>
         <source>Camera intrinsics: active head left…</source>
         <translation>Paramètres intrinsèques : tête active, gauche…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="100"/>
+        <location filename="../ui/main_window.cc" line="102"/>
         <source>Camera intrinsics: active head right…</source>
         <translation>Paramètres intrinsèques : tête active, droite…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="101"/>
+        <location filename="../ui/main_window.cc" line="103"/>
         <source>Active head stereo pair…</source>
         <translation>Paire stéréo de la tête active…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="102"/>
+        <location filename="../ui/main_window.cc" line="104"/>
         <source>Active head zoom-lens tables…</source>
         <translation>Tables de zoom de la tête active…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="105"/>
+        <location filename="../ui/main_window.cc" line="107"/>
         <source>&amp;Participant</source>
         <translation>&amp;Participant</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="106"/>
+        <location filename="../ui/main_window.cc" line="108"/>
         <source>&amp;Gaze calibration…</source>
         <translation>Étalonnage du &amp;regard…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="107"/>
+        <location filename="../ui/main_window.cc" line="109"/>
         <source>&amp;Settings</source>
         <translation>&amp;Réglages</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="108"/>
+        <location filename="../ui/main_window.cc" line="110"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="110"/>
+        <location filename="../ui/main_window.cc" line="112"/>
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="120"/>
+        <location filename="../ui/main_window.cc" line="122"/>
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="120"/>
+        <location filename="../ui/main_window.cc" line="122"/>
         <source>The new language takes effect the next time GazeLab starts.</source>
         <translation>La nouvelle langue prendra effet au prochain démarrage de GazeLab.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="122"/>
+        <location filename="../ui/main_window.cc" line="124"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="123"/>
+        <location filename="../ui/main_window.cc" line="125"/>
         <source>&amp;About GazeLab</source>
         <translation>À &amp;propos de GazeLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="124"/>
+        <location filename="../ui/main_window.cc" line="126"/>
         <source>About GazeLab</source>
         <translation>À propos de GazeLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="125"/>
+        <location filename="../ui/main_window.cc" line="127"/>
         <source>GazeLab: a workstation for gaze experiments in human-robot interaction.
 Running on the simulated lab.</source>
         <translation>GazeLab : un poste de travail pour les expériences de regard en interaction humain-robot.
 Fonctionne sur le laboratoire simulé.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="130"/>
+        <location filename="../ui/main_window.cc" line="132"/>
         <source>Simulated lab, seed %1</source>
         <translation>Laboratoire simulé, graine %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="168"/>
+        <location filename="../ui/main_window.cc" line="170"/>
         <source>Robot–camera</source>
         <translation>Robot–caméra</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="175"/>
+        <location filename="../ui/main_window.cc" line="177"/>
         <source>Calibrate the Kinect&apos;s colour camera first (Calibrate ▸ 1 or 2).</source>
         <translation>Calibrez d&apos;abord la caméra couleur de la Kinect (Calibrage ▸ 1 ou 2).</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="181"/>
+        <location filename="../ui/main_window.cc" line="183"/>
         <source>The colour camera&apos;s calibration cannot be read:
 %1</source>
         <translation>Le calibrage de la caméra couleur ne peut pas être lu :
 %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="184"/>
+        <location filename="../ui/main_window.cc" line="186"/>
         <source>Colour camera: %1</source>
         <translation>Caméra couleur : %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="250"/>
+        <location filename="../ui/main_window.cc" line="252"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="250"/>
+        <location filename="../ui/main_window.cc" line="252"/>
         <source>no</source>
         <translation>non</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="251"/>
+        <location filename="../ui/main_window.cc" line="253"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="259"/>
+        <location filename="../ui/main_window.cc" line="261"/>
         <source>lab time %1 s · frame %2 · looking at: %3</source>
         <translation>temps du labo %1 s · image %2 · regarde : %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="262"/>
+        <location filename="../ui/main_window.cc" line="264"/>
         <source>(in flight)</source>
         <translation>(en mouvement)</translation>
     </message>

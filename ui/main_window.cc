@@ -61,10 +61,12 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
   // The live gaze, on the newest saved RGB-D calibration, else the Kinect's factory values.
   QString rgbd_note = tr("Kinect factory calibration");
   RgbdCalibration rgbd = nominalRgbdCalibration(lab.kinect);
+  bool factory = true;
   if (const QString f = QSettings().value("calibration/kinect_rgbd.yaml").toString(); !f.isEmpty() && QFileInfo::exists(f)) {
     try {
       rgbd = loadRgbdCalibration(f.toStdString());
       rgbd_note = tr("RGB-D calibration %1").arg(f);
+      factory = false;
     } catch (const FileError& e) {
       rgbd_note = tr("Kinect factory calibration (%1 cannot be read: %2)").arg(f, e.what());
     }
@@ -73,7 +75,7 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
   color_to_lab_ = cameraLookAt(lab.kinect.position, lab.kinect.look_at);
   gaze_ = std::make_unique<LiveGazeTracker>(lab, rgbd, color_to_lab_);
   gaze_panel_ = new GazePanel(this);
-  gaze_panel_->setToolTip(rgbd_note);
+  gaze_panel_->setCalibrationNote(rgbd_note, factory);
   auto* gaze_dock = new QDockWidget(tr("Gaze"), this);
   gaze_dock->setObjectName("dock_gaze");
   gaze_dock->setWidget(gaze_panel_);

@@ -3,6 +3,7 @@
 // participant's gaze with the active head on the face.
 #include <QApplication>
 #include <QDockWidget>
+#include <QLabel>
 #include <QtTest/QtTest>
 
 #include "config/lab_config.h"
@@ -84,6 +85,8 @@ class MainWindowTest : public QObject {
     QVERIFY(head_camera > 0.2 * seen.size());
     QVERIFY(median < 15.0);
     QVERIFY(w.gazePanel()->plottedPoints() > 20);
+    // No RGB-D file saved here: the dock says the tracker runs on the factory calibration.
+    QVERIFY(w.gazePanel()->findChild<QLabel*>("gaze_calibration_note")->text().startsWith("Kinect factory calibration"));
     QVERIFY(w.gazePanel()->stateText().startsWith("Gaze from") || w.gazePanel()->stateText().startsWith("No gaze"));
   }
 

@@ -19,8 +19,12 @@ GazePanel::GazePanel(QWidget* parent) : QWidget(parent) {
   state_->setWordWrap(true);
   figures_ = new QLabel(this);
   figures_->setObjectName("gaze_figures");
+  calibration_ = new QLabel(this);
+  calibration_->setObjectName("gaze_calibration_note");
+  calibration_->setWordWrap(true);
   layout->addWidget(state_);
   layout->addWidget(figures_);
+  layout->addWidget(calibration_);
   chart_ = new QChart;
   chart_->legend()->hide();
   chart_->setTitle(tr("Gaze error against the target looked at (deg)"));
@@ -80,6 +84,11 @@ void GazePanel::addSamples(const std::vector<LiveGaze>& samples) {
                         .arg(window_s_, 0, 'f', 0)
                         .arg(count_ ? QString::number(sum_ / count_, 'f', 1) + QString::fromUtf8("°") : QString("-"))
                         .arg(g.process_ms, 0, 'f', 1));
+}
+
+void GazePanel::setCalibrationNote(const QString& note, bool factory) {
+  calibration_->setText(factory ? tr("%1: calibrate the Kinect (Calibrate ▸ 2) for an accurate gaze.").arg(note) : note);
+  calibration_->setStyleSheet(factory ? "color: #a04000;" : "");
 }
 
 int GazePanel::plottedPoints() const { return error_->count(); }

@@ -20,11 +20,15 @@ class GazePanel : public QWidget {
   // New samples, oldest first.
   void addSamples(const std::vector<LiveGaze>& samples);
   int plottedPoints() const;
+  // Which Kinect calibration the tracker runs on, said under the figures; `factory` is also a
+  // warning: the factory values can cost the gaze many degrees.
+  void setCalibrationNote(const QString& note, bool factory);
   QString stateText() const;
 
  private:
   QLabel* state_;
   QLabel* figures_;
+  QLabel* calibration_;
   QChart* chart_;
   QLineSeries* error_;
   QValueAxis *time_axis_, *error_axis_;
