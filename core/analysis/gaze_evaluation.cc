@@ -178,11 +178,8 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
   for (size_t i = 0; i < ev.samples.size(); ++i) {
     GazeSample& s = ev.samples[i];
     if (!s.hasGaze()) continue;
-    const RobotPosture posture = postureAt(s.stamp);
-    for (const std::string& name : names)
-      if (const auto p = labTargetPoint(lab, kinematics, posture, name)) targets_of[i].push_back({name, *p});
-    s.point = gazePoint(s.gaze, lab);
-    if (const auto t = nearestTarget(s.gaze, targets_of[i]); t && t->angle < tau_sample) s.target = t->name;
+    targets_of[i] = labTargets(lab, kinematics, postureAt(s.stamp), names);
+    placeGaze(s, targets_of[i], lab, tau_sample);
   }
   auto pointOf = [&](size_t i, const std::string& name) -> std::optional<Eigen::Vector3d> {
     for (const NamedTarget& t : targets_of[i])

@@ -37,4 +37,10 @@ std::optional<Eigen::Vector3d> gazePoint(const Ray& gaze, const LabConfig& lab) 
   return hit;
 }
 
+void placeGaze(GazeSample& s, const std::vector<NamedTarget>& targets, const LabConfig& lab, double tau) {
+  if (!s.hasGaze()) return;
+  s.point = gazePoint(s.gaze, lab);
+  if (const auto t = nearestTarget(s.gaze, targets); t && t->angle < tau) s.target = t->name;
+}
+
 }  // namespace gazelab

@@ -7,15 +7,12 @@
 #include <utility>
 #include <vector>
 
+#include "attention/lab_targets.h"
 #include "config/lab_config.h"
 #include "geometry/pose.h"
+#include "tracking/gaze_sample.h"
 
 namespace gazelab {
-
-struct NamedTarget {
-  std::string name;
-  Eigen::Vector3d point;
-};
 
 struct NearestTarget {
   std::string name;
@@ -28,5 +25,9 @@ std::optional<NearestTarget> nearestTarget(const Ray& gaze, const std::vector<Na
 
 // The nearest point ahead where the gaze meets the table top or the screen, within their edges.
 std::optional<Eigen::Vector3d> gazePoint(const Ray& gaze, const LabConfig& lab);
+
+// A sample's gaze point and looked-at target (below `tau`, rad) among `targets`; nothing for a
+// sample without gaze.
+void placeGaze(GazeSample& sample, const std::vector<NamedTarget>& targets, const LabConfig& lab, double tau);
 
 }  // namespace gazelab

@@ -27,4 +27,12 @@ std::optional<Eigen::Vector3d> labTargetPoint(const LabConfig& lab, const Baxter
   return std::nullopt;
 }
 
+std::vector<NamedTarget> labTargets(const LabConfig& lab, const BaxterKinematics& kinematics, const RobotPosture& robot,
+                                    const std::vector<std::string>& names) {
+  std::vector<NamedTarget> out;
+  for (const std::string& name : names)
+    if (const auto p = labTargetPoint(lab, kinematics, robot, name)) out.push_back({name, *p});
+  return out;
+}
+
 }  // namespace gazelab

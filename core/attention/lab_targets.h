@@ -12,6 +12,11 @@
 
 namespace gazelab {
 
+struct NamedTarget {
+  std::string name;
+  Eigen::Vector3d point;
+};
+
 struct RobotPosture {
   ArmJoints left = kBaxterNeutral, right = kBaxterNeutral;
   double head_pan = 0;
@@ -21,5 +26,9 @@ std::vector<std::string> labTargetNames(const LabConfig& lab);
 // Nothing for a name the lab does not have.
 std::optional<Eigen::Vector3d> labTargetPoint(const LabConfig& lab, const BaxterKinematics& kinematics,
                                               const RobotPosture& robot, const std::string& name);
+
+// Where each of `names` is (those the lab has) with the robot in `robot`.
+std::vector<NamedTarget> labTargets(const LabConfig& lab, const BaxterKinematics& kinematics, const RobotPosture& robot,
+                                    const std::vector<std::string>& names);
 
 }  // namespace gazelab

@@ -24,7 +24,6 @@ class FaceFollowLoop {
   void kinectFrame(const RgbdFrame& frame);
   // The head's new images (either may be missing): commands the head for the next `dt` seconds.
   void headFrames(ActiveHead& head, const ImageFrame* left, const ImageFrame* right, double dt);
-  const std::optional<Eigen::Vector3d>& kinectFace() const { return kinect_face_; }
 
  private:
   Eigen::Vector3d head_position_;

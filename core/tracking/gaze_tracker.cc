@@ -332,6 +332,7 @@ bool GazeTracker::kinectHeadPose(const RgbdFrame& frame, const SkinFace& face, c
   // Each eye's own surface: the plane through the face's middle lies millimetres in front of the
   // eyes (the face curves back towards its sides), which would put the eyeballs' centres too far
   // forward; the median depth of the eye's own pixels, along the normal, places each eye's plane.
+  const Pose lab_to_head = s.head_pose.inverse();
   for (int k = 0; k < 2; ++k) {
     const cv::Rect& b = features.eye[k].box;
     std::vector<double> along;
@@ -343,10 +344,9 @@ bool GazeTracker::kinectHeadPose(const RgbdFrame& frame, const SkinFace& face, c
       offset = std::clamp(along[along.size() / 2], -0.015, 0.015);
     }
     eye_surface[static_cast<size_t>(k)] = camera_to_lab_ * (plane->point + offset * plane->normal);
-    eye_surface_head_[static_cast<size_t>(k)] = s.head_pose.inverse() * eye_surface[static_cast<size_t>(k)];
+    eye_surface_head_[static_cast<size_t>(k)] = lab_to_head * eye_surface[static_cast<size_t>(k)];
   }
   return true;
-
 }
 
 std::vector<GazeTracker::EyeAxis> GazeTracker::eyeAxes(const cv::Mat& image, const FaceFeatures& f, const CameraModel& camera,

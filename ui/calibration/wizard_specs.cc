@@ -232,7 +232,7 @@ class ZoomDriver : public WizardDriver {
       // The board's outline at the nominal focus, or the image's centre if it is not found.
       const bool found = fresh && fresh->still && fresh->corners[0] && fresh->snapshot.sim_time > phase_from_ + 0.3;
       if (!found && s.sim_time < phase_from_ + 3) return Step::Wait;
-      region_ = sweepRegion(s.head_raw[0].size(), found ? &*fresh->corners[0] : nullptr);
+      region_ = sweepRegion(s.headImage(0).size(), found ? &*fresh->corners[0] : nullptr);
       sweep_ = {zoom, {}, {}};
       setFocus(lab, s, 0);
       phase_ = Phase::Sweep;
@@ -240,10 +240,10 @@ class ZoomDriver : public WizardDriver {
     }
     if (phase_ == Phase::Sweep) {
       const double focus = sweep_focus_[sweep_.focus.size()];
-      if (s.frame <= commanded_frame_ || s.head_raw[0].empty() || std::abs(s.head.focus[0] - focus) > 1e-9 || std::abs(s.head.zoom[0] - zoom) > 1e-9)
+      if (s.frame <= commanded_frame_ || s.headImage(0).empty() || std::abs(s.head.focus[0] - focus) > 1e-9 || std::abs(s.head.zoom[0] - zoom) > 1e-9)
         return Step::Wait;
       sweep_.focus.push_back(focus);
-      sweep_.sharpness.push_back(imageSharpness(s.head_raw[0], region_));
+      sweep_.sharpness.push_back(imageSharpness(s.headImage(0), region_));
       if (sweep_.focus.size() < sweep_focus_.size()) {
         setFocus(lab, s, sweep_.focus.size());
         return Step::Wait;
@@ -422,8 +422,8 @@ cv::Mat channelImage(const LabSnapshot& s, WizardChannel c) {
   switch (c) {
     case WizardChannel::KinectColor: return s.color_raw;
     case WizardChannel::KinectIr: return s.ir_raw;
-    case WizardChannel::HeadLeft: return s.head_raw[0];
-    case WizardChannel::HeadRight: return s.head_raw[1];
+    case WizardChannel::HeadLeft: return s.headImage(0);
+    case WizardChannel::HeadRight: return s.headImage(1);
   }
   return {};
 }

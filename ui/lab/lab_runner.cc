@@ -123,9 +123,7 @@ void LabRunner::run() {
       if (auto l = sim_->activeHead().camera(HeadCamera::Left)->grab()) h.left = *l;
       if (auto r = sim_->activeHead().camera(HeadCamera::Right)->grab()) h.right = *r;
       s.head_left = toQImage(h.left.image);
-      s.head_raw[0] = h.left.image;
       s.head_right = toQImage(h.right.image);
-      s.head_raw[1] = h.right.image;
       if (auto c = sim_->robot().headCamera()->grab()) s.robot_camera = toQImage(c->image);
       const double head_now = toSeconds(sim_->now());
       if (free_viewing_) follow_->headFrames(sim_->activeHead(), &h.left, &h.right, last_head_frames < 0 ? 3 * period : head_now - last_head_frames);
@@ -164,8 +162,6 @@ void LabRunner::run() {
         s.head_left = latest_.head_left;
         s.head_right = latest_.head_right;
         s.robot_camera = latest_.robot_camera;
-        s.head_raw[0] = latest_.head_raw[0];
-        s.head_raw[1] = latest_.head_raw[1];
         s.head_frames = latest_.head_frames;
       }
       latest_ = std::move(s);

@@ -38,11 +38,13 @@ struct LabSnapshot {
   Pose kinect_pose = Pose::Identity(), head_camera_pose[2];
   // The devices' own data, for calibration: images as grabbed, the raw disparity, the IR image
   // (when asked for), the robot's and the head's joint readings.
-  cv::Mat color_raw, disparity_raw, ir_raw, head_raw[2];
+  cv::Mat color_raw, disparity_raw, ir_raw;
   TimestampNs color_stamp = 0;
   // The head's newest images, with the head's state when they were taken (their stamps say
   // how old they are: the head cameras run at a third of the Kinect's rate here).
   std::optional<ActiveHeadFrames> head_frames;
+  // The head camera's newest image as grabbed (0 left, 1 right); empty before the first.
+  cv::Mat headImage(int which) const { return !head_frames ? cv::Mat() : which == 0 ? head_frames->left.image : head_frames->right.image; }
   RobotState robot;
   Pose endpoint[2] = {Pose::Identity(), Pose::Identity()};  // hand poses in the robot's base, indexed by Arm
   ActiveHeadState head;

@@ -105,11 +105,8 @@ void LiveGazeTracker::run() {
     if (g.bias && g.sample.source == GazeSource::Eyes) g.sample.gaze.direction = correctGaze(g.sample.head_pose, g.sample.gaze.direction, *g.bias);
     if (g.sample.hasGaze()) {
       const RobotPosture posture{s.robot.arm[static_cast<int>(Arm::Left)], s.robot.arm[static_cast<int>(Arm::Right)], s.robot.head_pan};
-      std::vector<NamedTarget> targets;
-      for (const std::string& name : names)
-        if (const auto p = labTargetPoint(lab_, *kinematics_, posture, name)) targets.push_back({name, *p});
-      g.sample.point = gazePoint(g.sample.gaze, lab_);
-      if (const auto t = nearestTarget(g.sample.gaze, targets); t && t->angle < deg2rad(tau_deg_)) g.sample.target = t->name;
+      const std::vector<NamedTarget> targets = labTargets(lab_, *kinematics_, posture, names);
+      placeGaze(g.sample, targets, lab_, deg2rad(tau_deg_));
       for (const NamedTarget& t : targets) {
         if (t.name == g.known_target) {
           g.known_target_point = t.point;
