@@ -13,6 +13,7 @@ option(GAZELAB_BUILD_TESTS "Build the GoogleTest and QtTest suites" ON)
 option(GAZELAB_BUILD_UI "Build the Qt 6 workstation (gazelab) and its UI library" ON)
 option(GAZELAB_WITH_ROS "Build the Baxter ROS 1 backend when roscpp is found" ON)
 option(GAZELAB_WITH_FREENECT "Build the libfreenect Kinect backend when libfreenect is found" ON)
+option(GAZELAB_WITH_DLIB "Build face landmarks for real images (dlib) when dlib is found" ON)
 
 # Required: every part of the core and the simulated lab.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -40,7 +41,15 @@ if(GAZELAB_WITH_ROS)
     set(GAZELAB_HAVE_ROS ON)
   endif()
 endif()
-message(STATUS "GazeLab backends: simulated lab ON, libfreenect ${GAZELAB_HAVE_FREENECT}, ROS 1 ${GAZELAB_HAVE_ROS}")
+# dlib's face detector and 68 landmarks (Debian's libdlib-dev; the model is libdlib-data's).
+set(GAZELAB_HAVE_DLIB OFF)
+if(GAZELAB_WITH_DLIB)
+  find_package(dlib CONFIG QUIET)
+  if(dlib_FOUND)
+    set(GAZELAB_HAVE_DLIB ON)
+  endif()
+endif()
+message(STATUS "GazeLab backends: simulated lab ON, libfreenect ${GAZELAB_HAVE_FREENECT}, ROS 1 ${GAZELAB_HAVE_ROS}, dlib face landmarks ${GAZELAB_HAVE_DLIB}")
 
 set(GAZELAB_RESOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
 

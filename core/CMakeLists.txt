@@ -41,6 +41,9 @@ add_library(gazelab_core STATIC
   tracking/eye_model_fit.cc
   tracking/gaze_overlay.cc
   tracking/face_locator.cc
+  tracking/eye_centre.cc
+  tracking/face_landmarks.cc
+  tracking/landmark_head_pose.cc
   control/head_face_follower.cc
   control/face_follow_loop.cc
   attention/lab_targets.cc
@@ -57,3 +60,8 @@ target_link_libraries(gazelab_core
   PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads
   PRIVATE opencv_calib3d Ceres::ceres PkgConfig::KDL PkgConfig::URDFDOM)
 set_target_properties(gazelab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(GAZELAB_HAVE_DLIB)
+  # dlib's headers are heavy: only the one file that wraps it sees them.
+  set_source_files_properties(tracking/face_landmarks.cc PROPERTIES COMPILE_DEFINITIONS GAZELAB_HAVE_DLIB=1)
+  target_link_libraries(gazelab_core PRIVATE dlib::dlib)
+endif()

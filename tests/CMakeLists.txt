@@ -29,6 +29,9 @@ add_executable(gazelab_core_tests
   core/tracking/skin_face_detector_test.cc
   core/tracking/eye_model_fit_test.cc
   core/tracking/gaze_tracker_test.cc
+  core/tracking/eye_centre_test.cc
+  core/tracking/face_landmarks_test.cc
+  core/tracking/landmark_head_pose_test.cc
   core/attention/bias_correction_test.cc
   core/attention/gaze_events_test.cc
   core/attention/gaze_target_test.cc
