@@ -1,4 +1,4 @@
-// gazelab-cli: the headless workstation. Verbs: sim, demo, check-lab, calibrate, skin, track, evaluate, bench.
+// gazelab-cli: the headless workstation. Verbs: sim, demo, check-lab, calibrate, skin, face, track, evaluate, bench.
 #include <cstdio>
 #include <string>
 
@@ -19,6 +19,7 @@ verbs:
   check-lab  validate a lab file and list what it holds
   calibrate  camera, stereo, RGB-D, zoom-lens and robot-marker calibrations (calibrate --help)
   skin       the skin chroma chart (skin chart) and skin-colour face detection (skin detect)
+  face       face landmarks (dlib), head pose, eyes and gaze in real photographs
   track      run face, head-pose and gaze tracking on a session's Kinect frames
   evaluate   gaze accuracy of a simulated session before and after bias correction
   bench      time the simulated lab (bench sim), the camera calibration (bench calibration),
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
     if (verb == "skin") return cmdSkin(a);
     if (verb == "evaluate") return cmdEvaluate(a);
     if (verb == "track") return cmdTrack(a);
+    if (verb == "face") return cmdFace(a);
     std::fprintf(stderr, "gazelab-cli: unknown verb '%s'\n\n%s", verb.c_str(), kUsage);
     return 2;
   } catch (const gazelab::FileError& e) {

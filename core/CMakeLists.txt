@@ -44,6 +44,8 @@ add_library(gazelab_core STATIC
   tracking/eye_centre.cc
   tracking/face_landmarks.cc
   tracking/landmark_head_pose.cc
+  tracking/landmark_gaze_tracker.cc
+  tracking/eye_axes.cc
   control/head_face_follower.cc
   control/face_follow_loop.cc
   attention/lab_targets.cc

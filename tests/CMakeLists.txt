@@ -32,6 +32,7 @@ add_executable(gazelab_core_tests
   core/tracking/eye_centre_test.cc
   core/tracking/face_landmarks_test.cc
   core/tracking/landmark_head_pose_test.cc
+  core/tracking/landmark_gaze_tracker_test.cc
   core/attention/bias_correction_test.cc
   core/attention/gaze_events_test.cc
   core/attention/gaze_target_test.cc

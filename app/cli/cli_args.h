@@ -33,5 +33,6 @@ int cmdCalibrate(const Args& a);
 int cmdSkin(const Args& a);
 int cmdEvaluate(const Args& a);
 int cmdTrack(const Args& a);
+int cmdFace(const Args& a);
 
 }  // namespace gazelab::cli

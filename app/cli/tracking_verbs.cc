@@ -1,5 +1,6 @@
 // gazelab-cli skin: the skin chroma chart (train one from skin samples) and skin-colour face
-// detection on images.
+// detection on images; gazelab-cli face: landmarks, head pose and gaze in real photographs;
+// gazelab-cli track: the tracking pipeline on a recorded session.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include "recording/session_reader.h"
 #include "tracking/gaze_overlay.h"
 #include "tracking/gaze_tracker.h"
+#include "tracking/landmark_gaze_tracker.h"
 
 namespace gazelab::cli {
 
@@ -135,6 +137,77 @@ int cmdTrack(const Args& a) {
     std::printf("tracked      %zu frames, %d with gaze\nwrote        %s\n", to - from, with_gaze, a.get("out").c_str());
   }
   return 0;
+}
+
+// Where a camera-frame direction points, in degrees: right of the camera's axis seen from the
+// camera (as the image's x), and up.
+std::pair<double, double> rightUpDeg(const Eigen::Vector3d& d) {
+  return {rad2deg(std::atan2(d.x(), -d.z())), rad2deg(std::atan2(-d.y(), std::hypot(d.x(), d.z())))};
+}
+
+int cmdFace(const Args& a) {
+  if (a.has("help") || a.positional.empty()) {
+    std::puts("usage: gazelab-cli face IMAGE... [--fov DEG] [--upsample N] [--model FILE] [--overlay DIR]\n"
+              "  finds the face in each real photograph with dlib's detector and 68 landmarks, and prints its\n"
+              "  box, the skin-colour face's overlap with it, the head pose from the landmarks and a generic\n"
+              "  face (solvePnP), each eye (open or shut, its pupil) and the gaze: its source, confidence and\n"
+              "  angle from the camera. The lens is taken as a pinhole of DEG horizontal field (default 53);\n"
+              "  --upsample 1 finds faces half as large; --overlay writes each image with what was found.");
+    return a.has("help") ? 0 : 2;
+  }
+  if (!FaceLandmarkDetector::available())
+    throw std::runtime_error("face: GazeLab was built without dlib (install Debian's libdlib-dev and libdlib-data, then rebuild)");
+  const FaceLandmarkDetector detector(a.has("model") ? a.get("model") : FaceLandmarkDetector::defaultModelFile());
+  const SkinFaceDetector skin(ChromaChart::defaultChart());
+  const double fov = number(a, "fov", 53.0);
+  LandmarkGazeOptions o;
+  o.upsample = static_cast<int>(number(a, "upsample", 0));
+  if (!(fov > 5 && fov < 170) || o.upsample < 0 || o.upsample > 2) throw std::runtime_error("face: --fov must lie in (5, 170) and --upsample in 0..2");
+  if (a.has("overlay")) std::filesystem::create_directories(a.get("overlay"));
+  int found = 0;
+  for (const std::string& file : a.positional) {
+    const cv::Mat image = readColour(file);
+    CameraModel camera = nominalPhotoCamera(image.cols, image.rows);
+    camera.fx = camera.fy = 0.5 * image.cols / std::tan(deg2rad(0.5 * fov));
+    LandmarkGazeTracker tracker(detector, camera, Pose::Identity(), o);  // photographs are not a sequence
+    const GazeSample s = tracker.process(image);
+    std::printf("%s\n", file.c_str());
+    if (!tracker.landmarks()) {
+      std::printf("  no face: %s\n", s.reason.c_str());
+    } else {
+      ++found;
+      const FaceLandmarks& lm = *tracker.landmarks();
+      std::printf("  face         %d %d %d %d (dlib, score %.2f)\n", lm.box.x, lm.box.y, lm.box.width, lm.box.height, lm.score);
+      if (const auto sf = skin.detect(image)) {
+        const double inter = (cv::Rect2d(sf->box) & cv::Rect2d(lm.box)).area();
+        std::printf("  skin colour  %d %d %d %d, IoU %.2f with dlib's\n", sf->box.x, sf->box.y, sf->box.width, sf->box.height,
+                    inter / (sf->box.area() + lm.box.area() - inter));
+      } else {
+        std::printf("  skin colour  no face-shaped patch of skin\n");
+      }
+      const LandmarkHeadPose& pose = tracker.headPose();
+      const auto [yaw, pitch] = rightUpDeg(pose.head_to_camera.linear().col(0));
+      std::printf("  head pose    facing %.1f deg right, %.1f deg up of the camera, %.2f m away (a generic face's size), landmarks %.1f px from the model\n",
+                  yaw, pitch, pose.head_to_camera.translation().norm(), pose.rms_px);
+      for (int k = 0; k < 2; ++k)
+        if (s.iris[k].x >= 0) std::printf("  %s eye    open, pupil %.1f %.1f\n", k == 0 ? "right" : "left ", s.iris[k].x, s.iris[k].y);
+        else std::printf("  %s eye    shut (no sclera between the lids)\n", k == 0 ? "right" : "left ");
+      if (s.hasGaze()) {
+        const auto [gr, gu] = rightUpDeg(s.gaze.direction);
+        std::printf("  gaze         %s, confidence %.2f: %.1f deg right, %.1f deg up; %.1f deg from the camera\n", gazeSourceName(s.source), s.confidence, gr, gu,
+                    rad2deg(angleBetween(s.gaze.direction, -s.gaze.origin)));
+      } else {
+        std::printf("  gaze         none: %s\n", s.reason.c_str());
+      }
+    }
+    if (a.has("overlay")) {
+      cv::Mat view = image.clone();
+      drawGazeOverlay(view, s, camera, Pose::Identity());
+      const std::string out = a.get("overlay") + "/" + std::filesystem::path(file).stem().string() + ".png";
+      if (!cv::imwrite(out, view)) throw FileError({{out, 0, "", "cannot be written"}});
+    }
+  }
+  return found > 0 ? 0 : 1;
 }
 
 int cmdSkin(const Args& a) {

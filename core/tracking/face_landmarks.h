@@ -25,9 +25,9 @@ struct FaceLandmarks {
 
 // 300-W indices used by name.
 namespace landmark {
-constexpr int kChin = 8, kNoseTip = 30, kSubnasale = 33;
+constexpr int kChin = 8, kNasion = 27, kNoseTip = 30, kNostrilRight = 31, kSubnasale = 33, kNostrilLeft = 35;
 constexpr int kRightEyeOuter = 36, kRightEyeInner = 39, kLeftEyeInner = 42, kLeftEyeOuter = 45;
-constexpr int kMouthRight = 48, kMouthLeft = 54;
+constexpr int kMouthRight = 48, kMouthLeft = 54, kInnerLipTop = 62, kInnerLipBottom = 66;
 constexpr int kEyeFirst[2] = {36, 42};  // each eye's six points, from its image-left corner clockwise
 }  // namespace landmark
 

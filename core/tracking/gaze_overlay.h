@@ -1,5 +1,5 @@
 #pragma once
-// What the tracker saw, drawn on the colour image: the face box, the irises, the mouth and the
+// What the tracker saw, drawn on the colour image: the face box, its landmarks when there are any, the irises, the mouth and the
 // gaze as a line from between the eyes (for the live views and `gazelab-cli track --overlay`).
 #include <opencv2/core/mat.hpp>
 

@@ -3,6 +3,7 @@
 // VFOA models, the GUI overlays, the evaluation).
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <opencv2/core/types.hpp>
 
@@ -37,6 +38,7 @@ struct GazeSample {
   cv::Rect face;
   cv::Point2d iris[2] = {{-1, -1}, {-1, -1}};
   cv::Point2d mouth{-1, -1};
+  std::vector<cv::Point2f> landmarks;  // the face's 68 landmarks, when they were found (real images)
 
   bool hasGaze() const { return source != GazeSource::None; }
 };

@@ -8,15 +8,10 @@
 #include <opencv2/imgproc.hpp>
 
 #include "devices/active_head_kinematics.h"
+#include "tracking/eye_axes.h"
 #include "tracking/eye_model_fit.h"
 
 namespace gazelab {
-
-namespace {
-
-double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
-
-}  // namespace
 
 std::optional<FacePlane> fitFacePlane(std::vector<Eigen::Vector3d> points) {
   // Least squares, twice more without the points beyond 2.5 sigma (hair, background, the nose
@@ -226,37 +221,11 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
     s.eyes_camera = "kinect";
   }
 
-  // Each eye's axis is the mean over the cameras that saw it; the gaze is the two eyes' mean.
-  Eigen::Vector3d g[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}, c[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  double quality[2] = {0, 0};
-  int seen[2] = {0, 0};
-  for (const EyeAxis& a : axes) {
-    g[a.eye] += a.axis;
-    c[a.eye] += a.centre;
-    quality[a.eye] = std::max(quality[a.eye], a.quality);
-    ++seen[a.eye];
-  }
   const Eigen::Vector3d forward = s.head_pose.linear().col(0);
-  for (int k = 0; k < 2; ++k) {
-    if (seen[k]) {
-      g[k].normalize();
-      c[k] /= seen[k];
-    }
-  }
-  s.confidence = 0;
-  Eigen::Vector3d gaze = forward, origin = s.head_pose.translation();
-  if (seen[0] && seen[1]) {
-    gaze = (g[0] + g[1]).normalized();
-    origin = 0.5 * (c[0] + c[1]);
-    const double disagreement = rad2deg(angleBetween(g[0], g[1]));
-    s.confidence = std::min(quality[0], quality[1]) * clamp01(1.0 - disagreement / options_.max_eye_disagreement_deg);
-  } else if (seen[0] || seen[1]) {
-    const int k = seen[0] ? 0 : 1;
-    gaze = g[k];
-    s.confidence = 0.7 * quality[k];  // one eye: no check against the other
-  } else {
-    s.reason = "the eye model fits neither eye";
-  }
+  const EyePairGaze pair = combineEyeAxes(axes, options_.max_eye_disagreement_deg);
+  s.confidence = pair.confidence;
+  const Eigen::Vector3d gaze = pair.ok ? pair.direction : forward, origin = pair.ok ? pair.origin : Eigen::Vector3d(s.head_pose.translation());
+  if (!pair.ok) s.reason = "the eye model fits neither eye";
   if (s.confidence >= options_.min_confidence) {
     s.source = GazeSource::Eyes;
     s.gaze = {origin, gaze};
@@ -349,25 +318,15 @@ bool GazeTracker::kinectHeadPose(const RgbdFrame& frame, const SkinFace& face, c
   return true;
 }
 
-std::vector<GazeTracker::EyeAxis> GazeTracker::eyeAxes(const cv::Mat& image, const FaceFeatures& f, const CameraModel& camera,
-                                                       const Pose& camera_to_lab, const Eigen::Vector3d& normal_lab,
-                                                       const std::array<Eigen::Vector3d, 2>& eye_surface_lab, const Eigen::Matrix3d& head_lab) const {
-  std::vector<EyeAxis> out;
+std::vector<EyeAxis> GazeTracker::eyeAxes(const cv::Mat& image, const FaceFeatures& f, const CameraModel& camera, const Pose& camera_to_lab,
+                                          const Eigen::Vector3d& normal_lab, const std::array<Eigen::Vector3d, 2>& eye_surface_lab,
+                                          const Eigen::Matrix3d& head_lab) const {
   const Pose lab_to_camera = camera_to_lab.inverse();
   const Eigen::Vector3d n = lab_to_camera.linear() * normal_lab;
   const Eigen::Matrix3d head = lab_to_camera.linear() * head_lab;
-  cv::Rect box = f.eye[0].box | f.eye[1].box;
-  box = cv::Rect(box.x - 2, box.y - 2, box.width + 4, box.height + 4) & cv::Rect(0, 0, image.cols, image.rows);
-  cv::Mat lab, lightness;
-  cv::cvtColor(image(box), lab, cv::COLOR_BGR2Lab);
-  cv::extractChannel(lab, lightness, 0);
-  lightness.convertTo(lightness, CV_32F);
+  std::array<std::optional<Eigen::Vector3d>, 2> centres;
   for (int k = 0; k < 2; ++k) {
     const EyeFeature& e = f.eye[k];
-    // Openness (a closing lid flattens the opening) and the iris's contrast bound the quality.
-    const double openness = e.width > 0 ? e.height / e.width : 0.0;
-    const double shape = clamp01((openness - 0.12) / 0.18) * clamp01(e.contrast / 0.45);
-    if (shape <= 0) continue;
     // The eyeball's centre: behind the middle of the eye's two corners, which sit level with it
     // either side (the opening's centroid is not: the lids are not symmetric about the eye, and a
     // view from the side foreshortens one half), the corners seen on the eye's plane.
@@ -380,14 +339,12 @@ std::vector<GazeTracker::EyeAxis> GazeTracker::eyeAxes(const cv::Mat& image, con
       if (t <= 0) seen = false;
       else corner[c] = t * ray.direction;
     }
-    if (!seen) continue;
-    const Eigen::Vector3d centre = 0.5 * (corner[0] + corner[1]) - head.col(0) * options_.eyeball.centre_behind;
-    const EyeModelOptions mo = eyeModelOptionsFor(e.pixels.size(), options_.eye_model);
-    const EyeModelFit fit = fitEyeModel(lightness, box.tl(), e.pixels, camera, centre, options_.eyeball.radius, head, mo);
-    if (!fit.ok) continue;
-    // A fit whose residual is large against the iris's contrast has not found the iris.
-    const double quality = shape * clamp01(1.0 - fit.rms / (0.5 * (fit.sclera - fit.iris)));
-    out.push_back({k, camera_to_lab.linear() * fit.axis, camera_to_lab * centre, quality});
+    if (seen) centres[static_cast<size_t>(k)] = 0.5 * (corner[0] + corner[1]) - head.col(0) * options_.eyeball.centre_behind;
+  }
+  std::vector<EyeAxis> out = fitEyeAxes(image, f, camera, centres, options_.eyeball.radius, head, options_.eye_model);
+  for (EyeAxis& a : out) {
+    a.axis = camera_to_lab.linear() * a.axis;
+    a.centre = camera_to_lab * a.centre;
   }
   return out;
 }

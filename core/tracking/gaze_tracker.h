@@ -12,6 +12,7 @@
 #include "devices/active_head.h"
 #include "devices/samples.h"
 #include "tracking/chroma_chart.h"
+#include "tracking/eye_axes.h"
 #include "tracking/eye_model_fit.h"
 #include "tracking/face_features.h"
 #include "tracking/gaze_sample.h"
@@ -68,14 +69,8 @@ class GazeTracker {
   GazeSample process(const RgbdFrame& frame, const ActiveHeadFrames* head = nullptr);
 
  private:
-  struct EyeAxis {
-    int eye = 0;                 // 0 right, 1 left
-    Eigen::Vector3d axis;        // lab frame
-    Eigen::Vector3d centre;      // the eyeball's centre, lab frame
-    double quality = 0;
-  };
   // Both eyes' optical axes as one camera sees them, each eyeball behind its opening on the plane
-  // with the face's normal through that eye's surface (lab frame).
+  // with the face's normal through that eye's surface (axes and centres in the lab frame).
   std::vector<EyeAxis> eyeAxes(const cv::Mat& image, const FaceFeatures& features, const CameraModel& camera, const Pose& camera_to_lab,
                                const Eigen::Vector3d& normal_lab, const std::array<Eigen::Vector3d, 2>& eye_surface_lab,
                                const Eigen::Matrix3d& head_lab) const;

@@ -6,14 +6,17 @@
 namespace gazelab {
 
 const std::vector<FaceModelPoint>& genericFaceModel() {
-  // Adult averages (biocular width 90 mm, intercanthal 32 mm, mouth 50 mm wide, eyes to chin
-  // 118 mm); depths from the eyes' corners, which lie 12 mm apart front to back.
+  // Adult averages: biocular width 90 mm, intercanthal 32 mm, the eyes' corners 12 mm apart front
+  // to back, the nose's root 4 mm above them and 10 mm in front of the inner corners, its tip
+  // 38 mm below and 26 mm in front, the nostrils 24 mm apart, the mouth 50 mm wide and 76 mm
+  // below, the chin 118 mm. The mouth's corners and the chin move with speech and expression.
   static const std::vector<FaceModelPoint> model = {
-      {landmark::kRightEyeOuter, {-0.006, -0.045, 0.000}}, {landmark::kRightEyeInner, {0.006, -0.016, 0.000}},
-      {landmark::kLeftEyeInner, {0.006, 0.016, 0.000}},    {landmark::kLeftEyeOuter, {-0.006, 0.045, 0.000}},
-      {landmark::kNoseTip, {0.030, 0.000, -0.042}},        {landmark::kSubnasale, {0.014, 0.000, -0.054}},
-      {landmark::kMouthRight, {-0.002, -0.025, -0.076}},   {landmark::kMouthLeft, {-0.002, 0.025, -0.076}},
-      {landmark::kChin, {0.000, 0.000, -0.118}},
+      {landmark::kRightEyeOuter, {-0.006, -0.045, 0.000}, true}, {landmark::kRightEyeInner, {0.006, -0.016, 0.000}, true},
+      {landmark::kLeftEyeInner, {0.006, 0.016, 0.000}, true},    {landmark::kLeftEyeOuter, {-0.006, 0.045, 0.000}, true},
+      {landmark::kNasion, {0.016, 0.000, 0.004}, true},          {landmark::kNoseTip, {0.032, 0.000, -0.038}, true},
+      {landmark::kNostrilRight, {0.012, -0.012, -0.045}, true},  {landmark::kSubnasale, {0.014, 0.000, -0.048}, true},
+      {landmark::kNostrilLeft, {0.012, 0.012, -0.045}, true},    {landmark::kMouthRight, {-0.002, -0.025, -0.076}, false},
+      {landmark::kMouthLeft, {-0.002, 0.025, -0.076}, false},    {landmark::kChin, {0.000, 0.000, -0.118}, false},
   };
   return model;
 }
@@ -29,9 +32,14 @@ CameraModel nominalPhotoCamera(int width, int height) {
 }
 
 LandmarkHeadPose headPoseFromLandmarks(const FaceLandmarks& lm, const CameraModel& camera) {
+  // An open mouth drops the chin by centimetres: posed as if it had not, the head would pitch.
+  // Open: the inner lips further apart than a tenth of the eyes' span.
+  const double span = cv::norm(lm.points[landmark::kLeftEyeOuter] - lm.points[landmark::kRightEyeOuter]);
+  const bool mouth_closed = cv::norm(lm.points[landmark::kInnerLipTop] - lm.points[landmark::kInnerLipBottom]) < 0.1 * span;
   std::vector<cv::Point3d> object;
   std::vector<cv::Point2d> image;
   for (const FaceModelPoint& p : genericFaceModel()) {
+    if (!p.rigid && !mouth_closed) continue;
     object.emplace_back(p.head.x(), p.head.y(), p.head.z());
     image.push_back(lm.points[static_cast<size_t>(p.index)]);
   }

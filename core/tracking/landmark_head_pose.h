@@ -1,8 +1,9 @@
 #pragma once
 // The head pose from a face's landmarks in one image (seed 000 §6 on cameras without depth):
-// a generic face's 3D points, human averages, are posed by perspective-n-point (OpenCV's SQPnP,
-// then Levenberg-Marquardt on the reprojection error) to where the image has them. The model's
-// size sets the distance: a face 10% larger than average is placed 10% too near.
+// a generic face's 3D points (the eyes' corners, the nose, and the mouth's corners and the chin
+// while the mouth is closed; human averages) are posed by perspective-n-point (OpenCV's SQPnP, then Levenberg-Marquardt on the reprojection error) to
+// where the image has them. The model's size sets the distance: a face 10% larger than average
+// is placed 10% too near.
 #include <vector>
 
 #include "camera/camera_model.h"
@@ -16,6 +17,7 @@ namespace gazelab {
 struct FaceModelPoint {
   int index = 0;
   Eigen::Vector3d head = Eigen::Vector3d::Zero();
+  bool rigid = true;  // false: moves with the mouth (used only while it is closed)
 };
 const std::vector<FaceModelPoint>& genericFaceModel();
 
