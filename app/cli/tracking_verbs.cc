@@ -14,6 +14,7 @@
 #include "tracking/chroma_chart.h"
 #include "tracking/skin_face_detector.h"
 #include "analysis/gaze_evaluation.h"
+#include "attention/gaze_events.h"
 #include "recording/session_reader.h"
 #include "tracking/gaze_overlay.h"
 #include "tracking/gaze_tracker.h"
@@ -99,8 +100,8 @@ int cmdTrack(const Args& a) {
   if (a.has("help") || a.positional.size() != 1) {
     std::puts("usage: gazelab-cli track SESSION [--out GAZE.csv] [--overlay DIR] [--from N] [--to N] [--chart CHART.png] [--rgbd RGBD.yaml] [--kinect-only]\n"
               "  runs the tracking pipeline (face, eyes, head pose, gaze) on a session's Kinect frames and writes\n"
-              "  one gaze sample per frame: t_ns, source (eyes, head, none), reason, confidence, head position and\n"
-              "  forward axis, gaze origin and direction (lab frame). The eyes are read in the active head's images\n"
+              "  one gaze sample per frame: t_ns, source (eyes, head, none), reason, confidence, lids closed, event\n"
+              "  (fixation, saccade, pursuit, blink), head position and forward axis, gaze origin and direction (lab frame). The eyes are read in the active head's images\n"
               "  where the session has them, unless --kinect-only. --overlay writes each frame with what was found.");
     return a.has("help") ? 0 : 2;
   }
@@ -113,17 +114,14 @@ int cmdTrack(const Args& a) {
   std::FILE* out = a.has("out") ? std::fopen(a.get("out").c_str(), "w") : stdout;
   if (!out) throw FileError({{a.get("out"), 0, "", "cannot be written"}});
   if (a.has("overlay")) std::filesystem::create_directories(a.get("overlay"));
-  std::fputs("t_ns,source,eyes_camera,reason,confidence,head_x,head_y,head_z,head_fx,head_fy,head_fz,gaze_ox,gaze_oy,gaze_oz,gaze_dx,gaze_dy,gaze_dz\n", out);
+  std::vector<GazeSample> samples;
   int with_gaze = 0;
   for (size_t i = from; i < to; ++i) {
     const RgbdFrame frame = session.kinectFrame(i);
     const std::optional<ActiveHeadFrames> head = a.has("kinect-only") ? std::nullopt : session.headFrames(frame.stamp);
-    const GazeSample s = tracker.process(frame, head ? &*head : nullptr);
+    samples.push_back(tracker.process(frame, head ? &*head : nullptr));
+    const GazeSample& s = samples.back();
     with_gaze += s.hasGaze();
-    const Eigen::Vector3d hp = s.head_pose.translation(), hf = s.head_pose.linear().col(0);
-    std::fprintf(out, "%lld,%s,%s,\"%s\",%.3f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f\n", static_cast<long long>(s.stamp),
-                 gazeSourceName(s.source), s.eyes_camera.c_str(), s.reason.c_str(), s.confidence, hp.x(), hp.y(), hp.z(), hf.x(), hf.y(), hf.z(), s.gaze.origin.x(),
-                 s.gaze.origin.y(), s.gaze.origin.z(), s.gaze.direction.x(), s.gaze.direction.y(), s.gaze.direction.z());
     if (a.has("overlay")) {
       cv::Mat view = frame.color.clone();
       drawGazeOverlay(view, s, setup.kinect.color, setup.camera_to_lab);
@@ -131,6 +129,17 @@ int cmdTrack(const Args& a) {
       std::snprintf(name, sizeof name, "/%06zu.png", i);
       if (!cv::imwrite(a.get("overlay") + name, view)) throw FileError({{a.get("overlay") + name, 0, "", "cannot be written"}});
     }
+  }
+  // Events need the whole sequence (a blink is a gap bounded by eye samples).
+  const std::vector<GazeEvent> events = classifyGazeEvents(samples);
+  std::fputs("t_ns,source,eyes_camera,eyes_held,reason,confidence,lids_closed,event,head_x,head_y,head_z,head_fx,head_fy,head_fz,gaze_ox,gaze_oy,gaze_oz,gaze_dx,gaze_dy,gaze_dz\n", out);
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const GazeSample& s = samples[i];
+    const Eigen::Vector3d hp = s.head_pose.translation(), hf = s.head_pose.linear().col(0);
+    std::fprintf(out, "%lld,%s,%s,%d,\"%s\",%.3f,%d,%s,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f\n", static_cast<long long>(s.stamp),
+                 gazeSourceName(s.source), s.eyes_camera.c_str(), s.eyes_held ? 1 : 0, s.reason.c_str(), s.confidence, s.lids_closed ? 1 : 0, gazeEventName(events[i]), hp.x(), hp.y(),
+                 hp.z(), hf.x(), hf.y(), hf.z(), s.gaze.origin.x(), s.gaze.origin.y(), s.gaze.origin.z(), s.gaze.direction.x(), s.gaze.direction.y(),
+                 s.gaze.direction.z());
   }
   if (out != stdout) {
     std::fclose(out);

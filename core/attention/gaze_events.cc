@@ -17,61 +17,69 @@ std::vector<GazeEvent> classifyGazeEvents(const std::vector<GazeSample>& s, cons
       continue;
     }
     size_t j = i;
-    bool closed = false;
-    while (j < n && !eyes(j)) closed |= s[j++].lids_closed;
+    int closed = 0;
+    while (j < n && !eyes(j)) closed += s[j++].lids_closed;
     const bool bounded = i > 0 && j < n;
-    if (bounded && closed && seconds(i - 1, j) <= o.max_blink_s)
+    if (bounded && closed >= o.min_blink_closed && seconds(i - 1, j) <= o.max_blink_s)
       for (size_t k = i; k < j; ++k) ev[k] = GazeEvent::Blink;
     i = j;
   }
 
-  // Saccades: the velocity from the previous eye sample.
+  // Saccades: the velocity from the previous measured eye sample; the samples between the two,
+  // and those within the margin either side, are the saccade's.
   std::vector<bool> saccade(n, false);
   size_t prev = n;
   for (size_t i = 0; i < n; ++i) {
-    if (!eyes(i)) continue;
+    if (!eyes(i) || s[i].eyes_held) continue;
     if (prev < n) {
       const double dt = seconds(prev, i);
       if (dt > 0 && dt <= o.max_gap_s && rad2deg(angleBetween(s[prev].gaze.direction, s[i].gaze.direction)) / dt > o.saccade_deg_s) {
-        saccade[i] = true;
-        ev[i] = GazeEvent::Saccade;
+        size_t first = prev + 1, last = i;
+        while (first > 0 && seconds(first - 1, prev + 1) <= o.saccade_margin_s) --first;
+        while (last + 1 < n && seconds(i, last + 1) <= o.saccade_margin_s) ++last;
+        for (size_t k = first; k <= last; ++k) saccade[k] = true;
       }
     }
     prev = i;
   }
+  for (size_t i = 0; i < n; ++i)
+    if (saccade[i] && ev[i] != GazeEvent::Blink) ev[i] = GazeEvent::Saccade;
 
-  // Pursuit: the windowed velocity, from the mean direction of the window's first half to its
-  // second, over eye samples that are no saccade.
+  // Pursuit: steady motion over the window. The window's three thirds' mean directions (the
+  // samples' noise averaged) must move from each to the next within the pursuit band and the
+  // same way: a head pose's drift or one noisy stretch moves one step, not both alike.
   const double half = 0.5 * o.pursuit_window_s;
   size_t lo = 0, hi = 0;
   for (size_t i = 0; i < n; ++i) {
     if (!eyes(i) || saccade[i]) continue;
     while (lo < i && seconds(lo, i) > half) ++lo;
     while (hi + 1 < n && seconds(i, hi + 1) <= half) ++hi;
-    Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
-    double ta = 0, tb = 0;
-    int na = 0, nb = 0;
+    Eigen::Vector3d m[3] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    double t[3] = {0, 0, 0};
+    int count[3] = {0, 0, 0};
     bool broken = false;
     for (size_t k = lo; k <= hi && k < n; ++k) {
       if (saccade[k]) broken = true;  // a saccade inside the window: not steady motion
-      if (!eyes(k) || saccade[k]) continue;
-      const double t = toSeconds(s[k].stamp);
-      if (k <= i) {
-        a += s[k].gaze.direction;
-        ta += t;
-        ++na;
-      }
-      if (k >= i) {
-        b += s[k].gaze.direction;
-        tb += t;
-        ++nb;
-      }
+      if (!eyes(k)) continue;
+      const double dt = toSeconds(s[k].stamp - s[i].stamp);
+      const int part = dt < -half / 3 ? 0 : dt <= half / 3 ? 1 : 2;
+      m[part] += s[k].gaze.direction;
+      t[part] += dt;
+      ++count[part];
     }
-    if (broken || na < 3 || nb < 3) continue;
-    const double dt = tb / nb - ta / na;
-    if (dt <= 0) continue;
-    const double speed = rad2deg(angleBetween(a.normalized(), b.normalized())) / dt;
-    if (speed >= o.pursuit_min_deg_s && speed <= o.pursuit_max_deg_s) ev[i] = GazeEvent::Pursuit;
+    if (broken || count[0] < 2 || count[1] < 2 || count[2] < 2) continue;
+    for (int p = 0; p < 3; ++p) {
+      m[p].normalize();
+      t[p] /= count[p];
+    }
+    const Eigen::Vector3d step1 = m[1] - m[0], step2 = m[2] - m[1];
+    if (t[1] <= t[0] || t[2] <= t[1] || step1.dot(step2) < 0.5 * step1.norm() * step2.norm()) continue;
+    bool steady = true;
+    for (int p = 0; p < 2; ++p) {
+      const double speed = rad2deg(angleBetween(m[p], m[p + 1])) / (t[p + 1] - t[p]);
+      steady = steady && speed >= o.pursuit_min_deg_s && speed <= o.pursuit_max_deg_s;
+    }
+    if (steady) ev[i] = GazeEvent::Pursuit;
   }
   return ev;
 }

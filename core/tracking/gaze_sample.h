@@ -28,7 +28,8 @@ struct GazeSample {
   Pose head_pose = Pose::Identity();  // head frame (x forward, y left, z up, origin between the eyes), lab frame
   Ray gaze;                           // lab frame
   double confidence = 0;              // of the eyes' direction, 0..1
-  std::string eyes_camera;            // which camera's image the eyes were read in: "kinect" or "head"
+  std::string eyes_camera;            // which camera's image the eyes were read in: "kinect", "head" or "camera"
+  bool eyes_held = false;             // the eyes are the head cameras' of their last frame, turned with the head (they run slower)
   bool lids_closed = false;           // the face was seen with no open eye in it (a blink, or eyes shut)
   std::optional<Eigen::Vector3d> point;  // where the gaze meets the lab (screen, table, a target)
   std::string target;                 // what is looked at; "" when nothing is within the threshold

@@ -197,6 +197,7 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
       axes.push_back(a);
     }
     s.eyes_camera = "head";
+    s.eyes_held = true;
   }
   if (!s.eyes_camera.empty() && head && !axes.empty()) {
     held_.stamp = frame.stamp;
