@@ -72,5 +72,45 @@ TEST(GazeEvents, ALostTrackIsNoBlink) {
   for (GazeEvent e : classifyGazeEvents(s)) EXPECT_NE(e, GazeEvent::Blink);
 }
 
+// The active head's cameras at 15 Hz under a 30 Hz Kinect: every other sample's eyes are the last
+// ones held. A fixation with 2.5 deg of noise per measurement gives (almost) no saccade, where
+// velocities between consecutive samples (a held one, then a new one 33 ms later) would take
+// its noise for saccades; a 20-deg saccade between two measurements is found, the held sample
+// between them and a frame either side with it.
+TEST(GazeEvents, HeldEyesAreNoMeasurement) {
+  Random rng(9);
+  std::vector<GazeSample> s(300);
+  Eigen::Vector3d last = Eigen::Vector3d::UnitX();
+  for (size_t i = 0; i < s.size(); ++i) {
+    s[i].stamp = fromSeconds(i / 30.0);
+    s[i].source = GazeSource::Eyes;
+    s[i].eyes_held = i % 2 == 1;
+    const double pan = i >= 151 ? 20.0 : 0.0;
+    if (!s[i].eyes_held) last = directionFromPanTilt(deg2rad(pan + rng.normal(0, 2.5)), deg2rad(rng.normal(0, 2.5)));
+    s[i].gaze.direction = last;
+  }
+  const std::vector<GazeEvent> ev = classifyGazeEvents(s);
+  int false_saccades = 0;
+  for (size_t i = 0; i < ev.size(); ++i)
+    if (i < 148 || i > 153) false_saccades += ev[i] == GazeEvent::Saccade;
+  EXPECT_LE(false_saccades, 3);
+  for (size_t i = 150; i <= 153; ++i) EXPECT_EQ(ev[i], GazeEvent::Saccade) << "sample " << i;
+}
+
+// One sample without eyes, even with the lids taken for closed, is a dropout (the Kinect's
+// 10-pixel eyes missed); three are a blink.
+TEST(GazeEvents, ABlinkNeedsTheLidsClosedOnTwoSamples) {
+  std::vector<GazeSample> s(90);
+  for (size_t i = 0; i < s.size(); ++i) {
+    s[i].stamp = fromSeconds(i / 30.0);
+    const bool gap = i == 30 || (i >= 60 && i < 63);
+    s[i].source = gap ? GazeSource::None : GazeSource::Eyes;
+    s[i].lids_closed = gap;
+  }
+  const std::vector<GazeEvent> ev = classifyGazeEvents(s);
+  EXPECT_NE(ev[30], GazeEvent::Blink);
+  for (size_t i = 60; i < 63; ++i) EXPECT_EQ(ev[i], GazeEvent::Blink);
+}
+
 }  // namespace
 }  // namespace gazelab
