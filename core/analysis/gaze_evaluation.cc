@@ -38,6 +38,7 @@ struct TruthRow {
   Eigen::Matrix3d head = Eigen::Matrix3d::Identity();
   std::string target;
   std::string event;
+  cv::Rect2d face;  // the face's box in the Kinect's colour image (empty when out of view)
 };
 
 GazeErrorStats stats(std::vector<double> errors_deg, const std::vector<double>& correct, const std::vector<int>& with_target) {
@@ -95,6 +96,7 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
                    .toRotationMatrix();
       t.target = text(truth, r, "target");
       t.event = text(truth, r, "event");
+      t.face = cv::Rect2d(cell(truth, r, "face_x"), cell(truth, r, "face_y"), cell(truth, r, "face_w"), cell(truth, r, "face_h"));
       truth_at[static_cast<std::int64_t>(cell(truth, r, "t_ns"))] = t;
     } catch (const std::exception& e) {
       throw std::runtime_error(truth_file + ":" + std::to_string(i + 2) + ": " + e.what());
@@ -143,6 +145,15 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
     const GazeSample s = tracker.process(frame, head ? &*head : nullptr);
     ev.samples.push_back(s);
     if (auto it = truth_at.find(s.stamp); it != truth_at.end()) truth_of[i] = &it->second;
+    if (truth_of[i] && truth_of[i]->face.area() > 0) {
+      // The skin-colour face against the truth's (issue 4: IoU >= 0.5).
+      ++ev.face_frames;
+      const cv::Rect2d found(s.face), truth_face = truth_of[i]->face;
+      const double inter = (found & truth_face).area();
+      const double iou = found.area() > 0 ? inter / (found.area() + truth_face.area() - inter) : 0.0;
+      ev.face_iou_mean += iou;
+      ev.face_found += iou >= 0.5;
+    }
     if (s.hasGaze()) {
       ++ev.with_gaze;
       (s.source == GazeSource::Eyes ? ev.from_eyes : ev.from_head)++;
@@ -157,6 +168,7 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
     if (o.progress) o.progress(static_cast<double>(i + 1) / static_cast<double>(n));
   }
   ev.head_forward_error_mean_deg = head_err_n ? head_err_sum / head_err_n : 0.0;
+  if (ev.face_frames) ev.face_iou_mean /= ev.face_frames;
 
   // Events against the truth's.
   const std::vector<GazeEvent> events = classifyGazeEvents(ev.samples, o.events);
@@ -254,6 +266,9 @@ std::string gazeEvaluationTable(const GazeEvaluation& e) {
     std::snprintf(buf, sizeof buf, "  no gaze    %5d  %s\n", count, reason.c_str());
     out += buf;
   }
+  std::snprintf(buf, sizeof buf, "face         found (IoU >= 0.5 with the truth's face box) in %.1f%% of %d frames, mean IoU %.2f\n",
+                e.face_frames ? 100.0 * e.face_found / e.face_frames : 0.0, e.face_frames, e.face_iou_mean);
+  out += buf;
   std::snprintf(buf, sizeof buf, "head pose    forward axis error %.2f deg (mean)\n", e.head_forward_error_mean_deg);
   out += buf;
   std::snprintf(buf, sizeof buf, "events       %.1f%% of %d frames agree with the truth (I-VT/I-VVT)\n", 100 * e.event_agreement, e.event_frames);
@@ -307,7 +322,8 @@ std::string gazeEvaluationJson(const GazeEvaluation& e) {
     first = false;
   }
   out += "},\n";
-  std::snprintf(buf, sizeof buf, "  \"event_agreement\": %.4f,\n  \"event_frames\": %d,\n", e.event_agreement, e.event_frames);
+  std::snprintf(buf, sizeof buf, "  \"event_agreement\": %.4f,\n  \"event_frames\": %d,\n  \"face_frames\": %d,\n  \"face_found\": %d,\n  \"face_iou_mean\": %.4f,\n",
+                e.event_agreement, e.event_frames, e.face_frames, e.face_found, e.face_iou_mean);
   out += buf;
   std::snprintf(buf, sizeof buf, "  \"head_forward_error_mean_deg\": %.4f,\n  \"calibration_frames\": %d,\n  \"outlier_frames\": %d,\n  \"tau_deg\": [",
                 e.head_forward_error_mean_deg, e.calibration_frames, e.outlier_frames);

@@ -51,6 +51,8 @@ struct GazeEvaluation {
   int from_head_cameras = 0;  // of from_eyes, the eyes read in the active head's images
   std::map<std::string, int> no_gaze_reasons;
   double head_forward_error_mean_deg = 0;  // estimated head forward axis against the truth's
+  int face_frames = 0, face_found = 0;     // frames with the face in view; of them, the skin-colour face's IoU >= 0.5 with the truth's
+  double face_iou_mean = 0;
   double event_agreement = 0;              // share of frames whose event is the truth's
   int event_frames = 0;
   std::map<std::string, int> event_confusion;  // "truth as classified" -> frames

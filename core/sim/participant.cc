@@ -269,4 +269,8 @@ void Participant::step(double dt, const GazeGoal& goal) {
   state_.head_roll = roll_drift_;
 }
 
+bool isHairOnHead(const Eigen::Vector3d& p) {
+  return p.z() > 0.062 - 0.5 * std::min(0.0, p.x() - 0.03) || (p.x() < -0.02 && p.z() > -0.04);
+}
+
 }  // namespace gazelab

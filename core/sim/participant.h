@@ -43,6 +43,11 @@ struct ParticipantTraits {
   static ParticipantTraits draw(const ParticipantConfig& config, Random& rng);
 };
 
+// Where the head's surface (head frame: x forward, y left, z up, origin at the head ellipsoid's
+// centre) is hair rather than skin: above the hairline, which rises towards the forehead, and
+// the back of the head. The renderer paints it; the truth's face box leaves it out.
+bool isHairOnHead(const Eigen::Vector3d& p_head);
+
 struct ParticipantState {
   TimestampNs stamp = 0;
   Eigen::Vector3d head_position = Eigen::Vector3d::Zero();  // head centre, lab frame

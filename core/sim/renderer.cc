@@ -107,7 +107,7 @@ bool hitParticipantGeometry(const ParticipantGeometry& g, const ParticipantRay& 
   }
   if (p.x() > 0 && std::abs(p.y()) < 0.022 && p.z() > -0.060 + 0.012 * (p.y() / 0.022) * (p.y() / 0.022) && p.z() < -0.048)
     color = toBgr(t.lips);
-  if (p.z() > 0.062 - 0.5 * std::min(0.0, p.x() - 0.03) || (p.x() < -0.02 && p.z() > -0.04)) color = toBgr(t.hair);
+  if (isHairOnHead(p)) color = toBgr(t.hair);
 
   hit.t = t_hit;
   if (n_local.dot(d) > 0) n_local = -n_local;  // face the ray

@@ -279,14 +279,18 @@ GroundTruth SimLab::groundTruth() const {
   gt.goal = goal_;
   gt.event = s.event;
   gt.eyelid = s.eyelid;
-  // The face box: the head ellipsoid's silhouette, sampled on its surface.
+  // The face box as face detectors and their benchmarks box a face: the skin of the face from
+  // the hairline to the chin, ear to ear (not the hair above it, nor the neck below); the head
+  // ellipsoid's surface where it is not hair, sampled, as the Kinect sees it.
   const Pose cam_inv = kinectColorPose().inverse();
   const Eigen::Vector3d& a = participant_->traits().head_semi_axes;
   double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
-  for (int i = 0; i < 24; ++i)
-    for (int j = 1; j < 12; ++j) {
-      const double th = kPi * j / 12.0, ph = 2 * kPi * i / 24.0;
-      const Eigen::Vector3d p = gt.head_pose * Eigen::Vector3d(a.x() * std::sin(th) * std::cos(ph), a.y() * std::sin(th) * std::sin(ph), a.z() * std::cos(th));
+  for (int i = 0; i < 48; ++i)
+    for (int j = 1; j < 24; ++j) {
+      const double th = kPi * j / 24.0, ph = 2 * kPi * i / 48.0;
+      const Eigen::Vector3d local(a.x() * std::sin(th) * std::cos(ph), a.y() * std::sin(th) * std::sin(ph), a.z() * std::cos(th));
+      if (isHairOnHead(local)) continue;
+      const Eigen::Vector3d p = gt.head_pose * local;
       if (auto px = kinect_truth_.color.project(cam_inv * p)) {
         x0 = std::min(x0, px->x()); y0 = std::min(y0, px->y());
         x1 = std::max(x1, px->x()); y1 = std::max(y1, px->y());

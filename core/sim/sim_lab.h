@@ -30,7 +30,7 @@ struct GroundTruth {
   std::string goal;     // what they were asked to, or chose to, look at
   GazeEvent event = GazeEvent::Fixation;
   double eyelid = 1.0;
-  cv::Rect2d face_box;  // head's image box in the Kinect colour image (empty if out of view)
+  cv::Rect2d face_box;  // the face's box (hairline to chin, ear to ear) in the Kinect colour image (empty if out of view)
 };
 
 // The true parameters the simulator drew for the Kinect (what calibration must recover).

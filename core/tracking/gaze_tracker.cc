@@ -122,7 +122,15 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
     s.reason = "no colour image";
     return s;
   }
-  const std::optional<SkinFace> face = detector_.detect(frame.color);
+  // The face being followed keeps its place against larger skin-coloured patches (a poster)
+  // while each frame's patch overlaps the last; a patch is followed once its eyes are seen.
+  const bool follow = followed_face_stamp_ > 0 && frame.stamp >= followed_face_stamp_ &&
+                      frame.stamp - followed_face_stamp_ <= fromSeconds(options_.follow_face_s);
+  const std::optional<SkinFace> face = detector_.detect(frame.color, follow ? followed_face_ : cv::Rect());
+  if (face && follow && face->followed) {
+    followed_face_ = face->box;
+    followed_face_stamp_ = frame.stamp;
+  }
   if (!face) {
     s.reason = "no face (no face-shaped skin patch)";
     return s;
@@ -134,6 +142,10 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
     return s;
   }
   const FaceFeatures features = findFaceFeatures(frame.color, face->box, options_.features);
+  if (features.found) {
+    followed_face_ = face->box;
+    followed_face_stamp_ = frame.stamp;
+  }
   // Without the Kinect's eyes (10 px wide, they are lost when the lids lower as the participant
   // looks down) the head pose of a moment ago stands in, if the head's cameras can look for the
   // eyes themselves.

@@ -54,6 +54,7 @@ struct GazeTrackerOptions {
   double max_head_pose_age_s = 0.3;  // how long the last head pose stands in when the Kinect loses the eyes
   double head_filter_deg = 6.0;   // a head pose change this large is taken whole; smaller ones in part (0: no filter)
   double head_filter_m = 0.004;   // the same for the head's position
+  double follow_face_s = 1.0;     // how long a followed face may go unseen before a larger skin patch elsewhere is taken
 };
 
 class GazeTracker {
@@ -85,6 +86,10 @@ class GazeTracker {
   RegisteredDepth depth_;
   Pose camera_to_lab_;
   std::unique_ptr<ActiveHeadConfig> head_config_;
+  // The face followed from frame to frame: from a skin patch whose eyes were seen, on through
+  // each frame's patch that overlaps it.
+  cv::Rect followed_face_;
+  TimestampNs followed_face_stamp_ = 0;
   Pose filtered_head_ = Pose::Identity();
   TimestampNs filtered_head_stamp_ = 0;
   std::array<Eigen::Vector3d, 2> eye_surface_head_{};  // each eye's surface point, head frame, last seen

@@ -1,5 +1,6 @@
 #include "tracking/skin_face_detector.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
@@ -29,25 +30,33 @@ cv::Mat SkinFaceDetector::skinMask(const cv::Mat& image) const {
   return mask;
 }
 
-std::optional<SkinFace> SkinFaceDetector::detect(const cv::Mat& image) const {
+std::optional<SkinFace> SkinFaceDetector::detect(const cv::Mat& image, const cv::Rect& follow) const {
   cv::Mat mask = skinMask(image);
   // Closed, so that the eyes, brows and mouth do not cut the face's patch apart.
   cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  const double sx = static_cast<double>(image.cols) / mask.cols, sy = static_cast<double>(image.rows) / mask.rows;
+  // The followed face's box in the mask's samples.
+  const cv::Rect2d followed(follow.x / sx, follow.y / sy, follow.width / sx, follow.height / sy);
   int best = -1, best_area = options_.min_pixels - 1;
+  bool best_followed = false;
   double best_fill = 0;
   for (int i = 1; i < n; ++i) {
     const int area = stats.at<int>(i, cv::CC_STAT_AREA);
-    const double fill = static_cast<double>(area) / (stats.at<int>(i, cv::CC_STAT_WIDTH) * stats.at<int>(i, cv::CC_STAT_HEIGHT));
-    if (area > best_area && fill <= options_.max_fill) {
+    const cv::Rect2d box(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP), stats.at<int>(i, cv::CC_STAT_WIDTH),
+                         stats.at<int>(i, cv::CC_STAT_HEIGHT));
+    const double fill = area / box.area();
+    if (area < options_.min_pixels || fill > options_.max_fill) continue;
+    const bool is_followed = followed.area() > 0 && (box & followed).area() >= 0.3 * std::min(box.area(), followed.area());
+    if ((is_followed && !best_followed) || (is_followed == best_followed && area > best_area)) {
       best = i;
       best_area = area;
+      best_followed = is_followed;
       best_fill = fill;
     }
   }
   if (best < 0) return std::nullopt;
-  const double sx = static_cast<double>(image.cols) / mask.cols, sy = static_cast<double>(image.rows) / mask.rows;
   SkinFace f;
   const int left = stats.at<int>(best, cv::CC_STAT_LEFT), top = stats.at<int>(best, cv::CC_STAT_TOP);
   const int width = stats.at<int>(best, cv::CC_STAT_WIDTH), height = stats.at<int>(best, cv::CC_STAT_HEIGHT);
@@ -56,6 +65,7 @@ std::optional<SkinFace> SkinFaceDetector::detect(const cv::Mat& image) const {
   f.centre = cv::Point2d(f.box.x + 0.5 * f.box.width, f.box.y + 0.5 * f.box.height);
   f.pixels = best_area;
   f.fill = best_fill;
+  f.followed = best_followed;
   return f;
 }
 

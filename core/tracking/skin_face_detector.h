@@ -25,13 +25,16 @@ struct SkinFace {
   cv::Point2d centre;   // of the box
   int pixels = 0;       // sampled skin pixels in the patch
   double fill = 0;      // of the box by the patch
+  bool followed = false;  // the patch overlaps the followed face's box
 };
 
 class SkinFaceDetector {
  public:
   explicit SkinFaceDetector(const ChromaChart& chart, const SkinFaceOptions& options = {});
-  // Nothing when no patch qualifies. `image`: 8-bit BGR.
-  std::optional<SkinFace> detect(const cv::Mat& image) const;
+  // Nothing when no patch qualifies. `image`: 8-bit BGR. `follow`: the followed face's box a
+  // moment ago, or empty: a qualifying patch that overlaps it is the face before any larger one
+  // elsewhere, so that a poster of skin colour cannot take a face that is being followed.
+  std::optional<SkinFace> detect(const cv::Mat& image, const cv::Rect& follow = cv::Rect()) const;
   // The sampled skin mask of the last call's size (for overlays and tests): 255 = skin.
   cv::Mat skinMask(const cv::Mat& image) const;
 

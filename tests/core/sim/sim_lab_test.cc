@@ -1,5 +1,6 @@
 #include "sim/sim_lab.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -77,6 +78,38 @@ TEST(SimLab, FramesHaveTheKinectFormatAndShowTheParticipant) {
   const cv::Scalar mean = cv::mean(f->color(box));
   EXPECT_GT(mean[2], mean[1]);
   EXPECT_GT(mean[1], mean[0]);
+}
+
+// The face box is the face as detectors box it, hairline to chin: most of it is the
+// participant's skin (its chromaticity, whatever the shading), little of it hair or background;
+// its top rows are skin too, not the hair above the hairline.
+TEST(SimLab, TheFaceBoxHoldsTheFaceNotTheHair) {
+  const LabConfig lab = LabConfig::load(defaultLabFilePath());
+  for (std::uint64_t seed : {3u, 5u}) {
+    SimLab sim(lab, seed);
+    sim.step(0.5);
+    const auto f = sim.kinect().grab();
+    ASSERT_TRUE(f);
+    const cv::Rect box = cv::Rect(sim.groundTruth().face_box) & cv::Rect(0, 0, f->color.cols, f->color.rows);
+    ASSERT_GT(box.area(), 500);
+    const Rgb& skin = sim.participantTraits().skin;
+    const double sum = skin.r + skin.g + skin.b;
+    auto isSkin = [&](const cv::Vec3b& p) {
+      const double s = p[0] + p[1] + p[2] + 1e-9;
+      return std::abs(p[2] / s - skin.r / sum) < 0.03 && std::abs(p[1] / s - skin.g / sum) < 0.03 && p[0] + p[1] + p[2] > 60;
+    };
+    int in_box = 0, top = 0;
+    for (int y = box.y; y < box.br().y; ++y)
+      for (int x = box.x; x < box.br().x; ++x) {
+        const bool is = isSkin(f->color.at<cv::Vec3b>(y, x));
+        in_box += is;
+        if (y < box.y + box.height / 10) top += is;
+      }
+    const double share = static_cast<double>(in_box) / box.area(), top_share = static_cast<double>(top) / (box.width * (box.height / 10));
+    std::printf("seed %llu: face box %d x %d, skin %.2f of it, %.2f of its top tenth\n", static_cast<unsigned long long>(seed), box.width, box.height, share, top_share);
+    EXPECT_GT(share, 0.6);
+    EXPECT_GT(top_share, 0.3);
+  }
 }
 
 TEST(SimLab, RobotMotionIsLimitedAndStoppable) {
