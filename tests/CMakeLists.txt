@@ -61,7 +61,7 @@ add_test(NAME app.cli.SimThenEvaluateGaze
   COMMAND sh -c "rm -rf \"$1\" && \"$0\" sim --seconds 8 --seed 2 --bias-deg 5,10 --out \"$1\" && \"$0\" evaluate \"$1\" --json \"$1/eval.json\" && grep -q lmeds \"$1/eval.json\""
           $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_gaze_session)
 set_tests_properties(app.cli.SimThenEvaluateGaze PROPERTIES TIMEOUT 600
-  PASS_REGULAR_EXPRESSION "240 Kinect frames.*from the eyes, [1-9][0-9]+ of them in the active head's images.*events +[0-9.]+% of 240 frames.*none .*mean .*median .*lmeds .*wrote")
+  PASS_REGULAR_EXPRESSION "240 Kinect frames.*from the eyes, [1-9][0-9]+ of them in the active head's images.*face +found \\(IoU >= 0.5 with the truth's face box\\) in (9[5-9]|100)\\.[0-9]% of 240 frames.*events +[0-9.]+% of 240 frames.*none .*mean .*median .*lmeds .*wrote")
 add_test(NAME app.cli.EvaluateRefusesASessionWithoutTruth
   COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && \"$0\" evaluate \"$1\"" $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_no_session)
 set_tests_properties(app.cli.EvaluateRefusesASessionWithoutTruth PROPERTIES WILL_FAIL FALSE

@@ -3,6 +3,8 @@
 // gazelab-cli track: the tracking pipeline on a recorded session.
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <sstream>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -40,25 +42,62 @@ cv::Mat readColour(const std::string& file) {
   return m;
 }
 
+std::vector<double> numberList(const std::string& option, const std::string& text) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  for (std::string cell; std::getline(ss, cell, ',');) {
+    char* end = nullptr;
+    const double v = std::strtod(cell.c_str(), &end);
+    if (end == cell.c_str() || *end != '\0' || !(v > 0 && v <= 1)) throw std::runtime_error("--" + option + ": '" + cell + "' is not a share in (0, 1]");
+    out.push_back(v);
+  }
+  if (out.empty()) throw std::runtime_error("--" + option + ": no values");
+  return out;
+}
+
 int skinChart(const Args& a) {
-  if (a.has("help") || a.positional.size() < 2 || !a.has("out")) {
-    std::puts("usage: gazelab-cli skin chart SAMPLE... --out CHART.png [--sigma BINS]\n"
+  if (a.has("help") || (a.positional.size() < 2 && !a.has("published")) || !a.has("out")) {
+    std::puts("usage: gazelab-cli skin chart [SAMPLE...] [--published COLOURS.csv [--exposures E,...]] --out CHART.png [--sigma BINS]\n"
               "  builds the skin chroma chart of seed 000 §3 from skin samples: SAMPLE is an image, or\n"
               "  IMAGE@x,y,w,h for a region of it that is skin only. Their CIE Lab a and b are accumulated,\n"
-              "  convolved with a Gaussian of BINS (default 2.5) and normalised; written as a 16-bit PNG.");
+              "  convolved with a Gaussian of BINS (default 2.5) and normalised; written as a 16-bit PNG.\n"
+              "  --published adds one chart per published skin colour (source,L,a,b,sd_L,sd_a,sd_b rows,\n"
+              "  e.g. resources/tracking/skin_colours.csv), its colours seen at each exposure (shares of the\n"
+              "  measuring light, default 0.25,0.5,1); the charts are united by their maximum.");
     return a.has("help") ? 0 : 2;
   }
-  ChromaChart chart;
-  for (size_t i = 1; i < a.positional.size(); ++i) {
-    const auto [file, region] = sampleSpec(a.positional[i]);
-    const cv::Mat image = readColour(file);
-    if (region.area() > 0 && (region & cv::Rect(0, 0, image.cols, image.rows)) != region)
-      throw FileError({{file, 0, "", "the region " + a.positional[i].substr(file.size() + 1) + " reaches outside the image"}});
-    chart.accumulate(image, region);
+  const double sigma = number(a, "sigma", 2.5);
+  std::vector<ChromaChart> charts;
+  size_t pixels = 0;
+  if (a.positional.size() > 1) {
+    ChromaChart chart;
+    for (size_t i = 1; i < a.positional.size(); ++i) {
+      const auto [file, region] = sampleSpec(a.positional[i]);
+      const cv::Mat image = readColour(file);
+      if (region.area() > 0 && (region & cv::Rect(0, 0, image.cols, image.rows)) != region)
+        throw FileError({{file, 0, "", "the region " + a.positional[i].substr(file.size() + 1) + " reaches outside the image"}});
+      chart.accumulate(image, region);
+    }
+    chart.finish(sigma);
+    pixels = chart.samples();
+    charts.push_back(chart);
   }
-  chart.finish(number(a, "sigma", 2.5));
+  size_t published = 0;
+  if (a.has("published")) {
+    const std::vector<double> exposures = numberList("exposures", a.has("exposures") ? a.get("exposures") : "0.25,0.5,1");
+    const auto measurements = loadSkinColourMeasurements(a.get("published"));
+    for (size_t i = 0; i < measurements.size(); ++i) {
+      ChromaChart chart;
+      chart.accumulate(skinColourSamples(measurements[i], exposures, 3000, i + 1));
+      chart.finish(sigma);
+      charts.push_back(chart);
+    }
+    published = measurements.size();
+  }
+  const ChromaChart chart = ChromaChart::unite(charts);
   chart.save(a.get("out"));
-  std::printf("chart        %zu skin pixels from %zu samples\nwrote        %s\n", chart.samples(), a.positional.size() - 1, a.get("out").c_str());
+  std::printf("chart        %zu skin pixels from %zu samples, %zu published skin colours\nwrote        %s\n", pixels,
+              a.positional.size() - 1, published, a.get("out").c_str());
   return 0;
 }
 

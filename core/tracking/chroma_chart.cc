@@ -1,6 +1,11 @@
 #include "tracking/chroma_chart.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include <opencv2/imgcodecs.hpp>
@@ -8,6 +13,7 @@
 
 #include "config/key_value_file.h"
 #include "config/lab_config.h"
+#include "util/random.h"
 
 namespace gazelab {
 
@@ -72,5 +78,77 @@ ChromaChart ChromaChart::load(const std::string& path) {
 }
 
 ChromaChart ChromaChart::defaultChart() { return load(resourceDirectory() + "/tracking/skin_chart.png"); }
+
+ChromaChart ChromaChart::unite(const std::vector<ChromaChart>& charts) {
+  if (charts.empty()) throw std::invalid_argument("chroma chart: nothing to unite");
+  ChromaChart out;
+  out.chart_ = cv::Mat::zeros(256, 256, CV_32F);
+  for (const ChromaChart& c : charts) {
+    if (!c.ready()) throw std::invalid_argument("chroma chart: a chart to unite is not finished");
+    out.chart_ = cv::max(out.chart_, c.chart_);
+    out.samples_ += c.samples_;
+  }
+  return out;
+}
+
+std::vector<SkinColourMeasurement> loadSkinColourMeasurements(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw FileError({{path, 0, "", "cannot be read"}});
+  std::vector<SkinColourMeasurement> out;
+  std::vector<FileIssue> issues;
+  std::string line;
+  static const char* kFields[] = {"L", "a", "b", "sd_L", "sd_a", "sd_b"};
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.empty() || line[0] == '#' || line.rfind("source,", 0) == 0) continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    if (cells.size() != 7) {
+      issues.push_back({path, number, "", "expected 7 fields (source,L,a,b,sd_L,sd_a,sd_b), found " + std::to_string(cells.size())});
+      continue;
+    }
+    SkinColourMeasurement m;
+    m.source = cells[0];
+    double* values[] = {&m.L, &m.a, &m.b, &m.sd_L, &m.sd_a, &m.sd_b};
+    bool ok = true;
+    for (int k = 0; k < 6; ++k) {
+      char* end = nullptr;
+      *values[k] = std::strtod(cells[static_cast<size_t>(k + 1)].c_str(), &end);
+      if (end == cells[static_cast<size_t>(k + 1)].c_str() || (k >= 3 && *values[k] < 0)) {
+        issues.push_back({path, number, kFields[k], "'" + cells[static_cast<size_t>(k + 1)] + "' is not a " + (k >= 3 ? "spread (>= 0)" : "number")});
+        ok = false;
+      }
+    }
+    if (ok) out.push_back(m);
+  }
+  if (!issues.empty()) throw FileError(issues);
+  if (out.empty()) throw FileError({{path, 0, "", "no measurements"}});
+  return out;
+}
+
+namespace {
+double toLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+double toSrgb(double c) {
+  c = std::clamp(c, 0.0, 1.0);
+  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055;
+}
+}  // namespace
+
+cv::Mat skinColourSamples(const SkinColourMeasurement& m, const std::vector<double>& exposures, int n, std::uint64_t seed) {
+  Random rng(seed);
+  cv::Mat lab(1, n, CV_32FC3), bgr;
+  for (int i = 0; i < n; ++i)
+    lab.at<cv::Vec3f>(0, i) = cv::Vec3f(static_cast<float>(std::clamp(rng.normal(m.L, m.sd_L), 1.0, 99.0)), static_cast<float>(rng.normal(m.a, m.sd_a)),
+                                        static_cast<float>(rng.normal(m.b, m.sd_b)));
+  cv::cvtColor(lab, bgr, cv::COLOR_Lab2BGR);  // float Lab (D65) -> sRGB in 0..1
+  cv::Mat out(static_cast<int>(exposures.size()), n, CV_8UC3);
+  for (size_t e = 0; e < exposures.size(); ++e)
+    for (int i = 0; i < n; ++i) {
+      const cv::Vec3f c = bgr.at<cv::Vec3f>(0, i);
+      cv::Vec3b& o = out.at<cv::Vec3b>(static_cast<int>(e), i);
+      for (int k = 0; k < 3; ++k) o[k] = cv::saturate_cast<uchar>(255.0 * toSrgb(exposures[e] * toLinear(std::clamp(static_cast<double>(c[k]), 0.0, 1.0))));
+    }
+  return out;
+}
 
 }  // namespace gazelab

@@ -2,7 +2,10 @@
 // The skin chroma chart of seed 000 §3: how likely a colour is to be skin, over CIE Lab's a and b
 // alone (8-bit OpenCV Lab: a, b in 0..255, 128 neutral), so that brightness and shading do not
 // matter. Built from skin samples: their a, b accumulated in a 256x256 array, convolved with a 2D
-// Gaussian and normalised so that its peak is 1.
+// Gaussian and normalised so that its peak is 1. Charts of several populations (a lab's own
+// samples, published skin colours) are combined by their maximum: a colour is as likely skin as
+// the population it is likeliest in says, whichever population has the most samples.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -32,11 +35,29 @@ class ChromaChart {
   static ChromaChart load(const std::string& path);
   // The chart in resources/ (docs/tracking.md says how it was made).
   static ChromaChart defaultChart();
+  // The maximum of finished charts (std::invalid_argument when one is not finished, or none given).
+  static ChromaChart unite(const std::vector<ChromaChart>& charts);
 
  private:
   cv::Mat counts_ = cv::Mat::zeros(256, 256, CV_64F);
   cv::Mat chart_;  // CV_32F, 0..1
   size_t samples_ = 0;
 };
+
+// A published skin colour measurement: CIE L*a*b* (D65) mean and spread of a group of people.
+struct SkinColourMeasurement {
+  std::string source;  // who measured whom, where on the face
+  double L = 0, a = 0, b = 0;
+  double sd_L = 5, sd_a = 2.5, sd_b = 2.5;
+};
+
+// Reads `source,L,a,b,sd_L,sd_a,sd_b` rows ('#' comments); FileError naming the file, line and
+// field for a bad row.
+std::vector<SkinColourMeasurement> loadSkinColourMeasurements(const std::string& path);
+
+// `n` colours drawn from the measurement's spread, each seen in 8-bit sRGB at every exposure (a
+// share of the measuring light, applied in linear light: the lab's dimmer lighting and shading),
+// as a BGR image of one row per exposure, for ChromaChart::accumulate.
+cv::Mat skinColourSamples(const SkinColourMeasurement& m, const std::vector<double>& exposures, int n, std::uint64_t seed);
 
 }  // namespace gazelab

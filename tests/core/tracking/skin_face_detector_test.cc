@@ -1,5 +1,6 @@
 #include "tracking/skin_face_detector.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -8,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "config/key_value_file.h"
+#include "config/lab_config.h"
 
 namespace gazelab {
 namespace {
@@ -45,6 +47,28 @@ TEST(SkinFaceDetector, NoFaceWithoutAFaceShapedPatchOfSkin) {
   EXPECT_THROW(detector.detect(cv::Mat(10, 10, CV_8UC1, cv::Scalar(0))), std::invalid_argument);
 }
 
+// Two face-shaped patches of skin: the larger is the face, unless the other is the face being
+// followed (a poster cannot take a face the tracker follows); a followed box with no patch on it
+// is ignored.
+TEST(SkinFaceDetector, AFollowedFaceKeepsItsPlace) {
+  const SkinFaceDetector detector(ChromaChart::defaultChart());
+  cv::Mat image(240, 320, CV_8UC3, cv::Scalar(120, 120, 120));
+  const cv::Scalar skin(170, 181, 211);  // the chart's own skin (BGR)
+  cv::ellipse(image, cv::Point(230, 120), cv::Size(22, 30), 0, 0, 360, skin, cv::FILLED);  // the face
+  cv::ellipse(image, cv::Point(80, 110), cv::Size(40, 50), 0, 0, 360, skin, cv::FILLED);   // larger, elsewhere
+  const auto largest = detector.detect(image);
+  ASSERT_TRUE(largest);
+  EXPECT_NEAR(largest->centre.x, 80, 6);
+  EXPECT_FALSE(largest->followed);
+  const auto followed = detector.detect(image, cv::Rect(205, 88, 50, 64));
+  ASSERT_TRUE(followed);
+  EXPECT_NEAR(followed->centre.x, 230, 6);
+  EXPECT_TRUE(followed->followed);
+  const auto nothing_there = detector.detect(image, cv::Rect(150, 200, 20, 20));
+  ASSERT_TRUE(nothing_there);
+  EXPECT_NEAR(nothing_there->centre.x, 80, 6);
+}
+
 // A chart built from samples peaks at their chroma, reads back as saved, and a file that is not
 // a chart is refused, named.
 TEST(ChromaChart, BuildsSavesAndLoads) {
@@ -70,6 +94,53 @@ TEST(ChromaChart, BuildsSavesAndLoads) {
   } catch (const FileError& e) {
     EXPECT_NE(std::string(e.what()).find("gazelab_not_a_chart.png"), std::string::npos) << e.what();
   }
+}
+
+// Published skin colours as samples: at full exposure they read back as the measurement's a*, b*
+// (OpenCV's 8-bit Lab: +128); dimmer light keeps their hue and draws them towards neutral; a
+// chart of them peaks there, the union of two charts holds both, and a bad row is refused with
+// its line and field.
+TEST(ChromaChart, PublishedSkinColoursAsSamples) {
+  const SkinColourMeasurement m{"test", 60, 12, 18, 0, 0, 0};
+  const cv::Mat bgr = skinColourSamples(m, {1.0, 0.3}, 50, 1);
+  ASSERT_EQ(bgr.size(), cv::Size(50, 2));
+  cv::Mat lab;
+  cv::cvtColor(bgr, lab, cv::COLOR_BGR2Lab);
+  const cv::Vec3b full = lab.at<cv::Vec3b>(0, 0), dim = lab.at<cv::Vec3b>(1, 0);
+  EXPECT_NEAR(full[1], 128 + 12, 1.5);
+  EXPECT_NEAR(full[2], 128 + 18, 1.5);
+  EXPECT_NEAR(full[0], 60 * 2.55, 2.0);
+  EXPECT_LT(dim[0], full[0]);
+  EXPECT_NEAR(std::atan2(dim[2] - 128.0, dim[1] - 128.0), std::atan2(18.0, 12.0), 0.15);  // the same hue
+
+  ChromaChart published;
+  published.accumulate(skinColourSamples({"spread", 60, 12, 18, 5, 2.5, 2.5}, {1.0}, 2000, 2));
+  published.finish();
+  EXPECT_GT(published.probability(140, 146), 0.7);
+  EXPECT_LT(published.probability(128, 128), 0.01);
+  ChromaChart other;
+  other.accumulate(cv::Mat(10, 10, CV_8UC3, cv::Scalar(110, 142, 200)));
+  other.finish();
+  const ChromaChart both = ChromaChart::unite({published, other});
+  EXPECT_FLOAT_EQ(both.probability(140, 146), published.probability(140, 146));
+  cv::Mat o;
+  cv::cvtColor(cv::Mat(1, 1, CV_8UC3, cv::Scalar(110, 142, 200)), o, cv::COLOR_BGR2Lab);
+  EXPECT_FLOAT_EQ(both.probability(o.at<cv::Vec3b>(0, 0)[1], o.at<cv::Vec3b>(0, 0)[2]), 1.0f);
+
+  const std::string bad = (std::filesystem::temp_directory_path() / "gazelab_bad_skin.csv").string();
+  {
+    std::FILE* f = std::fopen(bad.c_str(), "w");
+    std::fputs("source,L,a,b,sd_L,sd_a,sd_b\nok,60,12,18,5,2.5,2.5\nbad,60,twelve,18,5,2.5,2.5\n", f);
+    std::fclose(f);
+  }
+  try {
+    loadSkinColourMeasurements(bad);
+    ADD_FAILURE() << "a bad row was taken";
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("gazelab_bad_skin.csv:3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("twelve"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(loadSkinColourMeasurements(resourceDirectory() + "/tracking/skin_colours.csv").size(), 7u);
 }
 
 }  // namespace
