@@ -2,10 +2,71 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
 namespace gazelab {
+
+namespace {
+
+// The part of a patch that is the face: all of it, unless the patch narrows below the face (the
+// neck) and widens again further down (a skin-coloured shirt or bare shoulders joined to it),
+// when it ends at the narrowest row between. Row widths (extents) are smoothed over three rows
+// against the mask's ragged edges.
+cv::Rect facePart(const cv::Mat& labels, int label, const cv::Rect& box) {
+  // Each row's extent, first to last pixel: the eyes and the mouth are holes, not narrowings.
+  std::vector<double> w(static_cast<size_t>(box.height), 0.0);
+  for (int y = 0; y < box.height; ++y) {
+    const int* row = labels.ptr<int>(box.y + y);
+    int first = -1, last = -1;
+    for (int x = box.x; x < box.br().x; ++x)
+      if (row[x] == label) {
+        if (first < 0) first = x;
+        last = x;
+      }
+    w[static_cast<size_t>(y)] = first < 0 ? 0.0 : last - first + 1.0;
+  }
+  std::vector<double> smooth(w.size());
+  for (size_t y = 0; y < w.size(); ++y) {
+    const size_t a = y > 0 ? y - 1 : y, b = std::min(w.size() - 1, y + 1);
+    double sum = 0;
+    for (size_t k = a; k <= b; ++k) sum += w[k];
+    smooth[y] = sum / static_cast<double>(b - a + 1);
+  }
+  double widest = 0;
+  size_t neck = 0;
+  bool narrowed = false;
+  for (size_t y = 0; y < smooth.size(); ++y) {
+    if (!narrowed) {
+      widest = std::max(widest, smooth[y]);
+      // A face is taller than it is wide: a narrower row nearer its top (the forehead's edge
+      // under the hair) is no neck.
+      if (smooth[y] < 0.8 * widest && static_cast<double>(y) >= widest) {
+        narrowed = true;
+        neck = y;
+      }
+      continue;
+    }
+    if (smooth[y] < smooth[neck]) neck = y;
+    if (smooth[y] > 1.3 * smooth[neck] && smooth[y] > 0.9 * widest) {
+      // The face's columns: those of its rows.
+      int x0 = box.br().x, x1 = box.x - 1;
+      for (int r = box.y; r <= box.y + static_cast<int>(neck); ++r) {
+        const int* row = labels.ptr<int>(r);
+        for (int x = box.x; x < box.br().x; ++x)
+          if (row[x] == label) {
+            x0 = std::min(x0, x);
+            x1 = std::max(x1, x);
+          }
+      }
+      return cv::Rect(x0, box.y, x1 - x0 + 1, static_cast<int>(neck) + 1);
+    }
+  }
+  return box;
+}
+
+}  // namespace
 
 SkinFaceDetector::SkinFaceDetector(const ChromaChart& chart, const SkinFaceOptions& options)
     : table_(chart.skinTable(options.threshold)), options_(options) {
@@ -58,8 +119,9 @@ std::optional<SkinFace> SkinFaceDetector::detect(const cv::Mat& image, const cv:
   }
   if (best < 0) return std::nullopt;
   SkinFace f;
-  const int left = stats.at<int>(best, cv::CC_STAT_LEFT), top = stats.at<int>(best, cv::CC_STAT_TOP);
-  const int width = stats.at<int>(best, cv::CC_STAT_WIDTH), height = stats.at<int>(best, cv::CC_STAT_HEIGHT);
+  const cv::Rect part = facePart(labels, best, cv::Rect(stats.at<int>(best, cv::CC_STAT_LEFT), stats.at<int>(best, cv::CC_STAT_TOP),
+                                                         stats.at<int>(best, cv::CC_STAT_WIDTH), stats.at<int>(best, cv::CC_STAT_HEIGHT)));
+  const int left = part.x, top = part.y, width = part.width, height = part.height;
   f.box = cv::Rect(cv::Point(static_cast<int>(left * sx), static_cast<int>(top * sy)),
                    cv::Point(static_cast<int>((left + width) * sx), static_cast<int>((top + height) * sy)));
   f.centre = cv::Point2d(f.box.x + 0.5 * f.box.width, f.box.y + 0.5 * f.box.height);

@@ -1,8 +1,9 @@
 #pragma once
 // Skin-colour face detection (seed 000 §3): every `step`-th pixel of each row and column is
 // looked up in the chroma chart; pixels at or above the threshold are skin; the largest
-// face-shaped patch of skin is the face, its centre the centre of its bounding rectangle. It
-// also keeps the active head on the face when the gaze tracker drops out.
+// face-shaped patch of skin is the face, its centre the centre of its bounding rectangle. A
+// patch that narrows at the neck and widens again below it (a skin-coloured shirt joined to the
+// face) ends at the neck. It also keeps the active head on the face when the gaze tracker drops out.
 #include <optional>
 
 #include <opencv2/core/mat.hpp>

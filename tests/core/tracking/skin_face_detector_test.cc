@@ -69,6 +69,29 @@ TEST(SkinFaceDetector, AFollowedFaceKeepsItsPlace) {
   EXPECT_NEAR(nothing_there->centre.x, 80, 6);
 }
 
+// A face joined by its neck to a skin-coloured shirt: the face's box ends at the neck, as wide as
+// the face; a face with its neck alone keeps its neck.
+TEST(SkinFaceDetector, AShirtOfSkinColourIsCutAtTheNeck) {
+  const SkinFaceDetector detector(ChromaChart::defaultChart());
+  const cv::Scalar skin(170, 181, 211);
+  cv::Mat image(240, 320, CV_8UC3, cv::Scalar(120, 120, 120));
+  cv::ellipse(image, cv::Point(160, 70), cv::Size(24, 32), 0, 0, 360, skin, cv::FILLED);  // face: rows 38-102
+  cv::rectangle(image, cv::Rect(145, 95, 30, 30), skin, cv::FILLED);                       // neck: rows 95-125
+  const auto neck_only = detector.detect(image);
+  ASSERT_TRUE(neck_only);
+  std::printf("face with neck: %d %d %d %d\n", neck_only->box.x, neck_only->box.y, neck_only->box.width, neck_only->box.height);
+  EXPECT_GE(neck_only->box.br().y, 120);
+  cv::rectangle(image, cv::Rect(100, 125, 120, 110), skin, cv::FILLED);  // the shirt, rows 125-235
+  cv::circle(image, cv::Point(160, 180), 20, cv::Scalar(120, 120, 120), cv::FILLED);  // a print on it
+  const auto face = detector.detect(image);
+  ASSERT_TRUE(face);
+  std::printf("face with shirt: %d %d %d %d\n", face->box.x, face->box.y, face->box.width, face->box.height);
+  EXPECT_NEAR(face->box.y, 38, 5);
+  EXPECT_LE(face->box.br().y, 130);
+  EXPECT_GE(face->box.br().y, 100);
+  EXPECT_NEAR(face->box.width, 48, 8);
+}
+
 // A chart built from samples peaks at their chroma, reads back as saved, and a file that is not
 // a chart is refused, named.
 TEST(ChromaChart, BuildsSavesAndLoads) {

@@ -24,7 +24,8 @@ class GazeCalibrationPageTest : public QObject {
   // profile lowers the live error on the targets that follow. The held-out change itself is not
   // asserted: it ranged from -5% to +23% in five runs (5.1-6.3 deg before), as the estimator's
   // own error varies from target to target and the two parts hold different targets
-  // (docs/tracking.md); the live error fell from 6.8-7.7 to 4.1-4.8 deg.
+  // (docs/tracking.md). The live error is compared on the same samples, with and without the
+  // profile.
   void collectComputeSaveApply() {
     QTemporaryDir dir;
     LabConfig lab = LabConfig::load(defaultLabFilePath());
@@ -51,21 +52,9 @@ class GazeCalibrationPageTest : public QObject {
     QVERIFY(page->errorBeforeDeg() > 0 && page->errorAfterDeg() > 0);
     QVERIFY(page->profile() && page->profile()->bias.frames == page->collectedFrames());
 
-    // Live error with no correction, then with it.
-    auto liveMedian = [&](int n) {
-      std::vector<double> errors;
-      TimestampNs last = 0;
-      for (int i = 0; i < 4000 && static_cast<int>(errors.size()) < n; ++i) {
-        QTest::qWait(40);
-        const auto g = w.gazeTracker().latest();
-        if (!g || g->sample.stamp == last) continue;
-        last = g->sample.stamp;
-        if (g->error_deg && g->sample.source == GazeSource::Eyes) errors.push_back(*g->error_deg);
-      }
-      std::nth_element(errors.begin(), errors.begin() + static_cast<long>(errors.size() / 2), errors.end());
-      return errors.empty() ? 1e9 : errors[errors.size() / 2];
-    };
-    const double uncorrected = liveMedian(80);
+    // The live error with the correction and without it, on the same samples (the gaze as
+    // measured, before the correction): two stretches of time would hold different targets, on
+    // which the estimator's own error differs more than the correction's gain.
     QTest::mouseClick(page->findChild<QPushButton*>("save"), Qt::LeftButton);
     QCOMPARE(page->state(), GazeCalibrationPage::State::Saved);
     QVERIFY(w.gazeTracker().bias().has_value());
@@ -73,14 +62,30 @@ class GazeCalibrationPageTest : public QObject {
     QCOMPARE(back.participant, std::string("P07"));
     QCOMPARE(back.method, std::string("lmeds"));
     QVERIFY(std::abs(back.bias.pan - page->profile()->bias.pan) < 1e-6);
-    const double corrected = liveMedian(80);
+    std::vector<double> corrected, uncorrected;
+    TimestampNs last = 0;
+    for (int i = 0; i < 4000 && corrected.size() < 120; ++i) {
+      QTest::qWait(40);
+      const auto g = w.gazeTracker().latest();
+      if (!g || g->sample.stamp == last || !g->bias) continue;
+      last = g->sample.stamp;
+      if (!g->error_deg || !g->known_target_point || g->sample.source != GazeSource::Eyes) continue;
+      corrected.push_back(*g->error_deg);
+      uncorrected.push_back(rad2deg(angleBetween(g->measured, *g->known_target_point - g->sample.gaze.origin)));
+    }
+    QVERIFY(corrected.size() >= 60);
+    auto median = [](std::vector<double> v) {
+      std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+      return v[v.size() / 2];
+    };
     // For a person to look at: GAZELAB_TEST_SCREENSHOTS=DIR keeps the page and the window.
     if (const QByteArray shots = qgetenv("GAZELAB_TEST_SCREENSHOTS"); !shots.isEmpty()) {
       page->grab().save(QDir(shots).filePath("gaze_calibration_page.png"));
       w.grab().save(QDir(shots).filePath("gaze_calibration_window.png"));
     }
-    std::printf("live median error on the eyes: %.2f deg uncorrected, %.2f deg with the profile\n", uncorrected, corrected);
-    QVERIFY(corrected < uncorrected);
+    std::printf("live median error on the eyes, %zu samples: %.2f deg as measured, %.2f deg with the profile\n", corrected.size(), median(uncorrected),
+                median(corrected));
+    QVERIFY(median(corrected) < median(uncorrected));
 
     // A profile that cannot be written is said so, and the live gaze keeps its correction.
     page->findChild<QLineEdit*>("profile_file")->setText("/proc/gazelab/P07.gaze");
