@@ -23,7 +23,8 @@ verbs:
   track      run face, head-pose and gaze tracking on a session's Kinect frames
   evaluate   gaze accuracy of a simulated session before and after bias correction
   bench      time the simulated lab (bench sim), the camera calibration (bench calibration),
-             skin-colour face detection (bench skin) or the gaze pipeline (bench gaze)
+             skin-colour face detection (bench skin), the gaze pipeline (bench gaze) or the
+             real-image pipeline with dlib's landmarks (bench face PHOTO)
 )";
 
 }  // namespace

@@ -62,6 +62,18 @@ add_test(NAME app.cli.SimThenEvaluateGaze
           $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_gaze_session)
 set_tests_properties(app.cli.SimThenEvaluateGaze PROPERTIES TIMEOUT 600
   PASS_REGULAR_EXPRESSION "240 Kinect frames.*from the eyes, [1-9][0-9]+ of them in the active head's images.*face +found \\(IoU >= 0.5 with the truth's face box\\) in (9[5-9]|100)\\.[0-9]% of 240 frames.*events +[0-9.]+% of 240 frames.*none .*mean .*median .*lmeds .*wrote")
+# The real-image pipeline on a real photograph (dlib's landmarks), as an operator runs it: the
+# face, the winking eye shut, the gaze from the open one; and its benchmark runs. Not added when
+# GazeLab is built without dlib or the shared test data is not beside the checkout.
+if(GAZELAB_HAVE_DLIB AND EXISTS ${CMAKE_SOURCE_DIR}/../shared/data/faces/facelm_test2.jpg)
+  add_test(NAME app.cli.FaceOnARealPhotograph
+    COMMAND gazelab-cli face ${CMAKE_SOURCE_DIR}/../shared/data/faces/facelm_test2.jpg)
+  set_tests_properties(app.cli.FaceOnARealPhotograph PROPERTIES
+    PASS_REGULAR_EXPRESSION "face +199 199 643 643 .*IoU 0\\.[5-9].*right eye +shut.*left  eye +open, pupil 6[34][0-9]\\.[0-9] 3[78][0-9]\\.[0-9].*gaze +eyes")
+  add_test(NAME app.cli.BenchFaceRuns
+    COMMAND gazelab-cli bench face ${CMAKE_SOURCE_DIR}/../shared/data/faces/facelm_test2.jpg --frames 3)
+  set_tests_properties(app.cli.BenchFaceRuns PROPERTIES PASS_REGULAR_EXPRESSION "detecting .* ms.*following .* ms +\\(gaze from the eyes in 100%\\)")
+endif()
 add_test(NAME app.cli.EvaluateRefusesASessionWithoutTruth
   COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && \"$0\" evaluate \"$1\"" $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_no_session)
 set_tests_properties(app.cli.EvaluateRefusesASessionWithoutTruth PROPERTIES WILL_FAIL FALSE

@@ -1,6 +1,6 @@
 // gazelab-cli bench: the simulated lab's frame rate, the camera calibration's solve time against
-// OpenCV's on the same corners, skin-colour face detection's and the whole gaze pipeline's time
-// per frame.
+// OpenCV's on the same corners, skin-colour face detection's, the whole gaze pipeline's and the
+// real-image (dlib landmark) pipeline's time per frame.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -8,14 +8,17 @@
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "calibration/board.h"
 #include "calibration/camera_calibration.h"
 #include "cli/cli_args.h"
+#include "config/key_value_file.h"
 #include "devices/rgbd_camera.h"
 #include "sim/sim_lab.h"
 #include "tracking/gaze_tracker.h"
+#include "tracking/landmark_gaze_tracker.h"
 #include "tracking/skin_face_detector.h"
 
 namespace gazelab::cli {
@@ -124,6 +127,49 @@ int benchCalibration(const Args& a) {
   return 0;
 }
 
+// The real-image pipeline on a real photograph shrunk into a 640x480 frame: dlib's detection, and
+// the whole per-frame pipeline while following (landmarks from the last box, head pose, eyes,
+// pupils, gaze), as a webcam's frames would be tracked.
+int benchFace(const Args& a) {
+  if (a.has("help") || a.positional.size() != 2) {
+    std::puts("usage: gazelab-cli bench face PHOTO [--frames N]\n"
+              "  times the real-image pipeline (dlib's face detector and 68 landmarks, head pose, eyes, pupils,\n"
+              "  gaze) on PHOTO placed in a 640x480 frame, one thread: a detection, and a followed frame\n"
+              "  (landmarks from the last box), each the median of N runs (default 30).");
+    return a.has("help") ? 0 : 2;
+  }
+  if (!FaceLandmarkDetector::available()) throw std::runtime_error("bench face: GazeLab was built without dlib");
+  const cv::Mat photo = cv::imread(a.positional[1], cv::IMREAD_COLOR);
+  if (photo.empty()) throw FileError({{a.positional[1], 0, "", "is not a readable image"}});
+  const int runs = std::max(1, static_cast<int>(number(a, "frames", 30)));
+  cv::setNumThreads(0);
+  const double scale = std::min(640.0 / photo.cols, 480.0 / photo.rows);
+  cv::Mat frame(480, 640, CV_8UC3, cv::Scalar(90, 90, 90)), shrunk;
+  cv::resize(photo, shrunk, cv::Size(), scale, scale, cv::INTER_AREA);
+  shrunk.copyTo(frame(cv::Rect((640 - shrunk.cols) / 2, (480 - shrunk.rows) / 2, shrunk.cols, shrunk.rows)));
+  const FaceLandmarkDetector detector;
+  const CameraModel camera = nominalPhotoCamera(640, 480);
+  std::vector<double> detect, follow;
+  int eyes = 0;
+  for (int r = 0; r < runs; ++r) {
+    LandmarkGazeTracker tracker(detector, camera);
+    auto t0 = Clock::now();
+    tracker.process(frame, 1);
+    detect.push_back(seconds(t0, Clock::now()));
+    t0 = Clock::now();
+    const GazeSample s = tracker.process(frame, 2);
+    follow.push_back(seconds(t0, Clock::now()));
+    eyes += s.source == GazeSource::Eyes;
+  }
+  std::sort(detect.begin(), detect.end());
+  std::sort(follow.begin(), follow.end());
+  std::printf("real-image pipeline benchmark (%s in 640x480, one thread, median of %d)\n", a.positional[1].c_str(), runs);
+  std::printf("  detecting (dlib HOG + landmarks + pose + eyes)  %7.2f ms\n", 1e3 * detect[detect.size() / 2]);
+  std::printf("  following (landmarks from the last box + ...)   %7.2f ms  (gaze from the eyes in %d%%)  ratio to the 8 ms floor %.2f\n",
+              1e3 * follow[follow.size() / 2], 100 * eyes / runs, 1e3 * follow[follow.size() / 2] / 8.0);
+  return 0;
+}
+
 int benchSkin(const Args& a) {
   if (a.has("help")) {
     std::puts("usage: gazelab-cli bench skin [--frames N] [--seed S]\n"
@@ -222,8 +268,9 @@ int cmdBench(const Args& a) {
   if (what == "sim") return benchSim(a);
   if (what == "calibration") return benchCalibration(a);
   if (what == "skin") return benchSkin(a);
+  if (what == "face") return benchFace(a);
   if (what == "gaze") return benchGaze(a);
-  throw std::runtime_error("bench: unknown subject '" + what + "' (sim, calibration, skin or gaze)");
+  throw std::runtime_error("bench: unknown subject '" + what + "' (sim, calibration, skin, gaze or face)");
 }
 
 }  // namespace gazelab::cli
