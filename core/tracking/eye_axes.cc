@@ -96,4 +96,18 @@ EyePairGaze combineEyeAxes(const std::vector<EyeAxis>& axes, double max_disagree
   return out;
 }
 
+void setGazeFromEyes(GazeSample& s, const std::vector<EyeAxis>& axes, double max_disagreement_deg, double min_confidence) {
+  const EyePairGaze pair = combineEyeAxes(axes, max_disagreement_deg);
+  s.confidence = pair.confidence;
+  const Eigen::Vector3d origin = pair.ok ? pair.origin : Eigen::Vector3d(s.head_pose.translation());
+  if (!pair.ok) s.reason = "the eye model fits neither eye";
+  if (s.confidence >= min_confidence) {
+    s.source = GazeSource::Eyes;
+    s.gaze = {origin, pair.direction};
+  } else {
+    s.source = GazeSource::Head;
+    s.gaze = {origin, s.head_pose.linear().col(0)};
+  }
+}
+
 }  // namespace gazelab

@@ -12,6 +12,7 @@
 #include "camera/camera_model.h"
 #include "tracking/eye_model_fit.h"
 #include "tracking/face_features.h"
+#include "tracking/gaze_sample.h"
 
 namespace gazelab {
 
@@ -45,5 +46,10 @@ struct EyePairGaze {
 // Each eye's axis the mean over the cameras that saw it (axes in one frame), the gaze the two
 // eyes' mean; their directions `max_disagreement_deg` apart give confidence 0.
 EyePairGaze combineEyeAxes(const std::vector<EyeAxis>& axes, double max_disagreement_deg);
+
+// The sample's gaze from its eyes' axes (lab frame; s.head_pose set): the two eyes' combined,
+// when their confidence reaches `min_confidence`, else the head's forward axis from the same
+// origin (seed 000 §6); with no axis at all, the head's from its own origin, and a reason.
+void setGazeFromEyes(GazeSample& s, const std::vector<EyeAxis>& axes, double max_disagreement_deg, double min_confidence);
 
 }  // namespace gazelab

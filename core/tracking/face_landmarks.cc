@@ -122,8 +122,6 @@ FaceFeatures featuresFromLandmarks(const cv::Mat& bgr, const FaceLandmarks& lm, 
   if (bgr.type() != CV_8UC3) throw std::invalid_argument("featuresFromLandmarks: needs an 8-bit BGR image");
   const cv::Rect image(0, 0, bgr.cols, bgr.rows);
   out.face = lm.box & image;
-  cv::Mat grey;
-  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
   int open = 0;
   for (int k = 0; k < 2; ++k) {
     EyeFeature& e = out.eye[k];
@@ -170,8 +168,10 @@ FaceFeatures featuresFromLandmarks(const cv::Mat& bgr, const FaceLandmarks& lm, 
       }
     if (e.pixels.empty()) continue;
     e.opening = cv::Point2d(sx / e.pixels.size(), sy / e.pixels.size());
-    const EyeCentre centre = locateEyeCentre(grey, e.box, mask);
-    e.iris = centre.ok ? centre.centre : e.opening;
+    cv::Mat grey;  // the eye's own, not the whole image's
+    cv::cvtColor(bgr(e.box), grey, cv::COLOR_BGR2GRAY);
+    const EyeCentre centre = locateEyeCentre(grey, cv::Rect(0, 0, grey.cols, grey.rows), mask);
+    e.iris = centre.ok ? centre.centre + cv::Point2d(e.box.tl()) : e.opening;
     const double white_share = static_cast<double>(white_l.size()) / e.pixels.size();
     if (white_share < o.min_white_share) continue;  // closed: contrast 0 tells the eye model to leave it
     // Contrast: the sclera against a disc of the iris's size (a fifth of the opening's width).

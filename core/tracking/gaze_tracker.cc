@@ -234,18 +234,7 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
     s.eyes_camera = "kinect";
   }
 
-  const Eigen::Vector3d forward = s.head_pose.linear().col(0);
-  const EyePairGaze pair = combineEyeAxes(axes, options_.max_eye_disagreement_deg);
-  s.confidence = pair.confidence;
-  const Eigen::Vector3d gaze = pair.ok ? pair.direction : forward, origin = pair.ok ? pair.origin : Eigen::Vector3d(s.head_pose.translation());
-  if (!pair.ok) s.reason = "the eye model fits neither eye";
-  if (s.confidence >= options_.min_confidence) {
-    s.source = GazeSource::Eyes;
-    s.gaze = {origin, gaze};
-  } else {
-    s.source = GazeSource::Head;
-    s.gaze = {origin, forward};
-  }
+  setGazeFromEyes(s, axes, options_.max_eye_disagreement_deg, options_.min_confidence);
   return s;
 }
 

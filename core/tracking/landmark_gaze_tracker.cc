@@ -106,18 +106,7 @@ GazeSample LandmarkGazeTracker::process(const cv::Mat& bgr, TimestampNs stamp) {
     a.centre = camera_to_lab_ * a.centre;
   }
   s.eyes_camera = "camera";
-  const EyePairGaze pair = combineEyeAxes(axes, options_.gaze.max_eye_disagreement_deg);
-  s.confidence = pair.confidence;
-  const Eigen::Vector3d forward = s.head_pose.linear().col(0);
-  const Eigen::Vector3d origin = pair.ok ? pair.origin : Eigen::Vector3d(s.head_pose.translation());
-  if (!pair.ok) s.reason = "the eye model fits neither eye";
-  if (s.confidence >= options_.gaze.min_confidence) {
-    s.source = GazeSource::Eyes;
-    s.gaze = {origin, pair.direction};
-  } else {
-    s.source = GazeSource::Head;
-    s.gaze = {origin, forward};
-  }
+  setGazeFromEyes(s, axes, options_.gaze.max_eye_disagreement_deg, options_.gaze.min_confidence);
   return s;
 }
 

@@ -7,27 +7,12 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "config/key_value_file.h"
+#include "real_face_photo.h"
 #include "tracking/chroma_chart.h"
 #include "tracking/skin_face_detector.h"
 
 namespace gazelab {
 namespace {
-
-const std::string kPhoto = std::string(GAZELAB_SHARED_DATA_DIR) + "/faces/facelm_test2.jpg";
-
-// One detector for the suite: loading the 100 MB model takes a second.
-const FaceLandmarkDetector* detector() {
-  static const std::unique_ptr<FaceLandmarkDetector> d = [] {
-    return FaceLandmarkDetector::available() && std::filesystem::exists(FaceLandmarkDetector::defaultModelFile())
-               ? std::make_unique<FaceLandmarkDetector>()
-               : nullptr;
-  }();
-  return d.get();
-}
-
-#define REQUIRE_DLIB_AND_PHOTO()                                                                                          \
-  if (!detector()) GTEST_SKIP() << "built without dlib or without " << FaceLandmarkDetector::defaultModelFile() << ": not run"; \
-  if (!std::filesystem::exists(kPhoto)) GTEST_SKIP() << kPhoto << " is missing: not run"
 
 double iou(const cv::Rect2d& a, const cv::Rect2d& b) {
   const double inter = (a & b).area();
@@ -39,8 +24,8 @@ double iou(const cv::Rect2d& a, const cv::Rect2d& b) {
 // colour detector finds the face where dlib does (IoU >= 0.5, issue 4).
 TEST(FaceLandmarks, FindsTheFaceAndItsLandmarksInARealPhotograph) {
   REQUIRE_DLIB_AND_PHOTO();
-  const cv::Mat image = cv::imread(kPhoto);
-  const auto faces = detector()->detect(image);
+  const cv::Mat image = cv::imread(kRealFacePhoto);
+  const auto faces = sharedLandmarkDetector()->detect(image);
   ASSERT_EQ(faces.size(), 1u);
   const FaceLandmarks& f = faces[0];
   std::printf("dlib: face %d %d %d %d, score %.2f\n", f.box.x, f.box.y, f.box.width, f.box.height, f.score);
@@ -62,7 +47,7 @@ TEST(FaceLandmarks, FindsTheFaceAndItsLandmarksInARealPhotograph) {
   EXPECT_GE(overlap, 0.5);
 
   // The tracker's way on from the last frame's box gives the same landmarks.
-  const FaceLandmarks again = detector()->fit(image, f.box);
+  const FaceLandmarks again = sharedLandmarkDetector()->fit(image, f.box);
   for (size_t i = 0; i < 68; ++i) EXPECT_LT(cv::norm(again.points[i] - f.points[i]), 1.0) << "point " << i;
 }
 
@@ -72,8 +57,8 @@ TEST(FaceLandmarks, FindsTheFaceAndItsLandmarksInARealPhotograph) {
 // a magnified view puts it, (639, 377).
 TEST(FaceLandmarks, TellsTheWinkingEyeAndFindsTheOpenEyesPupil) {
   REQUIRE_DLIB_AND_PHOTO();
-  const cv::Mat image = cv::imread(kPhoto);
-  const auto faces = detector()->detect(image);
+  const cv::Mat image = cv::imread(kRealFacePhoto);
+  const auto faces = sharedLandmarkDetector()->detect(image);
   ASSERT_EQ(faces.size(), 1u);
   const FaceFeatures features = featuresFromLandmarks(image, faces[0]);
   ASSERT_TRUE(features.found) << features.reason;
@@ -90,11 +75,11 @@ TEST(FaceLandmarks, TellsTheWinkingEyeAndFindsTheOpenEyesPupil) {
 // No face in the picture (OpenCV's real chessboard sample): nothing, and no crash; a model file
 // that is not there, or not a model, is refused by name.
 TEST(FaceLandmarks, NoFaceAndBadModelFiles) {
-  if (!detector()) GTEST_SKIP() << "built without dlib or its model: not run";
+  if (!sharedLandmarkDetector()) GTEST_SKIP() << "built without dlib or its model: not run";
   const std::string board = std::string(OPENCV_SAMPLES_DIR) + "/left01.jpg";
-  if (std::filesystem::exists(board)) EXPECT_TRUE(detector()->detect(cv::imread(board)).empty());
-  EXPECT_TRUE(detector()->detect(cv::Mat(120, 160, CV_8UC3, cv::Scalar(90, 120, 160))).empty());
-  EXPECT_THROW(detector()->detect(cv::Mat(120, 160, CV_16UC1)), std::invalid_argument);
+  if (std::filesystem::exists(board)) EXPECT_TRUE(sharedLandmarkDetector()->detect(cv::imread(board)).empty());
+  EXPECT_TRUE(sharedLandmarkDetector()->detect(cv::Mat(120, 160, CV_8UC3, cv::Scalar(90, 120, 160))).empty());
+  EXPECT_THROW(sharedLandmarkDetector()->detect(cv::Mat(120, 160, CV_16UC1)), std::invalid_argument);
   try {
     FaceLandmarkDetector missing("/nonexistent/landmarks.dat");
     ADD_FAILURE() << "a missing model loaded";

@@ -6,21 +6,19 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include "real_face_photo.h"
+
 namespace gazelab {
 namespace {
-
-const std::string kPhoto = std::string(GAZELAB_SHARED_DATA_DIR) + "/faces/facelm_test2.jpg";
 
 // The whole real-image pipeline on a real photograph of a frontal face (a winking subject): the
 // head pose from the landmarks faces the camera (within 15 deg; no truth is known closer), the
 // gaze comes from the one open eye (confidence at most 0.7 of an eye's), and the next frame,
 // followed from this one's box without the detector, gives the same sample.
 TEST(LandmarkGazeTracker, HeadPoseAndGazeInARealPhotograph) {
-  if (!FaceLandmarkDetector::available() || !std::filesystem::exists(FaceLandmarkDetector::defaultModelFile()))
-    GTEST_SKIP() << "built without dlib or its model: not run";
-  if (!std::filesystem::exists(kPhoto)) GTEST_SKIP() << kPhoto << " is missing: not run";
-  const FaceLandmarkDetector detector;
-  const cv::Mat image = cv::imread(kPhoto);
+  REQUIRE_DLIB_AND_PHOTO();
+  const FaceLandmarkDetector& detector = *sharedLandmarkDetector();
+  const cv::Mat image = cv::imread(kRealFacePhoto);
   const CameraModel camera = nominalPhotoCamera(image.cols, image.rows);
   LandmarkGazeTracker tracker(detector, camera);
   const GazeSample s = tracker.process(image, 1);
@@ -46,11 +44,9 @@ TEST(LandmarkGazeTracker, HeadPoseAndGazeInARealPhotograph) {
 
 // No face, half a face at the image's edge, and no image: samples without gaze that say why.
 TEST(LandmarkGazeTracker, NoFaceOrAFaceCutByTheEdge) {
-  if (!FaceLandmarkDetector::available() || !std::filesystem::exists(FaceLandmarkDetector::defaultModelFile()))
-    GTEST_SKIP() << "built without dlib or its model: not run";
-  if (!std::filesystem::exists(kPhoto)) GTEST_SKIP() << kPhoto << " is missing: not run";
-  const FaceLandmarkDetector detector;
-  const cv::Mat image = cv::imread(kPhoto);
+  REQUIRE_DLIB_AND_PHOTO();
+  const FaceLandmarkDetector& detector = *sharedLandmarkDetector();
+  const cv::Mat image = cv::imread(kRealFacePhoto);
   LandmarkGazeTracker tracker(detector, nominalPhotoCamera(image.cols, image.rows));
   const GazeSample blank = tracker.process(cv::Mat(480, 640, CV_8UC3, cv::Scalar(60, 90, 120)));
   EXPECT_FALSE(blank.hasGaze());
