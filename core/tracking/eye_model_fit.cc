@@ -26,24 +26,24 @@ T sigmoid(const T& x) {
   return T(1.0) / (T(1.0) + exp(-x));
 }
 
-// Share of a pixel's samples inside the iris for axis angles (pan, tilt). The pupil counts as
-// iris: at these resolutions the two are not told apart.
+// Share of a pixel's samples inside the iris about the unit axis g (head frame). The pupil
+// counts as iris: at these resolutions the two are not told apart.
 template <typename T>
-T irisCoverage(const PixelSamples& p, const T* angles, double cos_iris, double softness) {
-  using std::cos;
-  using std::sin;
-  const T g[3] = {cos(angles[1]) * cos(angles[0]), cos(angles[1]) * sin(angles[0]), sin(angles[1])};
+T irisCoverage(const PixelSamples& p, const T* g, double cos_iris, double softness) {
   T iris(0);
   for (const Eigen::Vector3d& w : p.w) iris += sigmoid((g[0] * w.x() + g[1] * w.y() + g[2] * w.z() - cos_iris) / softness);
   return iris / static_cast<double>(p.w.size());
 }
 
+// The refinement's unknowns are the axis as a unit vector (on Ceres' sphere manifold) and the
+// four levels: a pixel's residual is then a few products and its samples' sigmoids, with no
+// trigonometry per pixel and per evaluation.
 struct EyePixelResidual {
   const PixelSamples* p;
   double cos_iris, softness, shade;
   template <typename T>
-  bool operator()(const T* angles, const T* levels, T* r) const {
-    const T iris = irisCoverage(*p, angles, cos_iris, softness);
+  bool operator()(const T* axis, const T* levels, T* r) const {
+    const T iris = irisCoverage(*p, axis, cos_iris, softness);
     // The sclera, less what the iris takes off; Lambert's shading scales what the surface reflects: sclera and iris alike.
     r[0] = T(p->lightness) - (levels[0] - (levels[0] - levels[1]) * iris) * (T(1.0) + shade * (levels[2] * p->mean_w.y() + levels[3] * p->mean_w.z()));
     return true;
@@ -99,12 +99,12 @@ EyeModelFit fitEyeModel(const cv::Mat& L, const cv::Point& origin, const std::ve
   // The grid leaves shading out (it would trade with the disc's place over a coarse grid); the
   // refinement adds it.
   auto basis = [&](const PixelSamples&, double iris) { return Eigen::Vector4d(1.0 - iris, iris, 0.0, 0.0); };
-  auto levelsFor = [&](const double* angles, Eigen::Vector4d& levels) {
+  auto levelsFor = [&](const Eigen::Vector3d& g, Eigen::Vector4d& levels) {
     // L = sclera (1 - iris) + iris_level iris + shading, linear in the four unknowns.
     Eigen::Matrix4d AtA = Eigen::Matrix4d::Identity() * 1e-6;
     Eigen::Vector4d Atb = Eigen::Vector4d::Zero();
     for (size_t i = 0; i < pixels.size(); ++i) {
-      const double iris = irisCoverage(pixels[i], angles, cos_iris, softness);
+      const double iris = irisCoverage(pixels[i], g.data(), cos_iris, softness);
       cover[i] = iris;
       const Eigen::Vector4d a = basis(pixels[i], iris);
       AtA += a * a.transpose();
@@ -126,7 +126,7 @@ EyeModelFit fitEyeModel(const cv::Mat& L, const cv::Point& origin, const std::ve
       for (int i = -k; i <= k; ++i) {
         const double a[2] = {pan0 + deg2rad(i * step), tilt0 + deg2rad(j * step)};
         Eigen::Vector4d lv;
-        const double cost = levelsFor(a, lv);
+        const double cost = levelsFor(directionFromPanTilt(a[0], a[1]), lv);
         if (cost < best && lv(0) > lv(1)) {  // the sclera is lighter than the iris
           best = cost;
           angles[0] = a[0];
@@ -141,17 +141,14 @@ EyeModelFit fitEyeModel(const cv::Mat& L, const cv::Point& origin, const std::ve
   if (coarse > o.grid_step_deg) search(angles[0], angles[1], coarse, o.grid_step_deg);
 
   double lv[4] = {levels(0), levels(1), 0.0, 0.0};
+  Eigen::Vector3d axis = directionFromPanTilt(angles[0], angles[1]);
   ceres::Problem problem;
-  // Without shading its two levels are not observed: held at zero.
   for (const PixelSamples& p : pixels)
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<EyePixelResidual, 1, 2, 4>(new EyePixelResidual{&p, cos_iris, softness, shade}),
-                             new ceres::CauchyLoss(scale), angles, lv);
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<EyePixelResidual, 1, 3, 4>(new EyePixelResidual{&p, cos_iris, softness, shade}),
+                             new ceres::CauchyLoss(scale), axis.data(), lv);
+  problem.SetManifold(axis.data(), new ceres::SphereManifold<3>());
+  // Without shading its two levels are not observed: held at zero.
   if (!o.shading) problem.SetManifold(lv, new ceres::SubsetManifold(4, {2, 3}));
-  const double limit = deg2rad(o.search_deg + 10);
-  for (int k = 0; k < 2; ++k) {
-    problem.SetParameterLowerBound(angles, k, -limit);
-    problem.SetParameterUpperBound(angles, k, limit);
-  }
   ceres::Solver::Options so;
   // Six unknowns against hundreds of pixels: the normal equations are small and well posed.
   so.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
@@ -162,9 +159,13 @@ EyeModelFit fitEyeModel(const cv::Mat& L, const cv::Point& origin, const std::ve
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
 
-  fit.ok = summary.IsSolutionUsable() && lv[0] > lv[1];
-  fit.angles = Eigen::Vector2d(angles[0], angles[1]);
-  fit.axis = head * directionFromPanTilt(angles[0], angles[1]);
+  axis.normalize();
+  const Eigen::Vector2d refined = panTiltFromDirection(axis);
+  // An axis beyond the search's range (by its margin) is no eye the grid could have started from.
+  const double limit = deg2rad(o.search_deg + 10);
+  fit.ok = summary.IsSolutionUsable() && lv[0] > lv[1] && std::abs(refined.x()) <= limit && std::abs(refined.y()) <= limit;
+  fit.angles = refined;
+  fit.axis = head * axis;
   fit.sclera = lv[0];
   fit.iris = lv[1];
   fit.rms = std::sqrt(2.0 * summary.final_cost / static_cast<double>(pixels.size()));

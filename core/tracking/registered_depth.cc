@@ -32,22 +32,21 @@ cv::Mat normalisedRays(const CameraModel& camera) {
 }  // namespace
 
 RegisteredDepth::RegisteredDepth(const RgbdCalibration& calibration)
-    : cal_(calibration), depth_rays_(normalisedRays(cal_.depth)), color_rays_(normalisedRays(cal_.color)) {
-  // The cameras sit centimetres apart: at 0.3 m, the nearest depth the Kinect reads, a point
-  // shifts by f t / 0.3 between the images; the cameras' different lenses and a small rotation
-  // add a few pixels more.
-  const Eigen::Vector3d& t = cal_.depth_to_color.translation();
-  const double turn = Eigen::AngleAxisd(cal_.depth_to_color.linear()).angle();
-  margin_ = cv::Point(static_cast<int>(std::ceil(cal_.color.fx * (std::abs(t.x()) / 0.3 + turn))) + 6,
-                      static_cast<int>(std::ceil(cal_.color.fy * (std::abs(t.y()) / 0.3 + turn))) + 6);
-}
+    : cal_(calibration), depth_rays_(normalisedRays(cal_.depth)), color_rays_(normalisedRays(cal_.color)) {}
 
-void RegisteredDepth::update(const cv::Mat& disparity, const cv::Rect& roi) {
+void RegisteredDepth::update(const cv::Mat& disparity, const cv::Rect& roi, double nearest_m) {
   roi_ = roi & cv::Rect(0, 0, cal_.color.width, cal_.color.height);
   z_ = cv::Mat::zeros(roi_.size(), CV_32F);
   if (roi_.empty() || disparity.empty() || disparity.type() != CV_16UC1 || disparity.size() != depth_rays_.size()) return;
+  // The cameras sit centimetres apart: a point at the nearest depth shifts by f t / nearest
+  // between the images; the cameras' different lenses and a small rotation add a few pixels more.
+  const double nearest = std::max(kNearestDepth, nearest_m);
+  const Eigen::Vector3d& tc = cal_.depth_to_color.translation();
+  const double turn = Eigen::AngleAxisd(cal_.depth_to_color.linear()).angle();
+  const cv::Point margin(static_cast<int>(std::ceil(cal_.color.fx * (std::abs(tc.x()) / nearest + turn))) + 6,
+                         static_cast<int>(std::ceil(cal_.color.fy * (std::abs(tc.y()) / nearest + turn))) + 6);
   const cv::Rect search =
-      cv::Rect(roi_.x - margin_.x, roi_.y - margin_.y, roi_.width + 2 * margin_.x, roi_.height + 2 * margin_.y) & cv::Rect(0, 0, disparity.cols, disparity.rows);
+      cv::Rect(roi_.x - margin.x, roi_.y - margin.y, roi_.width + 2 * margin.x, roi_.height + 2 * margin.y) & cv::Rect(0, 0, disparity.cols, disparity.rows);
   const Eigen::Matrix3d R = cal_.depth_to_color.linear();
   const Eigen::Vector3d t = cal_.depth_to_color.translation();
   for (int v = search.y; v < search.br().y; ++v) {
@@ -56,7 +55,7 @@ void RegisteredDepth::update(const cv::Mat& disparity, const cv::Rect& roi) {
     for (int u = search.x; u < search.br().x; ++u) {
       if (d[u] >= KinectDisparityModel::kInvalid) continue;
       const double z = cal_.disparity.depthFromRaw(d[u], u, v);
-      if (!(z > 0.2 && z < 12.0)) continue;
+      if (!(z >= nearest && z < 12.0)) continue;
       const Eigen::Vector3d p = R * Eigen::Vector3d(ray[u][0] * z, ray[u][1] * z, z) + t;
       if (p.z() <= 0) continue;
       const Eigen::Vector2d px = cal_.color.distortNormalized({p.x() / p.z(), p.y() / p.z()});

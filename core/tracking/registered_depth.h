@@ -20,8 +20,12 @@ class RegisteredDepth {
  public:
   explicit RegisteredDepth(const RgbdCalibration& calibration);
 
-  // Depth of the colour pixels in `roi` (colour image pixels) from a raw 11-bit disparity image.
-  void update(const cv::Mat& disparity, const cv::Rect& roi);
+  // Depth of the colour pixels in `roi` (colour image pixels) from a raw 11-bit disparity image,
+  // of surfaces at `nearest_m` or farther. The nearer the nearest surface, the farther its depth
+  // pixel lands from its colour pixel, and the wider the disparity image searched: a caller who
+  // knows what it looks at (a face of so many pixels is no nearer than so far) saves that time.
+  void update(const cv::Mat& disparity, const cv::Rect& roi, double nearest_m = kNearestDepth);
+  static constexpr double kNearestDepth = 0.3;  // m, the Kinect's nearest reading
   // The point seen at a colour pixel, colour camera frame: the median depth of the registered
   // pixels within `radius` px (nothing when fewer than 3 have depth).
   std::optional<Eigen::Vector3d> pointAt(const cv::Point2d& pixel, double radius) const;
@@ -35,7 +39,6 @@ class RegisteredDepth {
   RgbdCalibration cal_;
   cv::Mat depth_rays_;  // CV_32FC2: undistorted normalised x, y of each depth pixel
   cv::Mat color_rays_;  // the same for each colour pixel
-  cv::Point margin_;    // px: how far a depth pixel lands from the same colour pixel, at most
   cv::Rect roi_;
   cv::Mat z_;           // CV_32F over roi_, depth along the colour camera's axis; 0 = none
 };
