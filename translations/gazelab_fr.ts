@@ -277,22 +277,22 @@
     <message>
         <location filename="../ui/tracking/gaze_calibration_page.cc" line="135"/>
         <source>Error on the last 40% (%1 frames): %2° before, %3° after (%4 on the first 60%: bias pan %5°, tilt %6°, %7 inliers).
-Profile (all frames): bias pan %8°, tilt %9°.</source>
+Profile (all frames): bias pan %8°, tilt %9°; gain pan %10, tilt %11.</source>
         <translation>Erreur sur les derniers 40 % (%1 images) : %2° avant, %3° après (%4 sur les premiers 60 % : biais en lacet %5°, en tangage %6°, %7 conservées).
-Profil (toutes les images) : biais en lacet %8°, en tangage %9°.</translation>
+Profil (toutes les images) : biais en lacet %8°, en tangage %9° ; gain en lacet %10, en tangage %11.</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="151"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="153"/>
         <source>Not saved: the participant ID is letters, digits, &apos;-&apos; and &apos;_&apos; (a pseudonym, never a name).</source>
         <translation>Non enregistré : l’identifiant du participant est fait de lettres, de chiffres, de « - » et de « _ » (un pseudonyme, jamais un nom).</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="160"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="162"/>
         <source>Not saved: %1</source>
         <translation>Non enregistré : %1</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="166"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="168"/>
         <source>Saved to %1 and applied to the live gaze.</source>
         <translation>Enregistré dans %1 et appliqué au regard en direct.</translation>
     </message>

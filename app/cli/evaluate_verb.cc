@@ -13,10 +13,11 @@ namespace gazelab::cli {
 int cmdEvaluate(const Args& a) {
   if (a.has("help") || a.positional.size() != 1) {
     std::puts("usage: gazelab-cli evaluate SESSION [--json FILE] [--outliers SHARE] [--calibration-share SHARE]\n"
-              "                           [--chart CHART.png] [--rgbd RGBD.yaml] [--profile OUT] [--method mean|median|lmeds] [--smooth S]\n"
+              "                           [--chart CHART.png] [--rgbd RGBD.yaml] [--profile OUT] [--method mean|median|lmeds|affine] [--smooth S]\n"
               "  runs the tracking pipeline on a simulated session's Kinect frames and measures the gaze\n"
               "  against the session's truth: the first SHARE (default 0.4) of the frames calibrates the\n"
-              "  participant's bias (seed 001 Eq. 55-59: mean, median, LMedS) on fixations of known targets,\n"
+              "  participant's bias (seed 001 Eq. 55-59: mean, median, LMedS; and affine, a gain and an offset\n"
+              "  per angle fitted as LMedS is) on fixations of known targets,\n"
               "  the rest tests. Prints the angular error before and after, and the accuracy of the looked-at\n"
               "  target at tau = 5, 10, 15, 20 deg (Eq. 18). --outliers gives that share of the calibration\n"
               "  frames a wrong target; --profile saves the participant's profile of --method (default lmeds).\n"
@@ -32,7 +33,7 @@ int cmdEvaluate(const Args& a) {
   if (o.outlier_share < 0 || o.outlier_share >= 1) throw std::runtime_error("--outliers: a share in [0, 1) is needed");
   if (o.calibration_share <= 0 || o.calibration_share >= 1) throw std::runtime_error("--calibration-share: a share in (0, 1) is needed");
   const std::string method = a.get("method", "lmeds");
-  if (!biasMethodFromName(method)) throw std::runtime_error("--method: '" + method + "' is not mean, median or lmeds");
+  if (!biasMethodFromName(method)) throw std::runtime_error("--method: '" + method + "' is not mean, median, lmeds or affine");
   o.progress = [](double f) { std::fprintf(stderr, "\rtracking %3.0f%%", 100 * f); };
   const GazeEvaluation e = evaluateGazeSession(a.positional[0], o);
   std::fprintf(stderr, "\n");

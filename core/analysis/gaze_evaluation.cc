@@ -224,7 +224,7 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
   // Each method on the test frames (fixations and pursuit, where the gaze is on something).
   std::vector<std::pair<std::string, std::optional<GazeBias>>> methods = {{"none", std::nullopt}};
   if (!calibration.empty())
-    for (BiasMethod m : {BiasMethod::Mean, BiasMethod::Median, BiasMethod::LMedS})
+    for (BiasMethod m : kBiasMethods)
       methods.emplace_back(biasMethodName(m), estimateGazeBias(calibration, m));
   for (const auto& [name, bias] : methods) {
     std::vector<double> errors;
@@ -280,15 +280,17 @@ std::string gazeEvaluationTable(const GazeEvaluation& e) {
   std::snprintf(buf, sizeof buf, "calibration  %d frames (fixations on known targets in the first part)%s\n", e.calibration_frames,
                 e.outlier_frames ? (", " + std::to_string(e.outlier_frames) + " of them given a wrong target").c_str() : "");
   out += buf;
-  out += "method   bias_pan  bias_tilt  inliers  test_frames  mean_err  median_err  std_err";
+  out += "method   bias_pan  bias_tilt  gain_pan  gain_tilt  inliers  test_frames  mean_err  median_err  std_err";
   for (double t : e.tau_deg) {
     std::snprintf(buf, sizeof buf, "  acc@%-3g", t);
     out += buf;
   }
   out += "\n";
   for (const GazeMethodResult& m : e.methods) {
-    if (m.method == "none") std::snprintf(buf, sizeof buf, "%-7s  %8s  %9s  %7s", m.method.c_str(), "-", "-", "-");
-    else std::snprintf(buf, sizeof buf, "%-7s  %8.2f  %9.2f  %7d", m.method.c_str(), rad2deg(m.bias.pan), rad2deg(m.bias.tilt), m.bias.inliers);
+    if (m.method == "none") std::snprintf(buf, sizeof buf, "%-7s  %8s  %9s  %8s  %9s  %7s", m.method.c_str(), "-", "-", "-", "-", "-");
+    else
+      std::snprintf(buf, sizeof buf, "%-7s  %8.2f  %9.2f  %8.3f  %9.3f  %7d", m.method.c_str(), rad2deg(m.bias.pan), rad2deg(m.bias.tilt), m.bias.gain_pan,
+                    m.bias.gain_tilt, m.bias.inliers);
     out += buf;
     std::snprintf(buf, sizeof buf, "  %11d  %8.2f  %10.2f  %7.2f", m.test.frames, m.test.mean_deg, m.test.median_deg, m.test.std_deg);
     out += buf;
@@ -333,10 +335,11 @@ std::string gazeEvaluationJson(const GazeEvaluation& e) {
   for (size_t i = 0; i < e.methods.size(); ++i) {
     const GazeMethodResult& m = e.methods[i];
     std::snprintf(buf, sizeof buf,
-                  "    {\"method\": \"%s\", \"bias_pan_deg\": %.4f, \"bias_tilt_deg\": %.4f, \"inliers\": %d, \"test_frames\": %d, "
-                  "\"mean_error_deg\": %.4f, \"median_error_deg\": %.4f, \"std_error_deg\": %.4f, \"accuracy\": [",
-                  m.method.c_str(), rad2deg(m.bias.pan), rad2deg(m.bias.tilt), m.bias.inliers, m.test.frames, m.test.mean_deg, m.test.median_deg,
-                  m.test.std_deg);
+                  "    {\"method\": \"%s\", \"bias_pan_deg\": %.4f, \"bias_tilt_deg\": %.4f, \"gain_pan\": %.4f, \"gain_tilt\": %.4f, "
+                  "\"inliers\": %d, \"test_frames\": %d, \"mean_error_deg\": %.4f, \"median_error_deg\": %.4f, \"std_error_deg\": %.4f, "
+                  "\"accuracy\": [",
+                  m.method.c_str(), rad2deg(m.bias.pan), rad2deg(m.bias.tilt), m.bias.gain_pan, m.bias.gain_tilt, m.bias.inliers, m.test.frames,
+                  m.test.mean_deg, m.test.median_deg, m.test.std_deg);
     out += buf;
     for (size_t k = 0; k < m.test.accuracy.size(); ++k) {
       std::snprintf(buf, sizeof buf, "%s%.4f", k ? ", " : "", m.test.accuracy[k]);

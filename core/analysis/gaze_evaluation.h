@@ -39,7 +39,7 @@ struct GazeErrorStats {
 };
 
 struct GazeMethodResult {
-  std::string method;  // "none", "mean", "median", "lmeds"
+  std::string method;  // "none", then each bias method's name
   GazeBias bias;
   GazeErrorStats test;
 };

@@ -33,6 +33,112 @@ Eigen::Vector2d meanOf(const std::vector<Eigen::Vector2d>& d) {
   return s / static_cast<double>(d.size());
 }
 
+// Rousseeuw's reweighting threshold: 2.5 robust sigmas from the least median of squares `med2`
+// of n residuals of a p-parameter model.
+double inlierLimit(double med2, size_t n, int p) {
+  const double sigma = 1.4826 * (1.0 + 5.0 / std::max(1.0, static_cast<double>(n) - p)) * std::sqrt(med2);
+  return std::max(2.5 * sigma, 1e-9);
+}
+
+// The spread of one angle: from its 10th to its 90th percentile (most frames may be on one
+// target, the robot's face, and the others still span the room).
+double spread(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() * 9 / 10] - v[v.size() / 10];
+}
+
+// u = a g + w per angle, least median of squares over candidates from pairs of frames, then
+// least squares over the inliers.
+GazeBias estimateAffineBias(const std::vector<BiasFrame>& frames) {
+  const size_t n = frames.size();
+  std::vector<Eigen::Vector2d> g, u;
+  for (const BiasFrame& f : frames) {
+    const Eigen::Vector2d gi = panTiltFromDirection(f.measured), ui = panTiltFromDirection(f.target);
+    g.push_back(gi);
+    u.push_back({gi.x() + wrapAngle(ui.x() - gi.x()), ui.y()});  // pan unwrapped next to the measurement
+  }
+  bool free_gain[2];
+  for (int k = 0; k < 2; ++k) {
+    std::vector<double> v;
+    for (const auto& x : u) v.push_back(x[k]);
+    free_gain[k] = n >= 4 && spread(v) >= deg2rad(10.0);
+  }
+  struct Model {
+    Eigen::Vector2d a{1, 1}, w{0, 0};
+    Eigen::Vector2d operator()(const Eigen::Vector2d& x) const { return a.cwiseProduct(x) + w; }
+  };
+  // Candidates: a pair of frames fixes each free angle's line; a fixed angle's offset is the
+  // pair's mean. Pairs closer than 3 deg, or giving a gain outside [0.4, 2.5], fix nothing.
+  const double min_apart = deg2rad(3.0);
+  std::vector<double> r2(n);
+  double best = 1e300;
+  Model model;
+  const size_t trials = std::min<size_t>(600, n * (n - 1) / 2 + 1);
+  std::uint64_t state = 0x9E3779B97F4A7C15ull;  // a fixed sequence: the same frames give the same fit
+  auto next = [&]() {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return static_cast<size_t>(state % n);
+  };
+  for (size_t t = 0; t < trials; ++t) {
+    const size_t i = next(), j = next();
+    if (i == j && n > 1) continue;
+    Model m;
+    bool ok = true;
+    for (int k = 0; k < 2 && ok; ++k) {
+      if (free_gain[k]) {
+        const double dg = g[j][k] - g[i][k];
+        if (std::abs(dg) < min_apart) ok = false;
+        else m.a[k] = (u[j][k] - u[i][k]) / dg;
+        ok = ok && m.a[k] >= 0.4 && m.a[k] <= 2.5;
+      }
+      m.w[k] = 0.5 * (u[i][k] + u[j][k] - m.a[k] * (g[i][k] + g[j][k]));
+    }
+    if (!ok) continue;
+    for (size_t f = 0; f < n; ++f) r2[f] = (u[f] - m(g[f])).squaredNorm();
+    const double med = medianOf(r2);
+    if (med < best) {
+      best = med;
+      model = m;
+    }
+  }
+  if (best >= 1e300) {  // no pair fixed a model: the offset alone
+    for (int k = 0; k < 2; ++k) free_gain[k] = false;
+    Eigen::Vector2d s = Eigen::Vector2d::Zero();
+    for (size_t f = 0; f < n; ++f) s += u[f] - g[f];
+    model.w = s / static_cast<double>(n);
+    for (size_t f = 0; f < n; ++f) r2[f] = (u[f] - model(g[f])).squaredNorm();
+    best = medianOf(r2);
+  }
+  const double limit = inlierLimit(best, n, 2 + free_gain[0] + free_gain[1]);
+  GazeBias b;
+  b.frames = static_cast<int>(n);
+  b.inliers = 0;
+  Eigen::Vector2d sg = Eigen::Vector2d::Zero(), su = Eigen::Vector2d::Zero(), sgg = Eigen::Vector2d::Zero(), sgu = Eigen::Vector2d::Zero();
+  for (size_t f = 0; f < n; ++f) {
+    if ((u[f] - model(g[f])).norm() > limit) continue;
+    ++b.inliers;
+    sg += g[f];
+    su += u[f];
+    sgg += g[f].cwiseProduct(g[f]);
+    sgu += g[f].cwiseProduct(u[f]);
+  }
+  if (b.inliers > 0) {
+    const double m = b.inliers;
+    for (int k = 0; k < 2; ++k) {
+      const double var = sgg[k] - sg[k] * sg[k] / m;
+      if (free_gain[k] && var > 1e-12) model.a[k] = std::clamp((sgu[k] - sg[k] * su[k] / m) / var, 0.4, 2.5);
+      model.w[k] = (su[k] - model.a[k] * sg[k]) / m;
+    }
+  }
+  b.gain_pan = model.a.x();
+  b.gain_tilt = model.a.y();
+  b.pan = model.w.x();
+  b.tilt = model.w.y();
+  return b;
+}
+
 }  // namespace
 
 const char* biasMethodName(BiasMethod m) {
@@ -40,18 +146,20 @@ const char* biasMethodName(BiasMethod m) {
     case BiasMethod::Mean: return "mean";
     case BiasMethod::Median: return "median";
     case BiasMethod::LMedS: return "lmeds";
+    case BiasMethod::Affine: return "affine";
   }
   return "?";
 }
 
 std::optional<BiasMethod> biasMethodFromName(const std::string& name) {
-  for (BiasMethod m : {BiasMethod::Mean, BiasMethod::Median, BiasMethod::LMedS})
+  for (BiasMethod m : kBiasMethods)
     if (name == biasMethodName(m)) return m;
   return std::nullopt;
 }
 
 GazeBias estimateGazeBias(const std::vector<BiasFrame>& frames, BiasMethod method) {
   if (frames.empty()) throw std::invalid_argument("gaze bias: no calibration frames");
+  if (method == BiasMethod::Affine) return estimateAffineBias(frames);
   std::vector<Eigen::Vector2d> d;
   d.reserve(frames.size());
   for (const BiasFrame& f : frames) d.push_back(residualAngles(f));
@@ -85,8 +193,7 @@ GazeBias estimateGazeBias(const std::vector<BiasFrame>& frames, BiasMethod metho
       }
     }
     // Rousseeuw's reweighting: least squares over the frames within 2.5 robust sigmas.
-    const double sigma = 1.4826 * (1.0 + 5.0 / std::max<double>(1.0, double(n) - 2.0)) * std::sqrt(best);
-    const double limit = std::max(2.5 * sigma, 1e-9);
+    const double limit = inlierLimit(best, n, 2);
     std::vector<Eigen::Vector2d> kept;
     for (const auto& x : d)
       if ((x - w).norm() <= limit) kept.push_back(x);
@@ -100,7 +207,7 @@ GazeBias estimateGazeBias(const std::vector<BiasFrame>& frames, BiasMethod metho
 
 Eigen::Vector3d correctGaze(const Eigen::Vector3d& measured_in_head, const GazeBias& bias) {
   const Eigen::Vector2d g = panTiltFromDirection(measured_in_head);
-  return directionFromPanTilt(g.x() + bias.pan, g.y() + bias.tilt);
+  return directionFromPanTilt(bias.gain_pan * g.x() + bias.pan, bias.gain_tilt * g.y() + bias.tilt);
 }
 
 Eigen::Vector3d correctGaze(const Pose& head_pose, const Eigen::Vector3d& measured_lab, const GazeBias& bias) {
@@ -133,9 +240,11 @@ void saveGazeProfile(const std::string& path, const GazeProfile& p) {
     std::ofstream out(tmp);
     char buf[512];
     std::snprintf(buf, sizeof buf,
-                  "# GazeLab gaze calibration profile (seed 001 Eq. 55: corrected = measured + bias, head frame)\n"
-                  "[gaze_profile]\nparticipant = %s\nmethod = %s\nbias_pan_deg = %.6f\nbias_tilt_deg = %.6f\nframes = %d\ninliers = %d\n",
-                  p.participant.c_str(), p.method.c_str(), rad2deg(p.bias.pan), rad2deg(p.bias.tilt), p.bias.frames, p.bias.inliers);
+                  "# GazeLab gaze calibration profile (seed 001 Eq. 55: corrected = gain * measured + bias, per angle, head frame)\n"
+                  "[gaze_profile]\nparticipant = %s\nmethod = %s\nbias_pan_deg = %.6f\nbias_tilt_deg = %.6f\ngain_pan = %.6f\ngain_tilt = %.6f\n"
+                  "frames = %d\ninliers = %d\n",
+                  p.participant.c_str(), p.method.c_str(), rad2deg(p.bias.pan), rad2deg(p.bias.tilt), p.bias.gain_pan, p.bias.gain_tilt, p.bias.frames,
+                  p.bias.inliers);
     out << buf;
     if (!out.flush()) throw FileError({{path, 0, "", "cannot be written"}});
   }
@@ -155,9 +264,12 @@ GazeProfile loadGazeProfile(const std::string& path) {
   SectionReader r(doc, *sections.front(), issues);
   GazeProfile p;
   p.participant = r.text("participant");
-  p.method = r.word("method", {"mean", "median", "lmeds", "speaker-mean", "speaker-median", "speaker-lmeds"});
+  p.method = r.word("method", {"mean", "median", "lmeds", "affine", "speaker-mean", "speaker-median", "speaker-lmeds", "speaker-affine"});
   p.bias.pan = deg2rad(r.number("bias_pan_deg", std::nullopt, -90, 90));
   p.bias.tilt = deg2rad(r.number("bias_tilt_deg", std::nullopt, -90, 90));
+  // Profiles written before the affine method have no gains: theirs is 1.
+  p.bias.gain_pan = r.number("gain_pan", 1.0, 0.4, 2.5);
+  p.bias.gain_tilt = r.number("gain_tilt", 1.0, 0.4, 2.5);
   p.bias.frames = r.integer("frames", std::nullopt, 1);
   p.bias.inliers = r.integer("inliers", std::nullopt, 0, p.bias.frames);
   r.finish();

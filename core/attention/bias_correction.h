@@ -9,6 +9,12 @@
 //    squares over the frames within 2.5 robust sigmas of it (Rousseeuw's reweighting), so up to
 //    half of the frames may be outliers (looking elsewhere, tracking errors).
 // (Eq. 56 and 58 print g - u: with G = g + w the minimiser is u - g.)
+//  - affine: G(g, a, w) = a g + w per angle, a gain and an offset, fitted as LMedS is (pairs of
+//    frames fix both). Seed 001 §7.4's remark: a constant bias suits one fixed target; over
+//    targets spread across the room a tracker's error also grows with the eye's rotation (an
+//    eyeball model a little off turns a pupil's offset into too large an angle). An angle whose
+//    targets span too little to measure a gain (under 10 deg from the 10th to the 90th percentile)
+//    keeps gain 1.
 // Supervised frames come from annotations (the target looked at); the speaker-based variant
 // takes the frames from about 1 s after the robot starts to speak, before the listener's gaze
 // aversion, as looking at the robot's face.
@@ -20,7 +26,8 @@
 
 namespace gazelab {
 
-enum class BiasMethod { Mean, Median, LMedS };
+enum class BiasMethod { Mean, Median, LMedS, Affine };
+inline constexpr BiasMethod kBiasMethods[] = {BiasMethod::Mean, BiasMethod::Median, BiasMethod::LMedS, BiasMethod::Affine};
 const char* biasMethodName(BiasMethod m);
 std::optional<BiasMethod> biasMethodFromName(const std::string& name);
 
@@ -28,6 +35,7 @@ struct GazeBias {
   double pan = 0, tilt = 0;  // rad, added to the measured head-frame gaze angles
   int frames = 0;            // calibration frames it was fitted on
   int inliers = 0;           // of them, the ones the fit kept (all for mean and median)
+  double gain_pan = 1, gain_tilt = 1;  // what the measured angles are multiplied by first (affine only)
 };
 
 // One calibration frame: the measured gaze and the direction to the known target from the

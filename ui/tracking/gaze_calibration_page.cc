@@ -32,7 +32,7 @@ GazeCalibrationPage::GazeCalibrationPage(LiveGazeTracker& tracker, const QString
   form->addRow(tr("Participant ID"), participant_);
   method_ = new QComboBox(this);
   method_->setObjectName("method");
-  for (BiasMethod m : {BiasMethod::LMedS, BiasMethod::Median, BiasMethod::Mean}) method_->addItem(biasMethodName(m), biasMethodName(m));
+  for (BiasMethod m : {BiasMethod::LMedS, BiasMethod::Affine, BiasMethod::Median, BiasMethod::Mean}) method_->addItem(biasMethodName(m), biasMethodName(m));
   form->addRow(tr("Method"), method_);
   seconds_ = new QSpinBox(this);
   seconds_->setObjectName("seconds");
@@ -133,7 +133,7 @@ void GazeCalibrationPage::compute() {
   save_->setEnabled(true);
   status_->setText(tr("Computed from %1 frames. Save to apply it to the live gaze.").arg(frames_.size()));
   result_->setText(tr("Error on the last 40% (%1 frames): %2° before, %3° after (%4 on the first 60%: bias pan %5°, tilt %6°, %7 inliers).\n"
-                      "Profile (all frames): bias pan %8°, tilt %9°.")
+                      "Profile (all frames): bias pan %8°, tilt %9°; gain pan %10, tilt %11.")
                        .arg(test.size())
                        .arg(before_deg_, 0, 'f', 2)
                        .arg(after_deg_, 0, 'f', 2)
@@ -142,7 +142,9 @@ void GazeCalibrationPage::compute() {
                        .arg(rad2deg(checked.tilt), 0, 'f', 2)
                        .arg(checked.inliers)
                        .arg(rad2deg(p.bias.pan), 0, 'f', 2)
-                       .arg(rad2deg(p.bias.tilt), 0, 'f', 2));
+                       .arg(rad2deg(p.bias.tilt), 0, 'f', 2)
+                       .arg(p.bias.gain_pan, 0, 'f', 3)
+                       .arg(p.bias.gain_tilt, 0, 'f', 3));
 }
 
 void GazeCalibrationPage::save() {
