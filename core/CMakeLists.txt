@@ -34,6 +34,7 @@ add_library(gazelab_core STATIC
   recording/sim_recorder.cc
   tracking/chroma_chart.cc
   tracking/skin_face_detector.cc
+  tracking/participant_skin_chart.cc
   tracking/face_features.cc
   tracking/registered_depth.cc
   tracking/gaze_sample.cc

@@ -78,6 +78,7 @@ ChromaChart ChromaChart::load(const std::string& path) {
 }
 
 ChromaChart ChromaChart::defaultChart() { return load(resourceDirectory() + "/tracking/skin_chart.png"); }
+ChromaChart ChromaChart::publishedChart() { return load(resourceDirectory() + "/tracking/skin_chart_published.png"); }
 
 ChromaChart ChromaChart::unite(const std::vector<ChromaChart>& charts) {
   if (charts.empty()) throw std::invalid_argument("chroma chart: nothing to unite");

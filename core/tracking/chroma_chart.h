@@ -35,6 +35,9 @@ class ChromaChart {
   static ChromaChart load(const std::string& path);
   // The chart in resources/ (docs/tracking.md says how it was made).
   static ChromaChart defaultChart();
+  // The chart of published skin colours in resources/ (every population's skin; it also takes
+  // redder and yellower things than a face: the robot's red arms, blonde hair).
+  static ChromaChart publishedChart();
   // The maximum of finished charts (std::invalid_argument when one is not finished, or none given).
   static ChromaChart unite(const std::vector<ChromaChart>& charts);
 

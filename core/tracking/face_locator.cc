@@ -3,18 +3,24 @@
 namespace gazelab {
 
 FaceLocator::FaceLocator(const ChromaChart& chart, const RgbdCalibration& kinect, const Pose& camera_to_lab)
-    : detector_(chart), depth_(kinect), camera_to_lab_(camera_to_lab) {}
+    : skin_chart_(chart, SkinFaceOptions()), depth_(kinect), camera_to_lab_(camera_to_lab) {}
 
 std::optional<Eigen::Vector3d> FaceLocator::locate(const RgbdFrame& frame) {
   if (frame.color.empty()) return std::nullopt;
-  const auto face = detector_.detect(frame.color);
+  const auto face = skin_chart_.detector(frame.stamp).detect(frame.color);
   if (!face) return std::nullopt;
+  skin_chart_.eyesSeen(frame.color, findFaceFeatures(frame.color, face->box), frame.stamp);
   depth_.update(frame.disparity, face->box);
   // A face's eyes lie about a quarter of its width below the top of its skin.
   const cv::Point2d eyes(face->centre.x, face->box.y + 0.25 * face->box.width);
   const auto p = depth_.pointAt(eyes, std::max(3.0, 0.1 * face->box.width));
   if (!p) return std::nullopt;
   return camera_to_lab_ * *p;
+}
+
+const SkinFaceDetector* FaceLocator::participantDetector(TimestampNs stamp) {
+  const SkinFaceDetector& d = skin_chart_.detector(stamp);
+  return skin_chart_.trained() ? &d : nullptr;
 }
 
 }  // namespace gazelab

@@ -1,12 +1,13 @@
 #pragma once
 // The skin-colour tracker of seed 000 §3 and §5: where the face is in the lab, from the largest
 // face-shaped skin patch of the Kinect's colour image and the depth at its upper middle (where
-// the eyes are), for keeping the active head on the face when nothing better is to be had.
+// the eyes are), for keeping the active head on the face when nothing better is to be had. The
+// skin chart is the participant's own once a face's eyes are seen (ParticipantSkinChart).
 #include <optional>
 
 #include "devices/samples.h"
+#include "tracking/participant_skin_chart.h"
 #include "tracking/registered_depth.h"
-#include "tracking/skin_face_detector.h"
 
 namespace gazelab {
 
@@ -15,9 +16,11 @@ class FaceLocator {
   FaceLocator(const ChromaChart& chart, const RgbdCalibration& kinect, const Pose& camera_to_lab);
   // The face's centre between the eyes (lab frame), or nothing without a face or its depth.
   std::optional<Eigen::Vector3d> locate(const RgbdFrame& frame);
+  // The participant's own skin chart's detector, once a face's eyes have trained it; else null.
+  const SkinFaceDetector* participantDetector(TimestampNs stamp);
 
  private:
-  SkinFaceDetector detector_;
+  ParticipantSkinChart skin_chart_;
   RegisteredDepth depth_;
   Pose camera_to_lab_;
 };

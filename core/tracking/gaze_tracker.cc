@@ -109,7 +109,8 @@ cv::Rect projectedFaceRegion(const CameraModel& camera, const Pose& camera_to_la
 
 GazeTracker::GazeTracker(const ChromaChart& chart, const RgbdCalibration& kinect, const Pose& camera_to_lab,
                          const GazeTrackerOptions& options, const ActiveHeadConfig* head)
-    : options_(options), detector_(chart, options.skin), depth_(kinect), camera_to_lab_(camera_to_lab) {
+    : options_(options), skin_chart_(chart, options.skin, options.own_chart), depth_(kinect),
+      camera_to_lab_(camera_to_lab) {
   if (head) head_config_ = std::make_unique<ActiveHeadConfig>(*head);
 }
 
@@ -126,7 +127,7 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
   // while each frame's patch overlaps the last; a patch is followed once its eyes are seen.
   const bool follow = followed_face_stamp_ > 0 && frame.stamp >= followed_face_stamp_ &&
                       frame.stamp - followed_face_stamp_ <= fromSeconds(options_.follow_face_s);
-  const std::optional<SkinFace> face = detector_.detect(frame.color, follow ? followed_face_ : cv::Rect());
+  const std::optional<SkinFace> face = skin_chart_.detector(frame.stamp).detect(frame.color, follow ? followed_face_ : cv::Rect());
   if (face && follow && face->followed) {
     followed_face_ = face->box;
     followed_face_stamp_ = frame.stamp;
@@ -145,6 +146,7 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
   if (features.found) {
     followed_face_ = face->box;
     followed_face_stamp_ = frame.stamp;
+    skin_chart_.eyesSeen(frame.color, features, frame.stamp);
   }
   // Without the Kinect's eyes (10 px wide, they are lost when the lids lower as the participant
   // looks down) the head pose of a moment ago stands in, if the head's cameras can look for the

@@ -16,6 +16,7 @@
 #include "tracking/eye_model_fit.h"
 #include "tracking/face_features.h"
 #include "tracking/gaze_sample.h"
+#include "tracking/participant_skin_chart.h"
 #include "tracking/registered_depth.h"
 #include "tracking/skin_face_detector.h"
 
@@ -55,6 +56,7 @@ struct GazeTrackerOptions {
   double head_filter_deg = 6.0;   // a head pose change this large is taken whole; smaller ones in part (0: no filter)
   double head_filter_m = 0.004;   // the same for the head's position
   double follow_face_s = 1.0;     // how long a followed face may go unseen before a larger skin patch elsewhere is taken
+  ParticipantSkinChartOptions own_chart;  // the participant's own skin chart
 };
 
 class GazeTracker {
@@ -82,7 +84,7 @@ class GazeTracker {
                       std::array<Eigen::Vector3d, 2>& eye_surface);
 
   GazeTrackerOptions options_;
-  SkinFaceDetector detector_;
+  ParticipantSkinChart skin_chart_;
   RegisteredDepth depth_;
   Pose camera_to_lab_;
   std::unique_ptr<ActiveHeadConfig> head_config_;

@@ -103,19 +103,60 @@ TEST(FaceTangentPlane, GivesTheSurfacesNormalAtThePointNotTheRegionsMean) {
 }
 
 TEST(GazeTracker, PlacesTheEyeballsAndFollowsTheOpticalAxes) {
-  // Seeds 4 and 5 are participants whose skin the default chart takes only in part: their faces
-  // are not found (docs/tracking.md), so they are not in this test.
-  for (std::uint64_t seed : {1, 2, 3}) {
+  // Seeds 4 and 5 are darker participants, whose skin the default chart hardly takes: the
+  // tracker finds them with the published colours and then their own chart. Their eyes are
+  // harder (less contrast between iris, lids and skin): measured 73% of frames and 5.3 deg, 100%
+  // and 7.2 deg, held to lower floors than seeds 1-3's.
+  for (std::uint64_t seed : {1, 2, 3, 4, 5}) {
+    const bool darker = seed >= 4;
     const TrackerErrors e = track(seed);
     std::printf("seed %d: gaze from the eyes in %d of %d frames; eyeball centres %.1f mm from the truth (%.1f mm along the head's forward axis), "
                 "head's forward axis %.2f deg, gaze %.2f deg from the optical axes (mean)\n",
                 int(seed), e.eyes, e.frames, mean(e.origin_mm), mean(e.origin_forward_mm), mean(e.head_deg), mean(e.gaze_deg));
     for (const auto& [r, n] : e.reasons) std::printf("  no eyes: %d x %s\n", n, r.c_str());
     if (e.eyes) std::printf("  eyeball centres' mean error in the head frame (forward, left, up): %.1f %.1f %.1f mm\n", e.origin_head.x() / e.eyes, e.origin_head.y() / e.eyes, e.origin_head.z() / e.eyes);
-    EXPECT_GE(e.eyes, 0.8 * e.frames);
+    EXPECT_GE(e.eyes, (darker ? 0.65 : 0.8) * e.frames);
     EXPECT_LT(mean(e.origin_mm), 15.0);
     EXPECT_LT(mean(e.head_deg), 8.0);
-    EXPECT_LT(mean(e.gaze_deg), 7.0);
+    EXPECT_LT(mean(e.gaze_deg), darker ? 8.5 : 7.0);
+  }
+}
+
+// The share of a seated session's frames (the skin-coloured poster in view) whose skin-colour face
+// has IoU >= 0.5 with the truth's face box.
+double faceFoundShare(std::uint64_t seed, const GazeTrackerOptions& options) {
+  const LabConfig cfg = LabConfig::load(defaultLabFilePath());
+  SimLab lab(cfg, seed);
+  GazeTracker tracker(ChromaChart::defaultChart(), nominalRgbdCalibration(cfg.kinect), lab.kinectColorPose(), options);
+  int frames = 0, found = 0;
+  for (int i = 0; i < 90; ++i) {
+    lab.step(1.0 / 15);
+    const cv::Rect2d truth = lab.groundTruth().face_box;
+    RgbdFrame f;
+    lab.renderKinect(f);
+    const GazeSample s = tracker.process(f);
+    if (truth.area() <= 0) continue;
+    ++frames;
+    const cv::Rect2d face(s.face);
+    const double inter = (face & truth).area();
+    found += face.area() > 0 && inter / (face.area() + truth.area() - inter) >= 0.5;
+  }
+  return frames ? static_cast<double>(found) / frames : 0.0;
+}
+
+// Darker participants (seeds 4-6): the lab's default chart, from one pale face, hardly takes
+// their skin; the published colours find the face, and the participant's own chart, trained on
+// its cheeks once its eyes are seen, keeps it whole against the poster and the robot's red arms.
+TEST(GazeTracker, FindsDarkerFacesWithTheParticipantsOwnChart) {
+  GazeTrackerOptions lab_chart_only;
+  lab_chart_only.own_chart.frames = 0;
+  lab_chart_only.own_chart.search_published_skin = false;
+  for (std::uint64_t seed : {4, 5, 6, 1}) {
+    const double own = faceFoundShare(seed, {}), lab_only = faceFoundShare(seed, lab_chart_only);
+    std::printf("seed %d: face found (IoU >= 0.5) in %.0f%% of frames with its own chart, %.0f%% with the lab's chart alone\n", int(seed), 100 * own,
+                100 * lab_only);
+    EXPECT_GE(own, 0.95) << "seed " << seed;
+    if (seed != 1) EXPECT_LT(lab_only, 0.5) << "seed " << seed << " is no longer a participant the default chart misses";
   }
 }
 
