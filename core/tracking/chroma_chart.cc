@@ -30,8 +30,18 @@ void ChromaChart::accumulate(const cv::Mat& bgr, const cv::Rect& region) {
 
 void ChromaChart::finish(double sigma) {
   if (samples_ == 0) throw std::invalid_argument("chroma chart: no skin samples accumulated");
-  cv::Mat smooth;
-  cv::GaussianBlur(counts_, smooth, cv::Size(0, 0), sigma, sigma, cv::BORDER_CONSTANT);
+  // Skin's colours fill a small part of the chart: the blur runs on the samples' bounding box
+  // widened by the kernel's radius (OpenCV's, 4 sigma for doubles); the rest stays zero, as the
+  // whole chart's blur with zeros beyond its edge would leave it. A participant's chart is
+  // trained frame by frame, so this is per frame for a while.
+  const int radius = static_cast<int>(std::lround(sigma * 4)) + 1;
+  cv::Mat nonzero;
+  cv::compare(counts_, 0.0, nonzero, cv::CMP_GT);
+  const cv::Rect used = cv::boundingRect(nonzero);
+  const cv::Rect crop = cv::Rect(used.x - radius, used.y - radius, used.width + 2 * radius, used.height + 2 * radius) & cv::Rect(0, 0, 256, 256);
+  cv::Mat smooth = cv::Mat::zeros(256, 256, CV_64F), part;
+  cv::GaussianBlur(counts_(crop).clone(), part, cv::Size(0, 0), sigma, sigma, cv::BORDER_CONSTANT);
+  part.copyTo(smooth(crop));
   double peak = 0;
   cv::minMaxLoc(smooth, nullptr, &peak);
   smooth.convertTo(chart_, CV_32F, 1.0 / peak);

@@ -105,6 +105,15 @@ TEST(ChromaChart, BuildsSavesAndLoads) {
   const cv::Vec3b p = lab.at<cv::Vec3b>(0, 0);
   EXPECT_FLOAT_EQ(chart.probability(p[1], p[2]), 1.0f);
   EXPECT_LT(chart.probability(p[1] + 10, p[2]), 0.01f);
+  // The chart is the whole array's blur (finish blurs only around the samples).
+  cv::Mat counts = cv::Mat::zeros(256, 256, CV_64F), whole;
+  counts.at<double>(p[1], p[2]) = 400;
+  cv::GaussianBlur(counts, whole, cv::Size(0, 0), 2.0, 2.0, cv::BORDER_CONSTANT);
+  double peak = 0;
+  cv::minMaxLoc(whole, nullptr, &peak);
+  for (int da = -12; da <= 12; da += 3)
+    for (int db = -12; db <= 12; db += 4)
+      EXPECT_NEAR(chart.probability(p[1] + da, p[2] + db), whole.at<double>(p[1] + da, p[2] + db) / peak, 1e-6) << da << " " << db;
   const std::string path = (std::filesystem::temp_directory_path() / "gazelab_chart.png").string();
   chart.save(path);
   const ChromaChart back = ChromaChart::load(path);
