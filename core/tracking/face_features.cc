@@ -74,10 +74,12 @@ FaceFeatures findFaceFeatures(const cv::Mat& bgr, const cv::Rect& face, const Fa
   const cv::Mat sum = ch[0] + ch[1] + ch[2] + 1.0;
   for (cv::Mat& c : ch) c = 100.0 * c / sum;
 
-  // The skin's chromaticity: the median of the middle of the face, where features are few.
+  // The skin's chromaticity: the median of the middle of the face, where features are few; of
+  // every other pixel of every other row (a quarter of the pixels tell the median as well, and
+  // selecting it is most of this function's time otherwise).
   std::vector<float> med[3];
-  for (int y = R.height / 5; y < R.height * 4 / 5; ++y)
-    for (int x = R.width / 5; x < R.width * 4 / 5; ++x)
+  for (int y = R.height / 5; y < R.height * 4 / 5; y += 2)
+    for (int x = R.width / 5; x < R.width * 4 / 5; x += 2)
       for (int k = 0; k < 3; ++k) med[k].push_back(ch[static_cast<size_t>(k)].at<float>(y, x));
   cv::Mat chroma = cv::Mat::zeros(R.size(), CV_32F), grey = cv::Mat::zeros(R.size(), CV_32F);
   double skin_saturation = 0;
