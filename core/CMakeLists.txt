@@ -35,6 +35,7 @@ add_library(gazelab_core STATIC
   tracking/chroma_chart.cc
   tracking/skin_face_detector.cc
   tracking/participant_skin_chart.cc
+  tracking/stereo_head_pose.cc
   tracking/face_features.cc
   tracking/registered_depth.cc
   tracking/gaze_sample.cc

@@ -28,6 +28,7 @@ add_executable(gazelab_core_tests
   core/recording/session_writer_test.cc
   core/tracking/skin_face_detector_test.cc
   core/tracking/participant_skin_chart_test.cc
+  core/tracking/stereo_head_pose_test.cc
   core/tracking/eye_model_fit_test.cc
   core/tracking/gaze_tracker_test.cc
   core/tracking/eye_centre_test.cc
