@@ -68,8 +68,10 @@ GazeBias estimateAffineBias(const std::vector<BiasFrame>& frames) {
     Eigen::Vector2d operator()(const Eigen::Vector2d& x) const { return a.cwiseProduct(x) + w; }
   };
   // Candidates: a pair of frames fixes each free angle's line; a fixed angle's offset is the
-  // pair's mean. Pairs closer than 3 deg, or giving a gain outside [0.4, 2.5], fix nothing.
-  const double min_apart = deg2rad(3.0);
+  // pair's mean. Pairs closer than 10 deg, or giving a gain outside [0.4, 2.5], fix nothing:
+  // when most frames look at one target (the robot's face), any line through that cluster has
+  // a small median residual, and a pair from within it would set the gain by its noise.
+  const double min_apart = deg2rad(10.0);
   std::vector<double> r2(n);
   double best = 1e300;
   Model model;

@@ -10,7 +10,7 @@
 //    half of the frames may be outliers (looking elsewhere, tracking errors).
 // (Eq. 56 and 58 print g - u: with G = g + w the minimiser is u - g.)
 //  - affine: G(g, a, w) = a g + w per angle, a gain and an offset, fitted as LMedS is (pairs of
-//    frames fix both). Seed 001 §7.4's remark: a constant bias suits one fixed target; over
+//    frames at least 10 deg apart fix both). Seed 001 §7.4's remark: a constant bias suits one fixed target; over
 //    targets spread across the room a tracker's error also grows with the eye's rotation (an
 //    eyeball model a little off turns a pupil's offset into too large an angle). An angle whose
 //    targets span too little to measure a gain (under 10 deg from the 10th to the 90th percentile)

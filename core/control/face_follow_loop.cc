@@ -23,9 +23,9 @@ void FaceFollowLoop::headFrames(ActiveHead& head, const ImageFrame* left, const 
     const ImageFrame* f = frames[static_cast<int>(c)];
     if (!f || f->image.empty()) continue;
     // The servo's point is the eyes' level: a third of the face's width below its top.
-    // The participant's own skin colours once the Kinect's frames have trained them (the lab's
-    // chart may take only a darker participant's neck, and the servo would aim at it).
-    const SkinFaceDetector* own = locator_.participantDetector(f->stamp);
+    // With the participant's own colours once the Kinect's frames have trained them (the lab's
+    // chart alone may take only a darker participant's neck, and the servo would aim at it).
+    const SkinFaceDetector* own = locator_.headImageDetector(f->stamp);
     if (const auto face = (own ? *own : head_faces_).detect(f->image))
       seen[static_cast<int>(c)] = HeadFaceFollower::FaceInImage{{face->centre.x, face->box.y + 0.35 * face->box.width}, double(face->box.width),
                                                                 head.camera(c)->nominalModel()};

@@ -18,9 +18,9 @@ std::optional<Eigen::Vector3d> FaceLocator::locate(const RgbdFrame& frame) {
   return camera_to_lab_ * *p;
 }
 
-const SkinFaceDetector* FaceLocator::participantDetector(TimestampNs stamp) {
-  const SkinFaceDetector& d = skin_chart_.detector(stamp);
-  return skin_chart_.trained() ? &d : nullptr;
+const SkinFaceDetector* FaceLocator::headImageDetector(TimestampNs stamp) {
+  skin_chart_.detector(stamp);  // drops a stale chart
+  return skin_chart_.otherCameraDetector();
 }
 
 }  // namespace gazelab

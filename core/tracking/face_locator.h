@@ -16,8 +16,9 @@ class FaceLocator {
   FaceLocator(const ChromaChart& chart, const RgbdCalibration& kinect, const Pose& camera_to_lab);
   // The face's centre between the eyes (lab frame), or nothing without a face or its depth.
   std::optional<Eigen::Vector3d> locate(const RgbdFrame& frame);
-  // The participant's own skin chart's detector, once a face's eyes have trained it; else null.
-  const SkinFaceDetector* participantDetector(TimestampNs stamp);
+  // For the active head's images: the lab's chart united with the participant's, once a face's
+  // eyes have trained it; else null.
+  const SkinFaceDetector* headImageDetector(TimestampNs stamp);
 
  private:
   ParticipantSkinChart skin_chart_;

@@ -7,8 +7,10 @@ namespace gazelab {
 ParticipantSkinChart::ParticipantSkinChart(const ChromaChart& lab_chart, const SkinFaceOptions& skin, const ParticipantSkinChartOptions& options)
     : skin_(skin),
       options_(options),
+      lab_chart_(lab_chart),
       search_chart_(options.search_published_skin ? ChromaChart::unite({lab_chart, ChromaChart::publishedChart()}) : lab_chart),
-      detector_(search_chart_, skin) {}
+      detector_(search_chart_, skin),
+      other_camera_(lab_chart, skin) {}
 
 const SkinFaceDetector& ParticipantSkinChart::detector(TimestampNs stamp) {
   if (frames_ > 0 && (stamp < eyes_seen_stamp_ || stamp - eyes_seen_stamp_ > fromSeconds(options_.reset_s))) {
@@ -36,6 +38,7 @@ void ParticipantSkinChart::eyesSeen(const cv::Mat& bgr, const FaceFeatures& f, T
   ++frames_;
   own_.finish(options_.sigma);
   detector_ = SkinFaceDetector(own_, skin_);
+  other_camera_ = SkinFaceDetector(ChromaChart::unite({lab_chart_, own_}), skin_);
 }
 
 }  // namespace gazelab

@@ -30,12 +30,17 @@ class ParticipantSkinChart {
   // `frames` such frames), and it is fresh again.
   void eyesSeen(const cv::Mat& bgr, const FaceFeatures& features, TimestampNs stamp);
   bool trained() const { return frames_ > 0; }
+  // For another camera's images of the same face (the active head's): the lab's chart united
+  // with the participant's, null until trained. The Kinect's cheeks do not hold every colour
+  // another camera, zoomed in under another angle of the light, sees of the face: with the
+  // participant's chart alone the head's follower lost pale faces it had held.
+  const SkinFaceDetector* otherCameraDetector() const { return frames_ > 0 ? &other_camera_ : nullptr; }
 
  private:
   SkinFaceOptions skin_;
   ParticipantSkinChartOptions options_;
-  ChromaChart search_chart_;
-  SkinFaceDetector detector_;
+  ChromaChart lab_chart_, search_chart_;
+  SkinFaceDetector detector_, other_camera_;
   ChromaChart own_;
   int frames_ = 0;                    // frames in the participant's chart so far
   TimestampNs eyes_seen_stamp_ = 0;   // the last frame with a face's eyes
