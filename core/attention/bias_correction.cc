@@ -141,6 +141,44 @@ GazeBias estimateAffineBias(const std::vector<BiasFrame>& frames) {
   return b;
 }
 
+GazeBias estimateConstantBias(const std::vector<BiasFrame>& frames, BiasMethod method);
+
+// How well a method predicts frames it was not fitted on: the frames (in time order) cut into
+// five stretches, each held out once, corrected by the method fitted on the others. In each
+// held-out stretch every target counts alike (its frames' median angular error; frames whose
+// targets lie within 2 deg are one target), so that the one target most frames look at does not
+// hide the others; the medians are averaged over targets and stretches. The median, because a
+// calibration set may hold frames that look elsewhere.
+double heldOutError(const std::vector<BiasFrame>& frames, BiasMethod method) {
+  const size_t n = frames.size(), folds = 5;
+  double sum = 0;
+  int used = 0;
+  for (size_t f = 0; f < folds; ++f) {
+    const size_t lo = f * n / folds, hi = (f + 1) * n / folds;
+    std::vector<BiasFrame> fit;
+    for (size_t i = 0; i < n; ++i)
+      if (i < lo || i >= hi) fit.push_back(frames[i]);
+    if (hi <= lo || fit.size() < 4) continue;
+    const GazeBias b = method == BiasMethod::Affine ? estimateAffineBias(fit) : estimateConstantBias(fit, method);
+    std::vector<Eigen::Vector3d> targets;
+    std::vector<std::vector<double>> errors;
+    for (size_t i = lo; i < hi; ++i) {
+      size_t g = 0;
+      while (g < targets.size() && angleBetween(targets[g], frames[i].target) > deg2rad(2.0)) ++g;
+      if (g == targets.size()) {
+        targets.push_back(frames[i].target);
+        errors.emplace_back();
+      }
+      errors[g].push_back(angleBetween(correctGaze(frames[i].measured, b), frames[i].target));
+    }
+    for (const auto& e : errors) {
+      sum += medianOf(e);
+      ++used;
+    }
+  }
+  return used ? sum / used : 1e300;
+}
+
 }  // namespace
 
 const char* biasMethodName(BiasMethod m) {
@@ -161,7 +199,19 @@ std::optional<BiasMethod> biasMethodFromName(const std::string& name) {
 
 GazeBias estimateGazeBias(const std::vector<BiasFrame>& frames, BiasMethod method) {
   if (frames.empty()) throw std::invalid_argument("gaze bias: no calibration frames");
-  if (method == BiasMethod::Affine) return estimateAffineBias(frames);
+  if (method != BiasMethod::Affine) return estimateConstantBias(frames, method);
+  // The gains only where they predict held-out stretches of the calibration better than LMedS's
+  // constant bias: a set whose other targets are few (most frames on the robot's face) can fit
+  // gains that its test frames do not bear out.
+  const GazeBias affine = estimateAffineBias(frames);
+  if (frames.size() < 20 || (affine.gain_pan == 1.0 && affine.gain_tilt == 1.0)) return affine;
+  if (heldOutError(frames, BiasMethod::Affine) < heldOutError(frames, BiasMethod::LMedS)) return affine;
+  return estimateConstantBias(frames, BiasMethod::LMedS);
+}
+
+namespace {
+
+GazeBias estimateConstantBias(const std::vector<BiasFrame>& frames, BiasMethod method) {
   std::vector<Eigen::Vector2d> d;
   d.reserve(frames.size());
   for (const BiasFrame& f : frames) d.push_back(residualAngles(f));
@@ -206,6 +256,8 @@ GazeBias estimateGazeBias(const std::vector<BiasFrame>& frames, BiasMethod metho
   b.tilt = w.y();
   return b;
 }
+
+}  // namespace
 
 Eigen::Vector3d correctGaze(const Eigen::Vector3d& measured_in_head, const GazeBias& bias) {
   const Eigen::Vector2d g = panTiltFromDirection(measured_in_head);

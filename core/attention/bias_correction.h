@@ -14,7 +14,9 @@
 //    targets spread across the room a tracker's error also grows with the eye's rotation (an
 //    eyeball model a little off turns a pupil's offset into too large an angle). An angle whose
 //    targets span too little to measure a gain (under 10 deg from the 10th to the 90th percentile)
-//    keeps gain 1.
+//    keeps gain 1; and the gains are kept only if they predict held-out stretches of the
+//    calibration frames (five, each left out once) better than LMedS's constant bias does,
+//    which is returned otherwise.
 // Supervised frames come from annotations (the target looked at); the speaker-based variant
 // takes the frames from about 1 s after the robot starts to speak, before the listener's gaze
 // aversion, as looking at the robot's face.

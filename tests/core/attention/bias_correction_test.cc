@@ -87,6 +87,32 @@ TEST(GazeBias, AffineKeepsGainOneWhenTheTargetsSpanTooLittle) {
   EXPECT_EQ(affine.gain_tilt, 1.0);
 }
 
+// Most frames on one target and a few on five others whose errors follow no line (each its own
+// offset, as a tracker's error varies from target to target): gains fitted to them do not
+// predict the stretch of frames left out, so affine gives LMedS's constant bias.
+TEST(GazeBias, AffineFallsBackToTheConstantBiasWhenItsGainsDoNotHold) {
+  Random rng(17);
+  std::vector<BiasFrame> frames;
+  const double others[5][2] = {{-20, -25}, {15, -30}, {-25, -5}, {20, -15}, {5, -35}};
+  for (int stretch = 0; stretch < 5; ++stretch) {
+    const double off_pan = rng.uniform(-7, 7), off_tilt = rng.uniform(-7, 7);
+    for (int i = 0; i < 36; ++i) {
+      const bool face = i < 30;
+      const double pan = deg2rad(face ? 0.0 : others[stretch][0]), tilt = deg2rad(face ? 0.0 : others[stretch][1]);
+      const double mp = pan - deg2rad(5.0 + (face ? 0.0 : off_pan) + rng.normal(0, 1.0));
+      const double mt = tilt + deg2rad(6.0 - (face ? 0.0 : off_tilt) + rng.normal(0, 1.0));
+      frames.push_back({directionFromPanTilt(mp, mt), directionFromPanTilt(pan, tilt)});
+    }
+  }
+  const GazeBias affine = estimateGazeBias(frames, BiasMethod::Affine), lmeds = estimateGazeBias(frames, BiasMethod::LMedS);
+  std::printf("affine: gain %.3f %.3f bias %.2f %.2f; LMedS bias %.2f %.2f deg\n", affine.gain_pan, affine.gain_tilt, rad2deg(affine.pan),
+              rad2deg(affine.tilt), rad2deg(lmeds.pan), rad2deg(lmeds.tilt));
+  EXPECT_EQ(affine.gain_pan, 1.0);
+  EXPECT_EQ(affine.gain_tilt, 1.0);
+  EXPECT_DOUBLE_EQ(affine.pan, lmeds.pan);
+  EXPECT_DOUBLE_EQ(affine.tilt, lmeds.tilt);
+}
+
 TEST(GazeBias, NoFramesIsRefused) { EXPECT_THROW(estimateGazeBias({}, BiasMethod::Mean), std::invalid_argument); }
 
 TEST(GazeBias, SpeakerWindowsFollowEachOnset) {
