@@ -30,10 +30,12 @@ class ParticipantSkinChart {
   // `frames` such frames), and it is fresh again.
   void eyesSeen(const cv::Mat& bgr, const FaceFeatures& features, TimestampNs stamp);
   bool trained() const { return frames_ > 0; }
-  // For another camera's images of the same face (the active head's): the lab's chart united
-  // with the participant's, null until trained. The Kinect's cheeks do not hold every colour
+  // For another camera's images of the same face (the active head's), null until trained: the
+  // lab's chart where it takes the participant's skin (the mean colour of the cheeks), else the
+  // lab's chart united with the participant's. The Kinect's cheeks do not hold every colour
   // another camera, zoomed in under another angle of the light, sees of the face: with the
-  // participant's chart alone the head's follower lost pale faces it had held.
+  // participant's chart alone, or united with the lab's, the head's follower lost pale faces
+  // the lab's chart had held.
   const SkinFaceDetector* otherCameraDetector() const { return frames_ > 0 ? &other_camera_ : nullptr; }
 
  private:
@@ -43,6 +45,8 @@ class ParticipantSkinChart {
   SkinFaceDetector detector_, other_camera_;
   ChromaChart own_;
   int frames_ = 0;                    // frames in the participant's chart so far
+  cv::Vec2d cheek_sum_{0, 0};         // the cheeks' Lab a, b summed over their pixels
+  double cheek_pixels_ = 0;
   TimestampNs eyes_seen_stamp_ = 0;   // the last frame with a face's eyes
 };
 
