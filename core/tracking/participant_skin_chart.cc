@@ -12,7 +12,7 @@ ParticipantSkinChart::ParticipantSkinChart(const ChromaChart& lab_chart, const S
       lab_chart_(lab_chart),
       search_chart_(options.search_published_skin ? ChromaChart::unite({lab_chart, ChromaChart::publishedChart()}) : lab_chart),
       detector_(search_chart_, skin),
-      other_camera_(lab_chart, skin) {}
+      following_(lab_chart, skin) {}
 
 const SkinFaceDetector& ParticipantSkinChart::detector(TimestampNs stamp) {
   if (frames_ > 0 && (stamp < eyes_seen_stamp_ || stamp - eyes_seen_stamp_ > fromSeconds(options_.reset_s))) {
@@ -49,7 +49,7 @@ void ParticipantSkinChart::eyesSeen(const cv::Mat& bgr, const FaceFeatures& f, T
   detector_ = SkinFaceDetector(own_, skin_);
   const bool lab_takes_skin =
       lab_chart_.probability(cvRound(cheek_sum_[0] / cheek_pixels_), cvRound(cheek_sum_[1] / cheek_pixels_)) >= skin_.threshold;
-  other_camera_ = SkinFaceDetector(lab_takes_skin ? lab_chart_ : ChromaChart::unite({lab_chart_, own_}), skin_);
+  following_ = SkinFaceDetector(lab_takes_skin ? lab_chart_ : ChromaChart::unite({lab_chart_, own_}), skin_);
 }
 
 }  // namespace gazelab

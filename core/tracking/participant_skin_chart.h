@@ -30,19 +30,19 @@ class ParticipantSkinChart {
   // `frames` such frames), and it is fresh again.
   void eyesSeen(const cv::Mat& bgr, const FaceFeatures& features, TimestampNs stamp);
   bool trained() const { return frames_ > 0; }
-  // For another camera's images of the same face (the active head's), null until trained: the
-  // lab's chart where it takes the participant's skin (the mean colour of the cheeks), else the
-  // lab's chart united with the participant's. The Kinect's cheeks do not hold every colour
-  // another camera, zoomed in under another angle of the light, sees of the face: with the
-  // participant's chart alone, or united with the lab's, the head's follower lost pale faces
-  // the lab's chart had held.
-  const SkinFaceDetector* otherCameraDetector() const { return frames_ > 0 ? &other_camera_ : nullptr; }
+  // For following the face (the active head's follower, on the Kinect's and the head's images),
+  // null until trained: the lab's chart where it takes the participant's skin (the cheeks' mean
+  // colour), else the lab's chart united with the participant's. The lab's chart is what the
+  // follower was tuned on: with the participant's chart alone, or united with the lab's, it held
+  // pale faces less well (the Kinect's cheeks do not hold every colour another camera, zoomed in
+  // under another angle of the light, sees of the face).
+  const SkinFaceDetector* followingDetector() const { return frames_ > 0 ? &following_ : nullptr; }
 
  private:
   SkinFaceOptions skin_;
   ParticipantSkinChartOptions options_;
   ChromaChart lab_chart_, search_chart_;
-  SkinFaceDetector detector_, other_camera_;
+  SkinFaceDetector detector_, following_;
   ChromaChart own_;
   int frames_ = 0;                    // frames in the participant's chart so far
   cv::Vec2d cheek_sum_{0, 0};         // the cheeks' Lab a, b summed over their pixels
