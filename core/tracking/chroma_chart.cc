@@ -28,6 +28,19 @@ void ChromaChart::accumulate(const cv::Mat& bgr, const cv::Rect& region) {
   chart_.release();
 }
 
+cv::Point2d ChromaChart::meanChroma() const {
+  double n = 0, a = 0, b = 0;
+  for (int i = 0; i < 256; ++i) {
+    const double* row = counts_.ptr<double>(i);
+    for (int j = 0; j < 256; ++j) {
+      n += row[j];
+      a += i * row[j];
+      b += j * row[j];
+    }
+  }
+  return n > 0 ? cv::Point2d(a / n, b / n) : cv::Point2d(128, 128);
+}
+
 void ChromaChart::finish(double sigma) {
   if (samples_ == 0) throw std::invalid_argument("chroma chart: no skin samples accumulated");
   // Skin's colours fill a small part of the chart: the blur runs on the samples' bounding box

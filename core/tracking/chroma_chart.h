@@ -22,6 +22,8 @@ class ChromaChart {
   void finish(double sigma = 2.5);
   bool ready() const { return !chart_.empty(); }
   size_t samples() const { return samples_; }
+  // The mean 8-bit Lab (a, b) of the accumulated samples; (128, 128) before any.
+  cv::Point2d meanChroma() const;
 
   // The chart's value at an 8-bit Lab (a, b); 0 before finish().
   float probability(int a, int b) const { return chart_.empty() ? 0.f : chart_.at<float>(a, b); }

@@ -7,9 +7,8 @@ FaceLocator::FaceLocator(const ChromaChart& chart, const RgbdCalibration& kinect
 
 std::optional<Eigen::Vector3d> FaceLocator::locate(const RgbdFrame& frame) {
   if (frame.color.empty()) return std::nullopt;
-  const SkinFaceDetector& search = skin_chart_.detector(frame.stamp);
-  const SkinFaceDetector* following = skin_chart_.followingDetector();
-  const auto face = (following ? *following : search).detect(frame.color);
+  const SkinFaceDetector* following = skin_chart_.followingDetector(frame.stamp);
+  const auto face = (following ? *following : skin_chart_.detector(frame.stamp)).detect(frame.color);
   if (!face) return std::nullopt;
   skin_chart_.eyesSeen(frame.color, findFaceFeatures(frame.color, face->box), frame.stamp);
   depth_.update(frame.disparity, face->box);
@@ -20,9 +19,6 @@ std::optional<Eigen::Vector3d> FaceLocator::locate(const RgbdFrame& frame) {
   return camera_to_lab_ * *p;
 }
 
-const SkinFaceDetector* FaceLocator::headImageDetector(TimestampNs stamp) {
-  skin_chart_.detector(stamp);  // drops a stale chart
-  return skin_chart_.followingDetector();
-}
+const SkinFaceDetector* FaceLocator::headImageDetector(TimestampNs stamp) { return skin_chart_.followingDetector(stamp); }
 
 }  // namespace gazelab

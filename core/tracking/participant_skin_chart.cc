@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include <opencv2/imgproc.hpp>
-
 namespace gazelab {
 
 ParticipantSkinChart::ParticipantSkinChart(const ChromaChart& lab_chart, const SkinFaceOptions& skin, const ParticipantSkinChartOptions& options)
@@ -14,15 +12,22 @@ ParticipantSkinChart::ParticipantSkinChart(const ChromaChart& lab_chart, const S
       detector_(search_chart_, skin),
       following_(lab_chart, skin) {}
 
-const SkinFaceDetector& ParticipantSkinChart::detector(TimestampNs stamp) {
+void ParticipantSkinChart::dropIfStale(TimestampNs stamp) {
   if (frames_ > 0 && (stamp < eyes_seen_stamp_ || stamp - eyes_seen_stamp_ > fromSeconds(options_.reset_s))) {
     own_ = ChromaChart();
     frames_ = 0;
-    cheek_sum_ = {0, 0};
-    cheek_pixels_ = 0;
     detector_ = SkinFaceDetector(search_chart_, skin_);
   }
+}
+
+const SkinFaceDetector& ParticipantSkinChart::detector(TimestampNs stamp) {
+  dropIfStale(stamp);
   return detector_;
+}
+
+const SkinFaceDetector* ParticipantSkinChart::followingDetector(TimestampNs stamp) {
+  dropIfStale(stamp);
+  return frames_ > 0 ? &following_ : nullptr;
 }
 
 void ParticipantSkinChart::eyesSeen(const cv::Mat& bgr, const FaceFeatures& f, TimestampNs stamp) {
@@ -39,16 +44,11 @@ void ParticipantSkinChart::eyesSeen(const cv::Mat& bgr, const FaceFeatures& f, T
       cv::Rect(cv::Point(cvRound(r_eye.opening.x), top), cv::Point(cvRound(l_eye.opening.x), bottom)) & cv::Rect(0, 0, bgr.cols, bgr.rows);
   if (cheeks.width < 2 || cheeks.height < 2) return;
   own_.accumulate(bgr, cheeks);
-  cv::Mat lab;
-  cv::cvtColor(bgr(cheeks), lab, cv::COLOR_BGR2Lab);
-  const cv::Scalar mean = cv::mean(lab);
-  cheek_sum_ += cv::Vec2d(mean[1], mean[2]) * static_cast<double>(cheeks.area());
-  cheek_pixels_ += cheeks.area();
   ++frames_;
   own_.finish(options_.sigma);
   detector_ = SkinFaceDetector(own_, skin_);
-  const bool lab_takes_skin =
-      lab_chart_.probability(cvRound(cheek_sum_[0] / cheek_pixels_), cvRound(cheek_sum_[1] / cheek_pixels_)) >= skin_.threshold;
+  const cv::Point2d cheek = own_.meanChroma();
+  const bool lab_takes_skin = lab_chart_.probability(cvRound(cheek.x), cvRound(cheek.y)) >= skin_.threshold;
   following_ = SkinFaceDetector(lab_takes_skin ? lab_chart_ : ChromaChart::unite({lab_chart_, own_}), skin_);
 }
 

@@ -24,7 +24,7 @@ class ParticipantSkinChart {
   ParticipantSkinChart(const ChromaChart& lab_chart, const SkinFaceOptions& skin, const ParticipantSkinChartOptions& options = {});
 
   // The detector for a frame at `stamp`: the participant's chart, or the search chart when none
-  // is trained or it has gone stale.
+  // is trained or it has gone stale (both detectors drop a stale chart).
   const SkinFaceDetector& detector(TimestampNs stamp);
   // A face whose eyes were found in `bgr` at `stamp`: its cheeks train the chart (the first
   // `frames` such frames), and it is fresh again.
@@ -36,17 +36,17 @@ class ParticipantSkinChart {
   // follower was tuned on: with the participant's chart alone, or united with the lab's, it held
   // pale faces less well (the Kinect's cheeks do not hold every colour another camera, zoomed in
   // under another angle of the light, sees of the face).
-  const SkinFaceDetector* followingDetector() const { return frames_ > 0 ? &following_ : nullptr; }
+  const SkinFaceDetector* followingDetector(TimestampNs stamp);
 
  private:
+  void dropIfStale(TimestampNs stamp);
+
   SkinFaceOptions skin_;
   ParticipantSkinChartOptions options_;
   ChromaChart lab_chart_, search_chart_;
   SkinFaceDetector detector_, following_;
   ChromaChart own_;
   int frames_ = 0;                    // frames in the participant's chart so far
-  cv::Vec2d cheek_sum_{0, 0};         // the cheeks' Lab a, b summed over their pixels
-  double cheek_pixels_ = 0;
   TimestampNs eyes_seen_stamp_ = 0;   // the last frame with a face's eyes
 };
 

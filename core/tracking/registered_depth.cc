@@ -41,14 +41,13 @@ void RegisteredDepth::update(const cv::Mat& disparity, const cv::Rect& roi, doub
   // The cameras sit centimetres apart: a point at the nearest depth shifts by f t / nearest
   // between the images; the cameras' different lenses and a small rotation add a few pixels more.
   const double nearest = std::max(kNearestDepth, nearest_m);
-  const Eigen::Vector3d& tc = cal_.depth_to_color.translation();
-  const double turn = Eigen::AngleAxisd(cal_.depth_to_color.linear()).angle();
-  const cv::Point margin(static_cast<int>(std::ceil(cal_.color.fx * (std::abs(tc.x()) / nearest + turn))) + 6,
-                         static_cast<int>(std::ceil(cal_.color.fy * (std::abs(tc.y()) / nearest + turn))) + 6);
-  const cv::Rect search =
-      cv::Rect(roi_.x - margin.x, roi_.y - margin.y, roi_.width + 2 * margin.x, roi_.height + 2 * margin.y) & cv::Rect(0, 0, disparity.cols, disparity.rows);
   const Eigen::Matrix3d R = cal_.depth_to_color.linear();
   const Eigen::Vector3d t = cal_.depth_to_color.translation();
+  const double turn = Eigen::AngleAxisd(R).angle();
+  const cv::Point margin(static_cast<int>(std::ceil(cal_.color.fx * (std::abs(t.x()) / nearest + turn))) + 6,
+                         static_cast<int>(std::ceil(cal_.color.fy * (std::abs(t.y()) / nearest + turn))) + 6);
+  const cv::Rect search =
+      cv::Rect(roi_.x - margin.x, roi_.y - margin.y, roi_.width + 2 * margin.x, roi_.height + 2 * margin.y) & cv::Rect(0, 0, disparity.cols, disparity.rows);
   for (int v = search.y; v < search.br().y; ++v) {
     const auto* d = disparity.ptr<std::uint16_t>(v);
     const auto* ray = depth_rays_.ptr<cv::Vec2f>(v);
