@@ -1,8 +1,40 @@
 #include "attention/gaze_events.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <string>
 
 namespace gazelab {
+
+namespace {
+
+// Nystrom and Holmqvist's (2010) data-driven peak-velocity threshold: start above any fixation's
+// noise; the mean plus k standard deviations of the velocities below the threshold is the next
+// threshold, until it moves by less than 1 deg/s. Never below the fixed threshold.
+double adaptiveThreshold(const std::vector<double>& deg_s, const GazeEventOptions& o) {
+  double threshold = std::max(o.saccade_deg_s, 300.0);
+  if (o.saccade_noise_sd <= 0) return o.saccade_deg_s;
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    double sum = 0, sum2 = 0;
+    int count = 0;
+    for (double v : deg_s)
+      if (v < threshold) {
+        sum += v;
+        sum2 += v * v;
+        ++count;
+      }
+    if (count < 5) break;  // too few to say what the noise is
+    const double mean = sum / count, sd = std::sqrt(std::max(0.0, sum2 / count - mean * mean));
+    const double next = mean + o.saccade_noise_sd * sd;
+    const bool settled = std::abs(next - threshold) < 1.0;
+    threshold = next;
+    if (settled) break;
+  }
+  return std::max(threshold, o.saccade_deg_s);
+}
+
+}  // namespace
 
 std::vector<GazeEvent> classifyGazeEvents(const std::vector<GazeSample>& s, const GazeEventOptions& o) {
   const size_t n = s.size();
@@ -20,27 +52,47 @@ std::vector<GazeEvent> classifyGazeEvents(const std::vector<GazeSample>& s, cons
     int closed = 0;
     while (j < n && !eyes(j)) closed += s[j++].lids_closed;
     const bool bounded = i > 0 && j < n;
-    if (bounded && closed >= o.min_blink_closed && seconds(i - 1, j) <= o.max_blink_s)
-      for (size_t k = i; k < j; ++k) ev[k] = GazeEvent::Blink;
+    if (bounded && closed >= o.min_blink_closed && seconds(i - 1, j) <= o.max_blink_s) {
+      size_t first = i, last = j - 1;
+      while (first > 0 && seconds(first - 1, i) <= o.blink_margin_s) --first;
+      while (last + 1 < n && seconds(j - 1, last + 1) <= o.blink_margin_s) ++last;
+      for (size_t k = first; k <= last; ++k) ev[k] = GazeEvent::Blink;
+    }
     i = j;
   }
 
   // Saccades: the velocity from the previous measured eye sample; the samples between the two,
-  // and those within the margin either side, are the saccade's.
-  std::vector<bool> saccade(n, false);
+  // and those within the margin either side, are the saccade's. The threshold is each camera
+  // pair's (the same camera, or a change of camera).
+  struct Step {
+    size_t from, to;
+    double deg_s;
+    std::string cameras;
+  };
+  std::vector<Step> steps;
+  std::map<std::string, std::vector<double>> speeds;
   size_t prev = n;
   for (size_t i = 0; i < n; ++i) {
     if (!eyes(i) || s[i].eyes_held) continue;
     if (prev < n) {
       const double dt = seconds(prev, i);
-      if (dt > 0 && dt <= o.max_gap_s && rad2deg(angleBetween(s[prev].gaze.direction, s[i].gaze.direction)) / dt > o.saccade_deg_s) {
-        size_t first = prev + 1, last = i;
-        while (first > 0 && seconds(first - 1, prev + 1) <= o.saccade_margin_s) --first;
-        while (last + 1 < n && seconds(i, last + 1) <= o.saccade_margin_s) ++last;
-        for (size_t k = first; k <= last; ++k) saccade[k] = true;
+      if (dt > 0 && dt <= o.max_gap_s) {
+        const std::string cameras = s[prev].eyes_camera == s[i].eyes_camera ? s[i].eyes_camera : s[prev].eyes_camera + ">" + s[i].eyes_camera;
+        steps.push_back({prev, i, rad2deg(angleBetween(s[prev].gaze.direction, s[i].gaze.direction)) / dt, cameras});
+        speeds[cameras].push_back(steps.back().deg_s);
       }
     }
     prev = i;
+  }
+  std::map<std::string, double> threshold;
+  for (const auto& [cameras, v] : speeds) threshold[cameras] = adaptiveThreshold(v, o);
+  std::vector<bool> saccade(n, false);
+  for (const Step& st : steps) {
+    if (st.deg_s <= threshold[st.cameras]) continue;
+    size_t first = st.from + 1, last = st.to;
+    while (first > 0 && seconds(first - 1, st.from + 1) <= o.saccade_margin_s) --first;
+    while (last + 1 < n && seconds(st.to, last + 1) <= o.saccade_margin_s) ++last;
+    for (size_t k = first; k <= last; ++k) saccade[k] = true;
   }
   for (size_t i = 0; i < n; ++i)
     if (saccade[i] && ev[i] != GazeEvent::Blink) ev[i] = GazeEvent::Saccade;

@@ -92,11 +92,15 @@ std::optional<FacePlane> faceTangentPlane(const std::vector<Eigen::Vector3d>& po
   return t;
 }
 
-cv::Rect projectedFaceRegion(const CameraModel& camera, const Pose& camera_to_lab, const Pose& head_lab) {
+namespace {
+
+// A head-frame rectangle (x = 0; y from -half_width to half_width, z from top to bottom)
+// projected into a camera's image, unclipped; empty when some of it is behind the camera.
+cv::Rect projectedHeadRect(const CameraModel& camera, const Pose& camera_to_lab, const Pose& head_lab, double half_width, double top, double bottom) {
   const Pose to_camera = camera_to_lab.inverse() * head_lab;
   double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
-  for (double y : {-0.085, 0.085})
-    for (double z : {0.06, -0.11}) {
+  for (double y : {-half_width, half_width})
+    for (double z : {top, bottom}) {
       const auto px = camera.project(to_camera * Eigen::Vector3d(0.0, y, z));
       if (!px) return {};
       u0 = std::min(u0, px->x());
@@ -104,7 +108,22 @@ cv::Rect projectedFaceRegion(const CameraModel& camera, const Pose& camera_to_la
       v0 = std::min(v0, px->y());
       v1 = std::max(v1, px->y());
     }
-  return cv::Rect(cvRound(u0), cvRound(v0), cvRound(u1 - u0), cvRound(v1 - v0)) & cv::Rect(0, 0, camera.width, camera.height);
+  return cv::Rect(cvRound(u0), cvRound(v0), cvRound(u1 - u0), cvRound(v1 - v0));
+}
+
+// The share of skin among the detector's samples in `region` of `bgr`.
+double skinShare(const SkinFaceDetector& skin, const cv::Mat& bgr, const cv::Rect& region) {
+  const cv::Mat mask = skin.skinMask(bgr);
+  const double sx = static_cast<double>(mask.cols) / bgr.cols, sy = static_cast<double>(mask.rows) / bgr.rows;
+  const cv::Rect cells = cv::Rect(cvFloor(region.x * sx), cvFloor(region.y * sy), std::max(1, cvRound(region.width * sx)),
+                                  std::max(1, cvRound(region.height * sy))) & cv::Rect(0, 0, mask.cols, mask.rows);
+  return cells.area() > 0 ? cv::countNonZero(mask(cells)) / static_cast<double>(cells.area()) : 0.0;
+}
+
+}  // namespace
+
+cv::Rect projectedFaceRegion(const CameraModel& camera, const Pose& camera_to_lab, const Pose& head_lab) {
+  return projectedHeadRect(camera, camera_to_lab, head_lab, 0.085, 0.06, -0.11) & cv::Rect(0, 0, camera.width, camera.height);
 }
 
 GazeTracker::GazeTracker(const ChromaChart& chart, const RgbdCalibration& kinect, const Pose& camera_to_lab,
@@ -172,7 +191,7 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
   // The eyes: from the active head's zoomed cameras when they see them (an eye there is 20-30 px
   // wide, against 10 px in the Kinect's image), else from the Kinect.
   std::vector<EyeAxis> axes;
-  bool head_saw_face = false;
+  bool head_saw_lids = false;  // open or closed
   if (head) {
     for (int k = 0; k < 2; ++k) {
       const ImageFrame& img = k == 0 ? head->left : head->right;
@@ -183,17 +202,30 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
       // Where the face is in this camera: the Kinect's head pose projected.
       const cv::Rect hbox = projectedFaceRegion(model, pose, s.head_pose) & cv::Rect(0, 0, img.image.cols, img.image.rows);
       if (hbox.width < 40 || hbox.height < 40) continue;  // behind the camera, or mostly outside the image
-      head_saw_face = true;
       const FaceFeatures hf = findFaceFeatures(img.image, hbox, options_.features);
-      if (!hf.found) continue;
+      if (!hf.found) {
+        // No open eye there: closed lids, if this camera saw the eyes open a moment ago (a
+        // camera that has not, for the face's angle to it, is not asked), the eyes are in its
+        // image, and they are skin (an arm in front of the face is not).
+        const cv::Rect eyes = projectedHeadRect(model, pose, s.head_pose, 0.055, 0.02, -0.02);
+        const SkinFaceDetector* skin = skin_chart_.followingDetector(frame.stamp);
+        const TimestampNs seen_open = head_eyes_seen_stamp_[static_cast<size_t>(k)];
+        if (seen_open > 0 && frame.stamp - seen_open <= fromSeconds(options_.max_blink_s) &&
+            (eyes & cv::Rect(0, 0, img.image.cols, img.image.rows)) == eyes && eyes.area() > 0 &&
+            skinShare(skin ? *skin : skin_chart_.detector(frame.stamp), img.image, eyes) >= options_.closed_lids_min_skin)
+          head_saw_lids = true;
+        continue;
+      }
+      head_saw_lids = true;
+      head_eyes_seen_stamp_[static_cast<size_t>(k)] = frame.stamp;
       for (const EyeAxis& a : eyeAxes(img.image, hf, model, pose, normal_lab, eye_surface, s.head_pose.linear())) axes.push_back(a);
     }
     s.eyes_camera = axes.empty() ? "" : "head";
   }
-  // The zoomed cameras saw the face and no open eye in it: the lids are closed (the Kinect's
-  // 10-pixel eyes are not asked), until the head's next frames.
+  // The zoomed cameras saw the lids and no open eye: they are closed (the Kinect's 10-pixel
+  // eyes are not asked), until the head's next frames.
   const bool recent = held_.stamp > 0 && frame.stamp - held_.stamp <= fromSeconds(options_.max_hold_s);
-  const bool head_sees_closed = head && head_saw_face && axes.empty();
+  const bool head_sees_closed = head && head_saw_lids && axes.empty();
   if (head_sees_closed) held_ = Held{frame.stamp, {}, true};
   if (head_sees_closed || (!head && recent && held_.closed)) {
     s.source = GazeSource::Head;
@@ -213,7 +245,7 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
     s.eyes_camera = "head";
     s.eyes_held = true;
   }
-  if (!s.eyes_camera.empty() && head && !axes.empty()) {
+  if (!s.eyes_held && head && !axes.empty()) {  // this frame's own eyes (held ones must not renew themselves)
     held_.stamp = frame.stamp;
     held_.closed = false;
     held_.axes = axes;

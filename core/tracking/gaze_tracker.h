@@ -52,6 +52,8 @@ struct GazeTrackerOptions {
   double min_confidence = 0.3;    // below it, the head pose stands in for the eyes (seed 000 §6)
   double max_eye_disagreement_deg = 25.0;  // the two eyes' directions this far apart: confidence 0
   double max_hold_s = 0.07;       // how long the head cameras' last eyes stand for the present
+  double closed_lids_min_skin = 0.25;  // skin share about the eyes for a head camera without open eyes to see them closed
+  double max_blink_s = 0.5;       // a head camera sees closed lids only this long after it saw the eyes open
   double max_head_pose_age_s = 0.3;  // how long the last head pose stands in when the Kinect loses the eyes
   double head_filter_deg = 6.0;   // a head pose change this large is taken whole; smaller ones in part (0: no filter)
   double head_filter_m = 0.004;   // the same for the head's position
@@ -95,6 +97,7 @@ class GazeTracker {
   Pose filtered_head_ = Pose::Identity();
   TimestampNs filtered_head_stamp_ = 0;
   std::array<Eigen::Vector3d, 2> eye_surface_head_{};  // each eye's surface point, head frame, last seen
+  std::array<TimestampNs, 2> head_eyes_seen_stamp_{};  // each head camera's last frame with open eyes
   struct Held {
     TimestampNs stamp = 0;
     std::vector<EyeAxis> axes;  // head frame

@@ -112,5 +112,73 @@ TEST(GazeEvents, ABlinkNeedsTheLidsClosedOnTwoSamples) {
   for (size_t i = 60; i < 63; ++i) EXPECT_EQ(ev[i], GazeEvent::Blink);
 }
 
+// Two cameras of different noise in one track: the Kinect's 10-pixel eyes (4 deg per sample)
+// and the zoomed head camera's (0.7 deg). A fixed 220 deg/s threshold takes the Kinect's noise
+// for saccades; each camera's adaptive threshold does not, and still finds a 30-degree saccade
+// in the Kinect's stretch and a 10-degree one in the head camera's.
+TEST(GazeEvents, TheSaccadeThresholdAdaptsToEachCamerasNoise) {
+  Random rng(11);
+  std::vector<GazeSample> s;
+  std::vector<GazeEvent> truth;
+  double pan = 0;
+  auto add = [&](GazeEvent e, const char* camera, double noise_deg) {
+    GazeSample g;
+    g.stamp = fromSeconds(s.size() / 30.0);
+    g.source = GazeSource::Eyes;
+    g.eyes_camera = camera;
+    g.gaze.direction = directionFromPanTilt(deg2rad(pan + rng.normal(0, noise_deg)), deg2rad(rng.normal(0, noise_deg)));
+    s.push_back(g);
+    truth.push_back(e);
+  };
+  for (int i = 0; i < 150; ++i) add(GazeEvent::Fixation, "kinect", 4.0);
+  pan += 30;
+  add(GazeEvent::Saccade, "kinect", 4.0);
+  for (int i = 0; i < 150; ++i) add(GazeEvent::Fixation, "kinect", 4.0);
+  for (int i = 0; i < 150; ++i) add(GazeEvent::Fixation, "head", 0.7);
+  pan += 10;
+  add(GazeEvent::Saccade, "head", 0.7);
+  for (int i = 0; i < 150; ++i) add(GazeEvent::Fixation, "head", 0.7);
+  auto count = [&](const std::vector<GazeEvent>& ev, const char* camera) {
+    int false_saccades = 0, saccades = 0;
+    for (size_t i = 0; i < ev.size(); ++i) {
+      if (s[i].eyes_camera != camera) continue;
+      saccades += truth[i] == GazeEvent::Saccade && ev[i] == GazeEvent::Saccade;
+      // A fixation sample counts as a false saccade unless it is next to the true saccade.
+      const bool near_saccade = (i > 0 && truth[i - 1] == GazeEvent::Saccade) || (i + 1 < ev.size() && truth[i + 1] == GazeEvent::Saccade);
+      false_saccades += truth[i] == GazeEvent::Fixation && ev[i] == GazeEvent::Saccade && !near_saccade;
+    }
+    return std::pair<int, int>(saccades, false_saccades);
+  };
+  GazeEventOptions fixed;
+  fixed.saccade_noise_sd = 0;
+  const auto [kinect_fixed, kinect_fixed_false] = count(classifyGazeEvents(s, fixed), "kinect");
+  const std::vector<GazeEvent> ev = classifyGazeEvents(s);
+  const auto [kinect_saccades, kinect_false] = count(ev, "kinect");
+  const auto [head_saccades, head_false] = count(ev, "head");
+  std::printf("Kinect: %d false saccade samples of 300 with the fixed threshold, %d with the adaptive one; head camera: %d\n", kinect_fixed_false,
+              kinect_false, head_false);
+  EXPECT_GE(kinect_fixed_false, 20) << "the Kinect's noise should reach past the fixed threshold";
+  EXPECT_LE(kinect_false, 6);
+  EXPECT_EQ(kinect_saccades, 1);
+  EXPECT_EQ(head_saccades, 1);
+  EXPECT_LE(head_false, 3);
+}
+
+// The lids lower before the eyes are lost and rise after they are found again: the sample
+// either side of a blink's gap is the blink's, the one beyond is not.
+TEST(GazeEvents, TheSamplesEitherSideOfABlinksGapAreTheBlinks) {
+  std::vector<GazeSample> s(40);
+  for (size_t i = 0; i < s.size(); ++i) {
+    s[i].stamp = fromSeconds(i / 30.0);
+    s[i].source = i >= 20 && i < 24 ? GazeSource::None : GazeSource::Eyes;
+    s[i].lids_closed = s[i].source == GazeSource::None;
+    s[i].gaze.direction = Eigen::Vector3d::UnitX();
+  }
+  const std::vector<GazeEvent> ev = classifyGazeEvents(s);
+  for (size_t i = 19; i <= 24; ++i) EXPECT_EQ(ev[i], GazeEvent::Blink) << i;
+  EXPECT_EQ(ev[18], GazeEvent::Fixation);
+  EXPECT_EQ(ev[25], GazeEvent::Fixation);
+}
+
 }  // namespace
 }  // namespace gazelab

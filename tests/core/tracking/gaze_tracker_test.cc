@@ -4,6 +4,7 @@
 #include <map>
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
 
 #include "sim/sim_lab.h"
 
@@ -157,6 +158,61 @@ TEST(GazeTracker, FindsDarkerFacesWithTheParticipantsOwnChart) {
                 100 * lab_only);
     EXPECT_GE(own, 0.95) << "seed " << seed;
     if (seed != 1) EXPECT_LT(lab_only, 0.5) << "seed " << seed << " is no longer a participant the default chart misses";
+  }
+}
+
+// The active head's cameras lose the eyes when the lids close, and when something comes between
+// them and the face (Baxter's arm, reaching across). Only the first is a blink: a camera that
+// does not see skin about the eyes has not seen them closed. A painted red block over both head
+// images stands in for the arm; the participant's real blinks must still be seen as closed lids.
+TEST(GazeTracker, AnArmBeforeTheHeadCamerasIsNoBlink) {
+  const LabConfig cfg = LabConfig::load(defaultLabFilePath());
+  GazeTrackerOptions no_skin_check;
+  no_skin_check.closed_lids_min_skin = 0;
+  for (const bool check : {true, false}) {
+    SimLab lab(cfg, 1);
+    lab.setFreeViewing(false);
+    RgbdCalibration kinect;
+    kinect.color = lab.kinectTruth().color;
+    kinect.depth = lab.kinectTruth().depth;
+    kinect.depth_to_color = lab.kinectTruth().depth_to_color;
+    kinect.disparity = lab.kinectTruth().disparity;
+    GazeTracker tracker(ChromaChart::defaultChart(), kinect, lab.kinectColorPose(), check ? GazeTrackerOptions{} : no_skin_check, &cfg.active_head);
+    lab.setGazeGoal("robot_face");
+    lab.step(1.2);
+    int blink_frames = 0, blinks_seen = 0, covered = 0, covered_closed = 0;
+    for (int i = 0; i < 600 && (blink_frames < 4 || covered < 10); ++i) {
+      lab.step(1.0 / 30);
+      lab.aimActiveHead(lab.participantState().cyclopeanEye(lab.participantTraits()), 0.7);
+      RgbdFrame f;
+      lab.renderKinect(f);
+      ActiveHeadFrames h;
+      h.state = lab.activeHead().state();
+      lab.renderHeadCamera(0, h.left);
+      lab.renderHeadCamera(1, h.right);
+      const double eyelid = lab.groundTruth().eyelid;
+      const bool cover = eyelid >= 1.0 && i % 15 == 7;
+      if (cover)
+        for (ImageFrame* img : {&h.left, &h.right}) img->image.setTo(cv::Scalar(35, 30, 150));
+      const GazeSample s = tracker.process(f, &h);
+      if (cover) {
+        ++covered;
+        covered_closed += s.lids_closed;
+      } else if (eyelid <= 0.25) {
+        ++blink_frames;
+        blinks_seen += s.lids_closed;
+      }
+    }
+    std::printf("skin check %s: covered head images taken for closed lids in %d of %d frames; closed lids seen in %d of %d frames of blinks\n",
+                check ? "on" : "off", covered_closed, covered, blinks_seen, blink_frames);
+    ASSERT_GE(covered, 10);
+    ASSERT_GE(blink_frames, 2);
+    if (check) {
+      EXPECT_EQ(covered_closed, 0);
+      EXPECT_GE(blinks_seen, 0.5 * blink_frames);
+    } else {
+      EXPECT_GE(covered_closed, covered / 2) << "without the skin check, covered images should look like closed lids";
+    }
   }
 }
 
