@@ -52,6 +52,7 @@ endif()
 message(STATUS "GazeLab backends: simulated lab ON, libfreenect ${GAZELAB_HAVE_FREENECT}, ROS 1 ${GAZELAB_HAVE_ROS}, dlib face landmarks ${GAZELAB_HAVE_DLIB}")
 
 set(GAZELAB_RESOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
+set(GAZELAB_EXPERIMENTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/experiments")
 
 if(GAZELAB_BUILD_TESTS)
   enable_testing()

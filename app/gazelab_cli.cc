@@ -1,4 +1,4 @@
-// gazelab-cli: the headless workstation. Verbs: sim, demo, check-lab, calibrate, skin, face, track, evaluate, bench.
+// gazelab-cli: the headless workstation. Verbs: sim, run, demo, check-lab, calibrate, skin, face, track, evaluate, bench.
 #include <cstdio>
 #include <string>
 
@@ -15,6 +15,7 @@ usage: gazelab-cli VERB [options]     gazelab-cli VERB --help for a verb's optio
 
 verbs:
   sim        record a session of the simulated lab (sim capture KIND: a calibration capture)
+  run        run a protocol (E1-E5) end to end on the simulated lab and record the session
   demo       record a short simulated session into a temporary folder and summarise it
   check-lab  validate a lab file and list what it holds
   calibrate  camera, stereo, RGB-D, zoom-lens and robot-marker calibrations (calibrate --help)
@@ -36,7 +37,7 @@ int main(int argc, char** argv) {
   }
   const std::string verb = argv[1];
   try {
-    const Args a = parseArgs(argc, argv, 2, {"no-head-cameras", "fixed-head", "kinect-only", "png", "fix-aspect", "zero-tangent", "fix-k3", "fix-intrinsics"});
+    const Args a = parseArgs(argc, argv, 2, {"no-head-cameras", "fixed-head", "kinect-only", "png", "fix-aspect", "zero-tangent", "fix-k3", "fix-intrinsics", "realtime", "glasses"});
     if (verb == "sim") return cmdSim(a);
     if (verb == "demo") return cmdDemo(a);
     if (verb == "check-lab") return cmdCheckLab(a);
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
     if (verb == "evaluate") return cmdEvaluate(a);
     if (verb == "track") return cmdTrack(a);
     if (verb == "face") return cmdFace(a);
+    if (verb == "run") return cmdRun(a);
     std::fprintf(stderr, "gazelab-cli: unknown verb '%s'\n\n%s", verb.c_str(), kUsage);
     return 2;
   } catch (const gazelab::FileError& e) {

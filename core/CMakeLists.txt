@@ -32,6 +32,11 @@ add_library(gazelab_core STATIC
   recording/session_writer.cc
   recording/session_reader.cc
   recording/sim_recorder.cc
+  experiment/participant_record.cc
+  experiment/protocol.cc
+  experiment/protocol_plan.cc
+  experiment/sequencer.cc
+  experiment/sim_protocol_run.cc
   tracking/chroma_chart.cc
   tracking/skin_face_detector.cc
   tracking/participant_skin_chart.cc
@@ -57,7 +62,7 @@ add_library(gazelab_core STATIC
   analysis/gaze_evaluation.cc
 )
 target_include_directories(gazelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(gazelab_core PUBLIC GAZELAB_RESOURCE_DIR="${GAZELAB_RESOURCE_DIR}")
+target_compile_definitions(gazelab_core PUBLIC GAZELAB_RESOURCE_DIR="${GAZELAB_RESOURCE_DIR}" GAZELAB_EXPERIMENTS_DIR="${GAZELAB_EXPERIMENTS_DIR}")
 # -Wno-restrict: GCC 12 at -O3 warns falsely inside std::string (GCC bug 105329).
 target_compile_options(gazelab_core PRIVATE -Wall -Wextra -Wno-restrict)
 target_link_libraries(gazelab_core

@@ -34,5 +34,6 @@ int cmdSkin(const Args& a);
 int cmdEvaluate(const Args& a);
 int cmdTrack(const Args& a);
 int cmdFace(const Args& a);
+int cmdRun(const Args& a);
 
 }  // namespace gazelab::cli

@@ -4,11 +4,16 @@
 // the ground truth. Long work in the COLMAP way: a progress callback and a stop check.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "config/lab_config.h"
 
 namespace gazelab {
+
+class FaceFollowLoop;
+class SessionWriter;
+class SimLab;
 
 struct SimRecordOptions {
   double seconds = 10.0;
@@ -31,6 +36,27 @@ struct SimRecordSummary {
   std::string status;
   double mean_saccade_amplitude_deg = 0;
   int saccades = 0;
+};
+
+// One simulated session's recording, frame by frame, for whoever steps the lab (a free session
+// below, or the experiment sequencer): declares the streams, then after each lab step writes
+// every device's sample, the speech and goal events, and the truth.
+class SimFrameRecorder {
+ public:
+  SimFrameRecorder(SimLab& lab, SessionWriter& writer, const SimRecordOptions& options);
+  ~SimFrameRecorder();
+  void recordFrame();  // after the lab has been stepped one Kinect period
+  const SimRecordSummary& summary() const { return summary_; }
+
+ private:
+  SimLab& lab_;
+  SessionWriter& writer_;
+  SimRecordOptions options_;
+  std::unique_ptr<FaceFollowLoop> follower_;
+  SimRecordSummary summary_;
+  std::string last_goal_;
+  size_t speech_seen_ = 0;
+  std::int64_t frame_ = 0;
 };
 
 SimRecordSummary recordSimSession(const LabConfig& lab, const SimRecordOptions& options,

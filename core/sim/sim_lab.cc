@@ -226,6 +226,19 @@ void SimLab::walkTo(const std::string& spot) {
     if (s.name == spot) participant_->walkTo(s.position.head<2>());
 }
 
+bool SimLab::placeObject(const std::string& object, const std::string& marker) {
+  const std::string m = marker.rfind("marker:", 0) == 0 ? marker.substr(7) : marker;
+  const auto mk = std::find_if(lab_.markers.begin(), lab_.markers.end(), [&](const TableMarker& x) { return x.name == m; });
+  const auto ob = std::find_if(lab_.objects.begin(), lab_.objects.end(), [&](const SceneObject& x) { return x.name == object; });
+  if (mk == lab_.markers.end() || ob == lab_.objects.end()) return false;
+  // Standing on the table top (a marker lies 1 mm above it), centred on the marker.
+  const double height = ob->shape == "ball" ? ob->size.x() : ob->size.z();
+  ob->position = Eigen::Vector3d(mk->position.x(), mk->position.y(), mk->position.z() - 0.001 + 0.5 * height);
+  static_scene_ = buildStaticScene(lab_);
+  static_disparity_.release();  // the static lab's disparity is rendered again
+  return true;
+}
+
 void SimLab::setKinectTiltTarget(double deg) { tilt_target_deg_ = std::clamp(deg, -27.0, 27.0); }
 
 void SimLab::freeViewingStep() {
@@ -245,7 +258,7 @@ void SimLab::freeViewingStep() {
     if (lab_.participant.mode == "walking" && !lab_.floor_spots.empty() && rng_.bernoulli(0.15))
       participant_->walkTo(lab_.floor_spots[static_cast<size_t>(rng_.uniformInt(0, static_cast<int>(lab_.floor_spots.size()) - 1))].position.head<2>());
   }
-  if (t >= next_reach_ && !robot_sim_->stopped) {
+  if (robot_reaching_ && t >= next_reach_ && !robot_sim_->stopped) {
     next_reach_ = t + rng_.uniform(3.0, 6.0);
     const Arm arm = rng_.bernoulli(0.5) ? Arm::Left : Arm::Right;
     const double side = arm == Arm::Left ? 1.0 : -1.0;

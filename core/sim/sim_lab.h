@@ -83,6 +83,11 @@ class SimLab {
   // Free viewing (the default): the participant chooses targets and the robot reaches around.
   // A sequencer turns it off and sets goals itself.
   void setFreeViewing(bool on) { free_viewing_ = on; }
+  // Whether the robot reaches around at random while the participant views freely (a
+  // sequencer drives the robot itself).
+  void setRobotReaching(bool on) { robot_reaching_ = on; }
+  // Puts an object on a marker ("marker:m3" or "m3"), as an operator would; false if either is unknown.
+  bool placeObject(const std::string& object, const std::string& marker);
   void setGazeGoal(const std::string& target);  // "robot_face", "left_hand", "marker:m1", ...
   std::optional<Eigen::Vector3d> targetPoint(const std::string& target) const;
   std::vector<std::string> targetNames() const;
@@ -149,6 +154,7 @@ class SimLab {
   std::optional<BoardPlacement> board_;
 
   bool free_viewing_ = true;
+  bool robot_reaching_ = true;
   std::string goal_ = "robot_face";
   double next_goal_change_ = 1.0;
   double next_reach_ = 2.0;

@@ -1,0 +1,57 @@
+// gazelab-cli run: a protocol (experiments/E1..E5) end to end on the simulated lab.
+#include <cstdio>
+#include <stdexcept>
+
+#include "cli/cli_args.h"
+#include "experiment/protocol.h"
+#include "experiment/sim_protocol_run.h"
+
+namespace gazelab::cli {
+
+int cmdRun(const Args& a) {
+  if (a.has("help") || a.positional.empty()) {
+    std::puts("usage: gazelab-cli run PROTOCOL --lab sim --participant ID --seed S --out DIR [--realtime] [--lab-file FILE]\n"
+              "                      [--age N] [--sex female|male|other] [--glasses] [--handedness right|left|both] [--number N]\n"
+              "                      [--no-head-cameras] [--png]\n"
+              "  runs PROTOCOL (E1..E5 from experiments/, or a .protocol file) end to end on the simulated lab\n"
+              "  and records the session into DIR (a new folder), with every step's start and end, the\n"
+              "  fixation and pursuit windows and the calibration windows as events. The participant ID is\n"
+              "  a pseudonymous code (such as P07), never a name; running records their consent. --number\n"
+              "  is the counterbalancing row (default: the ID's digits). As fast as the lab steps unless\n"
+              "  --realtime. A bad protocol file is refused before anything is written.");
+    return a.has("help") ? 0 : 2;
+  }
+  if (a.get("lab", "sim") != "sim") throw std::runtime_error("run: only --lab sim is available here (the real devices run from the workstation)");
+  if (!a.has("out")) throw std::runtime_error("run: --out DIR is required");
+  if (!a.has("participant")) throw std::runtime_error("run: --participant ID is required (a pseudonymous code such as P07)");
+  const Protocol protocol = loadProtocol(protocolFilePath(a.positional[0]));
+  ParticipantRecord p;
+  p.id = a.get("participant");
+  p.age = static_cast<int>(number(a, "age", 0));
+  p.sex = a.get("sex", "undisclosed");
+  p.glasses = a.has("glasses");
+  p.handedness = a.get("handedness", "undisclosed");
+  p.consent = true;
+  p.number = static_cast<int>(number(a, "number", participantNumberFromId(p.id)));
+  if (const std::string problem = p.problem(); !problem.empty()) throw std::runtime_error("run: " + problem);
+  ProtocolRunOptions o;
+  o.seed = static_cast<std::uint64_t>(number(a, "seed", 1));
+  o.out_dir = a.get("out");
+  o.realtime = a.has("realtime");
+  o.head_cameras = !a.has("no-head-cameras");
+  o.color_format = a.has("png") ? "png" : "jpg";
+  Args lab_args = a;
+  lab_args.options.erase("lab");
+  if (a.has("lab-file")) lab_args.options["lab"] = a.get("lab-file");
+  const LabConfig lab = loadLab(lab_args);
+  const ProtocolRunSummary s = runSimProtocol(lab, protocol, p, o, [](double f) { std::fprintf(stderr, "\rrunning %3.0f%%", 100 * f); });
+  std::fprintf(stderr, "\n");
+  std::printf("protocol     %s (%s), participant %s, seed %llu\n", protocol.name.c_str(), protocol.title.c_str(), p.id.c_str(),
+              static_cast<unsigned long long>(o.seed));
+  std::printf("status       %s (%d of %d steps)\n", s.status.c_str(), s.steps_done, s.steps);
+  std::printf("session      %.1f s on the session clock, %lld Kinect frames, run in %.1f s (%.0f%% of real time)\nwrote        %s\n", s.sim_seconds,
+              static_cast<long long>(s.kinect_frames), s.wall_seconds, s.sim_seconds > 0 ? 100 * s.wall_seconds / s.sim_seconds : 0.0, o.out_dir.c_str());
+  return s.status == "finished" ? 0 : 1;
+}
+
+}  // namespace gazelab::cli

@@ -1,0 +1,53 @@
+#pragma once
+// Runs a protocol plan end to end on the simulated lab and records the session: the lab is
+// stepped at the Kinect's frame rate, the sequencer runs on the lab's clock (as fast as the lab
+// steps, or paced to the wall clock with `realtime`), and a simulated operator presses Next as
+// a person would (after the participant has held a fixation, answered, arrived). The session
+// folder gets participant.txt, protocol.txt (the file as run) and every event; an abort (the
+// stop check, or the sequencer's own) leaves it complete up to that moment, marked "aborted".
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "config/lab_config.h"
+#include "experiment/participant_record.h"
+#include "experiment/protocol_plan.h"
+#include "experiment/sequencer.h"
+
+namespace gazelab {
+
+// How long the simulated operator waits before pressing Next, by what the step waits for.
+struct SimOperatorOptions {
+  double fixation_s = 3.0;    // after the instruction: a 3-s hold as in E1 (§8.7.1)
+  double answer_s = 2.5;      // the participant's answer to a question
+  double placement_s = 2.0;   // placing the objects
+  double arrival_s = 1.0;     // after the participant has stopped walking
+  double prompt_s = 1.0;
+  double annotation_s = 20.0; // an annotate step without a timeout
+};
+
+struct ProtocolRunOptions {
+  std::uint64_t seed = 1;        // the lab's and the participant's draws, and the plan's
+  std::string out_dir;
+  bool realtime = false;         // pace the lab to the wall clock
+  bool head_cameras = true;
+  std::string color_format = "jpg";
+  double max_seconds = 1800;     // a protocol still running then is aborted
+  SimOperatorOptions sim_operator;
+  SequencerOptions sequencer;
+  // Called once per frame after the sequencer's update (tests press keys here); may be empty.
+  std::function<void(Sequencer&, TimestampNs)> on_frame;
+};
+
+struct ProtocolRunSummary {
+  std::string status;     // "finished", or why it aborted
+  double sim_seconds = 0, wall_seconds = 0;
+  std::int64_t kinect_frames = 0;
+  int steps = 0, steps_done = 0;
+};
+
+ProtocolRunSummary runSimProtocol(const LabConfig& lab, const Protocol& protocol, const ParticipantRecord& participant,
+                                  const ProtocolRunOptions& options, const std::function<void(double fraction)>& progress = {},
+                                  const std::function<bool()>& should_stop = {});
+
+}  // namespace gazelab
