@@ -25,7 +25,7 @@ verbs:
   evaluate   gaze accuracy of a simulated session before and after bias correction
   bench      time the simulated lab (bench sim), the camera calibration (bench calibration),
              skin-colour face detection (bench skin), the gaze pipeline (bench gaze) or the
-             real-image pipeline with dlib's landmarks (bench face PHOTO)
+             real-image pipeline with dlib's landmarks (bench face PHOTO), or a protocol run (bench run E1)
 )";
 
 }  // namespace

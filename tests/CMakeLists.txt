@@ -80,6 +80,18 @@ if(GAZELAB_HAVE_DLIB AND EXISTS ${CMAKE_SOURCE_DIR}/../shared/data/faces/facelm_
     COMMAND gazelab-cli bench face ${CMAKE_SOURCE_DIR}/../shared/data/faces/facelm_test2.jpg --frames 3)
   set_tests_properties(app.cli.BenchFaceRuns PROPERTIES PASS_REGULAR_EXPRESSION "detecting .* ms.*following .* ms +\\(gaze from the eyes in 100%\\)")
 endif()
+# A protocol as an operator runs it headless: E2 on the simulated lab, then a protocol file with
+# an unknown step refused before anything is written, naming its file, line and field.
+add_test(NAME app.cli.RunE2OnTheSimulatedLab
+  COMMAND sh -c "rm -rf \"$1\" && \"$0\" run E2 --lab sim --participant P01 --seed 7 --out \"$1\" --no-head-cameras && grep -q fixation_window \"$1/streams/events.csv\""
+          $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_run_e2)
+set_tests_properties(app.cli.RunE2OnTheSimulatedLab PROPERTIES TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "protocol +E2 \\(Table fixation\\), participant P01, seed 7.*status +finished \\(10 of 10 steps\\)")
+add_test(NAME app.cli.RunRefusesABadProtocolAndWritesNothing
+  COMMAND sh -c "rm -rf \"$2\"; \"$0\" run \"$1\" --lab sim --participant P01 --out \"$2\"; test ! -e \"$2\" && echo nothing-written"
+          $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_SOURCE_DIR}/app/bad.protocol ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad)
+set_tests_properties(app.cli.RunRefusesABadProtocolAndWritesNothing PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad.protocol:10: \\[step wave\\] action: 'dance' is not one of.*bad.protocol:16: \\[step hold\\] hold: .*nothing-written")
 add_test(NAME app.cli.EvaluateRefusesASessionWithoutTruth
   COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && \"$0\" evaluate \"$1\"" $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_no_session)
 set_tests_properties(app.cli.EvaluateRefusesASessionWithoutTruth PROPERTIES WILL_FAIL FALSE

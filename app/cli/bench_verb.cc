@@ -270,7 +270,8 @@ int cmdBench(const Args& a) {
   if (what == "skin") return benchSkin(a);
   if (what == "face") return benchFace(a);
   if (what == "gaze") return benchGaze(a);
-  throw std::runtime_error("bench: unknown subject '" + what + "' (sim, calibration, skin, gaze or face)");
+  if (what == "run") return benchRun(a);
+  throw std::runtime_error("bench: unknown subject '" + what + "' (sim, calibration, skin, gaze, face or run)");
 }
 
 }  // namespace gazelab::cli

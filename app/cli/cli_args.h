@@ -35,5 +35,6 @@ int cmdEvaluate(const Args& a);
 int cmdTrack(const Args& a);
 int cmdFace(const Args& a);
 int cmdRun(const Args& a);
+int benchRun(const Args& a);  // bench run
 
 }  // namespace gazelab::cli

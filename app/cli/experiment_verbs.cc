@@ -1,6 +1,9 @@
 // gazelab-cli run: a protocol (experiments/E1..E5) end to end on the simulated lab.
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
+
+#include <unistd.h>
 
 #include "cli/cli_args.h"
 #include "experiment/protocol.h"
@@ -51,6 +54,37 @@ int cmdRun(const Args& a) {
   std::printf("status       %s (%d of %d steps)\n", s.status.c_str(), s.steps_done, s.steps);
   std::printf("session      %.1f s on the session clock, %lld Kinect frames, run in %.1f s (%.0f%% of real time)\nwrote        %s\n", s.sim_seconds,
               static_cast<long long>(s.kinect_frames), s.wall_seconds, s.sim_seconds > 0 ? 100 * s.wall_seconds / s.sim_seconds : 0.0, o.out_dir.c_str());
+  return s.status == "finished" ? 0 : 1;
+}
+
+int benchRun(const Args& a) {
+  if (a.has("help")) {
+    std::puts("usage: gazelab-cli bench run [PROTOCOL] [--seed S] [--no-head-cameras]\n"
+              "  times a protocol (default E1) run as fast as possible on the simulated lab, recorded into a\n"
+              "  temporary folder (deleted after): the wall-clock time against the session's duration, and\n"
+              "  the floor of 10%.");
+    return 0;
+  }
+  const std::string name = a.positional.size() > 1 ? a.positional[1] : "E1";
+  const Protocol protocol = loadProtocol(protocolFilePath(name));
+  ParticipantRecord p;
+  p.id = "B01";
+  p.consent = true;
+  p.number = 1;
+  ProtocolRunOptions o;
+  o.seed = static_cast<std::uint64_t>(number(a, "seed", 1));
+  o.head_cameras = !a.has("no-head-cameras");
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("gazelab_bench_run_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  o.out_dir = dir.string();
+  const ProtocolRunSummary s = runSimProtocol(loadLab(a), protocol, p, o);
+  std::filesystem::remove_all(dir);
+  const double ratio = s.sim_seconds > 0 ? s.wall_seconds / s.sim_seconds : 0;
+  std::printf("protocol     %s, %s (%d steps, %s)\n", name.c_str(), o.head_cameras ? "Kinect and the active head's two cameras" : "Kinect only",
+              s.steps, s.status.c_str());
+  std::printf("session      %.1f s on the session clock, %lld Kinect frames\n", s.sim_seconds, static_cast<long long>(s.kinect_frames));
+  std::printf("run          %.1f s of wall clock: %.1f%% of real time (floor 10%%), %.1f ms per frame\n", s.wall_seconds, 100 * ratio,
+              s.kinect_frames ? 1e3 * s.wall_seconds / s.kinect_frames : 0.0);
   return s.status == "finished" ? 0 : 1;
 }
 
