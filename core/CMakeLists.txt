@@ -59,6 +59,7 @@ add_library(gazelab_core STATIC
   attention/bias_correction.cc
   attention/gaze_events.cc
   attention/gaze_target.cc
+  analysis/session_tracking.cc
   analysis/gaze_evaluation.cc
 )
 target_include_directories(gazelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

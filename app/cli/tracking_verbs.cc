@@ -145,32 +145,38 @@ int cmdTrack(const Args& a) {
     return a.has("help") ? 0 : 2;
   }
   const std::string dir = a.positional[0];
-  const SessionReader session(dir);
-  const SessionTrackingSetup setup = sessionTrackingSetup(dir, a.get("chart"), a.get("rgbd"));
-  GazeTracker tracker(setup.chart, setup.kinect, setup.camera_to_lab, {}, a.has("kinect-only") ? nullptr : &setup.lab.active_head);
-  const size_t from = static_cast<size_t>(number(a, "from", 0));
-  const size_t to = std::min(session.kinectFrameCount(), static_cast<size_t>(number(a, "to", double(session.kinectFrameCount()))));
+  SessionTrackingOptions o;
+  o.chart_file = a.get("chart");
+  o.rgbd_calibration = a.get("rgbd");
+  o.use_head_cameras = !a.has("kinect-only");
+  o.from = static_cast<size_t>(number(a, "from", 0));
+  if (a.has("to")) o.to = static_cast<size_t>(number(a, "to", 0));
+  o.smooth_fixations_s = 0;  // each sample as tracked
   std::FILE* out = a.has("out") ? std::fopen(a.get("out").c_str(), "w") : stdout;
   if (!out) throw FileError({{a.get("out"), 0, "", "cannot be written"}});
   if (a.has("overlay")) std::filesystem::create_directories(a.get("overlay"));
-  std::vector<GazeSample> samples;
-  int with_gaze = 0;
-  for (size_t i = from; i < to; ++i) {
-    const RgbdFrame frame = session.kinectFrame(i);
-    const std::optional<ActiveHeadFrames> head = a.has("kinect-only") ? std::nullopt : session.headFrames(frame.stamp);
-    samples.push_back(tracker.process(frame, head ? &*head : nullptr));
-    const GazeSample& s = samples.back();
-    with_gaze += s.hasGaze();
-    if (a.has("overlay")) {
-      cv::Mat view = frame.color.clone();
-      drawGazeOverlay(view, s, setup.kinect.color, setup.camera_to_lab);
-      char name[32];
-      std::snprintf(name, sizeof name, "/%06zu.png", i);
-      if (!cv::imwrite(a.get("overlay") + name, view)) throw FileError({{a.get("overlay") + name, 0, "", "cannot be written"}});
+  Pose camera_to_lab = Pose::Identity();
+  CameraModel color;
+  bool have_setup = false;
+  o.on_frame = [&](size_t i, const RgbdFrame& frame, const GazeSample& s) {
+    if (!a.has("overlay")) return;
+    if (!have_setup) {
+      const SessionTrackingSetup setup = sessionTrackingSetup(dir, o.chart_file, o.rgbd_calibration);
+      camera_to_lab = setup.camera_to_lab;
+      color = setup.kinect.color;
+      have_setup = true;
     }
-  }
-  // Events need the whole sequence (a blink is a gap bounded by eye samples).
-  const std::vector<GazeEvent> events = classifyGazeEvents(samples);
+    cv::Mat view = frame.color.clone();
+    drawGazeOverlay(view, s, color, camera_to_lab);
+    char name[32];
+    std::snprintf(name, sizeof name, "/%06zu.png", i);
+    if (!cv::imwrite(a.get("overlay") + name, view)) throw FileError({{a.get("overlay") + name, 0, "", "cannot be written"}});
+  };
+  const TrackedSession tracked = trackRecordedSession(dir, o);
+  const std::vector<GazeSample>& samples = tracked.samples;
+  const std::vector<GazeEvent>& events = tracked.events;
+  int with_gaze = 0;
+  for (const GazeSample& s : samples) with_gaze += s.hasGaze();
   std::fputs("t_ns,source,eyes_camera,eyes_held,reason,confidence,lids_closed,event,face_x,face_y,face_w,face_h,head_x,head_y,head_z,head_fx,head_fy,head_fz,gaze_ox,gaze_oy,gaze_oz,gaze_dx,gaze_dy,gaze_dz\n", out);
   for (size_t i = 0; i < samples.size(); ++i) {
     const GazeSample& s = samples[i];
@@ -182,7 +188,7 @@ int cmdTrack(const Args& a) {
   }
   if (out != stdout) {
     std::fclose(out);
-    std::printf("tracked      %zu frames, %d with gaze\nwrote        %s\n", to - from, with_gaze, a.get("out").c_str());
+    std::printf("tracked      %zu frames, %d with gaze\nwrote        %s\n", samples.size(), with_gaze, a.get("out").c_str());
   }
   return 0;
 }

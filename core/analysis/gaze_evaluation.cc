@@ -14,7 +14,6 @@
 #include "calibration/calibration_file.h"
 #include "config/lab_config.h"
 #include "recording/session_reader.h"
-#include "tracking/gaze_tracker.h"
 #include "util/random.h"
 
 namespace gazelab {
@@ -61,27 +60,12 @@ GazeErrorStats stats(std::vector<double> errors_deg, const std::vector<double>& 
 
 }  // namespace
 
-SessionTrackingSetup sessionTrackingSetup(const std::string& dir, const std::string& chart_file, const std::string& rgbd_calibration) {
-  const SessionReader session(dir);
-  std::string lab_file = session.metadata("lab_file");
-  if (lab_file.empty() || !std::filesystem::exists(lab_file)) lab_file = defaultLabFilePath();
-  SessionTrackingSetup s{LabConfig::load(lab_file), chart_file.empty() ? ChromaChart::defaultChart() : ChromaChart::load(chart_file), {}, {}};
-  s.kinect = rgbd_calibration.empty() ? nominalRgbdCalibration(s.lab.kinect) : loadRgbdCalibration(rgbd_calibration);
-  s.camera_to_lab = cameraLookAt(s.lab.kinect.position, s.lab.kinect.look_at);
-  return s;
-}
-
 GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationOptions& o) {
   GazeEvaluation ev;
   ev.session = dir;
   ev.tau_deg = o.tau_deg;
-  const SessionReader session(dir);
-  const SessionTrackingSetup setup = sessionTrackingSetup(dir, o.chart_file, o.rgbd_calibration);
-  const LabConfig& lab = setup.lab;
-  const BaxterKinematics kinematics(robotUrdfPath(lab));
-  GazeTracker tracker(setup.chart, setup.kinect, setup.camera_to_lab, {}, o.use_head_cameras ? &lab.active_head : nullptr);
 
-  // The truth, by time stamp; the robot's posture over time (for where its face and hands are).
+  // The truth, by time stamp.
   const std::string truth_file = dir + "/truth/ground_truth.csv";
   if (!std::filesystem::exists(truth_file)) throw std::runtime_error(truth_file + ": missing (evaluation needs a simulated session's truth)");
   const CsvTable truth = readCsv(truth_file);
@@ -102,48 +86,29 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
       throw std::runtime_error(truth_file + ":" + std::to_string(i + 2) + ": " + e.what());
     }
   }
-  const std::string robot_file = dir + "/streams/robot_state.csv";
-  std::vector<std::pair<std::int64_t, RobotPosture>> postures;
-  if (std::filesystem::exists(robot_file)) {
-    const CsvTable rs = readCsv(robot_file);
-    static const char* kLeft[] = {"left_s0", "left_s1", "left_e0", "left_e1", "left_w0", "left_w1", "left_w2"};
-    static const char* kRight[] = {"right_s0", "right_s1", "right_e0", "right_e1", "right_w0", "right_w1", "right_w2"};
-    for (size_t i = 0; i < rs.rows.size(); ++i) {
-      try {
-        RobotPosture p;
-        for (int j = 0; j < 7; ++j) {
-          p.left[static_cast<size_t>(j)] = cell(rs, rs.rows[i], kLeft[j]);
-          p.right[static_cast<size_t>(j)] = cell(rs, rs.rows[i], kRight[j]);
-        }
-        p.head_pan = cell(rs, rs.rows[i], "head_pan");
-        postures.emplace_back(static_cast<std::int64_t>(cell(rs, rs.rows[i], "t_ns")), p);
-      } catch (const std::exception& e) {
-        throw std::runtime_error(robot_file + ":" + std::to_string(i + 2) + ": " + e.what());
-      }
-    }
-  }
-  // The last posture at or before t (the rows are in time order).
-  auto postureAt = [&](std::int64_t t) {
-    const auto after = std::upper_bound(postures.begin(), postures.end(), t, [](std::int64_t v, const auto& row) { return v < row.first; });
-    return after == postures.begin() ? RobotPosture() : std::prev(after)->second;
-  };
-  const std::vector<std::string> names = labTargetNames(lab);
 
-  // Track every frame.
-  const size_t n = session.kinectFrameCount();
-  ev.frames = static_cast<int>(n);
+  // Track every frame as the live pipeline would; the sample's target at the second tau.
+  SessionTrackingOptions to;
+  to.chart_file = o.chart_file;
+  to.rgbd_calibration = o.rgbd_calibration;
+  to.use_head_cameras = o.use_head_cameras;
+  to.events = o.events;
+  to.smooth_fixations_s = o.smooth_fixations_s;
+  to.tau_deg = o.tau_deg.size() > 1 ? o.tau_deg[1] : 10.0;
+  to.progress = o.progress;
+  to.should_stop = o.should_stop;
+  const TrackedSession tracked = trackRecordedSession(dir, to);
+  const LabConfig& lab = tracked.setup.lab;
+  const std::vector<std::string> names = labTargetNames(lab);
+  ev.samples = tracked.samples;
+  ev.stopped = tracked.stopped;
+  const size_t n = ev.samples.size();
+  ev.frames = static_cast<int>(SessionReader(dir).kinectFrameCount());
   std::vector<const TruthRow*> truth_of(n, nullptr);
   double head_err_sum = 0;
   int head_err_n = 0;
   for (size_t i = 0; i < n; ++i) {
-    if (o.should_stop && o.should_stop()) {
-      ev.stopped = true;
-      break;
-    }
-    const RgbdFrame frame = session.kinectFrame(i);
-    const std::optional<ActiveHeadFrames> head = o.use_head_cameras ? session.headFrames(frame.stamp) : std::nullopt;
-    const GazeSample s = tracker.process(frame, head ? &*head : nullptr);
-    ev.samples.push_back(s);
+    const GazeSample& s = ev.samples[i];
     if (auto it = truth_at.find(s.stamp); it != truth_at.end()) truth_of[i] = &it->second;
     if (truth_of[i] && truth_of[i]->face.area() > 0) {
       // The skin-colour face against the truth's (issue 4: IoU >= 0.5).
@@ -165,39 +130,20 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
       head_err_sum += rad2deg(angleBetween(s.head_pose.linear().col(0), truth_of[i]->head.col(0)));
       ++head_err_n;
     }
-    if (o.progress) o.progress(static_cast<double>(i + 1) / static_cast<double>(n));
   }
   ev.head_forward_error_mean_deg = head_err_n ? head_err_sum / head_err_n : 0.0;
   if (ev.face_frames) ev.face_iou_mean /= ev.face_frames;
 
   // Events against the truth's.
-  const std::vector<GazeEvent> events = classifyGazeEvents(ev.samples, o.events);
-  for (size_t i = 0; i < ev.samples.size(); ++i) {
-    ev.samples[i].event = events[i];
+  for (size_t i = 0; i < n; ++i) {
     if (!truth_of[i]) continue;
     ++ev.event_frames;
     const std::string truth_event = truth_of[i]->event;
-    ev.event_agreement += truth_event == gazeEventName(events[i]);
-    ++ev.event_confusion[truth_event + " as " + gazeEventName(events[i])];
+    ev.event_agreement += truth_event == gazeEventName(tracked.events[i]);
+    ++ev.event_confusion[truth_event + " as " + gazeEventName(tracked.events[i])];
   }
   if (ev.event_frames) ev.event_agreement /= ev.event_frames;
-  smoothFixations(ev.samples, events, o.smooth_fixations_s);
-
-  // Where every target is at each sample's time (the robot's face and hands move), once per
-  // sample; then each sample's gaze point and looked-at target (Eq. 18, tau = the second).
-  std::vector<std::vector<NamedTarget>> targets_of(ev.samples.size());
-  const double tau_sample = deg2rad(o.tau_deg.size() > 1 ? o.tau_deg[1] : 10.0);
-  for (size_t i = 0; i < ev.samples.size(); ++i) {
-    GazeSample& s = ev.samples[i];
-    if (!s.hasGaze()) continue;
-    targets_of[i] = labTargets(lab, kinematics, postureAt(s.stamp), names);
-    placeGaze(s, targets_of[i], lab, tau_sample);
-  }
-  auto pointOf = [&](size_t i, const std::string& name) -> std::optional<Eigen::Vector3d> {
-    for (const NamedTarget& t : targets_of[i])
-      if (t.name == name) return t.point;
-    return std::nullopt;
-  };
+  auto pointOf = [&](size_t i, const std::string& name) { return tracked.targetPoint(i, name); };
 
   // Calibration frames: fixations on a known target, gaze from the eyes.
   const size_t split = static_cast<size_t>(o.calibration_share * static_cast<double>(ev.samples.size()));
@@ -239,7 +185,7 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
       errors.push_back(rad2deg(angleBetween(dir, t->gaze)));
       if (t->target.empty()) continue;
       // Seed 001 Eq. 18: the target at the smallest angle, if below tau.
-      const auto best = nearestTarget({s.gaze.origin, dir}, targets_of[i]);
+      const auto best = nearestTarget({s.gaze.origin, dir}, tracked.targets[i]);
       for (size_t k = 0; k < o.tau_deg.size(); ++k) {
         ++with_target[k];
         if (best && rad2deg(best->angle) < o.tau_deg[k] && best->name == t->target) correct[k] += 1;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "attention/bias_correction.h"
+#include "analysis/session_tracking.h"
 #include "attention/gaze_events.h"
 #include "calibration/rgbd_calibration.h"
 #include "config/lab_config.h"
@@ -62,18 +63,6 @@ struct GazeEvaluation {
   std::vector<GazeSample> samples;         // every frame's sample, in order
   bool stopped = false;
 };
-
-// What tracking a recorded session needs: its lab file (session.json's lab_file, or the default
-// lab), the skin chart, the Kinect's calibration (a calibration file, or the lab's factory
-// values) and the colour camera's placement in the lab (the lab file's).
-struct SessionTrackingSetup {
-  LabConfig lab;
-  ChromaChart chart;
-  RgbdCalibration kinect;
-  Pose camera_to_lab = Pose::Identity();
-};
-SessionTrackingSetup sessionTrackingSetup(const std::string& session_dir, const std::string& chart_file,
-                                          const std::string& rgbd_calibration);
 
 // Throws std::runtime_error naming the file when the session, its lab file or its truth is
 // missing or unreadable.

@@ -77,6 +77,17 @@ std::string robotUrdfPath(const LabConfig& lab) {
 
 std::string defaultLabFilePath() { return resourceDirectory() + "/labs/default.lab"; }
 
+bool placeObjectOnMarker(LabConfig& lab, const std::string& object, const std::string& marker) {
+  const std::string m = marker.rfind("marker:", 0) == 0 ? marker.substr(7) : marker;
+  const auto mk = std::find_if(lab.markers.begin(), lab.markers.end(), [&](const TableMarker& x) { return x.name == m; });
+  const auto ob = std::find_if(lab.objects.begin(), lab.objects.end(), [&](const SceneObject& x) { return x.name == object; });
+  if (mk == lab.markers.end() || ob == lab.objects.end()) return false;
+  // A marker lies 1 mm above the table top; a ball's size is its diameter in x.
+  const double height = ob->shape == "ball" ? ob->size.x() : ob->size.z();
+  ob->position = Eigen::Vector3d(mk->position.x(), mk->position.y(), mk->position.z() - 0.001 + 0.5 * height);
+  return true;
+}
+
 namespace {
 
 LabConfig fromDocument(const KeyValueDocument& doc) {

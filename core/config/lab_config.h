@@ -134,6 +134,9 @@ struct LabConfig {
 };
 
 // The lab file shipped in resources/labs/default.lab (the simulated lab a fresh machine runs).
+// Puts an object of the lab on a marker ("marker:m3" or "m3"), standing on the table top and
+// centred on it, as an operator places it (E3); false if either is unknown.
+bool placeObjectOnMarker(LabConfig& lab, const std::string& object, const std::string& marker);
 std::string defaultLabFilePath();
 // resources/ of the source tree, or GAZELAB_RESOURCES when set.
 std::string resourceDirectory();

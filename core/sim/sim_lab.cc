@@ -227,13 +227,7 @@ void SimLab::walkTo(const std::string& spot) {
 }
 
 bool SimLab::placeObject(const std::string& object, const std::string& marker) {
-  const std::string m = marker.rfind("marker:", 0) == 0 ? marker.substr(7) : marker;
-  const auto mk = std::find_if(lab_.markers.begin(), lab_.markers.end(), [&](const TableMarker& x) { return x.name == m; });
-  const auto ob = std::find_if(lab_.objects.begin(), lab_.objects.end(), [&](const SceneObject& x) { return x.name == object; });
-  if (mk == lab_.markers.end() || ob == lab_.objects.end()) return false;
-  // Standing on the table top (a marker lies 1 mm above it), centred on the marker.
-  const double height = ob->shape == "ball" ? ob->size.x() : ob->size.z();
-  ob->position = Eigen::Vector3d(mk->position.x(), mk->position.y(), mk->position.z() - 0.001 + 0.5 * height);
+  if (!placeObjectOnMarker(lab_, object, marker)) return false;
   static_scene_ = buildStaticScene(lab_);
   static_disparity_.release();  // the static lab's disparity is rendered again
   return true;

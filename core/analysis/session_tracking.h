@@ -1,0 +1,61 @@
+#pragma once
+// A recorded session tracked as the live pipeline tracks: every Kinect frame's gaze sample (the
+// eyes read in the active head's images where the session has them), then the events over the
+// whole sequence, the fixation filter, and each sample's gaze point and looked-at target with
+// the robot where the session's robot_state says it was. Reads only what a real session holds
+// (frames, streams, the lab file): the evaluations compare it with the truth, or with the
+// targets a protocol's events name.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "attention/gaze_events.h"
+#include "attention/lab_targets.h"
+#include "calibration/rgbd_calibration.h"
+#include "config/lab_config.h"
+#include "devices/samples.h"
+#include "tracking/chroma_chart.h"
+#include "tracking/gaze_sample.h"
+
+namespace gazelab {
+
+// What tracking a recorded session needs: its lab file (session.json's lab_file, or the default
+// lab), the skin chart, the Kinect's calibration (a calibration file, or the lab's factory
+// values) and the colour camera's placement in the lab (the lab file's).
+struct SessionTrackingSetup {
+  LabConfig lab;
+  ChromaChart chart;
+  RgbdCalibration kinect;
+  Pose camera_to_lab = Pose::Identity();
+};
+SessionTrackingSetup sessionTrackingSetup(const std::string& session_dir, const std::string& chart_file,
+                                          const std::string& rgbd_calibration);
+
+struct SessionTrackingOptions {
+  std::string chart_file;           // empty: the default skin chart
+  std::string rgbd_calibration;     // empty: the lab file's factory Kinect values
+  bool use_head_cameras = true;
+  std::size_t from = 0, to = static_cast<std::size_t>(-1);  // Kinect frames [from, to)
+  GazeEventOptions events;
+  double smooth_fixations_s = 0.1;  // the fixation filter's half window (0: none)
+  double tau_deg = 10;              // a sample's looked-at target: the nearest within tau (Eq. 18)
+  // Each frame as it is tracked (overlays); before events and the fixation filter.
+  std::function<void(std::size_t index, const RgbdFrame& frame, const GazeSample& sample)> on_frame;
+  std::function<void(double)> progress;
+  std::function<bool()> should_stop;
+};
+
+struct TrackedSession {
+  SessionTrackingSetup setup;
+  std::vector<GazeSample> samples;       // one per tracked frame, in order
+  std::vector<GazeEvent> events;         // as classified, before the fixation filter
+  std::vector<std::vector<NamedTarget>> targets;  // where each lab target was at each sample (empty without gaze)
+  bool stopped = false;
+  std::optional<Eigen::Vector3d> targetPoint(std::size_t sample, const std::string& name) const;
+};
+
+// Throws std::runtime_error naming the file when the session or a stream is unreadable.
+TrackedSession trackRecordedSession(const std::string& session_dir, const SessionTrackingOptions& options = {});
+
+}  // namespace gazelab
