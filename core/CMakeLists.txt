@@ -61,6 +61,7 @@ add_library(gazelab_core STATIC
   attention/gaze_target.cc
   analysis/session_tracking.cc
   analysis/gaze_evaluation.cc
+  analysis/protocol_evaluation.cc
 )
 target_include_directories(gazelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gazelab_core PUBLIC GAZELAB_RESOURCE_DIR="${GAZELAB_RESOURCE_DIR}" GAZELAB_EXPERIMENTS_DIR="${GAZELAB_EXPERIMENTS_DIR}")

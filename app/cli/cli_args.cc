@@ -1,6 +1,7 @@
 #include "cli/cli_args.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -31,5 +32,13 @@ double number(const Args& a, const std::string& key, double fallback) {
 }
 
 LabConfig loadLab(const Args& a) { return LabConfig::load(a.get("lab", defaultLabFilePath())); }
+
+void applyBiasOption(const Args& a, LabConfig& lab) {
+  if (!a.has("bias-deg")) return;
+  double lo = 0, hi = 0;
+  if (std::sscanf(a.get("bias-deg").c_str(), "%lf,%lf", &lo, &hi) != 2 || lo < 0 || hi < lo || hi > 45)
+    throw std::runtime_error("--bias-deg: LO,HI degrees with 0 <= LO <= HI <= 45 is needed, not '" + a.get("bias-deg") + "'");
+  lab.participant.bias_deg = Eigen::Vector2d(lo, hi);
+}
 
 }  // namespace gazelab::cli

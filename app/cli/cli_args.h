@@ -23,6 +23,8 @@ Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>&
 // The option as a number, or `fallback` when absent; throws naming the option when malformed.
 double number(const Args& a, const std::string& key, double fallback);
 LabConfig loadLab(const Args& a);
+// --bias-deg LO,HI: the participant's gaze bias magnitude range instead of the lab file's.
+void applyBiasOption(const Args& a, LabConfig& lab);
 
 // The verbs, each printing its own --help.
 int cmdSim(const Args& a);

@@ -1,16 +1,58 @@
 // gazelab-cli evaluate: gaze accuracy of a simulated session before and after bias correction.
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
 #include "analysis/gaze_evaluation.h"
+#include "analysis/protocol_evaluation.h"
 #include "cli/cli_args.h"
 #include "config/key_value_file.h"
 #include "recording/session_reader.h"
 
 namespace gazelab::cli {
 
+namespace {
+
+void writeText(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out.flush()) throw FileError({{path, 0, "", "cannot be written"}});
+}
+
+// Protocol sessions (E1-E5): n-fold cross-validation and the cross-condition tests Q1-Q4.
+int evaluateProtocols(const Args& a) {
+  ProtocolEvaluationOptions o;
+  o.chart_file = a.get("chart");
+  o.rgbd_calibration = a.get("rgbd");
+  o.folds = static_cast<int>(number(a, "folds", 5));
+  if (o.folds < 2) throw std::runtime_error("--folds: at least 2");
+  o.progress = [](const std::string& dir, double f) { std::fprintf(stderr, "\rtracking %s %3.0f%%", dir.c_str(), 100 * f); };
+  const ProtocolEvaluation e = evaluateProtocolSessions(a.positional, o);
+  std::fprintf(stderr, "\n");
+  std::fputs(protocolEvaluationTable(e).c_str(), stdout);
+  if (a.has("out")) {
+    const std::string dir = a.get("out");
+    std::filesystem::create_directories(dir);
+    writeText(dir + "/evaluation.csv", protocolEvaluationCsv(e));
+    writeText(dir + "/evaluation.json", protocolEvaluationJson(e));
+    writeProtocolEvaluationPlot(e, dir + "/report.png");
+    std::printf("wrote        %s/evaluation.csv, evaluation.json, report.png\n", dir.c_str());
+  }
+  return e.rows.empty() ? 1 : 0;
+}
+
+}  // namespace
+
 int cmdEvaluate(const Args& a) {
+  if (!a.positional.empty() && !a.has("help")) {
+    // One simulated session is measured against its truth; several, a report folder, or a
+    // protocol session without truth (a real one) get the protocol evaluation.
+    bool protocols = a.positional.size() > 1 || a.has("out");
+    if (!protocols)
+      protocols = !std::filesystem::exists(a.positional[0] + "/truth/ground_truth.csv") && !SessionReader(a.positional[0]).metadata("protocol").empty();
+    if (protocols) return evaluateProtocols(a);
+  }
   if (a.has("help") || a.positional.size() != 1) {
     std::puts("usage: gazelab-cli evaluate SESSION [--json FILE] [--outliers SHARE] [--calibration-share SHARE]\n"
               "                           [--chart CHART.png] [--rgbd RGBD.yaml] [--profile OUT] [--method mean|median|lmeds|affine] [--smooth S]\n"
@@ -21,7 +63,15 @@ int cmdEvaluate(const Args& a) {
               "  the rest tests. Prints the angular error before and after, and the accuracy of the looked-at\n"
               "  target at tau = 5, 10, 15, 20 deg (Eq. 18). --outliers gives that share of the calibration\n"
               "  frames a wrong target; --profile saves the participant's profile of --method (default lmeds).\n"
-              "  Within fixations each sample's gaze is averaged over +-S seconds (default 0.1; 0 for none).");
+              "  Within fixations each sample's gaze is averaged over +-S seconds (default 0.1; 0 for none).\n"
+              "\n"
+              "usage: gazelab-cli evaluate SESSION... [--out REPORT_DIR] [--folds N] [--chart CHART.png] [--rgbd RGBD.yaml]\n"
+              "  for protocol sessions (gazelab-cli run E1..E5): the targets come from the protocol's fixation,\n"
+              "  pursuit and answer windows, not from any truth. Per participant: N-fold (default 5)\n"
+              "  cross-validation within each protocol, and the cross-condition tests Q1 fixation vs pursuit,\n"
+              "  Q2 point vs object, Q3 vertical vs horizontal, Q4 seated vs moving, each way; the mean error\n"
+              "  and the accuracy at tau = 5, 10, 15, 20 deg for each method. --out writes evaluation.csv,\n"
+              "  evaluation.json and report.png (the errors as bars) into REPORT_DIR.");
     return a.has("help") ? 0 : 2;
   }
   GazeEvaluationOptions o;

@@ -15,7 +15,7 @@ int cmdRun(const Args& a) {
   if (a.has("help") || a.positional.empty()) {
     std::puts("usage: gazelab-cli run PROTOCOL --lab sim --participant ID --seed S --out DIR [--realtime] [--lab-file FILE]\n"
               "                      [--age N] [--sex female|male|other] [--glasses] [--handedness right|left|both] [--number N]\n"
-              "                      [--no-head-cameras] [--png]\n"
+              "                      [--no-head-cameras] [--png] [--bias-deg LO,HI]\n"
               "  runs PROTOCOL (E1..E5 from experiments/, or a .protocol file) end to end on the simulated lab\n"
               "  and records the session into DIR (a new folder), with every step's start and end, the\n"
               "  fixation and pursuit windows and the calibration windows as events. The participant ID is\n"
@@ -46,7 +46,8 @@ int cmdRun(const Args& a) {
   Args lab_args = a;
   lab_args.options.erase("lab");
   if (a.has("lab-file")) lab_args.options["lab"] = a.get("lab-file");
-  const LabConfig lab = loadLab(lab_args);
+  LabConfig lab = loadLab(lab_args);
+  applyBiasOption(a, lab);
   const ProtocolRunSummary s = runSimProtocol(lab, protocol, p, o, [](double f) { std::fprintf(stderr, "\rrunning %3.0f%%", 100 * f); });
   std::fprintf(stderr, "\n");
   std::printf("protocol     %s (%s), participant %s, seed %llu\n", protocol.name.c_str(), protocol.title.c_str(), p.id.c_str(),

@@ -83,12 +83,7 @@ int cmdSim(const Args& a) {
   o.color_format = a.has("png") ? "png" : "jpg";
   o.follow_face = !a.has("fixed-head");
   LabConfig lab = loadLab(a);
-  if (a.has("bias-deg")) {
-    double lo = 0, hi = 0;
-    if (std::sscanf(a.get("bias-deg").c_str(), "%lf,%lf", &lo, &hi) != 2 || lo < 0 || hi < lo || hi > 45)
-      throw std::runtime_error("--bias-deg: LO,HI degrees with 0 <= LO <= HI <= 45 is needed, not '" + a.get("bias-deg") + "'");
-    lab.participant.bias_deg = Eigen::Vector2d(lo, hi);
-  }
+  applyBiasOption(a, lab);
   const SimRecordSummary s = recordSimSession(lab, o, [](double f) {
     std::fprintf(stderr, "\rrecording %3.0f%%", 100 * f);
   });

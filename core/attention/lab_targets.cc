@@ -1,10 +1,18 @@
 #include "attention/lab_targets.h"
 
+#include <algorithm>
+
 namespace gazelab {
 
 std::vector<std::string> labTargetNames(const LabConfig& lab) {
   std::vector<std::string> names = {"robot_face", "left_hand", "right_hand", "screen"};
-  for (const auto& m : lab.markers) names.push_back("marker:" + m.name);
+  for (const auto& m : lab.markers) {
+    // A marker with an object standing on it (E3) is hidden: one looks at the object.
+    const bool covered = std::any_of(lab.objects.begin(), lab.objects.end(), [&](const SceneObject& o) {
+      return (o.position.head<2>() - m.position.head<2>()).norm() < 0.5 * o.size.head<2>().minCoeff();
+    });
+    if (!covered) names.push_back("marker:" + m.name);
+  }
   for (const auto& o : lab.objects) names.push_back("object:" + o.name);
   return names;
 }

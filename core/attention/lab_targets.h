@@ -22,6 +22,7 @@ struct RobotPosture {
   double head_pan = 0;
 };
 
+// Every target of the lab; a marker an object stands on is hidden under it and is none.
 std::vector<std::string> labTargetNames(const LabConfig& lab);
 // Nothing for a name the lab does not have.
 std::optional<Eigen::Vector3d> labTargetPoint(const LabConfig& lab, const BaxterKinematics& kinematics,
