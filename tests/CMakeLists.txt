@@ -59,7 +59,7 @@ add_test(NAME app.cli.RefusesABadLabFileNamingLineAndField
 set_tests_properties(app.cli.RefusesABadLabFileNamingLineAndField PROPERTIES
   PASS_REGULAR_EXPRESSION "bad.lab:7: \\[table\\] legs: unknown key.*bad.lab:8: \\[kinect\\] look_at: missing required field.*bad.lab:10: \\[kinect\\] noise_disparity: 'lots' is not a number")
 add_test(NAME app.cli.SimRecordsASession
-  COMMAND sh -c "rm -rf \"$1\" && \"$0\" sim --seconds 1 --seed 3 --out \"$1\" && test -s \"$1/kinect/disparity/000029.png\"" $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_session)
+  COMMAND sh -c "rm -rf \"$1\" && \"$0\" sim --seconds 1 --seed 3 --out \"$1\" && test -s \"$1/kinect/disparity/000029.tiff\"" $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_session)
 set_tests_properties(app.cli.SimRecordsASession PROPERTIES TIMEOUT 300)
 # The tracking pipeline on a recorded session, as an operator runs it: the active head follows
 # the face while recording (so its zoomed images give the eyes), and the evaluation against the

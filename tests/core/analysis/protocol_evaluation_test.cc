@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <opencv2/imgcodecs.hpp>
 
 #include "config/lab_config.h"
@@ -19,7 +20,8 @@ namespace fs = std::filesystem;
 struct Sessions {
   std::string e2, e3;
   Sessions() {
-    const fs::path root = fs::temp_directory_path() / "gazelab_protocol_evaluation";
+    // One folder per process: ctest runs this file's tests in parallel processes.
+    const fs::path root = fs::temp_directory_path() / ("gazelab_protocol_evaluation_" + std::to_string(::getpid()));
     fs::remove_all(root);
     LabConfig lab = LabConfig::load(defaultLabFilePath());
     lab.participant.bias_deg = Eigen::Vector2d(5, 10);
@@ -36,7 +38,10 @@ struct Sessions {
     }
     e2 = (root / "E2").string();
     e3 = (root / "E3").string();
+    root_ = root;
   }
+  ~Sessions() { fs::remove_all(root_); }
+  fs::path root_;
 };
 const Sessions& sessions() {
   static const Sessions s;

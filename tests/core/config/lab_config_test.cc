@@ -41,7 +41,7 @@ FileError refuse(const std::string& text) {
 TEST(LabConfig, DefaultLabLoads) {
   const LabConfig lab = LabConfig::load(defaultLabFilePath());
   EXPECT_EQ(lab.markers.size(), 5u);
-  EXPECT_EQ(lab.objects.size(), 3u);
+  EXPECT_EQ(lab.objects.size(), 5u);  // E3 places five objects on the five markers
   EXPECT_EQ(lab.floor_spots.size(), 5u);
   EXPECT_NEAR(lab.kinect.color.fx, 525.0, 1e-9);
   EXPECT_NEAR(lab.active_head.lens.fx(0.0, 0.0), 300.0, 1e-9);
