@@ -54,6 +54,8 @@ class Sequencer {
   void key(OperatorKey key, TimestampNs now, int label = 0);
   // The live gaze, for wait_fixation.
   void gazeSample(const GazeSample& sample);
+  // Aborts for a reason other than the operator's Stop (a run's time limit, a device lost).
+  void abort(TimestampNs now, const std::string& why);
 
   SequencerState state() const { return state_; }
   bool done() const { return state_ == SequencerState::Finished || state_ == SequencerState::Aborted; }
@@ -71,7 +73,6 @@ class Sequencer {
   void beginStep(TimestampNs now);
   bool runStep(TimestampNs now);  // true when the step ended (and the next began)
   void endStep(TimestampNs now, const std::string& how);
-  void abort(TimestampNs now, const std::string& why);
   void window(const char* kind, const std::string& target, TimestampNs from, TimestampNs to, bool calibration);
   bool armArrived(TimestampNs now);
   void emit(TimestampNs stamp, const std::string& kind, const std::string& detail);

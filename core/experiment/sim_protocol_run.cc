@@ -104,7 +104,7 @@ ProtocolRunSummary runSimProtocol(const LabConfig& config, const Protocol& proto
     if (progress && i % 15 == 0) progress(seq.progress());
     if (o.realtime) std::this_thread::sleep_until(wall0 + std::chrono::nanoseconds(lab.now()));
   }
-  if (!seq.done()) seq.key(OperatorKey::Stop, lab.now());  // ran past max_seconds
+  if (!seq.done()) seq.abort(lab.now(), "still running after " + std::to_string(static_cast<int>(o.max_seconds)) + " s (the run's limit)");
   ProtocolRunSummary s;
   s.status = seq.status();
   s.steps = static_cast<int>(plan.steps.size());

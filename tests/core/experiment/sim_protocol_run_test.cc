@@ -100,6 +100,20 @@ TEST(SimProtocolRun, AnAbortLeavesAReadableSessionUpToThatMoment) {
   fs::remove_all(dir);
 }
 
+TEST(SimProtocolRun, ARunPastItsTimeLimitIsAbortedAndSaysWhy) {
+  const std::string dir = tempDir("limit");
+  ProtocolRunOptions o;
+  o.seed = 3;
+  o.out_dir = dir;
+  o.head_cameras = false;
+  o.max_seconds = 5;  // E2 needs about 35 s
+  const ProtocolRunSummary s = runSimProtocol(LabConfig::load(defaultLabFilePath()), loadProtocol(protocolFilePath("E2")), participant("P03"), o);
+  EXPECT_EQ(s.status, "still running after 5 s (the run's limit)");
+  EXPECT_NEAR(s.sim_seconds, 5.0, 0.05);
+  EXPECT_EQ(SessionReader(dir).metadata("status"), "aborted");
+  fs::remove_all(dir);
+}
+
 TEST(SimProtocolRun, ARefusedProtocolOrParticipantWritesNothing) {
   const std::string dir = tempDir("refused"), file = tempDir("refused.protocol");
   std::ofstream(file) << "[protocol]\nname = X\n\n[step a]\naction = fixate\ntargets = marker:m1 marker:m7\n";
