@@ -103,7 +103,7 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
   ev.samples = tracked.samples;
   ev.stopped = tracked.stopped;
   const size_t n = ev.samples.size();
-  ev.frames = static_cast<int>(SessionReader(dir).kinectFrameCount());
+  ev.frames = static_cast<int>(tracked.kinect_frames);
   std::vector<const TruthRow*> truth_of(n, nullptr);
   double head_err_sum = 0;
   int head_err_n = 0;

@@ -48,6 +48,7 @@ struct SessionTrackingOptions {
 
 struct TrackedSession {
   SessionTrackingSetup setup;
+  std::size_t kinect_frames = 0;         // the session's, tracked or not
   std::vector<GazeSample> samples;       // one per tracked frame, in order
   std::vector<GazeEvent> events;         // as classified, before the fixation filter
   std::vector<std::vector<NamedTarget>> targets;  // where each lab target was at each sample (empty without gaze)

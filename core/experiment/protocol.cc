@@ -1,7 +1,6 @@
 #include "experiment/protocol.h"
 
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
 #include "config/key_value_file.h"
@@ -162,8 +161,10 @@ const char* stepActionName(StepAction a) {
   return "?";
 }
 
-Protocol parseProtocol(const std::string& text, const std::string& file_name) {
-  const KeyValueDocument doc = KeyValueDocument::parse(text, file_name);
+namespace {
+
+Protocol fromDocument(const KeyValueDocument& doc) {
+  const std::string& file_name = doc.fileName();
   Protocol p;
   p.file = file_name;
   std::vector<FileIssue> issues;
@@ -189,13 +190,11 @@ Protocol parseProtocol(const std::string& text, const std::string& file_name) {
   return p;
 }
 
-Protocol loadProtocol(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw FileError({{path, 0, "", "cannot read the protocol file"}});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseProtocol(text.str(), path);
-}
+}  // namespace
+
+Protocol parseProtocol(const std::string& text, const std::string& file_name) { return fromDocument(KeyValueDocument::parse(text, file_name)); }
+
+Protocol loadProtocol(const std::string& path) { return fromDocument(KeyValueDocument::load(path)); }
 
 std::string experimentsDirectory() {
   if (const char* env = std::getenv("GAZELAB_EXPERIMENTS"); env && *env) return env;

@@ -76,27 +76,10 @@ ProtocolPlan planProtocol(const Protocol& protocol, const LabConfig& lab, const 
   for (const ProtocolStep& s : protocol.steps) {
     Random rng = root.derive(protocol.name + "." + s.name);
     PlannedStep p;
-    p.action = s.action;
-    p.line = s.line;
+    static_cast<ProtocolStep&>(p) = s;
     p.label = std::string(stepActionName(s.action)) + (s.name.empty() ? "" : " " + s.name);
-    p.text = s.text;
-    p.wait = s.wait;
-    p.target = s.target;
-    p.arm = armOf(s.arm);
+    p.hand = armOf(s.arm);
     p.both_arms = s.arm == "both";
-    p.point = s.point;
-    p.hold_s = s.hold_s;
-    p.speed = s.speed;
-    p.calibration = s.calibration;
-    p.size = s.size;
-    p.period_s = s.period_s;
-    p.cycles = s.cycles;
-    p.expression = s.expression;
-    p.until_key = s.until_key;
-    p.spot = s.spot;
-    p.min_s = s.min_s;
-    p.timeout_s = s.timeout_s;
-    p.labels = s.labels;
     switch (s.action) {
       case StepAction::Look:
       case StepAction::WaitFixation:
@@ -104,13 +87,13 @@ ProtocolPlan planProtocol(const Protocol& protocol, const LabConfig& lab, const 
         plan.steps.push_back(p);
         break;
       case StepAction::RaiseHand:
-        p.point = greetingHandPoint(p.arm);
-        if (!reachable(kin, p.arm, p.point)) fail(s, "arm", "the greeting point is out of the " + s.arm + " arm's reach");
+        p.point = greetingHandPoint(p.hand);
+        if (!reachable(kin, p.hand, p.point)) fail(s, "arm", "the greeting point is out of the " + s.arm + " arm's reach");
         plan.steps.push_back(p);
         break;
       case StepAction::MoveHand:
-        if (!reachable(kin, p.arm, p.point)) fail(s, "to", "out of the " + s.arm + " arm's reach");
-        if (p.calibration) p.target = handTarget(p.arm);
+        if (!reachable(kin, p.hand, p.point)) fail(s, "to", "out of the " + s.arm + " arm's reach");
+        if (p.calibration) p.target = handTarget(p.hand);
         plan.steps.push_back(p);
         break;
       case StepAction::ReachPoints: {
@@ -119,7 +102,7 @@ ProtocolPlan planProtocol(const Protocol& protocol, const LabConfig& lab, const 
         for (int tries = 0; tries < 2000 && static_cast<int>(points.size()) < s.count; ++tries) {
           const Eigen::Vector3d q(rng.uniform(s.region(0), s.region(1)), rng.uniform(s.region(2), s.region(3)), rng.uniform(s.region(4), s.region(5)));
           if (std::any_of(points.begin(), points.end(), [&](const Eigen::Vector3d& o) { return (o - q).norm() < s.min_apart; })) continue;
-          if (reachable(kin, p.arm, q)) points.push_back(q);
+          if (reachable(kin, p.hand, q)) points.push_back(q);
         }
         if (static_cast<int>(points.size()) < s.count) {
           fail(s, "region", "holds only " + std::to_string(points.size()) + " reachable points " + std::to_string(s.min_apart) + " m apart, not " +
@@ -131,7 +114,7 @@ ProtocolPlan planProtocol(const Protocol& protocol, const LabConfig& lab, const 
           m.action = StepAction::MoveHand;
           m.point = points[k];
           m.label = "move_hand " + s.name + " (" + std::to_string(k + 1) + " of " + std::to_string(points.size()) + ")";
-          if (m.calibration) m.target = handTarget(m.arm);
+          if (m.calibration) m.target = handTarget(m.hand);
           plan.steps.push_back(m);
         }
         break;
@@ -140,11 +123,11 @@ ProtocolPlan planProtocol(const Protocol& protocol, const LabConfig& lab, const 
         const double w = 0.5 * s.size.x(), h = 0.5 * s.size.y();
         for (const Eigen::Vector3d& q : {Eigen::Vector3d(s.point + Eigen::Vector3d(0, w, 0)), Eigen::Vector3d(s.point - Eigen::Vector3d(0, w, 0)),
                                          Eigen::Vector3d(s.point + Eigen::Vector3d(0, 0.7 * w, h)), Eigen::Vector3d(s.point + Eigen::Vector3d(0, -0.7 * w, -h))})
-          if (!reachable(kin, p.arm, q)) {
+          if (!reachable(kin, p.hand, q)) {
             fail(s, "centre", "the figure eight leaves the " + s.arm + " arm's reach");
             break;
           }
-        p.target = handTarget(p.arm);
+        p.target = handTarget(p.hand);
         plan.steps.push_back(p);
         break;
       }

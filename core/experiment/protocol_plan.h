@@ -14,28 +14,13 @@
 
 namespace gazelab {
 
-struct PlannedStep {
-  StepAction action = StepAction::Pause;
-  std::string label;     // what the operator reads: "fixate marker:m3 (2 of 5)"
-  int line = 0;          // the protocol file's step section
-  std::string text;      // what the robot says (say, ask, fixate's instruction) or the operator's prompt
-  bool wait = true;
-  std::string target;    // look, fixate, wait_fixation; a hand's hold or pursuit: left_hand / right_hand
-  Arm arm = Arm::Right;
+// A protocol step as the sequencer runs it: the file's step with its random draws made and its
+// text filled in (a fixate step becomes one per target, reach_points one move_hand per point).
+struct PlannedStep : ProtocolStep {
+  std::string label;       // what the operator reads: "fixate marker:m3 (2 of 5)"
+  Arm hand = Arm::Right;   // `arm` as Baxter's arm
   bool both_arms = false;  // home
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // move_hand, raise_hand: lab frame; trajectory: centre
-  double hold_s = 0;
-  double speed = 0.3;
-  bool calibration = false;
-  Eigen::Vector2d size = Eigen::Vector2d::Zero();
-  double period_s = 6;
-  int cycles = 1;
-  std::string expression;
-  bool until_key = true;
-  std::vector<std::pair<std::string, std::string>> placements;  // object, marker
-  std::string spot;
-  double min_s = 1, timeout_s = 10;
-  std::vector<std::string> labels;
+  std::vector<std::pair<std::string, std::string>> placements;  // place_objects: object, marker
 };
 
 struct ProtocolPlan {

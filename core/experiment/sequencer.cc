@@ -175,14 +175,12 @@ void Sequencer::beginStep(TimestampNs now) {
       break;
     case StepAction::RaiseHand:
     case StepAction::MoveHand:
-      command(robot.moveArmTo(s.arm, s.point, s.speed));
-      break;
-    case StepAction::Trajectory:
-      command(robot.moveArmTo(s.arm, s.point, s.speed));
+    case StepAction::Trajectory:  // to the figure eight's centre, where it starts
+      command(robot.moveArmTo(s.hand, s.point, s.speed));
       break;
     case StepAction::Home:
-      if (s.both_arms || s.arm == Arm::Left) command(robot.moveArm(Arm::Left, kBaxterNeutral, s.speed));
-      if (s.both_arms || s.arm == Arm::Right) command(robot.moveArm(Arm::Right, kBaxterNeutral, s.speed));
+      if (s.both_arms || s.hand == Arm::Left) command(robot.moveArm(Arm::Left, kBaxterNeutral, s.speed));
+      if (s.both_arms || s.hand == Arm::Right) command(robot.moveArm(Arm::Right, kBaxterNeutral, s.speed));
       break;
     case StepAction::ShowFace:
       robot.showFace(drawFace(s.expression));
@@ -212,6 +210,7 @@ void Sequencer::beginStep(TimestampNs now) {
       break;
     case StepAction::WaitFixation:
     case StepAction::Pause:
+    case StepAction::ReachPoints:  // planned into move_hand steps; never run itself
       break;
   }
 }
@@ -262,6 +261,7 @@ bool Sequencer::runStep(TimestampNs now) {
       return !s.wait || t >= speechSeconds(s.text) ? finish() : false;
     case StepAction::Look:
     case StepAction::ShowFace:
+    case StepAction::ReachPoints:
       return finish();
     case StepAction::RaiseHand:
       return !s.wait || armArrived(now) ? finish() : false;
@@ -273,7 +273,7 @@ bool Sequencer::runStep(TimestampNs now) {
         next(1);
       }
       if (toSeconds(now - phase_start_) < s.hold_s) return false;
-      if (s.calibration || !s.target.empty()) window("fixation_window", s.target.empty() ? std::string(armName(s.arm)) + "_hand" : s.target, phase_start_, now, s.calibration);
+      if (s.calibration) window("fixation_window", s.target, phase_start_, now, true);  // the plan names the hand
       return finish();
     case StepAction::Trajectory: {
       if (phase_ == 0) {
@@ -288,7 +288,7 @@ bool Sequencer::runStep(TimestampNs now) {
       // A horizontal figure eight in the plane facing the participant: y across, z up.
       const double w = 2 * kPi * tt / s.period_s;
       const Eigen::Vector3d p = s.point + Eigen::Vector3d(0, 0.5 * s.size.x() * std::sin(w), 0.5 * s.size.y() * std::sin(2 * w));
-      if (!world_.robot().moveArmTo(s.arm, p, 1.0)) {
+      if (!world_.robot().moveArmTo(s.hand, p, 1.0)) {
         abort(now, "step " + std::to_string(index_) + " (" + s.label + "): the figure eight left the arm's reach");
         return false;
       }

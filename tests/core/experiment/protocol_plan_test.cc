@@ -49,16 +49,16 @@ TEST(ProtocolPlan, E1DrawsReachablePointsFromTheParticipantsSeed) {
     if (s.action == StepAction::MoveHand) {
       pa.push_back(s.point);
       EXPECT_TRUE(s.calibration);
-      EXPECT_EQ(s.target, s.arm == Arm::Left ? "left_hand" : "right_hand");
+      EXPECT_EQ(s.target, s.hand == Arm::Left ? "left_hand" : "right_hand");
       EXPECT_DOUBLE_EQ(s.hold_s, 3.0);
       // Reachable: the arm's IK from the start posture puts the hand there.
       IkOptions o;
       o.orientation = false;
       Pose t = Pose::Identity();
       t.translation() = s.point;
-      const IkResult ik = kinematics().inverse(s.arm, t, kBaxterNeutral, o);
+      const IkResult ik = kinematics().inverse(s.hand, t, kBaxterNeutral, o);
       EXPECT_TRUE(ik.converged);
-      EXPECT_LT((kinematics().forward(s.arm, ik.joints).translation() - s.point).norm(), 1e-3);
+      EXPECT_LT((kinematics().forward(s.hand, ik.joints).translation() - s.point).norm(), 1e-3);
     }
   for (const PlannedStep& s : c.steps)
     if (s.action == StepAction::MoveHand) pc.push_back(s.point);

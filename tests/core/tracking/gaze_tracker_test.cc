@@ -18,6 +18,16 @@ struct TrackerErrors {
   Eigen::Vector3d origin_head = Eigen::Vector3d::Zero();  // summed error in the head frame, mm
 };
 
+// The Kinect's true calibration, as a perfect calibration would give it.
+RgbdCalibration trueKinectCalibration(const SimLab& lab) {
+  RgbdCalibration kinect;
+  kinect.color = lab.kinectTruth().color;
+  kinect.depth = lab.kinectTruth().depth;
+  kinect.depth_to_color = lab.kinectTruth().depth_to_color;
+  kinect.disparity = lab.kinectTruth().disparity;
+  return kinect;
+}
+
 // The simulated participant fixating targets; the tracker on the Kinect and the active head
 // (pointed at the face by the harness, zoomed in) with the true Kinect calibration: how far its
 // eyeball centres and gaze are from the truth (the optical axes' mean, which is what the eyes
@@ -26,12 +36,7 @@ TrackerErrors track(std::uint64_t seed) {
   const LabConfig cfg = LabConfig::load(defaultLabFilePath());
   SimLab lab(cfg, seed);
   lab.setFreeViewing(false);
-  RgbdCalibration kinect;
-  kinect.color = lab.kinectTruth().color;
-  kinect.depth = lab.kinectTruth().depth;
-  kinect.depth_to_color = lab.kinectTruth().depth_to_color;
-  kinect.disparity = lab.kinectTruth().disparity;
-  GazeTracker tracker(ChromaChart::defaultChart(), kinect, lab.kinectColorPose(), {}, &cfg.active_head);
+  GazeTracker tracker(ChromaChart::defaultChart(), trueKinectCalibration(lab), lab.kinectColorPose(), {}, &cfg.active_head);
   TrackerErrors e;
   for (const std::string target : {"robot_face", "marker:m1", "marker:m2", "marker:m4", "object:mug", "object:ball"}) {
     lab.setGazeGoal(target);
@@ -172,12 +177,7 @@ TEST(GazeTracker, AnArmBeforeTheHeadCamerasIsNoBlink) {
   for (const bool check : {true, false}) {
     SimLab lab(cfg, 1);
     lab.setFreeViewing(false);
-    RgbdCalibration kinect;
-    kinect.color = lab.kinectTruth().color;
-    kinect.depth = lab.kinectTruth().depth;
-    kinect.depth_to_color = lab.kinectTruth().depth_to_color;
-    kinect.disparity = lab.kinectTruth().disparity;
-    GazeTracker tracker(ChromaChart::defaultChart(), kinect, lab.kinectColorPose(), check ? GazeTrackerOptions{} : no_skin_check, &cfg.active_head);
+    GazeTracker tracker(ChromaChart::defaultChart(), trueKinectCalibration(lab), lab.kinectColorPose(), check ? GazeTrackerOptions{} : no_skin_check, &cfg.active_head);
     lab.setGazeGoal("robot_face");
     lab.step(1.2);
     int blink_frames = 0, blinks_seen = 0, covered = 0, covered_closed = 0;
