@@ -32,6 +32,7 @@ add_library(gazelab_core STATIC
   recording/session_writer.cc
   recording/session_reader.cc
   recording/sim_recorder.cc
+  experiment/fixation_acceptance.cc
   experiment/participant_record.cc
   experiment/protocol.cc
   experiment/protocol_plan.cc

@@ -38,6 +38,7 @@ add_executable(gazelab_core_tests
   core/attention/bias_correction_test.cc
   core/attention/gaze_events_test.cc
   core/attention/gaze_target_test.cc
+  core/experiment/fixation_acceptance_test.cc
   core/experiment/protocol_test.cc
   core/experiment/protocol_plan_test.cc
   core/experiment/sequencer_test.cc

@@ -58,6 +58,12 @@ void Sequencer::emit(TimestampNs stamp, const std::string& kind, const std::stri
   if (events_) events_(stamp, kind, detail);
 }
 
+void Sequencer::ask(TimestampNs now, const std::string& target) {
+  world_.lookAt(target);
+  asked_target_ = target;
+  emit(now, "instruction", "look " + target);
+}
+
 void Sequencer::start(TimestampNs now) {
   if (state_ != SequencerState::Ready) return;
   now_ = now;
@@ -123,10 +129,7 @@ void Sequencer::gazeSample(const GazeSample& sample) {
   if (state_ != SequencerState::Running || index_ >= static_cast<int>(plan_.steps.size())) return;
   const PlannedStep& s = plan_.steps[static_cast<size_t>(index_)];
   if (s.action != StepAction::WaitFixation) return;
-  const bool on = sample.hasGaze() && sample.target == s.target && sample.event == GazeEvent::Fixation;
-  if (!on) on_target_since_ = -1;
-  else if (on_target_since_ < 0) on_target_since_ = sample.stamp;
-  else if (toSeconds(sample.stamp - on_target_since_) >= s.min_s && fixation_accepted_ < 0) fixation_accepted_ = sample.stamp;
+  fixation_.add(sample);
 }
 
 void Sequencer::abort(TimestampNs now, const std::string& why) {
@@ -151,7 +154,7 @@ void Sequencer::beginStep(TimestampNs now) {
   phase_ = 0;
   wait_ = KeyWait::None;
   next_pressed_ = false;
-  on_target_since_ = fixation_accepted_ = -1;
+  fixation_.reset(s.action == StepAction::WaitFixation ? s.target : std::string(), s.min_s);
   emit(now, "step_start", std::to_string(index_) + " " + s.label);
   Robot& robot = world_.robot();
   auto command = [&](bool ok) {
@@ -170,8 +173,7 @@ void Sequencer::beginStep(TimestampNs now) {
       }
       break;
     case StepAction::Look:
-      world_.lookAt(s.target);
-      emit(now, "instruction", "look " + s.target);
+      ask(now, s.target);
       break;
     case StepAction::RaiseHand:
     case StepAction::MoveHand:
@@ -306,8 +308,7 @@ bool Sequencer::runStep(TimestampNs now) {
     case StepAction::Fixate:
       if (phase_ == 0) {
         if (!s.text.empty() && t < speechSeconds(s.text)) return false;
-        world_.lookAt(s.target);
-        emit(now, "instruction", "look " + s.target);
+        ask(now, s.target);
         next(1);
       }
       if (s.until_key) {
@@ -326,8 +327,8 @@ bool Sequencer::runStep(TimestampNs now) {
       if (next_pressed_) return finish();
       return s.timeout_s > 0 && t >= s.timeout_s ? finish("timeout") : false;
     case StepAction::WaitFixation:
-      if (fixation_accepted_ >= 0) {
-        emit(now, "fixation_accepted", s.target + " " + ns(fixation_accepted_));
+      if (fixation_.accepted()) {
+        emit(now, "fixation_accepted", s.target + " " + ns(fixation_.acceptedAt()));
         return finish();
       }
       return t >= s.timeout_s ? finish("timeout") : false;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "devices/robot.h"
+#include "experiment/fixation_acceptance.h"
 #include "experiment/protocol_plan.h"
 #include "tracking/gaze_sample.h"
 
@@ -66,6 +67,9 @@ class Sequencer {
   TimestampNs stepStarted() const { return step_start_; }
   double progress() const;
   const std::string& status() const { return status_; }  // "finished", or why it aborted
+  // What the participant was last asked to look at ("free", "marker:m3", "right_hand"; empty
+  // before the first instruction).
+  const std::string& askedTarget() const { return asked_target_; }
   // How long the robot takes to say `sentence`.
   double speechSeconds(const std::string& sentence) const;
 
@@ -76,6 +80,7 @@ class Sequencer {
   void window(const char* kind, const std::string& target, TimestampNs from, TimestampNs to, bool calibration);
   bool armArrived(TimestampNs now);
   void emit(TimestampNs stamp, const std::string& kind, const std::string& detail);
+  void ask(TimestampNs now, const std::string& target);  // the participant's instruction to look
 
   ProtocolPlan plan_;
   ProtocolWorld& world_;
@@ -89,8 +94,8 @@ class Sequencer {
   KeyWait wait_ = KeyWait::None;
   TimestampNs wait_since_ = 0;
   bool next_pressed_ = false;
-  TimestampNs on_target_since_ = -1;
-  TimestampNs fixation_accepted_ = -1;
+  FixationAcceptance fixation_;
+  std::string asked_target_;
 };
 
 }  // namespace gazelab

@@ -13,11 +13,9 @@
 
 namespace gazelab {
 
-namespace {
-
-class SimProtocolWorld : public ProtocolWorld {
+class SimProtocolRun::World : public ProtocolWorld {
  public:
-  explicit SimProtocolWorld(SimLab& lab) : lab_(lab) {}
+  explicit World(SimLab& lab) : lab_(lab) {}
   Robot& robot() override { return lab_.robot(); }
   void lookAt(const std::string& target) override {
     lab_.setFreeViewing(target == "free");
@@ -29,6 +27,8 @@ class SimProtocolWorld : public ProtocolWorld {
  private:
   SimLab& lab_;
 };
+
+namespace {
 
 // Presses Next as an operator watching the participant would.
 bool operatorPressesNext(const Sequencer& seq, const SimLab& lab, const SimOperatorOptions& o, TimestampNs now) {
@@ -54,18 +54,14 @@ std::string readFile(const std::string& path) {
 
 }  // namespace
 
-ProtocolRunSummary runSimProtocol(const LabConfig& config, const Protocol& protocol, const ParticipantRecord& participant,
-                                  const ProtocolRunOptions& o, const std::function<void(double)>& progress,
-                                  const std::function<bool()>& should_stop) {
+SimProtocolRun::SimProtocolRun(SimLab& lab, const Protocol& protocol, ProtocolPlan plan, const ParticipantRecord& participant,
+                               const ProtocolRunOptions& o)
+    : lab_(lab), options_(o), wall0_(std::chrono::steady_clock::now()), start_(lab.now()) {
   if (const std::string problem = participant.problem(); !problem.empty()) throw std::invalid_argument(problem);
-  const auto wall0 = std::chrono::steady_clock::now();
-  SimLab lab(config, o.seed);
-  // Planned (and refused if the lab lacks a target or the robot a reach) before anything is written.
-  const ProtocolPlan plan = planProtocol(protocol, config, lab.kinematics(), o.seed, participant.number);
   lab.setFreeViewing(false);
   lab.setRobotReaching(false);
   lab.setGazeGoal("robot_face");
-
+  const LabConfig& config = lab.config();
   SessionMetadata meta;
   meta.session_id = plan.protocol + "-" + participant.id + "-" + std::to_string(o.seed);
   meta.lab_file = config.source_file;
@@ -75,48 +71,88 @@ ProtocolRunSummary runSimProtocol(const LabConfig& config, const Protocol& proto
   meta.color_format = o.color_format;
   meta.extra["protocol"] = plan.protocol;
   meta.extra["protocol_file"] = protocol.file;
-  SessionWriter writer(o.out_dir, meta);
-  writer.writeFile("participant.txt", participant.toText());
-  writer.writeFile("protocol.txt", readFile(protocol.file));
+  writer_ = std::make_unique<SessionWriter>(o.out_dir, meta);
+  writer_->writeFile("participant.txt", participant.toText());
+  writer_->writeFile("protocol.txt", readFile(protocol.file));
   SimRecordOptions ro;
   ro.seed = o.seed;
   ro.participant = participant.id;
   ro.head_cameras = o.head_cameras;
   ro.color_format = o.color_format;
-  SimFrameRecorder recorder(lab, writer, ro);
-  writer.writeEvent(lab.now(), "session_start", "protocol " + plan.protocol + " on the simulated lab, seed " + std::to_string(o.seed));
+  recorder_ = std::make_unique<SimFrameRecorder>(lab, *writer_, ro);
+  writer_->writeEvent(lab.now(), "session_start", "protocol " + plan.protocol + " on the simulated lab, seed " + std::to_string(o.seed));
+  world_ = std::make_unique<World>(lab);
+  SessionWriter& writer = *writer_;
+  sequencer_ = std::make_unique<Sequencer>(std::move(plan), *world_,
+                                           [&writer](TimestampNs t, const std::string& kind, const std::string& detail) { writer.writeEvent(t, kind, detail); },
+                                           o.sequencer);
+  sequencer_->start(lab.now());
+}
 
-  SimProtocolWorld world(lab);
-  Sequencer seq(plan, world, [&](TimestampNs t, const std::string& kind, const std::string& detail) { writer.writeEvent(t, kind, detail); }, o.sequencer);
-  const double period = 1.0 / config.kinect.frame_rate;
-  const auto max_frames = static_cast<std::int64_t>(std::ceil(o.max_seconds / period));
-  seq.start(lab.now());
-  for (std::int64_t i = 0; i < max_frames && !seq.done(); ++i) {
+SimProtocolRun::~SimProtocolRun() {
+  if (!finished_) finish();
+}
+
+bool SimProtocolRun::done() const {
+  return sequencer_->done() || toSeconds(lab_.now() - start_) >= options_.max_seconds;
+}
+
+void SimProtocolRun::step() {
+  if (sequencer_->done()) return;
+  lab_.step(1.0 / lab_.config().kinect.frame_rate);
+  sequencer_->update(lab_.now());
+  if (options_.simulated_operator && operatorPressesNext(*sequencer_, lab_, options_.sim_operator, lab_.now()))
+    sequencer_->key(OperatorKey::Next, lab_.now());
+  if (options_.on_frame) options_.on_frame(*sequencer_, lab_.now());
+  recorder_->recordFrame();
+  ++steps_;
+}
+
+void SimProtocolRun::key(OperatorKey k, int label) { sequencer_->key(k, lab_.now(), label); }
+
+void SimProtocolRun::gazeSample(const GazeSample& sample) { sequencer_->gazeSample(sample); }
+
+ProtocolRunSummary SimProtocolRun::finish(const std::string& why) {
+  ProtocolRunSummary s;
+  if (finished_) return s;
+  finished_ = true;
+  if (!sequencer_->done()) {
+    const bool late = toSeconds(lab_.now() - start_) >= options_.max_seconds;
+    sequencer_->abort(lab_.now(), late ? "still running after " + std::to_string(static_cast<int>(options_.max_seconds)) + " s (the run's limit)" : why);
+  }
+  s.status = sequencer_->status();
+  s.steps = static_cast<int>(sequencer_->plan().steps.size());
+  s.steps_done = sequencer_->currentStep();
+  s.kinect_frames = recorder_->summary().kinect_frames;
+  const bool complete = sequencer_->state() == SequencerState::Finished;
+  writer_->writeEvent(lab_.now(), "session_end", complete ? "complete" : "aborted");
+  writer_->close(complete ? "complete" : "aborted", complete ? "" : s.status);
+  if (!writer_->lastError().empty()) s.status = "damaged: " + writer_->lastError();
+  s.sim_seconds = toSeconds(lab_.now());
+  s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
+  return s;
+}
+
+ProtocolRunSummary runSimProtocol(const LabConfig& config, const Protocol& protocol, const ParticipantRecord& participant,
+                                  const ProtocolRunOptions& o, const std::function<void(double)>& progress,
+                                  const std::function<bool()>& should_stop) {
+  if (const std::string problem = participant.problem(); !problem.empty()) throw std::invalid_argument(problem);
+  const auto wall0 = std::chrono::steady_clock::now();
+  SimLab lab(config, o.seed);
+  // Planned (and refused if the lab lacks a target or the robot a reach) before anything is written.
+  ProtocolPlan plan = planProtocol(protocol, config, lab.kinematics(), o.seed, participant.number);
+  SimProtocolRun run(lab, protocol, std::move(plan), participant, o);
+  for (std::int64_t i = 0; !run.done(); ++i) {
     if (should_stop && should_stop()) {
-      seq.key(OperatorKey::Stop, lab.now());
+      run.key(OperatorKey::Stop);
       break;
     }
-    lab.step(period);
-    seq.update(lab.now());
-    if (operatorPressesNext(seq, lab, o.sim_operator, lab.now())) seq.key(OperatorKey::Next, lab.now());
-    if (o.on_frame) o.on_frame(seq, lab.now());
-    recorder.recordFrame();
-    if (progress && i % 15 == 0) progress(seq.progress());
+    run.step();
+    if (progress && i % 15 == 0) progress(run.sequencer().progress());
     if (o.realtime) std::this_thread::sleep_until(wall0 + std::chrono::nanoseconds(lab.now()));
   }
-  if (!seq.done()) seq.abort(lab.now(), "still running after " + std::to_string(static_cast<int>(o.max_seconds)) + " s (the run's limit)");
-  ProtocolRunSummary s;
-  s.status = seq.status();
-  s.steps = static_cast<int>(plan.steps.size());
-  s.steps_done = seq.currentStep();
-  s.kinect_frames = recorder.summary().kinect_frames;
-  const bool finished = seq.state() == SequencerState::Finished;
-  writer.writeEvent(lab.now(), "session_end", finished ? "complete" : "aborted");
-  writer.close(finished ? "complete" : "aborted", finished ? "" : s.status);
-  if (!writer.lastError().empty()) s.status = "damaged: " + writer.lastError();
+  const ProtocolRunSummary s = run.finish();
   if (progress) progress(1.0);
-  s.sim_seconds = toSeconds(lab.now());
-  s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return s;
 }
 

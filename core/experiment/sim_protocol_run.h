@@ -5,8 +5,10 @@
 // a person would (after the participant has held a fixation, answered, arrived). The session
 // folder gets participant.txt, protocol.txt (the file as run) and every event; an abort (the
 // stop check, or the sequencer's own) leaves it complete up to that moment, marked "aborted".
+#include <chrono>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "config/lab_config.h"
@@ -33,6 +35,7 @@ struct ProtocolRunOptions {
   bool head_cameras = true;
   std::string color_format = "jpg";
   double max_seconds = 1800;     // a protocol still running then is aborted
+  bool simulated_operator = true;  // else the operator's keys come from key() (the workstation)
   SimOperatorOptions sim_operator;
   SequencerOptions sequencer;
   // Called once per frame after the sequencer's update (tests press keys here); may be empty.
@@ -44,6 +47,49 @@ struct ProtocolRunSummary {
   double sim_seconds = 0, wall_seconds = 0;
   std::int64_t kinect_frames = 0;
   int steps = 0, steps_done = 0;
+};
+
+class SessionWriter;
+class SimFrameRecorder;
+class SimLab;
+
+// One protocol run on a simulated lab, frame by frame, for whoever steps it: runSimProtocol
+// below (headless) or the workstation's lab runner (the operator's keys from its panel). The
+// constructor opens the session and starts the sequencer; finish() ends and closes it.
+class SimProtocolRun {
+ public:
+  // `lab` is the run's and was made with the options' seed; `plan` is planProtocol's for it.
+  // Throws std::invalid_argument for a refused participant, std::runtime_error for a folder that
+  // cannot be made or already holds a session.
+  SimProtocolRun(SimLab& lab, const Protocol& protocol, ProtocolPlan plan, const ParticipantRecord& participant,
+                 const ProtocolRunOptions& options);
+  ~SimProtocolRun();
+  SimProtocolRun(const SimProtocolRun&) = delete;
+  SimProtocolRun& operator=(const SimProtocolRun&) = delete;
+
+  // One Kinect period: the lab, the sequencer, the simulated operator (if any), the recording.
+  void step();
+  void key(OperatorKey key, int label = 0);
+  void gazeSample(const GazeSample& sample);
+  bool done() const;
+  // Ends the run (aborting it with `why` if it is still running) and closes the session.
+  ProtocolRunSummary finish(const std::string& why = "stopped");
+  const Sequencer& sequencer() const { return *sequencer_; }
+  const SimFrameRecorder& recorder() const { return *recorder_; }
+  SimLab& lab() { return lab_; }
+
+ private:
+  class World;
+  SimLab& lab_;
+  ProtocolRunOptions options_;
+  std::int64_t steps_ = 0;
+  std::unique_ptr<SessionWriter> writer_;
+  std::unique_ptr<SimFrameRecorder> recorder_;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<Sequencer> sequencer_;
+  std::chrono::steady_clock::time_point wall0_;
+  TimestampNs start_ = 0;
+  bool finished_ = false;
 };
 
 ProtocolRunSummary runSimProtocol(const LabConfig& lab, const Protocol& protocol, const ParticipantRecord& participant,

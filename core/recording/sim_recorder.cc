@@ -79,6 +79,7 @@ void SimFrameRecorder::recordFrame() {
     writer.writeKinectFrame(*f);
     ++summary_.kinect_frames;
     if (follower_) follower_->kinectFrame(*f);
+    last_kinect_ = std::move(f);
   }
   const TiltState tilt = lab.kinect().tiltState();
   writer.writeRow("streams/kinect_tilt.csv", {F::format(tilt.stamp), F::format(tilt.tilt_deg), F::format(tilt.accelerometer.x()),
@@ -102,6 +103,8 @@ void SimFrameRecorder::recordFrame() {
         ++summary_.head_frames;
       }
     if (follower_) follower_->headFrames(lab.activeHead(), images[0] ? &*images[0] : nullptr, images[1] ? &*images[1] : nullptr, 2 * period);
+    for (int c = 0; c < 2; ++c)
+      if (images[c]) last_head_[c] = std::move(images[c]);
   }
   const Eigen::Quaterniond q(gt.head_pose.linear());
   writer.writeRow("truth/ground_truth.csv",

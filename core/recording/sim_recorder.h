@@ -5,9 +5,11 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "config/lab_config.h"
+#include "devices/samples.h"
 
 namespace gazelab {
 
@@ -47,6 +49,9 @@ class SimFrameRecorder {
   ~SimFrameRecorder();
   void recordFrame();  // after the lab has been stepped one Kinect period
   const SimRecordSummary& summary() const { return summary_; }
+  // The newest frames recorded, for a live view (the head's cameras: 0 left, 1 right).
+  const std::optional<RgbdFrame>& lastKinectFrame() const { return last_kinect_; }
+  const std::optional<ImageFrame>& lastHeadImage(int which) const { return last_head_[which]; }
 
  private:
   SimLab& lab_;
@@ -57,6 +62,8 @@ class SimFrameRecorder {
   std::string last_goal_;
   size_t speech_seen_ = 0;
   std::int64_t frame_ = 0;
+  std::optional<RgbdFrame> last_kinect_;
+  std::optional<ImageFrame> last_head_[2];
 };
 
 SimRecordSummary recordSimSession(const LabConfig& lab, const SimRecordOptions& options,
