@@ -363,268 +363,595 @@ Profil (toutes les images) : biais en lacet %8°, en tangage %9° ; gain en lace
 <context>
     <name>gazelab::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cc" line="38"/>
+        <location filename="../ui/main_window.cc" line="39"/>
         <source>GazeLab — %1</source>
         <translation>GazeLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="45"/>
+        <location filename="../ui/main_window.cc" line="46"/>
         <source>Kinect colour: waiting for frames</source>
         <translation>Kinect couleur : en attente d&apos;images</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="46"/>
+        <location filename="../ui/main_window.cc" line="47"/>
         <source>Kinect depth: waiting for frames</source>
         <translation>Kinect profondeur : en attente d&apos;images</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="47"/>
+        <location filename="../ui/main_window.cc" line="48"/>
         <source>Active head, left camera</source>
         <translation>Tête active, caméra gauche</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="48"/>
+        <location filename="../ui/main_window.cc" line="49"/>
         <source>Active head, right camera</source>
         <translation>Tête active, caméra droite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="49"/>
+        <location filename="../ui/main_window.cc" line="50"/>
         <source>Baxter&apos;s head camera</source>
         <translation>Caméra de tête de Baxter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="50"/>
+        <location filename="../ui/main_window.cc" line="51"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="51"/>
+        <location filename="../ui/main_window.cc" line="52"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="53"/>
+        <location filename="../ui/main_window.cc" line="54"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="55"/>
+        <location filename="../ui/main_window.cc" line="56"/>
         <source>Kinect colour</source>
         <translation>Kinect couleur</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="56"/>
+        <location filename="../ui/main_window.cc" line="57"/>
         <source>Kinect depth</source>
         <translation>Kinect profondeur</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="57"/>
+        <location filename="../ui/main_window.cc" line="58"/>
         <source>Active head left</source>
         <translation>Tête active, gauche</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="58"/>
+        <location filename="../ui/main_window.cc" line="59"/>
         <source>Active head right</source>
         <translation>Tête active, droite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="59"/>
+        <location filename="../ui/main_window.cc" line="60"/>
         <source>Baxter head camera</source>
         <translation>Caméra de tête de Baxter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="62"/>
+        <location filename="../ui/main_window.cc" line="63"/>
         <source>Kinect factory calibration</source>
         <translation>Étalonnage d’usine de la Kinect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="68"/>
+        <location filename="../ui/main_window.cc" line="69"/>
         <source>RGB-D calibration %1</source>
         <translation>Étalonnage RGB-D %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="71"/>
+        <location filename="../ui/main_window.cc" line="72"/>
         <source>Kinect factory calibration (%1 cannot be read: %2)</source>
         <translation>Étalonnage d’usine de la Kinect (%1 illisible : %2)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="79"/>
+        <location filename="../ui/main_window.cc" line="80"/>
         <source>Gaze</source>
         <translation>Regard</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="85"/>
+        <location filename="../ui/main_window.cc" line="86"/>
         <source>Device</source>
         <translation>Appareil</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="85"/>
+        <location filename="../ui/main_window.cc" line="86"/>
         <source>Connected</source>
         <translation>Connecté</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="85"/>
+        <location filename="../ui/main_window.cc" line="86"/>
         <source>Fault</source>
         <translation>Défaut</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="85"/>
+        <location filename="../ui/main_window.cc" line="86"/>
         <source>Rate (Hz)</source>
         <translation>Fréquence (Hz)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="89"/>
+        <location filename="../ui/main_window.cc" line="90"/>
         <source>Devices</source>
         <translation>Appareils</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cc" line="96"/>
+        <source>Experiment</source>
+        <translation>Expérience</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="112"/>
+        <source>&amp;Experiment</source>
+        <translation>&amp;Expérience</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="113"/>
+        <source>&amp;Run a protocol…</source>
+        <translation>&amp;Lancer un protocole…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="118"/>
         <source>&amp;Calibrate</source>
         <translation>&amp;Calibrage</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="98"/>
+        <location filename="../ui/main_window.cc" line="120"/>
         <source>1. Camera intrinsics: Kinect colour…</source>
         <translation>1. Paramètres intrinsèques : Kinect couleur…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="99"/>
+        <location filename="../ui/main_window.cc" line="121"/>
         <source>2. Kinect colour and depth (RGB-D)…</source>
         <translation>2. Kinect couleur et profondeur (RGB-D)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="100"/>
+        <location filename="../ui/main_window.cc" line="122"/>
         <source>3. Robot–camera (marker on Baxter&apos;s hand)…</source>
         <translation>3. Robot–caméra (marqueur sur la main de Baxter)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="101"/>
+        <location filename="../ui/main_window.cc" line="123"/>
         <source>Camera intrinsics: active head left…</source>
         <translation>Paramètres intrinsèques : tête active, gauche…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="102"/>
+        <location filename="../ui/main_window.cc" line="124"/>
         <source>Camera intrinsics: active head right…</source>
         <translation>Paramètres intrinsèques : tête active, droite…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="103"/>
+        <location filename="../ui/main_window.cc" line="125"/>
         <source>Active head stereo pair…</source>
         <translation>Paire stéréo de la tête active…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="104"/>
+        <location filename="../ui/main_window.cc" line="126"/>
         <source>Active head zoom-lens tables…</source>
         <translation>Tables de zoom de la tête active…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="107"/>
+        <location filename="../ui/main_window.cc" line="129"/>
         <source>&amp;Participant</source>
         <translation>&amp;Participant</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="108"/>
+        <location filename="../ui/main_window.cc" line="130"/>
         <source>&amp;Gaze calibration…</source>
         <translation>Étalonnage du &amp;regard…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="109"/>
+        <location filename="../ui/main_window.cc" line="131"/>
         <source>&amp;Settings</source>
         <translation>&amp;Réglages</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="110"/>
+        <location filename="../ui/main_window.cc" line="132"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="112"/>
+        <location filename="../ui/main_window.cc" line="134"/>
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="122"/>
+        <location filename="../ui/main_window.cc" line="144"/>
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="122"/>
+        <location filename="../ui/main_window.cc" line="144"/>
         <source>The new language takes effect the next time GazeLab starts.</source>
         <translation>La nouvelle langue prendra effet au prochain démarrage de GazeLab.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="124"/>
+        <location filename="../ui/main_window.cc" line="146"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="125"/>
+        <location filename="../ui/main_window.cc" line="147"/>
         <source>&amp;About GazeLab</source>
         <translation>À &amp;propos de GazeLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="126"/>
+        <location filename="../ui/main_window.cc" line="148"/>
         <source>About GazeLab</source>
         <translation>À propos de GazeLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="127"/>
+        <location filename="../ui/main_window.cc" line="149"/>
         <source>GazeLab: a workstation for gaze experiments in human-robot interaction.
 Running on the simulated lab.</source>
         <translation>GazeLab : un poste de travail pour les expériences de regard en interaction humain-robot.
 Fonctionne sur le laboratoire simulé.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="132"/>
+        <location filename="../ui/main_window.cc" line="154"/>
         <source>Simulated lab, seed %1</source>
         <translation>Laboratoire simulé, graine %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="170"/>
+        <location filename="../ui/main_window.cc" line="192"/>
         <source>Robot–camera</source>
         <translation>Robot–caméra</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="177"/>
+        <location filename="../ui/main_window.cc" line="199"/>
         <source>Calibrate the Kinect&apos;s colour camera first (Calibrate ▸ 1 or 2).</source>
         <translation>Calibrez d&apos;abord la caméra couleur de la Kinect (Calibrage ▸ 1 ou 2).</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="183"/>
+        <location filename="../ui/main_window.cc" line="205"/>
         <source>The colour camera&apos;s calibration cannot be read:
 %1</source>
         <translation>Le calibrage de la caméra couleur ne peut pas être lu :
 %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="186"/>
+        <location filename="../ui/main_window.cc" line="208"/>
         <source>Colour camera: %1</source>
         <translation>Caméra couleur : %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="252"/>
+        <location filename="../ui/main_window.cc" line="239"/>
+        <source>Quit</source>
+        <translation>Quitter</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="239"/>
+        <source>A protocol is running. Stop it (its session is kept up to now) and quit?</source>
+        <translation>Un protocole est en cours. L&apos;arrêter (sa session est conservée jusqu&apos;ici) et quitter ?</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="282"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="252"/>
+        <location filename="../ui/main_window.cc" line="282"/>
         <source>no</source>
         <translation>non</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="253"/>
+        <location filename="../ui/main_window.cc" line="283"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="261"/>
+        <location filename="../ui/main_window.cc" line="291"/>
         <source>lab time %1 s · frame %2 · looking at: %3</source>
         <translation>temps du labo %1 s · image %2 · regarde : %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="264"/>
+        <location filename="../ui/main_window.cc" line="294"/>
         <source>(in flight)</source>
         <translation>(en mouvement)</translation>
+    </message>
+</context>
+<context>
+    <name>gazelab::SequencerPanel</name>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="62"/>
+        <source>Participant</source>
+        <translation>Participant</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="66"/>
+        <source>a code such as P07, never a name</source>
+        <translation>un code comme P07, jamais un nom</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="71"/>
+        <source>not given</source>
+        <translation>non indiqué</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="74"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="80"/>
+        <source>undisclosed</source>
+        <translation>non communiqué</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="74"/>
+        <source>female</source>
+        <translation>femme</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="74"/>
+        <source>male</source>
+        <translation>homme</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="74"/>
+        <source>other</source>
+        <translation>autre</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="76"/>
+        <source>Wears glasses</source>
+        <translation>Porte des lunettes</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="80"/>
+        <source>right</source>
+        <translation>droitier</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="80"/>
+        <source>left</source>
+        <translation>gaucher</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="80"/>
+        <source>both</source>
+        <translation>ambidextre</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="85"/>
+        <source>from the ID</source>
+        <translation>d&apos;après l&apos;identifiant</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="86"/>
+        <source>The row of the counterbalanced orders</source>
+        <translation>La ligne des ordres contrebalancés</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="87"/>
+        <source>Informed consent given</source>
+        <translation>Consentement éclairé donné</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="89"/>
+        <source>ID</source>
+        <translation>Identifiant</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="90"/>
+        <source>Age</source>
+        <translation>Âge</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="91"/>
+        <source>Sex</source>
+        <translation>Sexe</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="93"/>
+        <source>Handedness</source>
+        <translation>Latéralité</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="94"/>
+        <source>Number</source>
+        <translation>Numéro</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="98"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="122"/>
+        <source>Protocol</source>
+        <translation>Protocole</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="108"/>
+        <source> (cannot be read)</source>
+        <translation> (illisible)</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="112"/>
+        <source>Other file…</source>
+        <translation>Autre fichier…</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="114"/>
+        <source>Protocol file</source>
+        <translation>Fichier de protocole</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="114"/>
+        <source>Protocols (*.protocol)</source>
+        <translation>Protocoles (*.protocol)</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="126"/>
+        <source>the participant&apos;s number</source>
+        <translation>le numéro du participant</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="127"/>
+        <source>The randomisation seed (random points, random orders) and the simulated lab&apos;s</source>
+        <translation>La graine du tirage (points et ordres aléatoires) et celle du laboratoire simulé</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="128"/>
+        <source>Seed</source>
+        <translation>Graine</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="132"/>
+        <source>Sessions in</source>
+        <translation>Sessions dans</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="133"/>
+        <source>Record the active head&apos;s cameras</source>
+        <translation>Enregistrer les caméras de la tête active</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="136"/>
+        <source>As fast as the simulated lab runs (not real time)</source>
+        <translation>Aussi vite que le laboratoire simulé tourne (pas en temps réel)</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="141"/>
+        <source>Start the protocol</source>
+        <translation>Lancer le protocole</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="189"/>
+        <source>Next (Space)</source>
+        <translation>Suivant (Espace)</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="190"/>
+        <source>Stop (Esc)</source>
+        <translation>Arrêt (Échap)</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="191"/>
+        <source>Pause (P)</source>
+        <translation>Pause (P)</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="245"/>
+        <source>The participant cannot start a session: %1</source>
+        <translation>Le participant ne peut pas commencer de session : %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="250"/>
+        <source>No protocol file is chosen (%1 holds none).</source>
+        <translation>Aucun fichier de protocole choisi (%1 n&apos;en contient aucun).</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="261"/>
+        <source>The protocol is refused:
+%1</source>
+        <translation>Le protocole est refusé :
+%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="266"/>
+        <source>The sessions folder %1 cannot be made.</source>
+        <translation>Le dossier des sessions %1 ne peut pas être créé.</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="293"/>
+        <source>%1 for %2, seed %3, into %4</source>
+        <translation>%1 pour %2, graine %3, dans %4</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="334"/>
+        <source>Paused: the robot is stopped. Resume (P) starts this step again.</source>
+        <translation>En pause : le robot est arrêté. Reprendre (P) recommence cette étape.</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="337"/>
+        <source> (%1 s)</source>
+        <translation> (%1 s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="339"/>
+        <source>Running: %1</source>
+        <translation>En cours : %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="341"/>
+        <source>Fixation on %1: press Space when the participant has held it</source>
+        <translation>Fixation sur %1 : appuyez sur Espace quand le participant l&apos;a tenue</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="342"/>
+        <source>The participant answers: press Space when they have finished</source>
+        <translation>Le participant répond : appuyez sur Espace quand il a fini</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="343"/>
+        <source>Walking to %1: press Space when the participant has arrived</source>
+        <translation>Marche vers %1 : appuyez sur Espace quand le participant est arrivé</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="346"/>
+        <source>%1 on %2</source>
+        <translation>%1 sur %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="347"/>
+        <source>Place the objects: %1; then press Space</source>
+        <translation>Placez les objets : %1 ; puis appuyez sur Espace</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="349"/>
+        <source>Waiting for the operator</source>
+        <translation>En attente de l&apos;opérateur</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="349"/>
+        <source>: press Space</source>
+        <translation> : appuyez sur Espace</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="353"/>
+        <source>Annotate with the keys %1; Space ends the step</source>
+        <translation>Annotez avec les touches %1 ; Espace termine l&apos;étape</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="373"/>
+        <source>step %1 of %2 · %3 s · total %4 s · %5 frames</source>
+        <translation>étape %1 sur %2 · %3 s · total %4 s · %5 images</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="400"/>
+        <source>%1 finished: %2 steps, %3 frames; the session is in %4</source>
+        <translation>%1 terminé : %2 étapes, %3 images ; la session est dans %4</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="406"/>
+        <source>The protocol could not start: %1</source>
+        <translation>Le protocole n&apos;a pas pu démarrer : %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="408"/>
+        <source>%1 aborted at step %2 (%3); the session up to then is in %4</source>
+        <translation>%1 interrompu à l&apos;étape %2 (%3) ; la session jusque-là est dans %4</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="428"/>
+        <source>Live gaze: none (%1)</source>
+        <translation>Regard en direct : aucun (%1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="429"/>
+        <source>Live gaze on %1</source>
+        <translation>Regard en direct sur %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="429"/>
+        <source>no target</source>
+        <translation>aucune cible</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="432"/>
+        <source>%1 held: accepted</source>
+        <translation>%1 tenue : acceptée</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="435"/>
+        <source> · holding %1 for %2 s</source>
+        <translation> · tient %1 depuis %2 s</translation>
     </message>
 </context>
 <context>

@@ -19,6 +19,7 @@ add_library(gazelab_ui STATIC
   calibration/live_board_detector.cc
   calibration/wizard_specs.cc
   i18n/language.cc
+  experiment/sequencer_panel.cc
   tracking/gaze_calibration_page.cc
   tracking/gaze_panel.cc
   tracking/live_gaze_tracker.cc

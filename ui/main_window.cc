@@ -22,6 +22,7 @@
 #include "calibration/wizard_specs.h"
 #include "config/key_value_file.h"
 #include "config/lab_config.h"
+#include "experiment/sequencer_panel.h"
 #include "i18n/language.h"
 #include "lab/lab_runner.h"
 #include "tracking/gaze_calibration_page.h"
@@ -90,9 +91,30 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
   status_dock->setObjectName("dock_devices");
   status_dock->setWidget(status_);
   addDockWidget(Qt::BottomDockWidgetArea, status_dock);
+  // The experiment sequencer, beside the head's cameras.
+  sequencer_ = new SequencerPanel(*runner_, this);
+  auto* sequencer_dock = new QDockWidget(tr("Experiment"), this);
+  sequencer_dock->setObjectName("dock_experiment");
+  sequencer_dock->setWidget(sequencer_);
+  addDockWidget(Qt::RightDockWidgetArea, sequencer_dock);
+  tabifyDockWidget(docks[3], docks[4]);  // the head's right camera and Baxter's share a place
+  docks[3]->raise();
+  // The right column runs to the bottom: the panel needs the height more than the plots.
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+  resizeDocks({docks[2], docks[3], sequencer_dock}, {160, 160, 600}, Qt::Vertical);
+  connect(sequencer_, &SequencerPanel::protocolStarted, this, [this] { gaze_->resetObjects(); });
+  connect(sequencer_, &SequencerPanel::objectPlaced, this,
+          [this](const QString& object, const QString& marker) { gaze_->placeObject(object.toStdString(), marker.toStdString()); });
   for (QDockWidget* d : docks) view_menu->addAction(d->toggleViewAction());
   view_menu->addAction(status_dock->toggleViewAction());
   view_menu->addAction(gaze_dock->toggleViewAction());
+  view_menu->addAction(sequencer_dock->toggleViewAction());
+  QMenu* experiment = menuBar()->addMenu(tr("&Experiment"));
+  QAction* run_protocol = experiment->addAction(tr("&Run a protocol…"), this, [sequencer_dock] {
+    sequencer_dock->show();
+    sequencer_dock->raise();
+  });
+  run_protocol->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
   QMenu* calibrate = menuBar()->addMenu(tr("&Calibrate"));
   const std::pair<QString, Calibration> wizards[] = {
       {tr("1. Camera intrinsics: Kinect colour…"), Calibration::KinectIntrinsics},
@@ -213,6 +235,11 @@ QDockWidget* MainWindow::addImageDock(const QString& title, const QString& name,
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
+  if (sequencer_->running() &&
+      QMessageBox::question(this, tr("Quit"), tr("A protocol is running. Stop it (its session is kept up to now) and quit?")) != QMessageBox::Yes) {
+    e->ignore();
+    return;
+  }
   QSettings settings;
   settings.setValue("main_window/geometry", saveGeometry());
   settings.setValue("main_window/state", saveState());
@@ -228,6 +255,9 @@ void MainWindow::refresh() {
   gaze_->submit(s);
   const std::vector<LiveGaze> fresh = gaze_->takeHistory();
   gaze_panel_->addSamples(fresh);
+  sequencer_->showSnapshot(s);
+  sequencer_->addSamples(fresh);
+  scene_->showAskedTarget(s.protocol.running ? s.protocol.asked_point : std::nullopt);
   if (gaze_calibration_) gaze_calibration_->addSamples(fresh);
   // What the tracker saw, drawn on the colour image, while its newest sample is recent.
   const std::optional<LiveGaze> g = gaze_->latest();

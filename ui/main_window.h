@@ -21,6 +21,7 @@ class ImageView;
 class LiveGazeTracker;
 class LabRunner;
 class SceneView;
+class SequencerPanel;
 struct LabConfig;
 
 class MainWindow : public QMainWindow {
@@ -36,6 +37,7 @@ class MainWindow : public QMainWindow {
   ImageView* robotCameraView() const { return robot_cam_; }
   SceneView* sceneView() const { return scene_; }
   GazePanel* gazePanel() const { return gaze_panel_; }
+  SequencerPanel* sequencerPanel() const { return sequencer_; }
   LiveGazeTracker& gazeTracker() const { return *gaze_; }
   std::int64_t framesShown() const { return frames_shown_; }
   LabRunner& lab() const { return *runner_; }
@@ -58,6 +60,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<LabRunner> runner_;
   std::unique_ptr<LiveGazeTracker> gaze_;
   GazePanel* gaze_panel_ = nullptr;
+  SequencerPanel* sequencer_ = nullptr;
   QPointer<GazeCalibrationPage> gaze_calibration_;
   CameraModel color_camera_;          // the tracker's colour camera, for its overlay
   Pose color_to_lab_ = Pose::Identity();

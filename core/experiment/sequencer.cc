@@ -54,27 +54,27 @@ double Sequencer::progress() const {
   return plan_.steps.empty() ? 1.0 : static_cast<double>(index_) / static_cast<double>(plan_.steps.size());
 }
 
-void Sequencer::emit(TimestampNs stamp, const std::string& kind, const std::string& detail) {
+void Sequencer::logEvent(TimestampNs stamp, const std::string& kind, const std::string& detail) {
   if (events_) events_(stamp, kind, detail);
 }
 
 void Sequencer::ask(TimestampNs now, const std::string& target) {
   world_.lookAt(target);
   asked_target_ = target;
-  emit(now, "instruction", "look " + target);
+  logEvent(now, "instruction", "look " + target);
 }
 
 void Sequencer::start(TimestampNs now) {
   if (state_ != SequencerState::Ready) return;
   now_ = now;
   state_ = SequencerState::Running;
-  emit(now, "protocol_start", plan_.protocol + " seed " + std::to_string(plan_.seed) + " participant_number " + std::to_string(plan_.participant_number) +
+  logEvent(now, "protocol_start", plan_.protocol + " seed " + std::to_string(plan_.seed) + " participant_number " + std::to_string(plan_.participant_number) +
                                   " steps " + std::to_string(plan_.steps.size()));
   index_ = 0;
   if (plan_.steps.empty()) {
     state_ = SequencerState::Finished;
     status_ = "finished";
-    emit(now, "protocol_end", status_);
+    logEvent(now, "protocol_end", status_);
     return;
   }
   beginStep(now);
@@ -92,14 +92,14 @@ void Sequencer::key(OperatorKey k, TimestampNs now, int label) {
   now_ = now;
   switch (k) {
     case OperatorKey::Next:
-      emit(now, "key", std::string("next ") + keyWaitName(waitingFor()));
+      logEvent(now, "key", std::string("next ") + keyWaitName(waitingFor()));
       if (waitingFor() != KeyWait::None) {
         next_pressed_ = true;
         update(now);
       }
       break;
     case OperatorKey::Stop:
-      emit(now, "key", "stop");
+      logEvent(now, "key", "stop");
       abort(now, "aborted by the operator");
       break;
     case OperatorKey::Pause:
@@ -107,19 +107,19 @@ void Sequencer::key(OperatorKey k, TimestampNs now, int label) {
       world_.robot().stop();
       state_ = SequencerState::Paused;
       paused_at_ = now;
-      emit(now, "pause", plan_.steps[static_cast<size_t>(index_)].label);
+      logEvent(now, "pause", plan_.steps[static_cast<size_t>(index_)].label);
       break;
     case OperatorKey::Resume:
       if (state_ != SequencerState::Paused) return;
       state_ = SequencerState::Running;
-      emit(now, "resume", "the step starts again: " + plan_.steps[static_cast<size_t>(index_)].label);
+      logEvent(now, "resume", "the step starts again: " + plan_.steps[static_cast<size_t>(index_)].label);
       beginStep(now);
       update(now);
       break;
     case OperatorKey::Label: {
       const PlannedStep& s = plan_.steps[std::min(static_cast<size_t>(index_), plan_.steps.size() - 1)];
       if (waitingFor() == KeyWait::Annotation && label >= 1 && label <= static_cast<int>(s.labels.size()))
-        emit(now, "annotation", s.labels[static_cast<size_t>(label - 1)]);
+        logEvent(now, "annotation", s.labels[static_cast<size_t>(label - 1)]);
       break;
     }
   }
@@ -136,16 +136,16 @@ void Sequencer::abort(TimestampNs now, const std::string& why) {
   if (done()) return;
   world_.robot().stop();
   if (state_ != SequencerState::Ready && index_ < static_cast<int>(plan_.steps.size()))
-    emit(now, "step_end", std::to_string(index_) + " aborted");
+    logEvent(now, "step_end", std::to_string(index_) + " aborted");
   state_ = SequencerState::Aborted;
   status_ = why;
-  emit(now, "protocol_end", "aborted: " + why);
+  logEvent(now, "protocol_end", "aborted: " + why);
 }
 
 void Sequencer::window(const char* kind, const std::string& target, TimestampNs from, TimestampNs to, bool calibration) {
   const TimestampNs trim = fromSeconds(options_.calibration_trim_s);
   if (to - from <= 2 * trim) return;  // too short to keep anything
-  emit(to, kind, target + " " + ns(from + trim) + " " + ns(to - trim) + (calibration ? " calibration" : " test"));
+  logEvent(to, kind, target + " " + ns(from + trim) + " " + ns(to - trim) + (calibration ? " calibration" : " test"));
 }
 
 void Sequencer::beginStep(TimestampNs now) {
@@ -155,7 +155,7 @@ void Sequencer::beginStep(TimestampNs now) {
   wait_ = KeyWait::None;
   next_pressed_ = false;
   fixation_.reset(s.action == StepAction::WaitFixation ? s.target : std::string(), s.min_s);
-  emit(now, "step_start", std::to_string(index_) + " " + s.label);
+  logEvent(now, "step_start", std::to_string(index_) + " " + s.label);
   Robot& robot = world_.robot();
   auto command = [&](bool ok) {
     if (!ok) abort(now, "step " + std::to_string(index_) + " (" + s.label + "): the robot refused the motion");
@@ -164,12 +164,12 @@ void Sequencer::beginStep(TimestampNs now) {
     case StepAction::Say:
     case StepAction::Ask:
       robot.say(s.text);
-      emit(now, "say", s.text);
+      logEvent(now, "say", s.text);
       break;
     case StepAction::Fixate:
       if (!s.text.empty()) {
         robot.say(s.text);
-        emit(now, "say", s.text);
+        logEvent(now, "say", s.text);
       }
       break;
     case StepAction::Look:
@@ -186,19 +186,19 @@ void Sequencer::beginStep(TimestampNs now) {
       break;
     case StepAction::ShowFace:
       robot.showFace(drawFace(s.expression));
-      emit(now, "face", s.expression);
+      logEvent(now, "face", s.expression);
       break;
     case StepAction::PlaceObjects:
       for (const auto& [object, marker] : s.placements) {
         world_.placeObject(object, marker);
-        emit(now, "object_placement", object + " " + marker);
+        logEvent(now, "object_placement", object + " " + marker);
       }
       wait_ = KeyWait::Placement;
       wait_since_ = now;
       break;
     case StepAction::WalkTo:
       world_.walkTo(s.spot);
-      emit(now, "instruction", "walk " + s.spot);
+      logEvent(now, "instruction", "walk " + s.spot);
       wait_ = KeyWait::Arrival;
       wait_since_ = now;
       break;
@@ -228,13 +228,13 @@ bool Sequencer::armArrived(TimestampNs now) {
 }
 
 void Sequencer::endStep(TimestampNs now, const std::string& how) {
-  emit(now, "step_end", std::to_string(index_) + " " + how);
+  logEvent(now, "step_end", std::to_string(index_) + " " + how);
   wait_ = KeyWait::None;
   ++index_;
   if (index_ >= static_cast<int>(plan_.steps.size())) {
     state_ = SequencerState::Finished;
     status_ = "finished";
-    emit(now, "protocol_end", status_);
+    logEvent(now, "protocol_end", status_);
     return;
   }
   beginStep(now);
@@ -303,7 +303,7 @@ bool Sequencer::runStep(TimestampNs now) {
       }
       keyWait(KeyWait::Answer);
       if (!next_pressed_) return false;
-      emit(now, "answer", ns(phase_start_) + " " + ns(now));
+      logEvent(now, "answer", ns(phase_start_) + " " + ns(now));
       return finish();
     case StepAction::Fixate:
       if (phase_ == 0) {
@@ -328,7 +328,7 @@ bool Sequencer::runStep(TimestampNs now) {
       return s.timeout_s > 0 && t >= s.timeout_s ? finish("timeout") : false;
     case StepAction::WaitFixation:
       if (fixation_.accepted()) {
-        emit(now, "fixation_accepted", s.target + " " + ns(fixation_.acceptedAt()));
+        logEvent(now, "fixation_accepted", s.target + " " + ns(fixation_.acceptedAt()));
         return finish();
       }
       return t >= s.timeout_s ? finish("timeout") : false;

@@ -79,7 +79,7 @@ class Sequencer {
   void endStep(TimestampNs now, const std::string& how);
   void window(const char* kind, const std::string& target, TimestampNs from, TimestampNs to, bool calibration);
   bool armArrived(TimestampNs now);
-  void emit(TimestampNs stamp, const std::string& kind, const std::string& detail);
+  void logEvent(TimestampNs stamp, const std::string& kind, const std::string& detail);
   void ask(TimestampNs now, const std::string& target);  // the participant's instruction to look
 
   ProtocolPlan plan_;

@@ -25,3 +25,13 @@ add_executable(gazelab_ui_gaze_calibration_page_test tracking/gaze_calibration_p
 target_link_libraries(gazelab_ui_gaze_calibration_page_test PRIVATE gazelab_ui Qt6::Test)
 add_test(NAME ui.GazeCalibrationPage COMMAND gazelab_ui_gaze_calibration_page_test)
 set_tests_properties(ui.GazeCalibrationPage PROPERTIES TIMEOUT 600 ENVIRONMENT QTEST_FUNCTION_TIMEOUT=590000)
+
+# The experiment sequencer panel: protocols run through it on the live simulated lab, the
+# operator's keys pressed as a person would. E2 runs in real time; the rest as fast as the lab.
+add_executable(gazelab_ui_sequencer_panel_test experiment/sequencer_panel_test.cc)
+target_link_libraries(gazelab_ui_sequencer_panel_test PRIVATE gazelab_ui Qt6::Test)
+target_compile_definitions(gazelab_ui_sequencer_panel_test PRIVATE GAZELAB_TESTS_DIR="${CMAKE_SOURCE_DIR}/tests")
+foreach(fn runsE2PressingKeysAsAnOperator escapeStopsAndKeepsTheSession refusesABadProtocolOrAName eachProtocolRunsInTheGui)
+  add_test(NAME ui.SequencerPanel.${fn} COMMAND gazelab_ui_sequencer_panel_test ${fn})
+  set_tests_properties(ui.SequencerPanel.${fn} PROPERTIES TIMEOUT 900 ENVIRONMENT QTEST_FUNCTION_TIMEOUT=880000)
+endforeach()

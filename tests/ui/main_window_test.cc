@@ -28,6 +28,15 @@ double nonBlank(const QImage& img) {
   return static_cast<double>(differ) / (s.width() * s.height());
 }
 
+// What a view shows of its image: the grab inside the rectangle the image is drawn in (the view
+// keeps the aspect ratio, with bars beside or above it in a dock of another shape).
+QImage drawnPart(ImageView* view) {
+  const QImage grab = view->grab().toImage();
+  if (view->image().isNull()) return grab;
+  const QSize fit = view->image().size().scaled(grab.size(), Qt::KeepAspectRatio);
+  return grab.copy(QRect(QPoint((grab.width() - fit.width()) / 2, (grab.height() - fit.height()) / 2), fit));
+}
+
 double meanAbsDiff(const QImage& a, const QImage& b) {
   const QImage x = a.scaled(160, 120).convertToFormat(QImage::Format_RGB32), y = b.scaled(160, 120).convertToFormat(QImage::Format_RGB32);
   double sum = 0;
@@ -98,9 +107,9 @@ class MainWindowTest : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QTRY_VERIFY_WITH_TIMEOUT(w.framesShown() > 3, 20000);
     QTRY_VERIFY_WITH_TIMEOUT(!w.headLeftView()->image().isNull(), 20000);
-    const QImage kinect0 = w.kinectView()->grab().toImage();
-    const QImage depth0 = w.depthView()->grab().toImage();
-    const QImage head0 = w.headLeftView()->grab().toImage();
+    const QImage kinect0 = drawnPart(w.kinectView());
+    const QImage depth0 = drawnPart(w.depthView());
+    const QImage head0 = drawnPart(w.headLeftView());
     const QImage scene0 = w.sceneView()->image();
     QVERIFY2(nonBlank(kinect0) > 0.5, "Kinect view is blank");
     QVERIFY2(nonBlank(depth0) > 0.5, "depth view is blank");
@@ -109,7 +118,7 @@ class MainWindowTest : public QObject {
     const std::int64_t shown = w.framesShown();
     QTRY_VERIFY_WITH_TIMEOUT(w.framesShown() > shown + 15, 30000);
     QTest::qWait(500);
-    const QImage kinect1 = w.kinectView()->grab().toImage();
+    const QImage kinect1 = drawnPart(w.kinectView());
     const QImage scene1 = w.sceneView()->image();
     // The participant moves, so the camera views and the 3D view change.
     QVERIFY2(meanAbsDiff(kinect0, kinect1) > 0.05, "Kinect view does not change");

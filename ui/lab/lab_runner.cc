@@ -8,6 +8,7 @@
 #include "devices/camera.h"
 #include "devices/rgbd_camera.h"
 #include "devices/robot.h"
+#include "recording/sim_recorder.h"
 #include "sim/sim_lab.h"
 #include "sim/sim_lab_internal.h"
 
@@ -65,6 +66,56 @@ void LabRunner::setAssistant(std::optional<AssistantRequest> request) {
   assistant_changed_ = true;
 }
 
+void LabRunner::startProtocol(ProtocolRequest request) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  protocol_request_ = std::move(request);
+}
+
+void LabRunner::protocolKey(OperatorKey key, int label) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  protocol_keys_.emplace_back(key, label);
+}
+
+void LabRunner::protocolGaze(const GazeSample& sample) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  protocol_gaze_.push_back(sample);
+}
+
+void LabRunner::beginProtocol(ProtocolRequest& r) {
+  ProtocolStatus st;
+  st.run = protocol_status_.run + 1;
+  st.out_dir = r.options.out_dir;
+  r.options.simulated_operator = false;
+  protocol_realtime_ = r.realtime;
+  try {
+    // The run's own lab, on its seed; its face following is the recorder's.
+    auto lab = std::make_unique<SimLab>(lab_, r.options.seed);
+    auto run = std::make_unique<SimProtocolRun>(*lab, r.protocol, std::move(r.plan), r.participant, r.options);
+    sim_ = std::move(lab);
+    protocol_ = std::move(run);
+    st.running = true;
+    st.state = SequencerState::Running;
+  } catch (const std::exception& e) {
+    st.result = e.what();
+  }
+  protocol_status_ = st;
+}
+
+void LabRunner::endProtocol(const std::string& why) {
+  const ProtocolRunSummary summary = protocol_->finish(why);
+  protocol_status_.running = false;
+  protocol_status_.state = protocol_->sequencer().state();
+  protocol_status_.step = protocol_->sequencer().currentStep();
+  protocol_status_.progress = protocol_->sequencer().progress();
+  protocol_status_.waiting = KeyWait::None;
+  protocol_status_.result = summary.status;
+  protocol_status_.kinect_frames = summary.kinect_frames;
+  protocol_.reset();
+  // Back to free viewing on the run's lab, from where the protocol left it.
+  sim_->setRobotReaching(true);
+  follow_ = std::make_unique<FaceFollowLoop>(lab_);
+}
+
 void LabRunner::run() {
   std::optional<BoardHolder> holder;
   AssistantRequest::Facing facing = AssistantRequest::Facing::Kinect;
@@ -72,17 +123,24 @@ void LabRunner::run() {
   using clock = std::chrono::steady_clock;
   const double period = 1.0 / lab_.kinect.frame_rate;
   auto last = clock::now();
-  std::int64_t frame = 0;
-  double fps = 0, last_head_frames = -1;
+  double last_head_frames = -1;
+  auto protocol_wall0 = clock::now();
+  TimestampNs protocol_lab0 = 0, shown_head_stamp = -1;
   while (running_) {
     // Real time: the lab advances by the wall time that passed (at least one frame period).
     const auto now = clock::now();
     const double elapsed = std::chrono::duration<double>(now - last).count();
     last = now;
     std::deque<DeviceCommand> commands;
+    std::optional<ProtocolRequest> request;
+    std::vector<std::pair<OperatorKey, int>> keys;
+    std::vector<GazeSample> gaze;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       commands.swap(commands_);
+      request.swap(protocol_request_);
+      keys.swap(protocol_keys_);
+      gaze.swap(protocol_gaze_);
       if (assistant_changed_) {
         assistant_changed_ = false;
         holder.reset();
@@ -93,6 +151,49 @@ void LabRunner::run() {
           holder_start = toSeconds(sim_->now());
         }
       }
+    }
+    if (request && !protocol_) {
+      holder.reset();
+      beginProtocol(*request);
+      protocol_wall0 = clock::now();
+      protocol_lab0 = sim_->now();
+    }
+    if (protocol_) {
+      // The protocol's lab steps one Kinect period at a time, as `gazelab-cli run` steps it.
+      for (const GazeSample& g : gaze) protocol_->gazeSample(g);
+      for (const auto& [key, label] : keys) protocol_->key(key, label);
+      for (auto& c : commands) c(sim_->robot(), sim_->activeHead());
+      protocol_->step();
+      const SimFrameRecorder& rec = protocol_->recorder();
+      std::optional<ActiveHeadFrames> head;
+      if (rec.lastHeadImage(0) && rec.lastHeadImage(0)->stamp != shown_head_stamp) {
+        shown_head_stamp = rec.lastHeadImage(0)->stamp;
+        head.emplace();
+        head->state = sim_->activeHead().state();
+        head->left = *rec.lastHeadImage(0);
+        if (rec.lastHeadImage(1)) head->right = *rec.lastHeadImage(1);
+      }
+      const Sequencer& seq = protocol_->sequencer();
+      ProtocolStatus& st = protocol_status_;
+      st.step = seq.currentStep();
+      st.state = seq.state();
+      st.waiting = seq.waitingFor();
+      st.elapsed_s = toSeconds(sim_->now() - protocol_lab0);
+      st.step_s = toSeconds(sim_->now() - seq.stepStarted());
+      st.waited_s = st.waiting == KeyWait::None ? 0.0 : toSeconds(sim_->now() - seq.waitingSince());
+      st.progress = seq.progress();
+      st.asked_target = seq.askedTarget();
+      st.asked_point = st.asked_target.empty() || st.asked_target == "free" ? std::nullopt : sim_->targetPoint(st.asked_target);
+      st.kinect_frames = rec.summary().kinect_frames;
+      std::optional<LabSnapshot> shown;
+      if (rec.lastKinectFrame()) shown = describe(*rec.lastKinectFrame(), std::move(head));
+      if (protocol_->done()) endProtocol("stopped");
+      if (shown) {
+        shown->protocol = protocol_status_;
+        publish(std::move(*shown));
+      }
+      if (protocol_realtime_) std::this_thread::sleep_until(protocol_wall0 + std::chrono::nanoseconds(sim_->now() - protocol_lab0));
+      continue;
     }
     sim_->setFreeViewing(free_viewing_);
     for (auto& c : commands) c(sim_->robot(), sim_->activeHead());
@@ -108,67 +209,85 @@ void LabRunner::run() {
       }
       sim_->setBoard(holder->placement(camera, toSeconds(sim_->now()) - holder_start));
     }
-    LabSnapshot s;
     auto f = sim_->kinect().grab();
-    s.kinect_color = toQImage(f->color);
-    s.kinect_depth = disparityToColorMap(f->disparity);
-    s.color_raw = f->color;
-    s.disparity_raw = f->disparity;
-    s.color_stamp = f->stamp;
     if (free_viewing_) follow_->kinectFrame(*f);
-    if (ir_wanted_) s.ir_raw = sim_->renderKinectIr();
-    if (head_every_frame_ || frame % 3 == 0) {
-      ActiveHeadFrames h;
+    std::optional<ActiveHeadFrames> head;
+    if (head_every_frame_ || frame_ % 3 == 0) {
+      ActiveHeadFrames& h = head.emplace();
       h.state = sim_->activeHead().state();
       if (auto l = sim_->activeHead().camera(HeadCamera::Left)->grab()) h.left = *l;
       if (auto r = sim_->activeHead().camera(HeadCamera::Right)->grab()) h.right = *r;
-      s.head_left = toQImage(h.left.image);
-      s.head_right = toQImage(h.right.image);
-      if (auto c = sim_->robot().headCamera()->grab()) s.robot_camera = toQImage(c->image);
       const double head_now = toSeconds(sim_->now());
       if (free_viewing_) follow_->headFrames(sim_->activeHead(), &h.left, &h.right, last_head_frames < 0 ? 3 * period : head_now - last_head_frames);
       last_head_frames = head_now;
-      s.head_frames = std::move(h);
     }
-    s.robot = sim_->robot().state();
-    s.endpoint[0] = sim_->robot().endpointPose(Arm::Left);
-    s.endpoint[1] = sim_->robot().endpointPose(Arm::Right);
-    s.head = sim_->activeHead().state();
-    const double dt = std::chrono::duration<double>(clock::now() - now).count();
-    fps = 0.9 * fps + 0.1 * (1.0 / std::max(dt, period));
-    s.frame = frame++;
-    s.sim_time = toSeconds(sim_->now());
-    s.kinect_fps = fps;
-    s.devices = {sim_->kinect().status(), sim_->robot().status(), sim_->activeHead().status(),
-                 sim_->activeHead().camera(HeadCamera::Left)->status(), sim_->activeHead().camera(HeadCamera::Right)->status(),
-                 sim_->robot().headCamera()->status()};
-    s.devices[0].frame_rate = fps;
-    // The 3D view shows the lab as it is: for the simulated lab that is its ground truth.
-    const GroundTruth gt = sim_->groundTruth();
-    s.head_pose = gt.head_pose;
-    s.gaze = gt.gaze;
-    s.target = gt.target;
-    for (Arm a : {Arm::Left, Arm::Right}) {
-      const auto pts = sim_->kinematics().jointPositions(a, sim_->robot().state().arm[static_cast<int>(a)]);
-      s.arm_points[static_cast<int>(a)].assign(pts.begin(), pts.end());
-    }
-    s.kinect_pose = sim_->kinectColorPose();
-    s.head_camera_pose[0] = sim_->activeHeadCameraPose(0);
-    s.head_camera_pose[1] = sim_->activeHeadCameraPose(1);
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      // Keep the last head-camera images between their updates.
-      if (s.head_left.isNull()) {
-        s.head_left = latest_.head_left;
-        s.head_right = latest_.head_right;
-        s.robot_camera = latest_.robot_camera;
-        s.head_frames = latest_.head_frames;
-      }
-      latest_ = std::move(s);
-    }
+    LabSnapshot s = describe(*f, std::move(head));
+    if (s.head_frames)
+      if (auto c = sim_->robot().headCamera()->grab()) s.robot_camera = toQImage(c->image);
+    if (ir_wanted_) s.ir_raw = sim_->renderKinectIr();
+    publish(std::move(s));
     const double spent = std::chrono::duration<double>(clock::now() - now).count();
     if (spent < period) std::this_thread::sleep_for(std::chrono::duration<double>(period - spent));
   }
+  if (protocol_) endProtocol("the workstation was closed");
+}
+
+LabSnapshot LabRunner::describe(const RgbdFrame& f, std::optional<ActiveHeadFrames> head) {
+  const double period = 1.0 / lab_.kinect.frame_rate;
+  LabSnapshot s;
+  s.kinect_color = toQImage(f.color);
+  s.kinect_depth = disparityToColorMap(f.disparity);
+  s.color_raw = f.color;
+  s.disparity_raw = f.disparity;
+  s.color_stamp = f.stamp;
+  if (head) {
+    s.head_left = toQImage(head->left.image);
+    s.head_right = toQImage(head->right.image);
+    s.head_frames = std::move(head);
+  }
+  s.robot = sim_->robot().state();
+  s.endpoint[0] = sim_->robot().endpointPose(Arm::Left);
+  s.endpoint[1] = sim_->robot().endpointPose(Arm::Right);
+  s.head = sim_->activeHead().state();
+  const auto now = std::chrono::steady_clock::now();
+  const double dt = frame_ == 0 ? period : std::chrono::duration<double>(now - last_publish_).count();
+  last_publish_ = now;
+  frame_dt_ = frame_ == 0 ? dt : 0.9 * frame_dt_ + 0.1 * dt;
+  fps_ = 1.0 / std::max(frame_dt_, 1e-3);
+  s.frame = frame_++;
+  s.sim_time = toSeconds(sim_->now());
+  s.kinect_fps = fps_;
+  s.devices = {sim_->kinect().status(), sim_->robot().status(), sim_->activeHead().status(),
+               sim_->activeHead().camera(HeadCamera::Left)->status(), sim_->activeHead().camera(HeadCamera::Right)->status(),
+               sim_->robot().headCamera()->status()};
+  s.devices[0].frame_rate = fps_;
+  // The 3D view shows the lab as it is: for the simulated lab that is its ground truth.
+  const GroundTruth gt = sim_->groundTruth();
+  s.head_pose = gt.head_pose;
+  s.gaze = gt.gaze;
+  s.target = gt.target;
+  for (Arm a : {Arm::Left, Arm::Right}) {
+    const auto pts = sim_->kinematics().jointPositions(a, sim_->robot().state().arm[static_cast<int>(a)]);
+    s.arm_points[static_cast<int>(a)].assign(pts.begin(), pts.end());
+  }
+  for (const auto& o : sim_->config().objects) s.object_positions.push_back(o.position);
+  s.kinect_pose = sim_->kinectColorPose();
+  s.head_camera_pose[0] = sim_->activeHeadCameraPose(0);
+  s.head_camera_pose[1] = sim_->activeHeadCameraPose(1);
+  s.protocol = protocol_status_;
+  return s;
+}
+
+void LabRunner::publish(LabSnapshot s) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  // Keep the last head-camera images between their updates.
+  if (s.head_left.isNull()) {
+    s.head_left = latest_.head_left;
+    s.head_right = latest_.head_right;
+    s.head_frames = latest_.head_frames;
+  }
+  if (s.robot_camera.isNull()) s.robot_camera = latest_.robot_camera;
+  latest_ = std::move(s);
 }
 
 }  // namespace gazelab

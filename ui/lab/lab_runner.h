@@ -4,6 +4,7 @@
 #include <QImage>
 #include <QObject>
 #include <atomic>
+#include <chrono>
 #include <deque>
 #include <functional>
 #include <memory>
@@ -16,6 +17,7 @@
 #include "devices/active_head.h"
 #include "devices/robot.h"
 #include "devices/samples.h"
+#include "experiment/sim_protocol_run.h"
 #include "geometry/pose.h"
 #include "sim/board_holder.h"
 
@@ -23,6 +25,31 @@ namespace gazelab {
 
 class FaceFollowLoop;
 class SimLab;
+
+// A protocol for the lab's thread to run. The simulated lab starts afresh on the run's seed, so
+// a run's lab is the one `gazelab-cli run` makes with that seed.
+struct ProtocolRequest {
+  Protocol protocol;
+  ProtocolPlan plan;
+  ParticipantRecord participant;
+  ProtocolRunOptions options;  // the operator's keys replace the simulated operator's
+  bool realtime = true;        // pace the lab to the wall clock; else as fast as it steps
+};
+
+// The running (or last) protocol, as each snapshot sees it.
+struct ProtocolStatus {
+  std::int64_t run = 0;    // how many protocols have been started (0: none)
+  bool running = false;
+  int step = 0;            // into the plan's steps; their number when finished
+  SequencerState state = SequencerState::Ready;
+  KeyWait waiting = KeyWait::None;
+  double elapsed_s = 0, step_s = 0, waited_s = 0, progress = 0;  // on the lab's clock
+  std::string asked_target;                     // what the participant was asked to look at
+  std::optional<Eigen::Vector3d> asked_point;   // where that is now
+  std::string result;      // once ended: "finished", why it aborted, or why it did not start
+  std::string out_dir;
+  std::int64_t kinect_frames = 0;
+};
 
 struct LabSnapshot {
   std::int64_t frame = 0;
@@ -35,6 +62,7 @@ struct LabSnapshot {
   Ray gaze;
   std::string target;
   std::vector<Eigen::Vector3d> arm_points[2];
+  std::vector<Eigen::Vector3d> object_positions;  // the lab file's objects, in its order
   Pose kinect_pose = Pose::Identity(), head_camera_pose[2];
   // The devices' own data, for calibration: images as grabbed, the raw disparity, the IR image
   // (when asked for), the robot's and the head's joint readings.
@@ -48,6 +76,7 @@ struct LabSnapshot {
   RobotState robot;
   Pose endpoint[2] = {Pose::Identity(), Pose::Identity()};  // hand poses in the robot's base, indexed by Arm
   ActiveHeadState head;
+  ProtocolStatus protocol;
 };
 
 // The simulated lab's assistant, asked to hold a board in front of a camera (a real lab's
@@ -82,8 +111,21 @@ class LabRunner : public QObject {
   // Every frame renders the head cameras too (at a third of the rate otherwise).
   void setHeadCamerasEveryFrame(bool on) { head_every_frame_ = on; }
 
+  // Runs a protocol on the lab's thread, recording its session, until it ends; meanwhile free
+  // viewing, the face following and the assistant are the protocol's. The operator's keys and
+  // the live gaze (for wait_fixation) reach its sequencer before its next step. A protocol still
+  // running when the runner stops is aborted, its session complete up to then.
+  void startProtocol(ProtocolRequest request);
+  void protocolKey(OperatorKey key, int label = 0);
+  void protocolGaze(const GazeSample& sample);
+
  private:
   void run();
+  void beginProtocol(ProtocolRequest& request);
+  void endProtocol(const std::string& why);
+  // The state published with the frames of one step (the head's only when they are new).
+  LabSnapshot describe(const RgbdFrame& kinect, std::optional<ActiveHeadFrames> head);
+  void publish(LabSnapshot s);
   LabConfig lab_;
   std::uint64_t seed_;
   std::unique_ptr<SimLab> sim_;
@@ -94,6 +136,15 @@ class LabRunner : public QObject {
   std::deque<DeviceCommand> commands_;
   std::optional<AssistantRequest> assistant_;
   bool assistant_changed_ = false;
+  std::optional<ProtocolRequest> protocol_request_;
+  std::vector<std::pair<OperatorKey, int>> protocol_keys_;
+  std::vector<GazeSample> protocol_gaze_;
+  std::unique_ptr<SimProtocolRun> protocol_;  // the lab thread's alone
+  ProtocolStatus protocol_status_;            // the lab thread's; published in snapshots
+  bool protocol_realtime_ = true;
+  std::int64_t frame_ = 0;
+  double fps_ = 0, frame_dt_ = 0;  // the published frames' rate, from their mean interval
+  std::chrono::steady_clock::time_point last_publish_;
   mutable std::mutex mutex_;
   LabSnapshot latest_;
 };

@@ -25,6 +25,8 @@ GazeTrackerOptions liveOptions() {
 
 LiveGazeTracker::LiveGazeTracker(const LabConfig& lab, const RgbdCalibration& kinect, const Pose& camera_to_lab, double tau_deg)
     : lab_(lab),
+      configured_(lab),
+      placed_(lab),
       tau_deg_(tau_deg),
       kinematics_(std::make_unique<BaxterKinematics>(robotUrdfPath(lab))),
       tracker_(std::make_unique<GazeTracker>(ChromaChart::defaultChart(), kinect, camera_to_lab, liveOptions(), &lab_.active_head)),
@@ -75,8 +77,20 @@ std::optional<GazeBias> LiveGazeTracker::bias() const {
   return bias_;
 }
 
+void LiveGazeTracker::placeObject(const std::string& object, const std::string& marker) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  placeObjectOnMarker(placed_, object, marker);
+  placed_changed_ = true;
+}
+
+void LiveGazeTracker::resetObjects() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  placed_ = configured_;
+  placed_changed_ = true;
+}
+
 void LiveGazeTracker::run() {
-  const std::vector<std::string> names = labTargetNames(lab_);
+  std::vector<std::string> names = labTargetNames(lab_);
   for (;;) {
     LabSnapshot s;
     {
@@ -85,6 +99,11 @@ void LiveGazeTracker::run() {
       if (quit_) return;
       s = std::move(*pending_);
       pending_.reset();
+      if (placed_changed_) {
+        placed_changed_ = false;
+        lab_ = placed_;
+        names = labTargetNames(lab_);
+      }
     }
     const auto t0 = std::chrono::steady_clock::now();
     RgbdFrame frame;

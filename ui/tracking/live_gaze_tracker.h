@@ -50,11 +50,18 @@ class LiveGazeTracker {
   // eyes (seed 001 Eq. 55); nothing to measure uncorrected.
   void setBias(const std::optional<GazeBias>& bias);
   std::optional<GazeBias> bias() const;
+  // Where the lab's objects are, for the targets: a protocol's placement moves one onto a
+  // marker (hiding the marker), and a new protocol puts them back where the lab file has them.
+  void placeObject(const std::string& object, const std::string& marker);
+  void resetObjects();
 
  private:
   void run();
 
-  LabConfig lab_;
+  LabConfig lab_;            // the tracker thread's
+  const LabConfig configured_;
+  LabConfig placed_;         // with the placements since the last reset; under mutex_
+  bool placed_changed_ = false;
   double tau_deg_;
   std::unique_ptr<BaxterKinematics> kinematics_;
   std::unique_ptr<GazeTracker> tracker_;

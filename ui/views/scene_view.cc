@@ -59,8 +59,8 @@ SceneView::SceneView(const LabConfig& lab, QWidget* parent) : QWidget(parent) {
   addBox(lab.table_center - Eigen::Vector3d(0, 0, 0.02), {lab.table_size.x(), lab.table_size.y(), 0.04}, lab.table_color);
   for (const auto& m : lab.markers) addSphere(m.position, m.radius, {230, 60, 60});
   for (const auto& o : lab.objects) {
-    if (o.shape == "ball") addSphere(o.position, o.size.x() / 2, o.color);
-    else addBox(o.position, o.size, o.color);
+    objects_.emplace_back(o.shape == "ball" ? addSphere(o.position, o.size.x() / 2, o.color) : addBox(o.position, o.size, o.color));
+    object_home_.push_back(o.position);
   }
   addBox(lab.screen_center, {0.02, lab.screen_size.x(), lab.screen_size.y()}, {40, 70, 110});
   addBox({-0.05, 0, 0.25}, {0.32, 0.32, 0.7}, {70, 70, 74});  // Baxter's torso
@@ -87,6 +87,13 @@ SceneView::SceneView(const LabConfig& lab, QWidget* parent) : QWidget(parent) {
   target_actor_ = actorFor(ring->GetOutputPort(), {255, 120, 20}, 0.45);
   target_actor_->SetVisibility(false);
   renderer_->AddActor(target_actor_);
+  auto asked = vtkSmartPointer<vtkSphereSource>::New();
+  asked->SetRadius(0.1);
+  asked->SetThetaResolution(24);
+  asked->SetPhiResolution(16);
+  asked_actor_ = actorFor(asked->GetOutputPort(), {60, 230, 90}, 0.35);
+  asked_actor_->SetVisibility(false);
+  renderer_->AddActor(asked_actor_);
 
   arms_ = vtkSmartPointer<vtkPolyData>::New();
   auto tubes = vtkSmartPointer<vtkTubeFilter>::New();
@@ -135,7 +142,17 @@ void SceneView::showTrackedGaze(const std::optional<Ray>& gaze, const std::optio
   if (target) target_actor_->SetPosition(target->x(), target->y(), target->z());
 }
 
+void SceneView::showAskedTarget(const std::optional<Eigen::Vector3d>& target) {
+  asked_actor_->SetVisibility(target.has_value());
+  if (target) asked_actor_->SetPosition(target->x(), target->y(), target->z());
+}
+
 void SceneView::showSnapshot(const LabSnapshot& s) {
+  // Objects where the lab has them now (a protocol places them on markers).
+  for (size_t i = 0; i < objects_.size() && i < s.object_positions.size(); ++i) {
+    const Eigen::Vector3d d = s.object_positions[i] - object_home_[i];
+    objects_[i]->SetPosition(d.x(), d.y(), d.z());
+  }
   // Head: an ellipsoid at the head pose.
   auto m = vtkSmartPointer<vtkMatrix4x4>::New();
   const Eigen::Matrix4d T = s.head_pose.matrix() * Eigen::Vector4d(0.095, 0.075, 0.115, 1.0).asDiagonal();

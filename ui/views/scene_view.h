@@ -9,6 +9,8 @@
 #include <QWidget>
 #include <vtkSmartPointer.h>
 
+#include <vector>
+
 #include "config/lab_config.h"
 #include "lab/lab_runner.h"
 
@@ -29,6 +31,8 @@ class SceneView : public QWidget {
   // The tracker's gaze ray (orange, beside the lab's own in yellow) and the target it is on,
   // highlighted; shown from the next snapshot on. Nothing hides them.
   void showTrackedGaze(const std::optional<Ray>& gaze, const std::optional<Eigen::Vector3d>& target);
+  // The target a running protocol asks the participant to look at (green); nothing hides it.
+  void showAskedTarget(const std::optional<Eigen::Vector3d>& target);
   const QImage& image() const { return image_; }
   QSize sizeHint() const override { return {800, 600}; }
 
@@ -53,7 +57,9 @@ class SceneView : public QWidget {
   vtkSmartPointer<vtkLineSource> gaze_;
   vtkSmartPointer<vtkActor> gaze_actor_;
   vtkSmartPointer<vtkLineSource> tracked_;
-  vtkSmartPointer<vtkActor> tracked_actor_, target_actor_;
+  vtkSmartPointer<vtkActor> tracked_actor_, target_actor_, asked_actor_;
+  std::vector<vtkSmartPointer<vtkActor>> objects_;  // the lab file's, in its order
+  std::vector<Eigen::Vector3d> object_home_;
   vtkSmartPointer<vtkPolyData> arms_, frusta_;
 };
 

@@ -1,0 +1,309 @@
+// QtTest under Xvfb: an operator runs protocols on the live simulated lab through the
+// Experiment panel, pressing Space as a person watching the participant would, and Esc to stop.
+// The sessions are then read back as any session is: complete, with every step, the fixation
+// windows in the participant's order, and the participant looking where the windows say.
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QtTest/QtTest>
+
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "analysis/protocol_evaluation.h"
+#include "attention/lab_targets.h"
+#include "devices/baxter_kinematics.h"
+#include "config/lab_config.h"
+#include "experiment/sequencer_panel.h"
+#include "main_window.h"
+#include "recording/session_reader.h"
+
+using namespace gazelab;
+
+namespace {
+
+// How long the operator waits, on the lab's clock, before pressing Space: the simulated
+// operator's delays (sim_protocol_run.h), as a person would watch for them.
+double operatorDelay(KeyWait w) {
+  const SimOperatorOptions o;
+  switch (w) {
+    case KeyWait::Fixation: return o.fixation_s;
+    case KeyWait::Answer: return o.answer_s;
+    case KeyWait::Placement: return o.placement_s;
+    case KeyWait::Arrival: return o.arrival_s + 2.5;  // the walk itself: the panel does not say when they stopped
+    case KeyWait::Prompt: return o.prompt_s;
+    case KeyWait::Annotation: return 8.0;
+    case KeyWait::None: break;
+  }
+  return 1e9;
+}
+
+struct OperatorLog {
+  int keys = 0;
+  int fixation_waits_seen = 0;
+  int current_marked = 0;             // fixation waits whose step the list marked as current
+  int asked_points = 0;               // fixation waits with the asked target in the 3D view
+  std::vector<std::string> fixated;   // targets, in the order they were asked for
+};
+
+// Fills the form, starts the protocol and presses Space until it ends (or `stop_after_s` of lab
+// time has passed, when it presses Esc).
+OperatorLog operate(MainWindow& w, const QString& protocol, const QString& id, int seed, const QString& sessions, bool head_cameras, bool fast,
+                    double stop_after_s = -1) {
+  SequencerPanel* p = w.sequencerPanel();
+  OperatorLog log;
+  auto* idEdit = p->findChild<QLineEdit*>("participant_id");
+  idEdit->clear();
+  QTest::keyClicks(idEdit, id);
+  p->findChild<QCheckBox*>("consent")->setChecked(true);
+  auto* combo = p->findChild<QComboBox*>("protocol");
+  int at = -1;
+  for (int i = 0; i < combo->count(); ++i)
+    if (QFileInfo(combo->itemData(i).toString()).completeBaseName() == protocol) at = i;
+  if (at < 0) {
+    qWarning("no protocol %s in the panel's list", qPrintable(protocol));
+    return log;
+  }
+  combo->setCurrentIndex(at);
+  p->findChild<QSpinBox*>("seed")->setValue(seed);
+  p->findChild<QLineEdit*>("sessions_dir")->setText(sessions);
+  p->findChild<QCheckBox*>("head_cameras")->setChecked(head_cameras);
+  p->findChild<QCheckBox*>("fast")->setChecked(fast);
+  QTest::mouseClick(p->findChild<QPushButton*>("start"), Qt::LeftButton);
+  if (!p->plan()) {
+    qWarning("refused: %s", qPrintable(p->message()));
+    return log;
+  }
+  const ProtocolPlan plan = *p->plan();
+  // Where the fixations' targets are: the lab file's places, with the plan's placements.
+  LabConfig placed = w.lab().lab();
+  for (const PlannedStep& s : plan.steps)
+    for (const auto& [object, marker] : s.placements) placeObjectOnMarker(placed, object, marker);
+  const BaxterKinematics kinematics(robotUrdfPath(placed));
+  auto* steps = p->findChild<QListWidget*>("steps");
+  std::set<std::pair<int, int>> pressed;  // (step, wait) already answered
+  const auto wall0 = std::chrono::steady_clock::now();
+  bool stopped = false;
+  while (std::chrono::steady_clock::now() - wall0 < std::chrono::minutes(12)) {
+    QTest::qWait(30);
+    const ProtocolStatus& st = p->status();
+    if (st.run > 0 && !st.running && !st.result.empty() && !p->running()) break;
+    if (!st.running) continue;
+    if (stop_after_s >= 0 && !stopped && st.elapsed_s >= stop_after_s) {
+      QTest::keyClick(&w, Qt::Key_Escape);
+      stopped = true;
+      continue;
+    }
+    // In an annotate step the operator marks the actions as they see them: 1 pick, 2 place.
+    if (st.waiting == KeyWait::Annotation && st.waited_s >= 2.0 && !pressed.count({st.step, -1})) {
+      pressed.insert({st.step, -1});
+      QTest::keyClick(&w, Qt::Key_1);
+      QTest::keyClick(&w, Qt::Key_2);
+      log.keys += 2;
+    }
+    if (st.waiting == KeyWait::None || st.waited_s < operatorDelay(st.waiting)) continue;
+    const auto key = std::make_pair(st.step, static_cast<int>(st.waiting));
+    if (pressed.count(key)) continue;
+    pressed.insert(key);
+    if (st.waiting == KeyWait::Fixation) {
+      ++log.fixation_waits_seen;
+      log.fixated.push_back(plan.steps[static_cast<size_t>(st.step)].target);
+      const QListWidgetItem* item = steps->item(st.step);
+      if (item && item->text().startsWith(QString::fromUtf8("▶")) && item->font().bold()) ++log.current_marked;
+      const auto truth = labTargetPoint(placed, kinematics, RobotPosture{}, plan.steps[static_cast<size_t>(st.step)].target);
+      if (st.asked_point && truth && (*st.asked_point - *truth).norm() < 0.02) ++log.asked_points;
+    }
+    QTest::keyClick(&w, Qt::Key_Space);
+    ++log.keys;
+  }
+  return log;
+}
+
+}  // namespace
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The keys are the main window's shortcuts: it must be the active window (Xvfb has no window
+// manager to make it so).
+bool activate(QWidget& w) {
+  if (!QTest::qWaitForWindowExposed(&w)) return false;
+  w.activateWindow();
+  QApplication::setActiveWindow(&w);
+  return QTest::qWaitFor([&] { return w.isActiveWindow(); }, 5000);
+}
+
+// The share of the truth's frames inside the session's fixation windows that look at the
+// window's target, and how many frames that is.
+std::pair<double, int> onTargetInWindows(const std::string& dir) {
+  const SessionReader r(dir);
+  const CsvTable truth = r.stream("truth/ground_truth.csv");
+  const int t_ns = truth.column("t_ns"), target = truth.column("target");
+  int in = 0, on = 0;
+  for (const GazeWindow& win : readGazeWindows(dir)) {
+    if (win.kind != "fixation") continue;
+    for (const auto& row : truth.rows) {
+      const long long t = std::stoll(row[static_cast<size_t>(t_ns)]);
+      if (t < win.from || t > win.to) continue;
+      ++in;
+      on += row[static_cast<size_t>(target)] == win.target;
+    }
+  }
+  return {in ? static_cast<double>(on) / in : 0.0, in};
+}
+
+int countEvents(const std::string& dir, const std::string& kind, const std::string& detail_prefix = {}) {
+  const CsvTable ev = SessionReader(dir).stream("streams/events.csv");
+  const int k = ev.column("kind"), d = ev.column("detail");
+  int n = 0;
+  for (const auto& row : ev.rows)
+    n += row[static_cast<size_t>(k)] == kind && row[static_cast<size_t>(d)].rfind(detail_prefix, 0) == 0;
+  return n;
+}
+
+}  // namespace
+
+class SequencerPanelTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+  // E2 in real time with the head's cameras, as an operator runs it: five markers in the
+  // participant's order, Space after each fixation has been held for 3 s.
+  void runsE2PressingKeysAsAnOperator() {
+    QTemporaryDir sessions;
+    MainWindow w(LabConfig::load(defaultLabFilePath()), 5);
+    w.show();
+    QVERIFY(activate(w));
+    const OperatorLog log = operate(w, "E2", "P07", 7, sessions.path(), true, false);
+    SequencerPanel* p = w.sequencerPanel();
+    QVERIFY2(p->status().result == "finished", p->status().result.c_str());
+    QVERIFY2(p->message().contains("finished"), qPrintable(p->message()));
+    const std::string dir = p->sessionDirectory().toStdString();
+    QVERIFY(fs::exists(fs::path(dir) / "session.json"));
+    QCOMPARE(SessionReader(dir).metadata("status"), std::string("complete"));
+    // The plan's order is the participant's (a balanced Latin square row); the windows follow it.
+    std::vector<std::string> planned;
+    for (const PlannedStep& s : p->plan()->steps)
+      if (s.action == StepAction::Fixate) planned.push_back(s.target);
+    QCOMPARE(planned.size(), size_t(5));
+    QCOMPARE(log.fixated, planned);
+    std::vector<std::string> windows;
+    for (const GazeWindow& win : readGazeWindows(dir))
+      if (win.kind == "fixation") windows.push_back(win.target);
+    QCOMPARE(windows, planned);
+    QCOMPARE(countEvents(dir, "key", "next fixation"), 5);
+    QCOMPARE(countEvents(dir, "step_end"), static_cast<int>(p->plan()->steps.size()));
+    const auto [share, frames] = onTargetInWindows(dir);
+    std::printf("E2 through the panel: %d keys, %d frames in the windows, %.1f%% on the window's target; the live gaze held %d of 5 "
+                "fixations; %lld Kinect frames\n",
+                log.keys, frames, 100 * share, p->fixationsAccepted(), static_cast<long long>(p->status().kinect_frames));
+    QVERIFY(frames > 5 * 40);
+    QVERIFY(share >= 0.85);
+    // The panel marked each fixation's step as the current one, and the 3D view had its target.
+    QCOMPARE(log.current_marked, 5);
+    QCOMPARE(log.asked_points, 5);
+    QVERIFY(fs::exists(fs::path(dir) / "head_left"));
+  }
+
+  // Esc mid-protocol: the robot stops, the session is complete up to then and says "aborted".
+  void escapeStopsAndKeepsTheSession() {
+    QTemporaryDir sessions;
+    MainWindow w(LabConfig::load(defaultLabFilePath()), 5);
+    w.show();
+    QVERIFY(activate(w));
+    operate(w, "E1", "P08", 3, sessions.path(), false, true, 12.0);
+    SequencerPanel* p = w.sequencerPanel();
+    QCOMPARE(p->status().result, std::string("aborted by the operator"));
+    QVERIFY2(p->message().contains("aborted"), qPrintable(p->message()));
+    const std::string dir = p->sessionDirectory().toStdString();
+    const SessionReader r(dir);
+    QCOMPARE(r.metadata("status"), std::string("aborted"));
+    QCOMPARE(countEvents(dir, "key", "stop"), 1);
+    QCOMPARE(countEvents(dir, "protocol_end", "aborted"), 1);
+    QVERIFY(p->status().step < static_cast<int>(p->plan()->steps.size()));
+    // Every frame the session lists is there.
+    QVERIFY(r.kinectFrameCount() >= 12 * 30 - 2);
+    QCOMPARE(static_cast<std::int64_t>(r.kinectFrameCount()), p->status().kinect_frames);
+    const RgbdFrame last = r.kinectFrame(r.kinectFrameCount() - 1);
+    QVERIFY(!last.color.empty() && !last.disparity.empty());
+    QVERIFY(!w.lab().snapshot().robot.moving);
+    // The form is back for the next participant.
+    QVERIFY(p->findChild<QPushButton*>("start")->isVisible());
+  }
+
+  // A bad protocol file or a name for an ID is refused before anything is written.
+  void refusesABadProtocolOrAName() {
+    QTemporaryDir sessions;
+    MainWindow w(LabConfig::load(defaultLabFilePath()), 5);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    SequencerPanel* p = w.sequencerPanel();
+    p->findChild<QLineEdit*>("sessions_dir")->setText(sessions.path());
+    auto* id = p->findChild<QLineEdit*>("participant_id");
+    QTest::keyClicks(id, "Jane Doe");
+    QCOMPARE(id->text(), QString("JaneDoe"));  // the space is refused as typed
+    p->findChild<QCheckBox*>("consent")->setChecked(true);
+    QVERIFY(!p->start());
+    QVERIFY2(p->message().contains("id"), qPrintable(p->message()));
+    id->setText("P09");
+    p->findChild<QCheckBox*>("consent")->setChecked(false);
+    QVERIFY(!p->start());
+    QVERIFY2(p->message().contains("consent"), qPrintable(p->message()));
+    p->findChild<QCheckBox*>("consent")->setChecked(true);
+    auto* combo = p->findChild<QComboBox*>("protocol");
+    combo->addItem("bad", QString(GAZELAB_TESTS_DIR "/app/bad.protocol"));
+    combo->setCurrentIndex(combo->count() - 1);
+    QVERIFY(!p->start());
+    QVERIFY2(p->message().contains("bad.protocol:10: [step wave] action") && p->message().contains("bad.protocol:16: [step hold] hold"),
+             qPrintable(p->message()));
+    QVERIFY(!p->running());
+    QVERIFY(fs::is_empty(sessions.path().toStdString()));
+  }
+
+  // Every protocol runs end to end through the panel (as fast as the lab runs, the Kinect alone).
+  void eachProtocolRunsInTheGui_data() {
+    QTest::addColumn<QString>("protocol");
+    for (const char* p : {"E1", "E3", "E4", "E5"}) QTest::newRow(p) << QString(p);
+  }
+  void eachProtocolRunsInTheGui() {
+    QFETCH(QString, protocol);
+    QTemporaryDir sessions;
+    MainWindow w(LabConfig::load(defaultLabFilePath()), 5);
+    w.show();
+    QVERIFY(activate(w));
+    const OperatorLog log = operate(w, protocol, "P11", 11, sessions.path(), false, true);
+    SequencerPanel* p = w.sequencerPanel();
+    QVERIFY2(p->status().result == "finished", p->status().result.c_str());
+    const std::string dir = p->sessionDirectory().toStdString();
+    QCOMPARE(SessionReader(dir).metadata("status"), std::string("complete"));
+    QCOMPARE(countEvents(dir, "step_end"), static_cast<int>(p->plan()->steps.size()));
+    const auto [share, frames] = onTargetInWindows(dir);
+    std::printf("%s through the panel: %zu steps, %d keys, %lld frames; %d frames in fixation windows, %.1f%% on target\n",
+                qPrintable(protocol), p->plan()->steps.size(), log.keys, static_cast<long long>(p->status().kinect_frames), frames,
+                100 * share);
+    if (protocol == "E1" || protocol == "E3") {
+      QVERIFY(frames > 100);
+      QVERIFY(share >= 0.85);
+    }
+    if (protocol == "E3") QCOMPARE(countEvents(dir, "object_placement"), 5);
+    if (protocol == "E4") {
+      QCOMPARE(countEvents(dir, "answer"), 5);
+      QCOMPARE(countEvents(dir, "key", "next arrival"), 5);
+    }
+    if (protocol == "E5") {
+      QCOMPARE(countEvents(dir, "annotation", "pick"), 1);
+      QCOMPARE(countEvents(dir, "annotation", "place"), 1);
+    }
+  }
+};
+
+QTEST_MAIN(SequencerPanelTest)
+#include "sequencer_panel_test.moc"
