@@ -19,6 +19,7 @@ option(GAZELAB_WITH_DLIB "Build face landmarks for real images (dlib) when dlib 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(Ceres 2.1 REQUIRED)
+find_package(TIFF 4 REQUIRED)  # the Kinect's disparity in sessions (recording/tiff_image.h)
 # OpenCV's real sample images (Debian's opencv-doc), for the calibration tests and benchmark.
 set(GAZELAB_OPENCV_SAMPLES_DIR "/usr/share/doc/opencv-doc/examples/data" CACHE PATH "OpenCV sample data (left01.jpg ...)")
 find_package(PkgConfig REQUIRED)

@@ -24,6 +24,9 @@ struct KinectDisparityModel {
   double depthFromCorrected(double dk) const { return 1.0 / (c1 * dk + c0); }
   double correctedFromDepth(double z) const { return (1.0 / z - c0) / c1; }  // Eq. 46
   double rawFromCorrected(double dk, int u, int v) const;  // inverse of Eq. 45
+  // The same for n pixels of row v at columns u[i] (the simulator's moving pixels): one
+  // vectorised exp over them all.
+  void rawFromCorrected(int n, const double* dk, const int* u, int v, double* raw) const;
   double depthFromRaw(double d, int u, int v) const { return depthFromCorrected(correctedFromRaw(d, u, v)); }
 };
 

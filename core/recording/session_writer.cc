@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "recording/tiff_image.h"
+
 namespace gazelab {
 
 namespace fs = std::filesystem;
@@ -189,9 +191,11 @@ void SessionWriter::writeKinectFrame(const RgbdFrame& frame) {
   enqueue([this, frame, cname, dname, ext] {
     const std::vector<int> cparams = ext == "jpg" ? std::vector<int>{cv::IMWRITE_JPEG_QUALITY, 95} : std::vector<int>{cv::IMWRITE_PNG_COMPRESSION, 1};
     writeImageAtomically(fs::path(dir_) / cname, frame.color, cparams);
-    // TIFF with LZW (libtiff's compression 5): lossless, smaller than PNG and about 3 times as
-    // fast to write (PNG's per-row filter search was the recorder's bottleneck).
-    writeImageAtomically(fs::path(dir_) / dname, frame.disparity, {cv::IMWRITE_TIFF_COMPRESSION, 5});
+    // Lossless 16-bit TIFF (recording/tiff_image.h): PNG's per-row filter search, then
+    // OpenCV's LZW, were the recorder's bottleneck.
+    const fs::path path = fs::path(dir_) / dname, tmp = path.parent_path() / ("." + path.filename().string() + ".tmp.tiff");
+    writeTiff16(tmp.string(), frame.disparity);
+    fs::rename(tmp, path);
     ++frames_written_;
   });
   writeRow("streams/kinect.csv", {format(frame.stamp), std::to_string(frame.index), cname, dname});

@@ -213,6 +213,64 @@ cv::Rect ViewRenderer::projectBox(const Pose& box_to_lab, const Eigen::Vector3d&
   return cv::Rect(u0, v0, u1 - u0 + 1, v1 - v0 + 1);
 }
 
+void ViewRenderer::projectBoxSpans(const Pose& box_to_lab, const Eigen::Vector3d& half, const cv::Rect& box,
+                                   std::vector<std::pair<int, int>>& spans) const {
+  constexpr double kNear = 0.02;
+  spans.assign(static_cast<size_t>(std::max(box.height, 0)), {box.x, box.x + box.width - 1});
+  if (box.empty()) return;
+  const Pose to_cam = pose_.inverse() * box_to_lab;
+  Eigen::Vector2d pts[8];
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d c = to_cam * Eigen::Vector3d((i & 1 ? 1 : -1) * half.x(), (i & 2 ? 1 : -1) * half.y(), (i & 4 ? 1 : -1) * half.z());
+    if (c.z() < kNear) return;  // reaches behind the camera: the box's whole rows
+    pts[i] = c.head<2>() / c.z();
+  }
+  // The outline: the convex hull of the corners' images (Andrew's monotone chain).
+  std::sort(pts, pts + 8, [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  Eigen::Vector2d hull[16];
+  int k = 0;
+  for (int i = 0; i < 8; ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  for (int i = 6, lower = k + 1; i >= 0; --i) {
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  const int n = k - 1;  // the last point is the first
+  const double sx = 0.5 / model_.fx * 1.5;  // the half-pixel slack of the column bounds
+  for (int v = box.y; v < box.y + box.height; ++v) {
+    // The outline's x extent over the normalised y of this row's pixels.
+    const double ya = row_min_[static_cast<size_t>(v)], yb = row_max_[static_cast<size_t>(v)];
+    double x0 = 1e30, x1 = -1e30;
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d& a = hull[i];
+      const Eigen::Vector2d& b = hull[i + 1];
+      if (a.y() >= ya && a.y() <= yb) x0 = std::min(x0, a.x()), x1 = std::max(x1, a.x());
+      for (double y : {ya, yb})
+        if ((a.y() - y) * (b.y() - y) < 0) {
+          const double x = a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
+          x0 = std::min(x0, x), x1 = std::max(x1, x);
+        }
+    }
+    auto& span = spans[static_cast<size_t>(v - box.y)];
+    if (x0 > x1) {
+      span = {box.x, box.x - 1};  // nothing of it in this row
+      continue;
+    }
+    // The row's rays run left to right in x: the first and last pixel within the extent.
+    const Eigen::Vector3d* row = &rays_[static_cast<size_t>(v) * model_.width];
+    auto x = [&](int u) { return row[u].x() / row[u].z(); };
+    int u0 = box.x, u1 = box.x + box.width - 1;
+    while (u0 <= u1 && x(u0) < x0 - sx) ++u0;
+    while (u1 >= u0 && x(u1) > x1 + sx) --u1;
+    span = {u0, u1};
+  }
+}
+
 void ViewRenderer::render(const std::vector<Primitive>& static_scene, const DynamicScene& dyn, const Lighting& light,
                           cv::Mat* color, cv::Mat* depth_z, std::vector<cv::Rect>* recast) {
   if (!cache_valid_) cacheStatic(static_scene, light);
@@ -226,21 +284,28 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
   struct Region {
     cv::Rect box;
     int part;  // -1 participant head+neck, -2 torso, else index into parts
+    std::vector<std::pair<int, int>> spans;  // per row of box: the pixels cast
   };
   std::vector<Region> regions;
+  auto add = [&](const Pose& pose, const Eigen::Vector3d& half, int part) {
+    Region& r = regions.emplace_back();
+    r.box = projectBox(pose, half);
+    r.part = part;
+    projectBoxSpans(pose, half, r.box, r.spans);
+  };
   if (person) {
     // The head ellipsoid in any orientation stays within its largest semi-axis of its centre;
     // the neck hangs below it (to the neck cylinder's bottom).
     const double r = dyn.traits->head_semi_axes.maxCoeff() + 0.005;
     const double top = r, bottom = geom.neck.pose.translation().z() - geom.neck.half.z() - dyn.participant->head_position.z() - 0.005;
     const Pose head_box = poseFromXyzRpy(dyn.participant->head_position + Eigen::Vector3d(0, 0, 0.5 * (top + bottom)), {0, 0, 0});
-    regions.push_back({projectBox(head_box, {std::max(r, geom.neck.half.x()), std::max(r, geom.neck.half.y()), 0.5 * (top - bottom)}), -1});
-    regions.push_back({projectBox(geom.torso, {0.115, 0.205, 0.305}), -2});
+    add(head_box, {std::max(r, geom.neck.half.x()), std::max(r, geom.neck.half.y()), 0.5 * (top - bottom)}, -1);
+    add(geom.torso, {0.115, 0.205, 0.305}, -2);
   }
   for (size_t i = 0; i < dyn.parts.size(); ++i) {
     const Primitive& p = dyn.parts[i];
     const Eigen::Vector3d half = p.kind == Primitive::Kind::Rect ? Eigen::Vector3d(p.half.x(), p.half.y(), 1e-3) : p.half;
-    regions.push_back({projectBox(p.pose, half * 1.01), static_cast<int>(i)});
+    add(p.pose, half * 1.01, static_cast<int>(i));
   }
 
   const Eigen::Matrix3d R = pose_.linear();
@@ -264,7 +329,8 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
     }
     for (int v = reg.box.y; v < reg.box.y + reg.box.height; ++v) {
       float* rrow = range_.ptr<float>(v);
-      for (int u = reg.box.x; u < reg.box.x + reg.box.width; ++u) {
+      const auto [u_first, u_last] = reg.spans[static_cast<size_t>(v - reg.box.y)];
+      for (int u = u_first; u <= u_last; ++u) {
         const Eigen::Vector3d& ray_cam = rays_[static_cast<size_t>(v) * model_.width + u];
         Hit hit;
         hit.t = rrow[u] > 0 ? rrow[u] : 1e30;

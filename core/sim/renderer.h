@@ -3,6 +3,7 @@
 // per camera pose and cached; each frame only the regions where something moves (the
 // participant, the robot's arms, a posed checkerboard) are cast again, which keeps a 640x480
 // colour + depth frame within a few milliseconds.
+#include <utility>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
@@ -40,6 +41,11 @@ class ViewRenderer {
   // Pixel box that an oriented box (local -> lab pose, half extents) may cover, clipped to the
   // image; conservative under lens distortion and for boxes that reach behind the camera.
   cv::Rect projectBox(const Pose& box_to_lab, const Eigen::Vector3d& half) const;
+  // Within `box` (projectBox's), each row's first and last pixel whose ray may meet the oriented
+  // box: the rows of its projected outline, tighter than the box for a slanting arm link.
+  // Conservative as projectBox is; whole rows for a box that reaches behind the camera.
+  void projectBoxSpans(const Pose& box_to_lab, const Eigen::Vector3d& half, const cv::Rect& box,
+                       std::vector<std::pair<int, int>>& spans) const;
 
  private:
   void cacheStatic(const std::vector<Primitive>& scene, const Lighting& light);

@@ -362,11 +362,13 @@ void SimLab::renderKinect(RgbdFrame& out) {
   out.index = kinect_frames_++;
   const DynamicScene dyn = dynamicScene();
   const Pose color_pose = kinectColorPose();
+  const int pad = 64;
+  // (y before x: the order GCC gave the draws when they were a constructor's arguments.)
+  const int cy = noise_rng_.uniformInt(0, pad - 1), cx = noise_rng_.uniformInt(0, pad - 1);
+  const int dy = noise_rng_.uniformInt(0, pad - 1), dx = noise_rng_.uniformInt(0, pad - 1);
   kinect_color_view_->setPose(color_pose);
   kinect_color_view_->render(static_scene_, dyn, lighting_, &out.color, nullptr);
-  const int pad = 64;
-  const cv::Rect cwin(noise_rng_.uniformInt(0, pad - 1), noise_rng_.uniformInt(0, pad - 1), out.color.cols, out.color.rows);
-  addColorNoise(out.color, cwin);
+  addColorNoise(out.color, cv::Rect(cx, cy, out.color.cols, out.color.rows));
 
   // Depth: true depth along the depth camera's axis, then Herrera's forward model and noise.
   const Pose depth_pose = color_pose * kinect_truth_.depth_to_color;
@@ -395,7 +397,7 @@ void SimLab::renderKinect(RgbdFrame& out) {
     static_disparity_pose_ = depth_pose;
     static_depth_ = z_static;
   }
-  const cv::Rect dwin(noise_rng_.uniformInt(0, pad - 1), noise_rng_.uniformInt(0, pad - 1), z.cols, z.rows);
+  const cv::Rect dwin(dx, dy, z.cols, z.rows);
   out.disparity.create(z.rows, z.cols, CV_16UC1);
   // The static lab's disparity everywhere, in one pass (OpenCV's vector intrinsics, the same
   // rounding as quantise), then this frame's where the depth changed.
@@ -417,14 +419,29 @@ void SimLab::renderKinect(RgbdFrame& out) {
 #endif
     for (; u < cols; ++u) dr[u] = quantise(sd[u] + nr[u]);
   }
+  // Where something moved, row by row: the pixels in range at once (one vectorised exp).
+  std::vector<int> us;
+  std::vector<double> dks, raws;
   for (const cv::Rect& box : recast)
     for (int v = box.y; v < box.y + box.height; ++v) {
       const float* zr = z.ptr<float>(v);
       const float* zs = static_depth_.ptr<float>(v);
       const float* nr = disparity_noise_.ptr<float>(v + dwin.y) + dwin.x;
       std::uint16_t* dr = out.disparity.ptr<std::uint16_t>(v);
-      for (int u = box.x; u < box.x + box.width; ++u)
-        if (zr[u] != zs[u]) dr[u] = quantise(rawFromDepth(zr[u], u, v) + nr[u]);
+      us.clear();
+      dks.clear();
+      for (int u = box.x; u < box.x + box.width; ++u) {
+        if (zr[u] == zs[u]) continue;
+        if (zr[u] < 0.4f || zr[u] > 8.0f) {
+          dr[u] = quantise(kNoReading + nr[u]);
+          continue;
+        }
+        us.push_back(u);
+        dks.push_back(model.correctedFromDepth(zr[u]));
+      }
+      raws.resize(dks.size());
+      model.rawFromCorrected(static_cast<int>(us.size()), dks.data(), us.data(), v, raws.data());
+      for (size_t i = 0; i < us.size(); ++i) dr[us[i]] = quantise(static_cast<float>(raws[i]) + nr[us[i]]);
     }
 }
 

@@ -1,6 +1,7 @@
 #include "camera/kinect_disparity_model.h"
 
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -17,6 +18,27 @@ TEST(KinectDisparityModel, ForwardAndBackwardModelsInvert) {
     const double d = m.rawFromCorrected(m.correctedFromDepth(z), 100, 100);
     EXPECT_NEAR(m.depthFromRaw(d, 100, 100), z, 1e-9 * z);
     EXPECT_NE(d, m.correctedFromDepth(z));  // the pattern really shifts the raw reading
+  }
+}
+
+// The batch inverse (one vectorised exp for a row's moving pixels) gives the scalar one's values,
+// for weak, strong (Newton's) and zero patterns alike.
+TEST(KinectDisparityModel, BatchInverseMatchesTheScalarOne) {
+  KinectDisparityModel m;
+  m.distortion = cv::Mat(480, 640, CV_32F, cv::Scalar(0.0f));
+  std::vector<int> u;
+  std::vector<double> dk;
+  for (int i = 0; i < 300; ++i) {
+    u.push_back(2 * i);
+    m.distortion.at<float>(7, 2 * i) = i % 3 == 0 ? 0.0f : static_cast<float>((i % 2 ? 1 : -1) * (0.5 + 0.2 * i));  // up to 60 units
+    dk.push_back(m.correctedFromDepth(0.5 + 0.01 * i));
+  }
+  std::vector<double> raw(u.size());
+  m.rawFromCorrected(static_cast<int>(u.size()), dk.data(), u.data(), 7, raw.data());
+  for (size_t i = 0; i < u.size(); ++i) {
+    const double scalar = m.rawFromCorrected(dk[i], u[i], 7);
+    EXPECT_NEAR(raw[i], scalar, 1e-9 * std::abs(scalar)) << i;
+    EXPECT_NEAR(m.correctedFromRaw(raw[i], u[i], 7), dk[i], 1e-6) << i;
   }
 }
 
