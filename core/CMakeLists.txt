@@ -22,6 +22,7 @@ add_library(gazelab_core STATIC
   config/lab_config.cc
   devices/baxter_kinematics.cc
   devices/active_head_kinematics.cc
+  devices/speech_synth.cc
   devices/sim/sim_devices.cc
   sim/participant.cc
   sim/scene.cc

@@ -6,6 +6,7 @@ add_executable(gazelab_core_tests
   core/config/lab_config_test.cc
   core/sim/participant_test.cc
   core/sim/scene_test.cc
+  core/sim/renderer_test.cc
   core/sim/sim_lab_test.cc
   core/sim/board_holder_test.cc
   core/sim/calibration_capture_test.cc
@@ -25,6 +26,7 @@ add_executable(gazelab_core_tests
   core/calibration/robot_marker_poses_test.cc
   core/calibration/view_coverage_test.cc
   core/devices/baxter_kinematics_test.cc
+  core/devices/speech_synth_test.cc
   core/recording/session_writer_test.cc
   core/recording/tiff_image_test.cc
   core/tracking/skin_face_detector_test.cc

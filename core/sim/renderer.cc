@@ -47,10 +47,11 @@ struct ParticipantRay {
 };
 
 // The head with its features, and the neck (skin in the chin's shadow); the torso is apart.
-bool hitParticipantGeometry(const ParticipantGeometry& g, const ParticipantRay& r, Hit& hit) {
+// Without `surface` (a depth image), only the distance: no normal, colour or features.
+bool hitParticipantGeometry(const ParticipantGeometry& g, const ParticipantRay& r, Hit& hit, bool surface) {
   const ParticipantTraits& t = *g.t;
   bool any = false;
-  if (intersectLocal(g.neck, r.o_neck, r.d_neck, hit)) {
+  if (intersectLocal(g.neck, r.o_neck, r.d_neck, hit, surface)) {
     hit.primitive = nullptr;
     any = true;
   }
@@ -65,7 +66,7 @@ bool hitParticipantGeometry(const ParticipantGeometry& g, const ParticipantRay& 
   const double th = (-B - std::sqrt(disc)) / (2 * A);
   if (th <= 1e-6 || th >= hit.t) return any;
   const Eigen::Vector3d p = o + th * d;
-  Eigen::Vector3d n_local = p.cwiseQuotient(a.cwiseProduct(a)).normalized();
+  Eigen::Vector3d n_local = surface ? p.cwiseQuotient(a.cwiseProduct(a)).normalized() : Eigen::Vector3d::UnitX();
   Eigen::Vector3d color = toBgr(t.skin);
   double t_hit = th;
 
@@ -105,15 +106,16 @@ bool hitParticipantGeometry(const ParticipantGeometry& g, const ParticipantRay& 
     // Eyebrows.
     if (p.x() > 0 && std::abs(dy) < 0.019 && dz > 0.013 && dz < 0.019 - 0.004 * std::abs(dy) / 0.019) color = toBgr(t.hair) * 0.9;
   }
+  hit.t = t_hit;
+  hit.primitive = nullptr;
+  if (!surface) return true;
   if (p.x() > 0 && std::abs(p.y()) < 0.022 && p.z() > -0.060 + 0.012 * (p.y() / 0.022) * (p.y() / 0.022) && p.z() < -0.048)
     color = toBgr(t.lips);
   if (isHairOnHead(p)) color = toBgr(t.hair);
 
-  hit.t = t_hit;
   if (n_local.dot(d) > 0) n_local = -n_local;  // face the ray
   hit.normal = g.head.linear() * n_local;
   hit.color = color;
-  hit.primitive = nullptr;
   return true;
 }
 
@@ -144,6 +146,26 @@ ViewRenderer::ViewRenderer(const CameraModel& model) : model_(model) {
       row_min_[sv] = std::min(row_min_[sv], r.y() / r.z() - sy);
       row_max_[sv] = std::max(row_max_[sv], r.y() / r.z() + sy);
     }
+}
+
+std::vector<cv::Rect> disjointRowSpans(const std::vector<cv::Rect>& boxes) {
+  std::vector<cv::Rect> out;
+  if (boxes.empty()) return out;
+  int v0 = boxes[0].y, v1 = boxes[0].y + boxes[0].height;
+  for (const cv::Rect& b : boxes) v0 = std::min(v0, b.y), v1 = std::max(v1, b.y + b.height);
+  std::vector<std::pair<int, int>> spans;
+  for (int v = v0; v < v1; ++v) {
+    spans.clear();
+    for (const cv::Rect& b : boxes)
+      if (!b.empty() && v >= b.y && v < b.y + b.height) spans.emplace_back(b.x, b.x + b.width);
+    std::sort(spans.begin(), spans.end());
+    for (size_t i = 0; i < spans.size();) {
+      int a = spans[i].first, e = spans[i].second;
+      for (++i; i < spans.size() && spans[i].first <= e; ++i) e = std::max(e, spans[i].second);
+      out.emplace_back(a, v, e - a, 1);
+    }
+  }
+  return out;
 }
 
 void ViewRenderer::setPose(const Pose& camera_to_lab) {
@@ -338,7 +360,7 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
         if (reg.part == -1) {
           pr.d_head = M_head * ray_cam;
           pr.d_neck = M_neck * ray_cam;
-          got = hitParticipantGeometry(geom, pr, hit);
+          got = hitParticipantGeometry(geom, pr, hit, color != nullptr);
         } else {
           got = intersectLocal(part, o_part, M_part * ray_cam, hit, color != nullptr);
           if (got && reg.part == -2) hit.primitive = nullptr;
@@ -377,22 +399,23 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
       }
     }
   }
+  // The regions overlap (an arm's links, the head over the torso): each pixel once from here on.
+  std::vector<cv::Rect> boxes;
+  for (const Region& reg : regions)
+    if (!reg.box.empty()) boxes.push_back(reg.box);
+  const std::vector<cv::Rect> rows = disjointRowSpans(boxes);
   if (depth_z) {
     // Depth is the static lab's except where something moved.
     static_z_.copyTo(*depth_z);
-    for (const Region& reg : regions)
-      for (int v = reg.box.y; v < reg.box.y + reg.box.height; ++v) {
-        const float* r = range_.ptr<float>(v);
-        float* z = depth_z->ptr<float>(v);
-        for (int u = reg.box.x; u < reg.box.x + reg.box.width; ++u) z[u] = r[u] * static_cast<float>(rays_[static_cast<size_t>(v) * model_.width + u].z());
-      }
+    for (const cv::Rect& row : rows) {
+      const float* r = range_.ptr<float>(row.y);
+      float* z = depth_z->ptr<float>(row.y);
+      const Eigen::Vector3d* ray = &rays_[static_cast<size_t>(row.y) * model_.width];
+      for (int u = row.x; u < row.x + row.width; ++u) z[u] = r[u] * static_cast<float>(ray[u].z());
+    }
   }
-  if (recast) recast->clear();
-  for (const Region& reg : regions) {
-    if (reg.box.empty()) continue;
-    static_range_(reg.box).copyTo(range_(reg.box));  // back to the static lab for the next frame
-    if (recast) recast->push_back(reg.box);
-  }
+  for (const cv::Rect& row : rows) static_range_(row).copyTo(range_(row));  // back to the static lab for the next frame
+  if (recast) *recast = rows;
 }
 
 }  // namespace gazelab

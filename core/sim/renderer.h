@@ -22,6 +22,9 @@ struct DynamicScene {
   bool antialias_boards = true;                   // 4x4 supersampling on checkerboards
 };
 
+// The pixels of overlapping boxes as disjoint one-row rectangles, row by row, left to right.
+std::vector<cv::Rect> disjointRowSpans(const std::vector<cv::Rect>& boxes);
+
 class ViewRenderer {
  public:
   explicit ViewRenderer(const CameraModel& model);
@@ -33,8 +36,9 @@ class ViewRenderer {
 
   // colour: CV_8UC3 BGR; depth_z: CV_32F metres along the optical axis (0 where nothing).
   // Either may be null. The static scene must be the same on every call (it is cached).
-  // recast, if given, receives the pixel boxes cast again this frame: outside them every pixel
-  // is the static lab's, so callers can reuse what they derived from the static frame.
+  // recast, if given, receives the pixels cast again this frame as disjoint one-row spans:
+  // outside them every pixel is the static lab's, so callers can reuse what they derived from
+  // the static frame.
   void render(const std::vector<Primitive>& static_scene, const DynamicScene& dynamic, const Lighting& light,
               cv::Mat* color, cv::Mat* depth_z, std::vector<cv::Rect>* recast = nullptr);
 

@@ -388,6 +388,8 @@ void SequencerPanel::showSnapshot(const LabSnapshot& snap) {
   }
   if (status_.running) {
     waiting_->setText(waitText());
+    message_->setToolTip(session_dir_ + "\n" + (status_.spoken ? tr("The robot's sentences are spoken aloud (espeak-ng).")
+                                                               : tr("The robot's sentences are not spoken aloud (espeak-ng is not installed, or the run is not in real time).")));
     return;
   }
   if (!was_running) return;

@@ -8,6 +8,7 @@
 #include "devices/camera.h"
 #include "devices/rgbd_camera.h"
 #include "devices/robot.h"
+#include "devices/speech_synth.h"
 #include "recording/sim_recorder.h"
 #include "sim/sim_lab.h"
 #include "sim/sim_lab_internal.h"
@@ -36,7 +37,12 @@ QImage disparityToColorMap(const cv::Mat& disparity) {
 }
 
 LabRunner::LabRunner(const LabConfig& lab, std::uint64_t seed, QObject* parent)
-    : QObject(parent), lab_(lab), seed_(seed), sim_(std::make_unique<SimLab>(lab, seed)), follow_(std::make_unique<FaceFollowLoop>(lab)) {}
+    : QObject(parent),
+      lab_(lab),
+      seed_(seed),
+      sim_(std::make_unique<SimLab>(lab, seed)),
+      follow_(std::make_unique<FaceFollowLoop>(lab)),
+      speech_(std::make_unique<SpeechSynth>()) {}
 
 LabRunner::~LabRunner() { stop(); }
 
@@ -93,6 +99,8 @@ void LabRunner::beginProtocol(ProtocolRequest& r) {
     auto run = std::make_unique<SimProtocolRun>(*lab, r.protocol, std::move(r.plan), r.participant, r.options);
     sim_ = std::move(lab);
     protocol_ = std::move(run);
+    spoken_ = sim_->robotSim().speech.size();
+    st.spoken = protocol_realtime_ && speech_->available();
     st.running = true;
     st.state = SequencerState::Running;
   } catch (const std::exception& e) {
@@ -164,6 +172,9 @@ void LabRunner::run() {
       for (const auto& [key, label] : keys) protocol_->key(key, label);
       for (auto& c : commands) c(sim_->robot(), sim_->activeHead());
       protocol_->step();
+      // What the robot says, aloud when the run keeps to real time.
+      for (const auto& said = sim_->robotSim().speech; spoken_ < said.size(); ++spoken_)
+        if (protocol_status_.spoken) speech_->say(said[spoken_].second);
       const SimFrameRecorder& rec = protocol_->recorder();
       std::optional<ActiveHeadFrames> head;
       if (rec.lastHeadImage(0) && rec.lastHeadImage(0)->stamp != shown_head_stamp) {

@@ -25,6 +25,7 @@ namespace gazelab {
 
 class FaceFollowLoop;
 class SimLab;
+class SpeechSynth;
 
 // A protocol for the lab's thread to run. The simulated lab starts afresh on the run's seed, so
 // a run's lab is the one `gazelab-cli run` makes with that seed.
@@ -49,6 +50,7 @@ struct ProtocolStatus {
   std::string result;      // once ended: "finished", why it aborted, or why it did not start
   std::string out_dir;
   std::int64_t kinect_frames = 0;
+  bool spoken = false;     // the robot's sentences are spoken aloud (real time, espeak-ng found)
 };
 
 struct LabSnapshot {
@@ -142,6 +144,8 @@ class LabRunner : public QObject {
   std::unique_ptr<SimProtocolRun> protocol_;  // the lab thread's alone
   ProtocolStatus protocol_status_;            // the lab thread's; published in snapshots
   bool protocol_realtime_ = true;
+  std::unique_ptr<SpeechSynth> speech_;
+  std::size_t spoken_ = 0;  // of the protocol lab's sentences
   std::int64_t frame_ = 0;
   double fps_ = 0, frame_dt_ = 0;  // the published frames' rate, from their mean interval
   std::chrono::steady_clock::time_point last_publish_;
