@@ -283,13 +283,29 @@ void ViewRenderer::projectBoxSpans(const Pose& box_to_lab, const Eigen::Vector3d
       span = {box.x, box.x - 1};  // nothing of it in this row
       continue;
     }
-    // The row's rays run left to right in x: the first and last pixel within the extent.
+    // The row's rays run left to right in x: the first and last pixel within the extent, by
+    // bisection (a slanting link's span is a small part of its box's width).
     const Eigen::Vector3d* row = &rays_[static_cast<size_t>(v) * model_.width];
     auto x = [&](int u) { return row[u].x() / row[u].z(); };
-    int u0 = box.x, u1 = box.x + box.width - 1;
-    while (u0 <= u1 && x(u0) < x0 - sx) ++u0;
-    while (u1 >= u0 && x(u1) > x1 + sx) --u1;
-    span = {u0, u1};
+    auto firstAtLeast = [&](double bound) {  // the first u of the box with x(u) >= bound
+      int lo = box.x, hi = box.x + box.width;
+      while (lo < hi) {
+        const int mid = (lo + hi) / 2;
+        if (x(mid) < bound) lo = mid + 1;
+        else hi = mid;
+      }
+      return lo;
+    };
+    auto lastAtMost = [&](double bound) {  // the last u of the box with x(u) <= bound
+      int lo = box.x - 1, hi = box.x + box.width - 1;
+      while (lo < hi) {
+        const int mid = (lo + hi + 1) / 2;
+        if (x(mid) > bound) hi = mid - 1;
+        else lo = mid;
+      }
+      return lo;
+    };
+    span = {firstAtLeast(x0 - sx), lastAtMost(x1 + sx)};
   }
 }
 
