@@ -363,291 +363,306 @@ Profil (toutes les images) : biais en lacet %8°, en tangage %9° ; gain en lace
 <context>
     <name>gazelab::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cc" line="39"/>
+        <location filename="../ui/main_window.cc" line="47"/>
         <source>GazeLab — %1</source>
         <translation>GazeLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="46"/>
+        <location filename="../ui/main_window.cc" line="54"/>
         <source>Kinect colour: waiting for frames</source>
         <translation>Kinect couleur : en attente d&apos;images</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="47"/>
+        <location filename="../ui/main_window.cc" line="55"/>
         <source>Kinect depth: waiting for frames</source>
         <translation>Kinect profondeur : en attente d&apos;images</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="48"/>
+        <location filename="../ui/main_window.cc" line="56"/>
         <source>Active head, left camera</source>
         <translation>Tête active, caméra gauche</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="49"/>
+        <location filename="../ui/main_window.cc" line="57"/>
         <source>Active head, right camera</source>
         <translation>Tête active, caméra droite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="50"/>
+        <location filename="../ui/main_window.cc" line="58"/>
         <source>Baxter&apos;s head camera</source>
         <translation>Caméra de tête de Baxter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="51"/>
+        <location filename="../ui/main_window.cc" line="59"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="52"/>
+        <location filename="../ui/main_window.cc" line="60"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="54"/>
+        <location filename="../ui/main_window.cc" line="62"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="56"/>
+        <location filename="../ui/main_window.cc" line="64"/>
         <source>Kinect colour</source>
         <translation>Kinect couleur</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="57"/>
+        <location filename="../ui/main_window.cc" line="65"/>
         <source>Kinect depth</source>
         <translation>Kinect profondeur</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="58"/>
+        <location filename="../ui/main_window.cc" line="66"/>
         <source>Active head left</source>
         <translation>Tête active, gauche</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="59"/>
+        <location filename="../ui/main_window.cc" line="67"/>
         <source>Active head right</source>
         <translation>Tête active, droite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="60"/>
+        <location filename="../ui/main_window.cc" line="68"/>
         <source>Baxter head camera</source>
         <translation>Caméra de tête de Baxter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="63"/>
+        <location filename="../ui/main_window.cc" line="71"/>
         <source>Kinect factory calibration</source>
         <translation>Étalonnage d’usine de la Kinect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="69"/>
+        <location filename="../ui/main_window.cc" line="77"/>
         <source>RGB-D calibration %1</source>
         <translation>Étalonnage RGB-D %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="72"/>
+        <location filename="../ui/main_window.cc" line="80"/>
         <source>Kinect factory calibration (%1 cannot be read: %2)</source>
         <translation>Étalonnage d’usine de la Kinect (%1 illisible : %2)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="80"/>
+        <location filename="../ui/main_window.cc" line="88"/>
         <source>Gaze</source>
         <translation>Regard</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="86"/>
+        <location filename="../ui/main_window.cc" line="94"/>
         <source>Device</source>
         <translation>Appareil</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="86"/>
+        <location filename="../ui/main_window.cc" line="94"/>
         <source>Connected</source>
         <translation>Connecté</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="86"/>
+        <location filename="../ui/main_window.cc" line="94"/>
         <source>Fault</source>
         <translation>Défaut</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="86"/>
+        <location filename="../ui/main_window.cc" line="94"/>
         <source>Rate (Hz)</source>
         <translation>Fréquence (Hz)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="90"/>
+        <location filename="../ui/main_window.cc" line="98"/>
         <source>Devices</source>
         <translation>Appareils</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="96"/>
+        <location filename="../ui/main_window.cc" line="104"/>
         <source>Experiment</source>
         <translation>Expérience</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="112"/>
+        <location filename="../ui/main_window.cc" line="119"/>
+        <source>No gaze profile for %1: the live gaze is not corrected.</source>
+        <translation>Aucun profil de regard pour %1 : le regard en direct n&apos;est pas corrigé.</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="123"/>
+        <source>Gaze profile %1 applied to the live gaze.</source>
+        <translation>Profil de regard %1 appliqué au regard en direct.</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="125"/>
+        <source>The gaze profile %1 cannot be read (%2): the live gaze is not corrected.</source>
+        <translation>Le profil de regard %1 est illisible (%2) : le regard en direct n&apos;est pas corrigé.</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="137"/>
         <source>&amp;Experiment</source>
         <translation>&amp;Expérience</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="113"/>
+        <location filename="../ui/main_window.cc" line="138"/>
         <source>&amp;Run a protocol…</source>
         <translation>&amp;Lancer un protocole…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="118"/>
+        <location filename="../ui/main_window.cc" line="143"/>
         <source>&amp;Calibrate</source>
         <translation>&amp;Calibrage</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="120"/>
+        <location filename="../ui/main_window.cc" line="145"/>
         <source>1. Camera intrinsics: Kinect colour…</source>
         <translation>1. Paramètres intrinsèques : Kinect couleur…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="121"/>
+        <location filename="../ui/main_window.cc" line="146"/>
         <source>2. Kinect colour and depth (RGB-D)…</source>
         <translation>2. Kinect couleur et profondeur (RGB-D)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="122"/>
+        <location filename="../ui/main_window.cc" line="147"/>
         <source>3. Robot–camera (marker on Baxter&apos;s hand)…</source>
         <translation>3. Robot–caméra (marqueur sur la main de Baxter)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="123"/>
+        <location filename="../ui/main_window.cc" line="148"/>
         <source>Camera intrinsics: active head left…</source>
         <translation>Paramètres intrinsèques : tête active, gauche…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="124"/>
+        <location filename="../ui/main_window.cc" line="149"/>
         <source>Camera intrinsics: active head right…</source>
         <translation>Paramètres intrinsèques : tête active, droite…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="125"/>
+        <location filename="../ui/main_window.cc" line="150"/>
         <source>Active head stereo pair…</source>
         <translation>Paire stéréo de la tête active…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="126"/>
+        <location filename="../ui/main_window.cc" line="151"/>
         <source>Active head zoom-lens tables…</source>
         <translation>Tables de zoom de la tête active…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="129"/>
+        <location filename="../ui/main_window.cc" line="154"/>
         <source>&amp;Participant</source>
         <translation>&amp;Participant</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="130"/>
+        <location filename="../ui/main_window.cc" line="155"/>
         <source>&amp;Gaze calibration…</source>
         <translation>Étalonnage du &amp;regard…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="131"/>
+        <location filename="../ui/main_window.cc" line="156"/>
         <source>&amp;Settings</source>
         <translation>&amp;Réglages</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="132"/>
+        <location filename="../ui/main_window.cc" line="157"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="134"/>
+        <location filename="../ui/main_window.cc" line="159"/>
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="144"/>
+        <location filename="../ui/main_window.cc" line="169"/>
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="144"/>
+        <location filename="../ui/main_window.cc" line="169"/>
         <source>The new language takes effect the next time GazeLab starts.</source>
         <translation>La nouvelle langue prendra effet au prochain démarrage de GazeLab.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="146"/>
+        <location filename="../ui/main_window.cc" line="171"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="147"/>
+        <location filename="../ui/main_window.cc" line="172"/>
         <source>&amp;About GazeLab</source>
         <translation>À &amp;propos de GazeLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="148"/>
+        <location filename="../ui/main_window.cc" line="173"/>
         <source>About GazeLab</source>
         <translation>À propos de GazeLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="149"/>
+        <location filename="../ui/main_window.cc" line="174"/>
         <source>GazeLab: a workstation for gaze experiments in human-robot interaction.
 Running on the simulated lab.</source>
         <translation>GazeLab : un poste de travail pour les expériences de regard en interaction humain-robot.
 Fonctionne sur le laboratoire simulé.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="154"/>
+        <location filename="../ui/main_window.cc" line="179"/>
         <source>Simulated lab, seed %1</source>
         <translation>Laboratoire simulé, graine %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="192"/>
+        <location filename="../ui/main_window.cc" line="217"/>
         <source>Robot–camera</source>
         <translation>Robot–caméra</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="199"/>
+        <location filename="../ui/main_window.cc" line="224"/>
         <source>Calibrate the Kinect&apos;s colour camera first (Calibrate ▸ 1 or 2).</source>
         <translation>Calibrez d&apos;abord la caméra couleur de la Kinect (Calibrage ▸ 1 ou 2).</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="205"/>
+        <location filename="../ui/main_window.cc" line="230"/>
         <source>The colour camera&apos;s calibration cannot be read:
 %1</source>
         <translation>Le calibrage de la caméra couleur ne peut pas être lu :
 %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="208"/>
+        <location filename="../ui/main_window.cc" line="233"/>
         <source>Colour camera: %1</source>
         <translation>Caméra couleur : %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="239"/>
+        <location filename="../ui/main_window.cc" line="264"/>
         <source>Quit</source>
         <translation>Quitter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="239"/>
+        <location filename="../ui/main_window.cc" line="264"/>
         <source>A protocol is running. Stop it (its session is kept up to now) and quit?</source>
         <translation>Un protocole est en cours. L&apos;arrêter (sa session est conservée jusqu&apos;ici) et quitter ?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="282"/>
+        <location filename="../ui/main_window.cc" line="307"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="282"/>
+        <location filename="../ui/main_window.cc" line="307"/>
         <source>no</source>
         <translation>non</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="283"/>
+        <location filename="../ui/main_window.cc" line="308"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="291"/>
+        <location filename="../ui/main_window.cc" line="316"/>
         <source>lab time %1 s · frame %2 · looking at: %3</source>
         <translation>temps du labo %1 s · image %2 · regarde : %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="294"/>
+        <location filename="../ui/main_window.cc" line="319"/>
         <source>(in flight)</source>
         <translation>(en mouvement)</translation>
     </message>
@@ -914,42 +929,52 @@ Fonctionne sur le laboratoire simulé.</translation>
         <translation>étape %1 sur %2 · %3 s · total %4 s · %5 images</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="400"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="391"/>
+        <source>The robot&apos;s sentences are spoken aloud (espeak-ng).</source>
+        <translation>Les phrases du robot sont dites à voix haute (espeak-ng).</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="392"/>
+        <source>The robot&apos;s sentences are not spoken aloud (espeak-ng is not installed, or the run is not in real time).</source>
+        <translation>Les phrases du robot ne sont pas dites à voix haute (espeak-ng n&apos;est pas installé, ou le déroulé n&apos;est pas en temps réel).</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="402"/>
         <source>%1 finished: %2 steps, %3 frames; the session is in %4</source>
         <translation>%1 terminé : %2 étapes, %3 images ; la session est dans %4</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="406"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="408"/>
         <source>The protocol could not start: %1</source>
         <translation>Le protocole n&apos;a pas pu démarrer : %1</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="408"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="410"/>
         <source>%1 aborted at step %2 (%3); the session up to then is in %4</source>
         <translation>%1 interrompu à l&apos;étape %2 (%3) ; la session jusque-là est dans %4</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="428"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="430"/>
         <source>Live gaze: none (%1)</source>
         <translation>Regard en direct : aucun (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="429"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="431"/>
         <source>Live gaze on %1</source>
         <translation>Regard en direct sur %1</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="429"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="431"/>
         <source>no target</source>
         <translation>aucune cible</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="432"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="434"/>
         <source>%1 held: accepted</source>
         <translation>%1 tenue : acceptée</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="435"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="437"/>
         <source> · holding %1 for %2 s</source>
         <translation> · tient %1 depuis %2 s</translation>
     </message>

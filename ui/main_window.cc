@@ -17,6 +17,7 @@
 #include <QTableWidget>
 #include <QTimer>
 
+#include "attention/bias_correction.h"
 #include "calibration/calibration_file.h"
 #include "calibration/calibration_wizard.h"
 #include "calibration/wizard_specs.h"
@@ -34,6 +35,13 @@
 #include "views/scene_view.h"
 
 namespace gazelab {
+
+namespace {
+
+// Where Participant > Gaze calibration saves each participant's profile, as ID.gaze.
+QString gazeProfilesDirectory() { return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/profiles"; }
+
+}  // namespace
 
 MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(tr("GazeLab — %1").arg(QString::fromStdString(lab.name)));
@@ -102,7 +110,24 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
   // The right column runs to the bottom: the panel needs the height more than the plots.
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   resizeDocks({docks[2], docks[3], sequencer_dock}, {160, 160, 600}, Qt::Vertical);
-  connect(sequencer_, &SequencerPanel::protocolStarted, this, [this] { gaze_->resetObjects(); });
+  // A new participant's live gaze: the lab's objects back in place, and their own bias
+  // correction (Participant > Gaze calibration saved it under their ID), or none.
+  connect(sequencer_, &SequencerPanel::protocolStarted, this, [this](const QString& participant) {
+    gaze_->resetObjects();
+    const QString file = gazeProfilesDirectory() + "/" + participant + ".gaze";
+    std::optional<GazeBias> bias;
+    QString note = tr("No gaze profile for %1: the live gaze is not corrected.").arg(participant);
+    if (QFileInfo::exists(file)) {
+      try {
+        bias = loadGazeProfile(file.toStdString()).bias;
+        note = tr("Gaze profile %1 applied to the live gaze.").arg(file);
+      } catch (const FileError& e) {
+        note = tr("The gaze profile %1 cannot be read (%2): the live gaze is not corrected.").arg(file, e.what());
+      }
+    }
+    gaze_->setBias(bias);
+    statusBar()->showMessage(note, 15000);
+  });
   connect(sequencer_, &SequencerPanel::objectPlaced, this,
           [this](const QString& object, const QString& marker) { gaze_->placeObject(object.toStdString(), marker.toStdString()); });
   for (QDockWidget* d : docks) view_menu->addAction(d->toggleViewAction());
@@ -217,7 +242,7 @@ CalibrationWizard* MainWindow::openCalibration(Calibration which) {
 
 GazeCalibrationPage* MainWindow::openGazeCalibration() {
   if (!gaze_calibration_) {
-    const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/profiles";
+    const QString dir = gazeProfilesDirectory();
     gaze_calibration_ = new GazeCalibrationPage(*gaze_, dir, this);
     gaze_calibration_->setAttribute(Qt::WA_DeleteOnClose);
   }

@@ -295,7 +295,7 @@ bool SequencerPanel::start() {
   setRunning(true);
   status_ = {};
   status_.run = run_ - 1;
-  emit protocolStarted();
+  emit protocolStarted(q(p.id));
   return true;
 }
 

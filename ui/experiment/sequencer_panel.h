@@ -51,7 +51,7 @@ class SequencerPanel : public QWidget {
 
  signals:
   void objectPlaced(const QString& object, const QString& marker);  // for the live gaze's targets
-  void protocolStarted();
+  void protocolStarted(const QString& participant);
 
  private:
   void refuse(const QString& why);

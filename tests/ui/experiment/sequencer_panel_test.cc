@@ -17,12 +17,14 @@
 #include <sstream>
 
 #include "analysis/protocol_evaluation.h"
+#include "attention/bias_correction.h"
 #include "attention/lab_targets.h"
 #include "devices/baxter_kinematics.h"
 #include "config/lab_config.h"
 #include "experiment/sequencer_panel.h"
 #include "main_window.h"
 #include "recording/session_reader.h"
+#include "tracking/live_gaze_tracker.h"
 
 using namespace gazelab;
 
@@ -179,10 +181,23 @@ class SequencerPanelTest : public QObject {
   // participant's order, Space after each fixation has been held for 3 s.
   void runsE2PressingKeysAsAnOperator() {
     QTemporaryDir sessions;
+    // P07's gaze profile, saved by an earlier gaze calibration: the run applies it to the live gaze.
+    const QString profiles = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/profiles";
+    QDir().mkpath(profiles);
+    GazeProfile profile;
+    profile.participant = "P07";
+    profile.method = "lmeds";
+    profile.bias.pan = deg2rad(-4.0);
+    profile.bias.tilt = deg2rad(2.5);
+    profile.bias.frames = profile.bias.inliers = 300;
+    saveGazeProfile((profiles + "/P07.gaze").toStdString(), profile);
     MainWindow w(LabConfig::load(defaultLabFilePath()), 5);
     w.show();
     QVERIFY(activate(w));
+    QVERIFY(!w.gazeTracker().bias());
     const OperatorLog log = operate(w, "E2", "P07", 7, sessions.path(), true, false);
+    QVERIFY(w.gazeTracker().bias().has_value());
+    QVERIFY(std::abs(w.gazeTracker().bias()->pan - deg2rad(-4.0)) < 1e-9);
     SequencerPanel* p = w.sequencerPanel();
     QVERIFY2(p->status().result == "finished", p->status().result.c_str());
     QVERIFY2(p->message().contains("finished"), qPrintable(p->message()));
@@ -219,7 +234,9 @@ class SequencerPanelTest : public QObject {
     MainWindow w(LabConfig::load(defaultLabFilePath()), 5);
     w.show();
     QVERIFY(activate(w));
+    w.gazeTracker().setBias(GazeBias{});  // the last participant's correction
     operate(w, "E1", "P08", 3, sessions.path(), false, true, 12.0);
+    QVERIFY2(!w.gazeTracker().bias(), "P08 has no profile: not another participant's");
     SequencerPanel* p = w.sequencerPanel();
     QCOMPARE(p->status().result, std::string("aborted by the operator"));
     QVERIFY2(p->message().contains("aborted"), qPrintable(p->message()));
