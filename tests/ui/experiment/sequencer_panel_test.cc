@@ -13,7 +13,7 @@
 #include <QtTest/QtTest>
 
 #include <filesystem>
-#include <set>
+#include <map>
 #include <sstream>
 
 #include "analysis/protocol_evaluation.h"
@@ -29,6 +29,15 @@
 using namespace gazelab;
 
 namespace {
+
+// The keys are the main window's shortcuts: it must be the active window (Xvfb has no window
+// manager to make it so).
+bool activate(QWidget& w) {
+  if (!QTest::qWaitForWindowExposed(&w)) return false;
+  w.activateWindow();
+  QApplication::setActiveWindow(&w);
+  return QTest::qWaitFor([&] { return w.isActiveWindow(); }, 5000);
+}
 
 // How long the operator waits, on the lab's clock, before pressing Space: the simulated
 // operator's delays (sim_protocol_run.h), as a person would watch for them.
@@ -48,6 +57,7 @@ double operatorDelay(KeyWait w) {
 
 struct OperatorLog {
   int keys = 0;
+  int retries = 0;  // keys pressed again after the first was lost (another window took the focus)
   int fixation_waits_seen = 0;
   int current_marked = 0;             // fixation waits whose step the list marked as current
   int asked_points = 0;               // fixation waits with the asked target in the 3D view
@@ -89,30 +99,44 @@ OperatorLog operate(MainWindow& w, const QString& protocol, const QString& id, i
     for (const auto& [object, marker] : s.placements) placeObjectOnMarker(placed, object, marker);
   const BaxterKinematics kinematics(robotUrdfPath(placed));
   auto* steps = p->findChild<QListWidget*>("steps");
-  std::set<std::pair<int, int>> pressed;  // (step, wait) already answered
+  // The keys go to the main window's shortcuts, which need it active: where the test shares its
+  // X display with another (xvfb-run -a can race), a key may be lost, and the operator, seeing
+  // nothing happen, clicks the window and presses again.
+  auto press = [&](Qt::Key k) {
+    if (!w.isActiveWindow()) activate(w);
+    QTest::keyClick(&w, k);
+  };
+  std::map<std::pair<int, int>, double> pressed;  // (step, wait) answered, and when (lab clock)
   const auto wall0 = std::chrono::steady_clock::now();
-  bool stopped = false;
+  double stopped_at = -1;
   while (std::chrono::steady_clock::now() - wall0 < std::chrono::minutes(12)) {
     QTest::qWait(30);
     const ProtocolStatus& st = p->status();
     if (st.run > 0 && !st.running && !st.result.empty() && !p->running()) break;
     if (!st.running) continue;
-    if (stop_after_s >= 0 && !stopped && st.elapsed_s >= stop_after_s) {
-      QTest::keyClick(&w, Qt::Key_Escape);
-      stopped = true;
+    if (stop_after_s >= 0 && st.elapsed_s >= stop_after_s && (stopped_at < 0 || st.elapsed_s - stopped_at > 2.0)) {
+      if (stopped_at >= 0) ++log.retries;
+      press(Qt::Key_Escape);
+      stopped_at = st.elapsed_s;
       continue;
     }
     // In an annotate step the operator marks the actions as they see them: 1 pick, 2 place.
     if (st.waiting == KeyWait::Annotation && st.waited_s >= 2.0 && !pressed.count({st.step, -1})) {
-      pressed.insert({st.step, -1});
-      QTest::keyClick(&w, Qt::Key_1);
-      QTest::keyClick(&w, Qt::Key_2);
+      pressed[{st.step, -1}] = st.elapsed_s;
+      press(Qt::Key_1);
+      press(Qt::Key_2);
       log.keys += 2;
     }
     if (st.waiting == KeyWait::None || st.waited_s < operatorDelay(st.waiting)) continue;
     const auto key = std::make_pair(st.step, static_cast<int>(st.waiting));
-    if (pressed.count(key)) continue;
-    pressed.insert(key);
+    if (const auto it = pressed.find(key); it != pressed.end()) {
+      if (st.elapsed_s - it->second < 2.0) continue;  // the lab has not caught up with the key yet
+      ++log.retries;  // still waiting 2 s after Space: the key was lost
+      it->second = st.elapsed_s;
+      press(Qt::Key_Space);
+      continue;
+    }
+    pressed[key] = st.elapsed_s;
     if (st.waiting == KeyWait::Fixation) {
       ++log.fixation_waits_seen;
       log.fixated.push_back(plan.steps[static_cast<size_t>(st.step)].target);
@@ -121,7 +145,7 @@ OperatorLog operate(MainWindow& w, const QString& protocol, const QString& id, i
       const auto truth = labTargetPoint(placed, kinematics, RobotPosture{}, plan.steps[static_cast<size_t>(st.step)].target);
       if (st.asked_point && truth && (*st.asked_point - *truth).norm() < 0.02) ++log.asked_points;
     }
-    QTest::keyClick(&w, Qt::Key_Space);
+    press(Qt::Key_Space);
     ++log.keys;
   }
   return log;
@@ -133,14 +157,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The keys are the main window's shortcuts: it must be the active window (Xvfb has no window
-// manager to make it so).
-bool activate(QWidget& w) {
-  if (!QTest::qWaitForWindowExposed(&w)) return false;
-  w.activateWindow();
-  QApplication::setActiveWindow(&w);
-  return QTest::qWaitFor([&] { return w.isActiveWindow(); }, 5000);
-}
 
 // The share of the truth's frames inside the session's fixation windows that look at the
 // window's target, and how many frames that is.
@@ -217,9 +233,9 @@ class SequencerPanelTest : public QObject {
     QCOMPARE(countEvents(dir, "key", "next fixation"), 5);
     QCOMPARE(countEvents(dir, "step_end"), static_cast<int>(p->plan()->steps.size()));
     const auto [share, frames] = onTargetInWindows(dir);
-    std::printf("E2 through the panel: %d keys, %d frames in the windows, %.1f%% on the window's target; the live gaze held %d of 5 "
+    std::printf("E2 through the panel: %d keys (%d pressed again), %d frames in the windows, %.1f%% on the window's target; the live gaze held %d of 5 "
                 "fixations; %lld Kinect frames\n",
-                log.keys, frames, 100 * share, p->fixationsAccepted(), static_cast<long long>(p->status().kinect_frames));
+                log.keys, log.retries, frames, 100 * share, p->fixationsAccepted(), static_cast<long long>(p->status().kinect_frames));
     QVERIFY(frames > 5 * 40);
     QVERIFY(share >= 0.85);
     // The panel marked each fixation's step as the current one, and the 3D view had its target.
