@@ -767,214 +767,224 @@ Fonctionne sur le laboratoire simulé.</translation>
     </message>
     <message>
         <location filename="../ui/experiment/sequencer_panel.cc" line="98"/>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="122"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="125"/>
         <source>Protocol</source>
         <translation>Protocole</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="108"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="111"/>
         <source> (cannot be read)</source>
         <translation> (illisible)</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="112"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="115"/>
         <source>Other file…</source>
         <translation>Autre fichier…</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="114"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="117"/>
         <source>Protocol file</source>
         <translation>Fichier de protocole</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="114"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="117"/>
         <source>Protocols (*.protocol)</source>
         <translation>Protocoles (*.protocol)</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="126"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="129"/>
         <source>the participant&apos;s number</source>
         <translation>le numéro du participant</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="127"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="130"/>
         <source>The randomisation seed (random points, random orders) and the simulated lab&apos;s</source>
         <translation>La graine du tirage (points et ordres aléatoires) et celle du laboratoire simulé</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="128"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="131"/>
         <source>Seed</source>
         <translation>Graine</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="132"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="135"/>
         <source>Sessions in</source>
         <translation>Sessions dans</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="133"/>
-        <source>Record the active head&apos;s cameras</source>
-        <translation>Enregistrer les caméras de la tête active</translation>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="136"/>
+        <source>Record the head&apos;s cameras</source>
+        <translation>Enregistrer les caméras de la tête</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="136"/>
-        <source>As fast as the simulated lab runs (not real time)</source>
-        <translation>Aussi vite que le laboratoire simulé tourne (pas en temps réel)</translation>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="137"/>
+        <source>Record the active head&apos;s two cameras too (slower than the Kinect alone)</source>
+        <translation>Enregistrer aussi les deux caméras de la tête active (plus lent que la Kinect seule)</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="140"/>
+        <source>Fast (not real time)</source>
+        <translation>Rapide (pas en temps réel)</translation>
     </message>
     <message>
         <location filename="../ui/experiment/sequencer_panel.cc" line="141"/>
+        <source>As fast as the simulated lab runs, not paced to the wall clock</source>
+        <translation>Aussi vite que tourne le laboratoire simulé, sans suivre l&apos;horloge murale</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="146"/>
         <source>Start the protocol</source>
         <translation>Lancer le protocole</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="189"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="195"/>
         <source>Next (Space)</source>
         <translation>Suivant (Espace)</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="190"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="196"/>
         <source>Stop (Esc)</source>
         <translation>Arrêt (Échap)</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="191"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="197"/>
         <source>Pause (P)</source>
         <translation>Pause (P)</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="245"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="251"/>
         <source>The participant cannot start a session: %1</source>
         <translation>Le participant ne peut pas commencer de session : %1</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="250"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="256"/>
         <source>No protocol file is chosen (%1 holds none).</source>
         <translation>Aucun fichier de protocole choisi (%1 n&apos;en contient aucun).</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="261"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="267"/>
         <source>The protocol is refused:
 %1</source>
         <translation>Le protocole est refusé :
 %1</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="266"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="272"/>
         <source>The sessions folder %1 cannot be made.</source>
         <translation>Le dossier des sessions %1 ne peut pas être créé.</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="293"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="299"/>
         <source>%1 for %2, seed %3, into %4</source>
         <translation>%1 pour %2, graine %3, dans %4</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="334"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="340"/>
         <source>Paused: the robot is stopped. Resume (P) starts this step again.</source>
         <translation>En pause : le robot est arrêté. Reprendre (P) recommence cette étape.</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="337"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="343"/>
         <source> (%1 s)</source>
         <translation> (%1 s)</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="339"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="345"/>
         <source>Running: %1</source>
         <translation>En cours : %1</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="341"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="347"/>
         <source>Fixation on %1: press Space when the participant has held it</source>
         <translation>Fixation sur %1 : appuyez sur Espace quand le participant l&apos;a tenue</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="342"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="348"/>
         <source>The participant answers: press Space when they have finished</source>
         <translation>Le participant répond : appuyez sur Espace quand il a fini</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="343"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="349"/>
         <source>Walking to %1: press Space when the participant has arrived</source>
         <translation>Marche vers %1 : appuyez sur Espace quand le participant est arrivé</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="346"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="352"/>
         <source>%1 on %2</source>
         <translation>%1 sur %2</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="347"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="353"/>
         <source>Place the objects: %1; then press Space</source>
         <translation>Placez les objets : %1 ; puis appuyez sur Espace</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="349"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="355"/>
         <source>Waiting for the operator</source>
         <translation>En attente de l&apos;opérateur</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="349"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="355"/>
         <source>: press Space</source>
         <translation> : appuyez sur Espace</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="353"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="359"/>
         <source>Annotate with the keys %1; Space ends the step</source>
         <translation>Annotez avec les touches %1 ; Espace termine l&apos;étape</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="373"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="379"/>
         <source>step %1 of %2 · %3 s · total %4 s · %5 frames</source>
         <translation>étape %1 sur %2 · %3 s · total %4 s · %5 images</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="391"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="397"/>
         <source>The robot&apos;s sentences are spoken aloud (espeak-ng).</source>
         <translation>Les phrases du robot sont dites à voix haute (espeak-ng).</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="392"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="398"/>
         <source>The robot&apos;s sentences are not spoken aloud (espeak-ng is not installed, or the run is not in real time).</source>
         <translation>Les phrases du robot ne sont pas dites à voix haute (espeak-ng n&apos;est pas installé, ou le déroulé n&apos;est pas en temps réel).</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="402"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="408"/>
         <source>%1 finished: %2 steps, %3 frames; the session is in %4</source>
         <translation>%1 terminé : %2 étapes, %3 images ; la session est dans %4</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="408"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="414"/>
         <source>The protocol could not start: %1</source>
         <translation>Le protocole n&apos;a pas pu démarrer : %1</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="410"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="416"/>
         <source>%1 aborted at step %2 (%3); the session up to then is in %4</source>
         <translation>%1 interrompu à l&apos;étape %2 (%3) ; la session jusque-là est dans %4</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="430"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="436"/>
         <source>Live gaze: none (%1)</source>
         <translation>Regard en direct : aucun (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="431"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="437"/>
         <source>Live gaze on %1</source>
         <translation>Regard en direct sur %1</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="431"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="437"/>
         <source>no target</source>
         <translation>aucune cible</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="434"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="440"/>
         <source>%1 held: accepted</source>
         <translation>%1 tenue : acceptée</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="437"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="443"/>
         <source> · holding %1 for %2 s</source>
         <translation> · tient %1 depuis %2 s</translation>
     </message>

@@ -99,6 +99,9 @@ SequencerPanel::SequencerPanel(LabRunner& runner, QWidget* parent) : QWidget(par
   auto* wf = new QFormLayout(what);
   protocol_ = new QComboBox;
   protocol_->setObjectName("protocol");
+  // A protocol's title may be long: the dock stays narrow, the list shows it in full.
+  protocol_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  protocol_->setMinimumContentsLength(10);
   const QDir dir(q(experimentsDirectory()));
   for (const QFileInfo& f : dir.entryInfoList({"*.protocol"}, QDir::Files, QDir::Name)) {
     QString label = f.completeBaseName();
@@ -130,10 +133,12 @@ SequencerPanel::SequencerPanel(LabRunner& runner, QWidget* parent) : QWidget(par
                                                   QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/sessions").toString());
   sessions_dir_->setObjectName("sessions_dir");
   wf->addRow(tr("Sessions in"), sessions_dir_);
-  head_cameras_ = new QCheckBox(tr("Record the active head's cameras"));
+  head_cameras_ = new QCheckBox(tr("Record the head's cameras"));
+  head_cameras_->setToolTip(tr("Record the active head's two cameras too (slower than the Kinect alone)"));
   head_cameras_->setObjectName("head_cameras");
   head_cameras_->setChecked(true);
-  fast_ = new QCheckBox(tr("As fast as the simulated lab runs (not real time)"));
+  fast_ = new QCheckBox(tr("Fast (not real time)"));
+  fast_->setToolTip(tr("As fast as the simulated lab runs, not paced to the wall clock"));
   fast_->setObjectName("fast");
   wf->addRow(QString(), head_cameras_);
   wf->addRow(QString(), fast_);
@@ -148,6 +153,7 @@ SequencerPanel::SequencerPanel(LabRunner& runner, QWidget* parent) : QWidget(par
   setup_->setWidget(form_);
   setup_->setWidgetResizable(true);
   setup_->setFrameShape(QFrame::NoFrame);
+  setup_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   layout->addWidget(setup_, 2);
 
   message_ = new QLabel;
