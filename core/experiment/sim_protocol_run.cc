@@ -105,7 +105,6 @@ void SimProtocolRun::step() {
     sequencer_->key(OperatorKey::Next, lab_.now());
   if (options_.on_frame) options_.on_frame(*sequencer_, lab_.now());
   recorder_->recordFrame();
-  ++steps_;
 }
 
 void SimProtocolRun::key(OperatorKey k, int label) { sequencer_->key(k, lab_.now(), label); }

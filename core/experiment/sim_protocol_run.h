@@ -82,7 +82,6 @@ class SimProtocolRun {
   class World;
   SimLab& lab_;
   ProtocolRunOptions options_;
-  std::int64_t steps_ = 0;
   std::unique_ptr<SessionWriter> writer_;
   std::unique_ptr<SimFrameRecorder> recorder_;
   std::unique_ptr<World> world_;
