@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace gazelab {
 
@@ -125,6 +126,59 @@ inline cv::Vec3b shadeToBgr(const Hit& h, const Lighting& light) {
   for (int c = 0; c < 3; ++c) out[c] = cv::saturate_cast<uchar>(255.0 * h.color(c) * s * light.tint(c));
   return out;
 }
+
+// A box seen from outside by rays from one origin: intersectLocal's slab test with the
+// origin's terms hoisted, and each face's shade (constant on a face) computed once. The
+// torso alone is half of the pixels a frame casts again.
+class BoxCaster {
+ public:
+  BoxCaster(const Primitive& box, const Eigen::Vector3d& origin_local, const Lighting& light) {
+    for (int i = 0; i < 3; ++i) {
+      o_[i] = origin_local(i);
+      half_[i] = box.half(i);
+      lo_[i] = -box.half(i) - origin_local(i);
+      hi_[i] = box.half(i) - origin_local(i);
+    }
+    for (int face = 0; face < 6; ++face) {
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
+      n(face / 2) = face % 2 ? 1.0 : -1.0;  // even: the ray runs along +axis and enters the -axis face
+      Hit h;
+      h.normal = box.pose.linear() * n;
+      h.color = box.color;
+      bgr_[face] = shadeToBgr(h, light);
+    }
+  }
+  // The entry distance if the ray (local frame) enters the box nearer than t_max, else -1; face
+  // receives the entry face for color().
+  double cast(const Eigen::Vector3d& d, double t_max, int& face) const {
+    constexpr double kEps = 1e-6;
+    double tmin = -1e30, tmax = 1e30;
+    int axis_min = 0;
+    for (int i = 0; i < 3; ++i) {
+      if (std::abs(d(i)) < 1e-12) {
+        if (std::abs(o_[i]) > half_[i]) return -1;
+        continue;
+      }
+      const double inv = 1.0 / d(i);
+      double t1 = lo_[i] * inv, t2 = hi_[i] * inv;
+      if (t1 > t2) std::swap(t1, t2);
+      if (t1 > tmin) {
+        tmin = t1;
+        axis_min = i;
+      }
+      tmax = std::min(tmax, t2);
+      if (tmin > tmax) return -1;
+    }
+    if (tmin <= kEps || tmin >= t_max) return -1;
+    face = 2 * axis_min + (d(axis_min) > 0 ? 0 : 1);
+    return tmin;
+  }
+  const cv::Vec3b& color(int face) const { return bgr_[face]; }
+
+ private:
+  double o_[3], half_[3], lo_[3], hi_[3];
+  cv::Vec3b bgr_[6];
+};
 
 }  // namespace
 
@@ -359,17 +413,34 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
     const Eigen::Matrix3d M_part = part.inverse.linear() * R;
     ParticipantRay pr;
     Eigen::Matrix3d M_head = Eigen::Matrix3d::Identity(), M_neck = Eigen::Matrix3d::Identity();
+    // Nothing of the region is nearer than `near`: a pixel whose lab is nearer keeps it.
+    double near = (part.pose.translation() - ray.origin).norm() - part.half.norm();
     if (reg.part == -1) {
       pr.o_head = geom.head_inv * ray.origin;
       pr.o_neck = geom.neck.inverse * ray.origin;
       M_head = geom.head_inv.linear() * R;
       M_neck = geom.neck.inverse.linear() * R;
+      // The eyeballs bulge out of the ellipsoid by less than the margin.
+      near = std::min((geom.head.translation() - ray.origin).norm() - dyn.traits->head_semi_axes.maxCoeff() - 0.02,
+                      (geom.neck.pose.translation() - ray.origin).norm() - geom.neck.half.norm());
     }
+    std::optional<BoxCaster> box_caster;
+    if (reg.part != -1 && part.kind == Primitive::Kind::Box) box_caster.emplace(part, o_part, light);
     for (int v = reg.box.y; v < reg.box.y + reg.box.height; ++v) {
       float* rrow = range_.ptr<float>(v);
       const auto [u_first, u_last] = reg.spans[static_cast<size_t>(v - reg.box.y)];
+      cv::Vec3b* crow = color ? color->ptr<cv::Vec3b>(v) : nullptr;
       for (int u = u_first; u <= u_last; ++u) {
+        if (rrow[u] > 0 && rrow[u] < near) continue;  // behind the lab's nearer surface
         const Eigen::Vector3d& ray_cam = rays_[static_cast<size_t>(v) * model_.width + u];
+        if (box_caster) {
+          int face = 0;
+          const double t = box_caster->cast(M_part * ray_cam, rrow[u] > 0 ? rrow[u] : 1e30, face);
+          if (t < 0) continue;
+          rrow[u] = static_cast<float>(t);
+          if (crow) crow[u] = box_caster->color(face);
+          continue;
+        }
         Hit hit;
         hit.t = rrow[u] > 0 ? rrow[u] : 1e30;
         bool got = false;
