@@ -20,11 +20,13 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(Ceres 2.1 REQUIRED)
 find_package(TIFF 4 REQUIRED)  # the Kinect's disparity in sessions (recording/tiff_image.h)
+find_package(JPEG REQUIRED)    # its colour (recording/jpeg_image.h)
 # OpenCV's real sample images (Debian's opencv-doc), for the calibration tests and benchmark.
 set(GAZELAB_OPENCV_SAMPLES_DIR "/usr/share/doc/opencv-doc/examples/data" CACHE PATH "OpenCV sample data (left01.jpg ...)")
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(KDL REQUIRED IMPORTED_TARGET orocos-kdl)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)  # the disparity's strips (recording/tiff_image.h)
 find_package(Threads REQUIRED)
 
 # Optional device backends: detected, never required.

@@ -34,6 +34,7 @@ add_library(gazelab_core STATIC
   recording/session_reader.cc
   recording/sim_recorder.cc
   recording/tiff_image.cc
+  recording/jpeg_image.cc
   experiment/fixation_acceptance.cc
   experiment/participant_record.cc
   experiment/protocol.cc
@@ -72,7 +73,7 @@ target_compile_definitions(gazelab_core PUBLIC GAZELAB_RESOURCE_DIR="${GAZELAB_R
 target_compile_options(gazelab_core PRIVATE -Wall -Wextra -Wno-restrict)
 target_link_libraries(gazelab_core
   PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads
-  PRIVATE opencv_calib3d Ceres::ceres PkgConfig::KDL PkgConfig::URDFDOM TIFF::TIFF)
+  PRIVATE opencv_calib3d Ceres::ceres PkgConfig::KDL PkgConfig::URDFDOM TIFF::TIFF JPEG::JPEG PkgConfig::ZSTD)
 set_target_properties(gazelab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(GAZELAB_HAVE_DLIB)
   # dlib's headers are heavy: only the one file that wraps it sees them.

@@ -29,6 +29,7 @@ add_executable(gazelab_core_tests
   core/devices/speech_synth_test.cc
   core/recording/session_writer_test.cc
   core/recording/tiff_image_test.cc
+  core/recording/jpeg_image_test.cc
   core/tracking/skin_face_detector_test.cc
   core/tracking/participant_skin_chart_test.cc
   core/tracking/stereo_head_pose_test.cc

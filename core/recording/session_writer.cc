@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "recording/jpeg_image.h"
 #include "recording/tiff_image.h"
 
 namespace gazelab {
@@ -43,22 +44,27 @@ std::string jsonEscape(const std::string& s) {
   return out;
 }
 
+// `write` writes the file under a hidden temporary name (with the same extension), renamed
+// to `path` once complete.
+void writeAtomically(const fs::path& path, const std::function<void(const std::string&)>& write) {
+  const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp" + path.extension().string());
+  write(tmp.string());
+  fs::rename(tmp, path);
+}
+
 void writeAtomically(const fs::path& path, const std::string& content) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
+  writeAtomically(path, [&](const std::string& tmp) {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(path.string() + ": cannot write");
     out << content;
     if (!out.flush()) throw std::runtime_error(path.string() + ": write failed");
-  }
-  fs::rename(tmp, path);
+  });
 }
 
 void writeImageAtomically(const fs::path& path, const cv::Mat& image, const std::vector<int>& params) {
-  const std::string ext = path.extension().string();
-  const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp" + ext);
-  if (!cv::imwrite(tmp.string(), image, params)) throw std::runtime_error(path.string() + ": cannot write image");
-  fs::rename(tmp, path);
+  writeAtomically(path, [&](const std::string& tmp) {
+    if (!cv::imwrite(tmp, image, params)) throw std::runtime_error(path.string() + ": cannot write image");
+  });
 }
 
 std::string frameName(std::int64_t index, const std::string& ext) {
@@ -68,6 +74,11 @@ std::string frameName(std::int64_t index, const std::string& ext) {
 }
 
 }  // namespace
+
+struct SessionWriter::Encoders {
+  JpegWriter jpeg{95};
+  Tiff16Writer tiff;
+};
 
 struct SessionWriter::Stream {
   std::ofstream out;
@@ -80,7 +91,8 @@ std::string SessionWriter::format(double v) {
   return buf;
 }
 
-SessionWriter::SessionWriter(const std::string& directory, const SessionMetadata& metadata) : dir_(directory), meta_(metadata) {
+SessionWriter::SessionWriter(const std::string& directory, const SessionMetadata& metadata)
+    : dir_(directory), meta_(metadata), encoders_(std::make_unique<Encoders>()) {
   const fs::path dir(directory);
   std::error_code ec;
   if (fs::exists(dir / "session.json", ec)) throw std::runtime_error(directory + ": already holds a session; choose another folder");
@@ -189,13 +201,11 @@ void SessionWriter::writeKinectFrame(const RgbdFrame& frame) {
   const std::string ext = meta_.color_format;
   // Copy-free hand-off: cv::Mat shares the pixels; the device gives a fresh Mat per frame.
   enqueue([this, frame, cname, dname, ext] {
-    const std::vector<int> cparams = ext == "jpg" ? std::vector<int>{cv::IMWRITE_JPEG_QUALITY, 95} : std::vector<int>{cv::IMWRITE_PNG_COMPRESSION, 1};
-    writeImageAtomically(fs::path(dir_) / cname, frame.color, cparams);
+    if (ext == "jpg") writeAtomically(fs::path(dir_) / cname, [&](const std::string& tmp) { encoders_->jpeg.write(tmp, frame.color); });
+    else writeImageAtomically(fs::path(dir_) / cname, frame.color, {cv::IMWRITE_PNG_COMPRESSION, 1});
     // Lossless 16-bit TIFF (recording/tiff_image.h): PNG's per-row filter search, then
     // OpenCV's LZW, were the recorder's bottleneck.
-    const fs::path path = fs::path(dir_) / dname, tmp = path.parent_path() / ("." + path.filename().string() + ".tmp.tiff");
-    writeTiff16(tmp.string(), frame.disparity);
-    fs::rename(tmp, path);
+    writeAtomically(fs::path(dir_) / dname, [&](const std::string& tmp) { encoders_->tiff.write(tmp, frame.disparity); });
     ++frames_written_;
   });
   writeRow("streams/kinect.csv", {format(frame.stamp), std::to_string(frame.index), cname, dname});

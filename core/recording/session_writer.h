@@ -1,6 +1,6 @@
 #pragma once
 // Writes a session folder (docs/session-format.md): metadata, CSV streams and events on the one
-// session clock, Kinect colour (JPEG or PNG) and lossless 16-bit disparity (PNG).
+// session clock, Kinect colour (JPEG or PNG) and lossless 16-bit disparity (TIFF).
 //
 // Writing never blocks the caller: every call queues work for a writer thread. Each CSV line is
 // flushed as it is written and every image is written under a temporary name and renamed, so a
@@ -64,10 +64,12 @@ class SessionWriter {
   void run();
   void writeMetadata(const std::string& status, const std::string& note);
   struct Stream;
+  struct Encoders;  // the image encoders, kept from frame to frame
 
   std::string dir_;
   SessionMetadata meta_;
   std::map<std::string, std::unique_ptr<Stream>> streams_;  // touched by the writer thread only
+  std::unique_ptr<Encoders> encoders_;                      // touched by the writer thread only
   std::deque<std::function<void()>> queue_;
   mutable std::mutex mutex_;
   std::condition_variable cv_, drained_;

@@ -2,18 +2,33 @@
 #include "recording/tiff_image.h"
 
 #include <tiffio.h>
+#include <zstd.h>
 
-#include <memory>
 #include <stdexcept>
+#include <vector>
 
 namespace gazelab {
 
-void writeTiff16(const std::string& path, const cv::Mat& image) {
+namespace {
+constexpr int kRowsPerStrip = 96;  // 16 rows cost a fifth more, the whole image in one strip
+constexpr int kZstdLevel = 1;      // lossless at every level; 1 is the fastest that keeps the size
+}  // namespace
+
+struct Tiff16Writer::Impl {
+  ZSTD_CCtx* zstd = nullptr;  // null: libtiff has no Zstandard codec, so LZW through libtiff
+  std::vector<char> strip;
+};
+
+Tiff16Writer::Tiff16Writer() : impl_(std::make_unique<Impl>()) {
+  if (TIFFIsCODECConfigured(COMPRESSION_ZSTD)) impl_->zstd = ZSTD_createCCtx();
+}
+
+Tiff16Writer::~Tiff16Writer() { ZSTD_freeCCtx(impl_->zstd); }
+
+void Tiff16Writer::write(const std::string& path, const cv::Mat& image) {
   if (image.type() != CV_16UC1 || image.empty()) throw std::invalid_argument(path + ": a 16-bit single-channel image is needed");
   const std::unique_ptr<TIFF, void (*)(TIFF*)> tif(TIFFOpen(path.c_str(), "w"), TIFFClose);
   if (!tif) throw std::runtime_error(path + ": cannot write image");
-  constexpr int kRowsPerStrip = 96;  // 1.5 ms a frame; 16 rows 1.8 ms, the whole image in one strip 5 ms
-  const bool zstd = TIFFIsCODECConfigured(COMPRESSION_ZSTD);
   TIFF* t = tif.get();
   TIFFSetField(t, TIFFTAG_IMAGEWIDTH, static_cast<uint32_t>(image.cols));
   TIFFSetField(t, TIFFTAG_IMAGELENGTH, static_cast<uint32_t>(image.rows));
@@ -21,14 +36,26 @@ void writeTiff16(const std::string& path, const cv::Mat& image) {
   TIFFSetField(t, TIFFTAG_SAMPLESPERPIXEL, 1);
   TIFFSetField(t, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
   TIFFSetField(t, TIFFTAG_PLANARCONFIG, PLANARCONFIG_CONTIG);
-  TIFFSetField(t, TIFFTAG_COMPRESSION, zstd ? COMPRESSION_ZSTD : COMPRESSION_LZW);
-  if (zstd) TIFFSetField(t, TIFFTAG_ZSTD_LEVEL, 1);
+  TIFFSetField(t, TIFFTAG_COMPRESSION, impl_->zstd ? COMPRESSION_ZSTD : COMPRESSION_LZW);
   TIFFSetField(t, TIFFTAG_ROWSPERSTRIP, kRowsPerStrip);
+  const size_t row_bytes = static_cast<size_t>(image.cols) * 2;
   for (int r = 0, strip = 0; r < image.rows; r += kRowsPerStrip, ++strip) {
     const int n = std::min(kRowsPerStrip, image.rows - r);
-    // libtiff takes a non-const buffer but does not change it when the predictor is off.
-    if (TIFFWriteEncodedStrip(t, static_cast<uint32_t>(strip), const_cast<uchar*>(image.ptr(r)), static_cast<tmsize_t>(n) * image.cols * 2) < 0)
-      throw std::runtime_error(path + ": cannot write image");
+    // Rows of a strip must be contiguous; cv::Mat rows are unless the image is a view.
+    const cv::Mat rows = image.rowRange(r, r + n);
+    const cv::Mat block = rows.isContinuous() ? rows : rows.clone();
+    const size_t bytes = row_bytes * static_cast<size_t>(n);
+    tmsize_t written;
+    if (impl_->zstd) {
+      impl_->strip.resize(ZSTD_compressBound(bytes));
+      const size_t size = ZSTD_compressCCtx(impl_->zstd, impl_->strip.data(), impl_->strip.size(), block.data, bytes, kZstdLevel);
+      if (ZSTD_isError(size)) throw std::runtime_error(path + ": cannot compress image: " + ZSTD_getErrorName(size));
+      written = TIFFWriteRawStrip(t, static_cast<uint32_t>(strip), impl_->strip.data(), static_cast<tmsize_t>(size));
+    } else {
+      // libtiff takes a non-const buffer but does not change it when the predictor is off.
+      written = TIFFWriteEncodedStrip(t, static_cast<uint32_t>(strip), const_cast<uchar*>(block.data), static_cast<tmsize_t>(bytes));
+    }
+    if (written < 0) throw std::runtime_error(path + ": cannot write image");
   }
   if (!TIFFFlush(t)) throw std::runtime_error(path + ": cannot write image");
 }

@@ -45,6 +45,8 @@ ParticipantGeometry makeGeometry(const ParticipantTraits& t, const ParticipantSt
 // A ray in the head's and the neck's frames: one origin per frame, a direction per pixel.
 struct ParticipantRay {
   Eigen::Vector3d o_head, d_head, o_neck, d_neck;
+  Eigen::Vector3d o_scaled;  // o_head over the head's semi-axes
+  double c_scaled = 0;       // |o_scaled|^2 - 1
 };
 
 // The head with its features, and the neck (skin in the chin's shadow); the torso is apart.
@@ -60,8 +62,8 @@ bool hitParticipantGeometry(const ParticipantGeometry& g, const ParticipantRay& 
   const Eigen::Vector3d& o = r.o_head;
   const Eigen::Vector3d& d = r.d_head;
   const Eigen::Vector3d& a = t.head_semi_axes;
-  const Eigen::Vector3d os = o.cwiseQuotient(a), ds = d.cwiseQuotient(a);
-  const double A = ds.squaredNorm(), B = 2 * os.dot(ds), C = os.squaredNorm() - 1;
+  const Eigen::Vector3d ds = d.cwiseQuotient(a);
+  const double A = ds.squaredNorm(), B = 2 * r.o_scaled.dot(ds), C = r.c_scaled;
   const double disc = B * B - 4 * A * C;
   if (disc < 0) return any;
   const double th = (-B - std::sqrt(disc)) / (2 * A);
@@ -184,6 +186,7 @@ class BoxCaster {
 
 ViewRenderer::ViewRenderer(const CameraModel& model) : model_(model) {
   rays_.resize(static_cast<size_t>(model.width) * model.height);
+  x_over_z_.resize(rays_.size());
   col_min_.assign(static_cast<size_t>(model.width), 1e30);
   col_max_.assign(static_cast<size_t>(model.width), -1e30);
   row_min_.assign(static_cast<size_t>(model.height), 1e30);
@@ -192,6 +195,7 @@ ViewRenderer::ViewRenderer(const CameraModel& model) : model_(model) {
     for (int u = 0; u < model.width; ++u) {
       const Eigen::Vector3d r = model.pixelRay({u, v});
       rays_[static_cast<size_t>(v) * model.width + u] = r;
+      x_over_z_[static_cast<size_t>(v) * model.width + u] = r.x() / r.z();
       // Half a pixel of slack on each side: a box edge inside a pixel still claims it.
       const double sx = 0.5 / model.fx * 1.5, sy = 0.5 / model.fy * 1.5;
       const size_t su = static_cast<size_t>(u), sv = static_cast<size_t>(v);
@@ -233,13 +237,45 @@ void ViewRenderer::cacheStatic(const std::vector<Primitive>& scene, const Lighti
   const Eigen::Matrix3d R = pose_.linear();
   Ray ray;
   ray.origin = pose_.translation();
+  // Primitive by primitive over the pixels its outline may cover, keeping each pixel's nearest
+  // (the first of equals, as in scene order); then each pixel's colour from its nearest alone.
+  const size_t n = rays_.size();
+  std::vector<double> nearest_t(n, 1e30);
+  std::vector<int> nearest(n, -1);
+  std::vector<std::pair<int, int>> spans;
+  for (size_t i = 0; i < scene.size(); ++i) {
+    const Primitive& p = scene[i];
+    const Eigen::Vector3d half = p.kind == Primitive::Kind::Rect ? Eigen::Vector3d(p.half.x(), p.half.y(), 1e-3) : p.half;
+    const cv::Rect box = projectBox(p.pose, half * 1.01);
+    if (box.empty()) continue;
+    projectBoxSpans(p.pose, half * 1.01, box, spans);
+    // intersect()'s transforms, with the origin's hoisted: the same rays to the last bit.
+    const Eigen::Vector3d o = p.inverse * ray.origin;
+    const Eigen::Matrix3d to_local = p.inverse.linear();
+    for (int v = box.y; v < box.y + box.height; ++v) {
+      const auto [u_first, u_last] = spans[static_cast<size_t>(v - box.y)];
+      for (int u = u_first; u <= u_last; ++u) {
+        const size_t k = static_cast<size_t>(v) * model_.width + u;
+        const Eigen::Vector3d direction = R * rays_[k];
+        Hit hit;
+        hit.t = nearest_t[k];
+        if (intersectLocal(p, o, to_local * direction, hit, false)) {
+          nearest_t[k] = hit.t;
+          nearest[k] = static_cast<int>(i);
+        }
+      }
+    }
+  }
   for (int v = 0; v < model_.height; ++v) {
     auto* crow = static_color_.ptr<cv::Vec3b>(v);
     auto* rrow = static_range_.ptr<float>(v);
     for (int u = 0; u < model_.width; ++u) {
-      ray.direction = R * rays_[static_cast<size_t>(v) * model_.width + u];
+      const size_t k = static_cast<size_t>(v) * model_.width + u;
       Hit hit;
-      for (const auto& p : scene) intersect(p, ray, hit);
+      if (nearest[k] >= 0) {
+        ray.direction = R * rays_[k];
+        intersect(scene[static_cast<size_t>(nearest[k])], ray, hit);
+      }
       if (hit.t < 1e29) {
         crow[u] = shadeToBgr(hit, light);
         rrow[u] = static_cast<float>(hit.t);
@@ -339,13 +375,12 @@ void ViewRenderer::projectBoxSpans(const Pose& box_to_lab, const Eigen::Vector3d
     }
     // The row's rays run left to right in x: the first and last pixel within the extent, by
     // bisection (a slanting link's span is a small part of its box's width).
-    const Eigen::Vector3d* row = &rays_[static_cast<size_t>(v) * model_.width];
-    auto x = [&](int u) { return row[u].x() / row[u].z(); };
+    const double* x = &x_over_z_[static_cast<size_t>(v) * model_.width];
     auto firstAtLeast = [&](double bound) {  // the first u of the box with x(u) >= bound
       int lo = box.x, hi = box.x + box.width;
       while (lo < hi) {
         const int mid = (lo + hi) / 2;
-        if (x(mid) < bound) lo = mid + 1;
+        if (x[mid] < bound) lo = mid + 1;
         else hi = mid;
       }
       return lo;
@@ -354,7 +389,7 @@ void ViewRenderer::projectBoxSpans(const Pose& box_to_lab, const Eigen::Vector3d
       int lo = box.x - 1, hi = box.x + box.width - 1;
       while (lo < hi) {
         const int mid = (lo + hi + 1) / 2;
-        if (x(mid) > bound) hi = mid - 1;
+        if (x[mid] > bound) hi = mid - 1;
         else lo = mid;
       }
       return lo;
@@ -418,6 +453,8 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
     if (reg.part == -1) {
       pr.o_head = geom.head_inv * ray.origin;
       pr.o_neck = geom.neck.inverse * ray.origin;
+      pr.o_scaled = pr.o_head.cwiseQuotient(dyn.traits->head_semi_axes);
+      pr.c_scaled = pr.o_scaled.squaredNorm() - 1;
       M_head = geom.head_inv.linear() * R;
       M_neck = geom.neck.inverse.linear() * R;
       // The eyeballs bulge out of the ellipsoid by less than the margin.

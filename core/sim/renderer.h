@@ -57,6 +57,7 @@ class ViewRenderer {
   CameraModel model_;
   Pose pose_ = Pose::Identity();
   std::vector<Eigen::Vector3d> rays_;  // unit rays, camera frame, one per pixel
+  std::vector<double> x_over_z_;       // each ray's x / z, for projectBoxSpans' bisection
   // Range of normalised x of each column and of normalised y of each row (for projectBox).
   std::vector<double> col_min_, col_max_, row_min_, row_max_;
   bool cache_valid_ = false;

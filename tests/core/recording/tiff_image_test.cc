@@ -30,7 +30,8 @@ cv::Mat disparityLike() {
 TEST(TiffImage, WritesALosslessCompressedSixteenBitImage) {
   const fs::path path = fs::temp_directory_path() / ("gazelab_tiff_" + std::to_string(::getpid()) + ".tiff");
   const cv::Mat d = disparityLike();
-  writeTiff16(path.string(), d);
+  Tiff16Writer writer;
+  writer.write(path.string(), d);
   const cv::Mat back = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
   ASSERT_EQ(back.type(), CV_16UC1);
   ASSERT_EQ(back.size(), d.size());
@@ -39,16 +40,36 @@ TEST(TiffImage, WritesALosslessCompressedSixteenBitImage) {
   fs::remove(path);
 }
 
+TEST(TiffImage, OneWriterWritesManyImagesAndViewsOfImages) {
+  // The writer keeps its compression context: each file must still hold its own image, also
+  // for a view whose rows are not contiguous, and for a height that is not a whole strip.
+  const fs::path dir = fs::temp_directory_path() / ("gazelab_tiffs_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  Tiff16Writer writer;
+  const cv::Mat a = disparityLike();
+  cv::Mat b = a.clone();
+  cv::flip(a, b, 1);
+  const cv::Mat view = a(cv::Rect(17, 5, 300, 401));
+  const std::vector<cv::Mat> images = {a, b, view, a};
+  for (size_t i = 0; i < images.size(); ++i) writer.write((dir / (std::to_string(i) + ".tiff")).string(), images[i]);
+  for (size_t i = 0; i < images.size(); ++i) {
+    const cv::Mat back = cv::imread((dir / (std::to_string(i) + ".tiff")).string(), cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(back.size(), images[i].size()) << i;
+    EXPECT_EQ(cv::norm(back, images[i], cv::NORM_INF), 0.0) << i;
+  }
+  fs::remove_all(dir);
+}
+
 TEST(TiffImage, RefusesOtherImagesAndUnwritableFilesNamingThem) {
   const cv::Mat rgb(10, 10, CV_8UC3, cv::Scalar(1, 2, 3));
   try {
-    writeTiff16("/tmp/x.tiff", rgb);
+    Tiff16Writer().write("/tmp/x.tiff", rgb);
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("/tmp/x.tiff"), std::string::npos);
   }
   try {
-    writeTiff16("/nonexistent/dir/d.tiff", disparityLike());
+    Tiff16Writer().write("/nonexistent/dir/d.tiff", disparityLike());
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/d.tiff"), std::string::npos);
