@@ -47,7 +47,8 @@ void KinectDisparityModel::rawFromCorrected(int n, const double* dk, const int* 
   for (int i = 0; i < n; ++i) arg[static_cast<size_t>(i)] = alpha0 - alpha1 * dk[i];
   cv::Mat a(1, n, CV_64F, arg.data()), e(1, n, CV_64F, raw);
   cv::exp(a, e);  // into raw, then replaced element by element
-  for (int i = 0; i < n; ++i) raw[i] = rawGivenExp(*this, dk[i], spatial(u[i], v), raw[i]);
+  const float* pattern = distortion.empty() ? nullptr : distortion.ptr<float>(v);  // spatial(), once a row
+  for (int i = 0; i < n; ++i) raw[i] = rawGivenExp(*this, dk[i], pattern ? static_cast<double>(pattern[u[i]]) : 0.0, raw[i]);
 }
 
 }  // namespace gazelab

@@ -42,22 +42,17 @@ ParticipantGeometry makeGeometry(const ParticipantTraits& t, const ParticipantSt
   return g;
 }
 
-// A ray in the head's and the neck's frames: one origin per frame, a direction per pixel.
+// A ray in the head's frame: one origin per frame, a direction per pixel.
 struct ParticipantRay {
-  Eigen::Vector3d o_head, d_head, o_neck, d_neck;
+  Eigen::Vector3d o_head, d_head;
   Eigen::Vector3d o_scaled;  // o_head over the head's semi-axes
   double c_scaled = 0;       // |o_scaled|^2 - 1
 };
 
-// The head with its features, and the neck (skin in the chin's shadow); the torso is apart.
+// The head with its features; the neck and the torso are primitives of their own.
 // Without `surface` (a depth image), only the distance: no normal, colour or features.
 bool hitParticipantGeometry(const ParticipantGeometry& g, const ParticipantRay& r, Hit& hit, bool surface) {
   const ParticipantTraits& t = *g.t;
-  bool any = false;
-  if (intersectLocal(g.neck, r.o_neck, r.d_neck, hit, surface)) {
-    hit.primitive = nullptr;
-    any = true;
-  }
   // Head ellipsoid, in the head frame.
   const Eigen::Vector3d& o = r.o_head;
   const Eigen::Vector3d& d = r.d_head;
@@ -65,9 +60,9 @@ bool hitParticipantGeometry(const ParticipantGeometry& g, const ParticipantRay& 
   const Eigen::Vector3d ds = d.cwiseQuotient(a);
   const double A = ds.squaredNorm(), B = 2 * r.o_scaled.dot(ds), C = r.c_scaled;
   const double disc = B * B - 4 * A * C;
-  if (disc < 0) return any;
+  if (disc < 0) return false;
   const double th = (-B - std::sqrt(disc)) / (2 * A);
-  if (th <= 1e-6 || th >= hit.t) return any;
+  if (th <= 1e-6 || th >= hit.t) return false;
   const Eigen::Vector3d p = o + th * d;
   Eigen::Vector3d n_local = surface ? p.cwiseQuotient(a.cwiseProduct(a)).normalized() : Eigen::Vector3d::UnitX();
   Eigen::Vector3d color = toBgr(t.skin);
@@ -410,7 +405,7 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
   // Regions to cast again: each moving thing's projected bounding sphere.
   struct Region {
     cv::Rect box;
-    int part;  // -1 participant head+neck, -2 torso, else index into parts
+    int part;  // -1 participant's head, -2 torso, -3 neck, else index into parts
     std::vector<std::pair<int, int>> spans;  // per row of box: the pixels cast
   };
   std::vector<Region> regions;
@@ -421,12 +416,9 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
     projectBoxSpans(pose, half, r.box, r.spans);
   };
   if (person) {
-    // The head ellipsoid in any orientation stays within its largest semi-axis of its centre;
-    // the neck hangs below it (to the neck cylinder's bottom).
-    const double r = dyn.traits->head_semi_axes.maxCoeff() + 0.005;
-    const double top = r, bottom = geom.neck.pose.translation().z() - geom.neck.half.z() - dyn.participant->head_position.z() - 0.005;
-    const Pose head_box = poseFromXyzRpy(dyn.participant->head_position + Eigen::Vector3d(0, 0, 0.5 * (top + bottom)), {0, 0, 0});
-    add(head_box, {std::max(r, geom.neck.half.x()), std::max(r, geom.neck.half.y()), 0.5 * (top - bottom)}, -1);
+    // Only rays that meet the head's ellipsoid can meet its eyes: its box in the head's frame.
+    add(geom.head, dyn.traits->head_semi_axes * 1.01, -1);
+    add(geom.neck.pose, geom.neck.half * 1.01, -3);
     add(geom.torso, {0.115, 0.205, 0.305}, -2);
   }
   for (size_t i = 0; i < dyn.parts.size(); ++i) {
@@ -443,23 +435,20 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
     const bool board = reg.part >= 0 && dyn.parts[static_cast<size_t>(reg.part)].cols > 0 && dyn.antialias_boards && color;
     // Rays of one region share an origin: move it, and the camera's rotation, into the frame of
     // what the region holds once, so each pixel costs one 3x3 product per frame it is tested in.
-    const Primitive& part = reg.part >= 0 ? dyn.parts[static_cast<size_t>(reg.part)] : geom.torso_box;
+    const Primitive& part = reg.part >= 0 ? dyn.parts[static_cast<size_t>(reg.part)] : (reg.part == -3 ? geom.neck : geom.torso_box);
     const Eigen::Vector3d o_part = part.inverse * ray.origin;
     const Eigen::Matrix3d M_part = part.inverse.linear() * R;
     ParticipantRay pr;
-    Eigen::Matrix3d M_head = Eigen::Matrix3d::Identity(), M_neck = Eigen::Matrix3d::Identity();
+    Eigen::Matrix3d M_head = Eigen::Matrix3d::Identity();
     // Nothing of the region is nearer than `near`: a pixel whose lab is nearer keeps it.
     double near = (part.pose.translation() - ray.origin).norm() - part.half.norm();
     if (reg.part == -1) {
       pr.o_head = geom.head_inv * ray.origin;
-      pr.o_neck = geom.neck.inverse * ray.origin;
       pr.o_scaled = pr.o_head.cwiseQuotient(dyn.traits->head_semi_axes);
       pr.c_scaled = pr.o_scaled.squaredNorm() - 1;
       M_head = geom.head_inv.linear() * R;
-      M_neck = geom.neck.inverse.linear() * R;
       // The eyeballs bulge out of the ellipsoid by less than the margin.
-      near = std::min((geom.head.translation() - ray.origin).norm() - dyn.traits->head_semi_axes.maxCoeff() - 0.02,
-                      (geom.neck.pose.translation() - ray.origin).norm() - geom.neck.half.norm());
+      near = (geom.head.translation() - ray.origin).norm() - dyn.traits->head_semi_axes.maxCoeff() - 0.02;
     }
     std::optional<BoxCaster> box_caster;
     if (reg.part != -1 && part.kind == Primitive::Kind::Box) box_caster.emplace(part, o_part, light);
@@ -483,11 +472,10 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
         bool got = false;
         if (reg.part == -1) {
           pr.d_head = M_head * ray_cam;
-          pr.d_neck = M_neck * ray_cam;
           got = hitParticipantGeometry(geom, pr, hit, color != nullptr);
         } else {
           got = intersectLocal(part, o_part, M_part * ray_cam, hit, color != nullptr);
-          if (got && reg.part == -2) hit.primitive = nullptr;
+          if (got && reg.part < 0) hit.primitive = nullptr;
         }
         if (!got) continue;
         rrow[u] = static_cast<float>(hit.t);
