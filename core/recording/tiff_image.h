@@ -1,8 +1,9 @@
 #pragma once
 // 16-bit greyscale TIFF written through libtiff itself, for the Kinect's raw disparity: OpenCV's
 // TIFF writer cannot set a compression level, and its LZW (3.6 ms a frame) was the recorder's
-// bottleneck. Zstandard at level 1 is lossless, as small, and twice as fast; any libtiff 4.0.10
-// or later (and OpenCV's imread) reads it. Without Zstandard in libtiff: LZW.
+// bottleneck. Zstandard at level 1 over TIFF's horizontal predictor is lossless, smaller, and
+// three times as fast; any libtiff 4.0.10 or later (and OpenCV's imread) reads it. Without
+// Zstandard in libtiff: LZW.
 #include <memory>
 #include <string>
 
