@@ -146,8 +146,33 @@ class BoxCaster {
     }
   }
   // The entry distance if the ray (local frame) enters the box nearer than t_max, else -1; face
-  // receives the entry face for color().
+  // receives the entry face for color(). Without branches on the ray (the same arithmetic as
+  // the slab test's, so the same distances): a region's rays miss and hit in no pattern a
+  // branch predictor learns.
   double cast(const Eigen::Vector3d& d, double t_max, int& face) const {
+    constexpr double kEps = 1e-6;
+    if (std::abs(d.x()) < 1e-12 || std::abs(d.y()) < 1e-12 || std::abs(d.z()) < 1e-12) return castAlongAFace(d, t_max, face);
+    double entry[3], exit[3];
+    for (int i = 0; i < 3; ++i) {
+      const double inv = 1.0 / d(i);
+      const double t1 = lo_[i] * inv, t2 = hi_[i] * inv;
+      entry[i] = std::min(t1, t2);
+      exit[i] = std::max(t1, t2);
+    }
+    double tmin = entry[0];
+    int axis_min = 0;
+    if (entry[1] > tmin) tmin = entry[1], axis_min = 1;
+    if (entry[2] > tmin) tmin = entry[2], axis_min = 2;
+    const double tmax = std::min(exit[0], std::min(exit[1], exit[2]));
+    if (tmin > tmax || tmin <= kEps || tmin >= t_max) return -1;
+    face = 2 * axis_min + (d(axis_min) > 0 ? 0 : 1);
+    return tmin;
+  }
+  const cv::Vec3b& color(int face) const { return bgr_[face]; }
+
+ private:
+  // A ray parallel to a face's plane: intersectLocal's slab test with its special case.
+  double castAlongAFace(const Eigen::Vector3d& d, double t_max, int& face) const {
     constexpr double kEps = 1e-6;
     double tmin = -1e30, tmax = 1e30;
     int axis_min = 0;
@@ -170,9 +195,7 @@ class BoxCaster {
     face = 2 * axis_min + (d(axis_min) > 0 ? 0 : 1);
     return tmin;
   }
-  const cv::Vec3b& color(int face) const { return bgr_[face]; }
 
- private:
   double o_[3], half_[3], lo_[3], hi_[3];
   cv::Vec3b bgr_[6];
 };
@@ -182,6 +205,7 @@ class BoxCaster {
 ViewRenderer::ViewRenderer(const CameraModel& model) : model_(model) {
   rays_.resize(static_cast<size_t>(model.width) * model.height);
   x_over_z_.resize(rays_.size());
+  ray_z_.resize(rays_.size());
   col_min_.assign(static_cast<size_t>(model.width), 1e30);
   col_max_.assign(static_cast<size_t>(model.width), -1e30);
   row_min_.assign(static_cast<size_t>(model.height), 1e30);
@@ -191,6 +215,7 @@ ViewRenderer::ViewRenderer(const CameraModel& model) : model_(model) {
       const Eigen::Vector3d r = model.pixelRay({u, v});
       rays_[static_cast<size_t>(v) * model.width + u] = r;
       x_over_z_[static_cast<size_t>(v) * model.width + u] = r.x() / r.z();
+      ray_z_[static_cast<size_t>(v) * model.width + u] = static_cast<float>(r.z());
       // Half a pixel of slack on each side: a box edge inside a pixel still claims it.
       const double sx = 0.5 / model.fx * 1.5, sy = 0.5 / model.fy * 1.5;
       const size_t su = static_cast<size_t>(u), sv = static_cast<size_t>(v);
@@ -283,7 +308,7 @@ void ViewRenderer::cacheStatic(const std::vector<Primitive>& scene, const Lighti
   static_z_.create(model_.height, model_.width, CV_32F);
   for (int v = 0; v < model_.height; ++v)
     for (int u = 0; u < model_.width; ++u)
-      static_z_.at<float>(v, u) = static_range_.at<float>(v, u) * static_cast<float>(rays_[static_cast<size_t>(v) * model_.width + u].z());
+      static_z_.at<float>(v, u) = static_range_.at<float>(v, u) * ray_z_[static_cast<size_t>(v) * model_.width + u];
   static_range_.copyTo(range_);
   cache_valid_ = true;
 }
@@ -522,8 +547,8 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
     for (const cv::Rect& row : rows) {
       const float* r = range_.ptr<float>(row.y);
       float* z = depth_z->ptr<float>(row.y);
-      const Eigen::Vector3d* ray = &rays_[static_cast<size_t>(row.y) * model_.width];
-      for (int u = row.x; u < row.x + row.width; ++u) z[u] = r[u] * static_cast<float>(ray[u].z());
+      const float* ray_z = &ray_z_[static_cast<size_t>(row.y) * model_.width];
+      for (int u = row.x; u < row.x + row.width; ++u) z[u] = r[u] * ray_z[u];
     }
   }
   for (const cv::Rect& row : rows) static_range_(row).copyTo(range_(row));  // back to the static lab for the next frame

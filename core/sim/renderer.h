@@ -58,6 +58,7 @@ class ViewRenderer {
   Pose pose_ = Pose::Identity();
   std::vector<Eigen::Vector3d> rays_;  // unit rays, camera frame, one per pixel
   std::vector<double> x_over_z_;       // each ray's x / z, for projectBoxSpans' bisection
+  std::vector<float> ray_z_;           // each ray's z, for depth along the optical axis
   // Range of normalised x of each column and of normalised y of each row (for projectBox).
   std::vector<double> col_min_, col_max_, row_min_, row_max_;
   bool cache_valid_ = false;
