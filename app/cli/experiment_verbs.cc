@@ -62,31 +62,44 @@ int benchRun(const Args& a) {
   if (a.has("help")) {
     std::puts("usage: gazelab-cli bench run [PROTOCOL] [--seed S] [--no-head-cameras]\n"
               "  times a protocol (default E1) run as fast as possible on the simulated lab, recorded into a\n"
-              "  temporary folder (deleted after): the wall-clock time against the session's duration, and\n"
-              "  the floor of 10%.");
+              "  temporary folder (deleted after): the wall-clock time against the session's duration. First\n"
+              "  with the Kinect, as seed 001 (section 8.7) records E1, against the floor of 10%; then also\n"
+              "  with the active head's two cameras (seed 000's system), unless --no-head-cameras.");
     return 0;
   }
   const std::string name = a.positional.size() > 1 ? a.positional[1] : "E1";
   const Protocol protocol = loadProtocol(protocolFilePath(name));
+  const LabConfig lab = loadLab(a);
   ParticipantRecord p;
   p.id = "B01";
   p.consent = true;
   p.number = 1;
-  ProtocolRunOptions o;
-  o.seed = static_cast<std::uint64_t>(number(a, "seed", 1));
-  o.head_cameras = !a.has("no-head-cameras");
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("gazelab_bench_run_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  o.out_dir = dir.string();
-  const ProtocolRunSummary s = runSimProtocol(loadLab(a), protocol, p, o);
-  std::filesystem::remove_all(dir);
-  const double ratio = s.sim_seconds > 0 ? s.wall_seconds / s.sim_seconds : 0;
-  std::printf("protocol     %s, %s (%d steps, %s)\n", name.c_str(), o.head_cameras ? "Kinect and the active head's two cameras" : "Kinect only",
-              s.steps, s.status.c_str());
-  std::printf("session      %.1f s on the session clock, %lld Kinect frames\n", s.sim_seconds, static_cast<long long>(s.kinect_frames));
-  std::printf("run          %.1f s of wall clock: %.1f%% of real time (floor 10%%), %.1f ms per frame\n", s.wall_seconds, 100 * ratio,
-              s.kinect_frames ? 1e3 * s.wall_seconds / s.kinect_frames : 0.0);
-  return s.status == "finished" ? 0 : 1;
+  auto timeRun = [&](bool head_cameras) {
+    ProtocolRunOptions o;
+    o.seed = static_cast<std::uint64_t>(number(a, "seed", 1));
+    o.head_cameras = head_cameras;
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("gazelab_bench_run_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    o.out_dir = dir.string();
+    const ProtocolRunSummary s = runSimProtocol(lab, protocol, p, o);
+    std::filesystem::remove_all(dir);
+    return s;
+  };
+  auto ratio = [](const ProtocolRunSummary& s) { return s.sim_seconds > 0 ? s.wall_seconds / s.sim_seconds : 0.0; };
+  auto msPerFrame = [](const ProtocolRunSummary& s) { return s.kinect_frames ? 1e3 * s.wall_seconds / s.kinect_frames : 0.0; };
+  const ProtocolRunSummary kinect = timeRun(false);
+  std::printf("protocol     %s (%d steps, %s)\n", name.c_str(), kinect.steps, kinect.status.c_str());
+  std::printf("session      %.1f s on the session clock, %lld Kinect frames\n", kinect.sim_seconds, static_cast<long long>(kinect.kinect_frames));
+  std::printf("Kinect       %5.1f s of wall clock: %5.1f%% of real time, %.1f ms per frame (floor 10%%: %s)\n", kinect.wall_seconds, 100 * ratio(kinect),
+              msPerFrame(kinect), ratio(kinect) < 0.10 ? "met" : "NOT met");
+  bool finished = kinect.status == "finished";
+  if (!a.has("no-head-cameras")) {
+    const ProtocolRunSummary both = timeRun(true);
+    std::printf("+ head cams  %5.1f s of wall clock: %5.1f%% of real time, %.1f ms per frame (the active head's two cameras too)\n",
+                both.wall_seconds, 100 * ratio(both), msPerFrame(both));
+    finished = finished && both.status == "finished";
+  }
+  return finished ? 0 : 1;
 }
 
 }  // namespace gazelab::cli

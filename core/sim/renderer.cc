@@ -129,10 +129,9 @@ inline cv::Vec3b shadeToBgr(const Hit& h, const Lighting& light) {
 // torso alone is half of the pixels a frame casts again.
 class BoxCaster {
  public:
-  BoxCaster(const Primitive& box, const Eigen::Vector3d& origin_local, const Lighting& light) {
+  BoxCaster(const Primitive& box, const Eigen::Vector3d& origin_local, const Lighting& light)
+      : box_(box), origin_(origin_local), light_(light) {
     for (int i = 0; i < 3; ++i) {
-      o_[i] = origin_local(i);
-      half_[i] = box.half(i);
       lo_[i] = -box.half(i) - origin_local(i);
       hi_[i] = box.half(i) - origin_local(i);
     }
@@ -145,13 +144,20 @@ class BoxCaster {
       bgr_[face] = shadeToBgr(h, light);
     }
   }
-  // The entry distance if the ray (local frame) enters the box nearer than t_max, else -1; face
-  // receives the entry face for color(). Without branches on the ray (the same arithmetic as
-  // the slab test's, so the same distances): a region's rays miss and hit in no pattern a
-  // branch predictor learns.
-  double cast(const Eigen::Vector3d& d, double t_max, int& face) const {
+  // The entry distance if the ray (local frame) enters the box nearer than t_max, else -1; *bgr
+  // (when given) receives the shaded colour there. Without branches on the ray, with the slab
+  // test's arithmetic (so its distances): a region's rays miss and hit in no pattern a branch
+  // predictor learns.
+  double cast(const Eigen::Vector3d& d, double t_max, cv::Vec3b* bgr) const {
     constexpr double kEps = 1e-6;
-    if (std::abs(d.x()) < 1e-12 || std::abs(d.y()) < 1e-12 || std::abs(d.z()) < 1e-12) return castAlongAFace(d, t_max, face);
+    if (std::abs(d.x()) < 1e-12 || std::abs(d.y()) < 1e-12 || std::abs(d.z()) < 1e-12) {
+      // Parallel to a face's plane: intersectLocal has the special case.
+      Hit h;
+      h.t = t_max;
+      if (!intersectLocal(box_, origin_, d, h, bgr != nullptr)) return -1;
+      if (bgr) *bgr = shadeToBgr(h, light_);
+      return h.t;
+    }
     double entry[3], exit[3];
     for (int i = 0; i < 3; ++i) {
       const double inv = 1.0 / d(i);
@@ -165,39 +171,16 @@ class BoxCaster {
     if (entry[2] > tmin) tmin = entry[2], axis_min = 2;
     const double tmax = std::min(exit[0], std::min(exit[1], exit[2]));
     if (tmin > tmax || tmin <= kEps || tmin >= t_max) return -1;
-    face = 2 * axis_min + (d(axis_min) > 0 ? 0 : 1);
+    if (bgr) *bgr = bgr_[2 * axis_min + (d(axis_min) > 0 ? 0 : 1)];
     return tmin;
   }
-  const cv::Vec3b& color(int face) const { return bgr_[face]; }
 
  private:
-  // A ray parallel to a face's plane: intersectLocal's slab test with its special case.
-  double castAlongAFace(const Eigen::Vector3d& d, double t_max, int& face) const {
-    constexpr double kEps = 1e-6;
-    double tmin = -1e30, tmax = 1e30;
-    int axis_min = 0;
-    for (int i = 0; i < 3; ++i) {
-      if (std::abs(d(i)) < 1e-12) {
-        if (std::abs(o_[i]) > half_[i]) return -1;
-        continue;
-      }
-      const double inv = 1.0 / d(i);
-      double t1 = lo_[i] * inv, t2 = hi_[i] * inv;
-      if (t1 > t2) std::swap(t1, t2);
-      if (t1 > tmin) {
-        tmin = t1;
-        axis_min = i;
-      }
-      tmax = std::min(tmax, t2);
-      if (tmin > tmax) return -1;
-    }
-    if (tmin <= kEps || tmin >= t_max) return -1;
-    face = 2 * axis_min + (d(axis_min) > 0 ? 0 : 1);
-    return tmin;
-  }
-
-  double o_[3], half_[3], lo_[3], hi_[3];
-  cv::Vec3b bgr_[6];
+  const Primitive& box_;
+  const Eigen::Vector3d origin_;
+  const Lighting& light_;
+  double lo_[3], hi_[3];
+  cv::Vec3b bgr_[6];  // by entry face: 2 axis + (0 entering its -face, 1 its +face)
 };
 
 }  // namespace
@@ -485,11 +468,8 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
         if (rrow[u] > 0 && rrow[u] < near) continue;  // behind the lab's nearer surface
         const Eigen::Vector3d& ray_cam = rays_[static_cast<size_t>(v) * model_.width + u];
         if (box_caster) {
-          int face = 0;
-          const double t = box_caster->cast(M_part * ray_cam, rrow[u] > 0 ? rrow[u] : 1e30, face);
-          if (t < 0) continue;
-          rrow[u] = static_cast<float>(t);
-          if (crow) crow[u] = box_caster->color(face);
+          const double t = box_caster->cast(M_part * ray_cam, rrow[u] > 0 ? rrow[u] : 1e30, crow ? &crow[u] : nullptr);
+          if (t >= 0) rrow[u] = static_cast<float>(t);
           continue;
         }
         Hit hit;
