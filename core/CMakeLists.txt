@@ -2,6 +2,7 @@
 add_library(gazelab_core STATIC
   util/clock.cc
   util/random.cc
+  util/helper_thread.cc
   geometry/pose.cc
   camera/camera_model.cc
   camera/kinect_disparity_model.cc

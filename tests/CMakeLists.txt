@@ -4,6 +4,7 @@ include(GoogleTest)
 # One GoogleTest binary for core, its sources mirroring core/ folder by folder.
 add_executable(gazelab_core_tests
   core/config/lab_config_test.cc
+  core/util/helper_thread_test.cc
   core/sim/participant_test.cc
   core/sim/scene_test.cc
   core/sim/renderer_test.cc

@@ -10,6 +10,7 @@
 #include "devices/active_head_kinematics.h"
 #include "devices/sim/sim_devices.h"
 #include "sim/sim_lab_internal.h"
+#include "util/helper_thread.h"
 
 namespace gazelab {
 
@@ -173,6 +174,7 @@ SimLab::SimLab(const LabConfig& lab, std::uint64_t seed) : lab_(lab), seed_(seed
   head_sim_->q = activeHeadLookAt(hc, Eigen::Vector3d(lab.participant.seat.x(), lab.participant.seat.y(), lab.participant.seat_eye_height));
 
   kinect_color_view_ = std::make_unique<ViewRenderer>(kinect_truth_.color);
+  kinect_helper_ = std::make_unique<HelperThread>();
   kinect_depth_view_ = std::make_unique<ViewRenderer>(kinect_truth_.depth);
   robot_view_ = std::make_unique<ViewRenderer>(baxterHeadCameraModel());
   for (int i = 0; i < 2; ++i) head_view_[i] = std::make_unique<ViewRenderer>(activeHeadCameraModel(i));
@@ -366,12 +368,23 @@ void SimLab::renderKinect(RgbdFrame& out) {
   // (y before x: the order GCC gave the draws when they were a constructor's arguments.)
   const int cy = noise_rng_.uniformInt(0, pad - 1), cx = noise_rng_.uniformInt(0, pad - 1);
   const int dy = noise_rng_.uniformInt(0, pad - 1), dx = noise_rng_.uniformInt(0, pad - 1);
-  kinect_color_view_->setPose(color_pose);
-  kinect_color_view_->render(static_scene_, dyn, lighting_, &out.color, nullptr);
-  addColorNoise(out.color, cv::Rect(cx, cy, out.color.cols, out.color.rows));
-
-  // Depth: true depth along the depth camera's axis, then Herrera's forward model and noise.
+  // The depth camera's image on the helper thread while the colour camera's renders here: the
+  // two share only what they read (the scenes, the lighting).
   const Pose depth_pose = color_pose * kinect_truth_.depth_to_color;
+  kinect_helper_->start([&] { renderKinectDisparity(dyn, depth_pose, dx, dy, out.disparity); });
+  try {
+    kinect_color_view_->setPose(color_pose);
+    kinect_color_view_->render(static_scene_, dyn, lighting_, &out.color, nullptr);
+    addColorNoise(out.color, cv::Rect(cx, cy, out.color.cols, out.color.rows));
+  } catch (...) {
+    kinect_helper_->wait();  // it reads this frame's scene
+    throw;
+  }
+  kinect_helper_->wait();
+}
+
+void SimLab::renderKinectDisparity(const DynamicScene& dyn, const Pose& depth_pose, int dx, int dy, cv::Mat& disparity) {
+  // True depth along the depth camera's axis, then Herrera's forward model and noise.
   kinect_depth_view_->setPose(depth_pose);
   cv::Mat& z = depth_z_;
   std::vector<cv::Rect> recast;
@@ -398,14 +411,14 @@ void SimLab::renderKinect(RgbdFrame& out) {
     static_depth_ = z_static;
   }
   const cv::Rect dwin(dx, dy, z.cols, z.rows);
-  out.disparity.create(z.rows, z.cols, CV_16UC1);
+  disparity.create(z.rows, z.cols, CV_16UC1);
   // The static lab's disparity everywhere, in one pass (OpenCV's vector intrinsics, the same
   // rounding as quantise), then this frame's where the depth changed.
   const int cols = z.cols;
   for (int v = 0; v < z.rows; ++v) {
     const float* sd = static_disparity_.ptr<float>(v);
     const float* nr = disparity_noise_.ptr<float>(v + dwin.y) + dwin.x;
-    std::uint16_t* dr = out.disparity.ptr<std::uint16_t>(v);
+    std::uint16_t* dr = disparity.ptr<std::uint16_t>(v);
     int u = 0;
 #if CV_SIMD128
     const cv::v_float32x4 lo = cv::v_setzero_f32(), hi = cv::v_setall_f32(2046.f);
@@ -427,7 +440,7 @@ void SimLab::renderKinect(RgbdFrame& out) {
       const float* zr = z.ptr<float>(v);
       const float* zs = static_depth_.ptr<float>(v);
       const float* nr = disparity_noise_.ptr<float>(v + dwin.y) + dwin.x;
-      std::uint16_t* dr = out.disparity.ptr<std::uint16_t>(v);
+      std::uint16_t* dr = disparity.ptr<std::uint16_t>(v);
       us.clear();
       dks.clear();
       for (int u = box.x; u < box.x + box.width; ++u) {

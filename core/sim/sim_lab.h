@@ -22,6 +22,8 @@
 
 namespace gazelab {
 
+class HelperThread;
+
 struct GroundTruth {
   TimestampNs stamp = 0;
   Pose head_pose = Pose::Identity();
@@ -136,6 +138,8 @@ class SimLab {
   void freeViewingStep();
   DynamicScene dynamicScene() const;
   void addColorNoise(cv::Mat& image, const cv::Rect& window) const;
+  // The Kinect's disparity image of this frame's scene, its noise window at (dx, dy).
+  void renderKinectDisparity(const DynamicScene& dyn, const Pose& depth_pose, int dx, int dy, cv::Mat& disparity);
   std::vector<Primitive> robotParts() const;
 
   LabConfig lab_;
@@ -161,6 +165,7 @@ class SimLab {
   double tilt_deg_ = 0, tilt_target_deg_ = 0;
 
   std::unique_ptr<ViewRenderer> kinect_color_view_, kinect_depth_view_, robot_view_;
+  std::unique_ptr<HelperThread> kinect_helper_;  // renders the depth while the colour renders
   std::unique_ptr<ViewRenderer> head_view_[2];
   // Colour noise, larger than a frame (a random window per frame), split by sign so that two
   // saturating 8-bit passes add it: + color_noise_up_, - color_noise_down_.

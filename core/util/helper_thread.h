@@ -1,0 +1,35 @@
+#pragma once
+// One long-lived thread that runs a job while its owner does other work, for work split in two
+// every frame (a thread started per frame costs more than it saves).
+#include <condition_variable>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
+
+namespace gazelab {
+
+class HelperThread {
+ public:
+  HelperThread();
+  ~HelperThread();
+  HelperThread(const HelperThread&) = delete;
+  HelperThread& operator=(const HelperThread&) = delete;
+
+  // Starts `job` on the helper; the previous job must have been waited for.
+  void start(std::function<void()> job);
+  // Waits for the job to end; rethrows what it threw.
+  void wait();
+
+ private:
+  void run();
+
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::function<void()> job_;
+  bool busy_ = false, stopping_ = false;
+  std::exception_ptr error_;
+  std::thread thread_;
+};
+
+}  // namespace gazelab
