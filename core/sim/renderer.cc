@@ -183,6 +183,13 @@ class BoxCaster {
   cv::Vec3b bgr_[6];  // by entry face: 2 axis + (0 entering its -face, 1 its +face)
 };
 
+// The half extents, in its own frame, of a box holding all of a primitive that rays can meet
+// (a rectangle's thickness a millimetre), with a percent of slack.
+Eigen::Vector3d castBounds(const Primitive& p) {
+  const Eigen::Vector3d half = p.kind == Primitive::Kind::Rect ? Eigen::Vector3d(p.half.x(), p.half.y(), 1e-3) : p.half;
+  return half * 1.01;
+}
+
 }  // namespace
 
 ViewRenderer::ViewRenderer(const CameraModel& model) : model_(model) {
@@ -248,10 +255,10 @@ void ViewRenderer::cacheStatic(const std::vector<Primitive>& scene, const Lighti
   std::vector<std::pair<int, int>> spans;
   for (size_t i = 0; i < scene.size(); ++i) {
     const Primitive& p = scene[i];
-    const Eigen::Vector3d half = p.kind == Primitive::Kind::Rect ? Eigen::Vector3d(p.half.x(), p.half.y(), 1e-3) : p.half;
-    const cv::Rect box = projectBox(p.pose, half * 1.01);
+    const Eigen::Vector3d half = castBounds(p);
+    const cv::Rect box = projectBox(p.pose, half);
     if (box.empty()) continue;
-    projectBoxSpans(p.pose, half * 1.01, box, spans);
+    projectBoxSpans(p.pose, half, box, spans);
     // intersect()'s transforms, with the origin's hoisted: the same rays to the last bit.
     const Eigen::Vector3d o = p.inverse * ray.origin;
     const Eigen::Matrix3d to_local = p.inverse.linear();
@@ -431,8 +438,7 @@ void ViewRenderer::render(const std::vector<Primitive>& static_scene, const Dyna
   }
   for (size_t i = 0; i < dyn.parts.size(); ++i) {
     const Primitive& p = dyn.parts[i];
-    const Eigen::Vector3d half = p.kind == Primitive::Kind::Rect ? Eigen::Vector3d(p.half.x(), p.half.y(), 1e-3) : p.half;
-    add(p.pose, half * 1.01, static_cast<int>(i));
+    add(p.pose, castBounds(p), static_cast<int>(i));
   }
 
   const Eigen::Matrix3d R = pose_.linear();
