@@ -71,10 +71,10 @@ set_tests_properties(app.cli.SimRecordsASession PROPERTIES TIMEOUT 300)
 # the face while recording (so its zoomed images give the eyes), and the evaluation against the
 # truth prints the error before and after each bias correction.
 add_test(NAME app.cli.SimThenEvaluateGaze
-  COMMAND sh -c "rm -rf \"$1\" && \"$0\" sim --seconds 8 --seed 2 --bias-deg 5,10 --out \"$1\" && \"$0\" evaluate \"$1\" --json \"$1/eval.json\" && grep -q lmeds \"$1/eval.json\""
+  COMMAND sh -c "rm -rf \"$1\" && \"$0\" sim --seconds 8 --seed 2 --bias-deg 5,10 --out \"$1\" && \"$0\" evaluate \"$1\" --json \"$1/eval.json\" && grep -q lmeds \"$1/eval.json\" && grep -q true_bias_deg \"$1/eval.json\""
           $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_gaze_session)
 set_tests_properties(app.cli.SimThenEvaluateGaze PROPERTIES TIMEOUT 600
-  PASS_REGULAR_EXPRESSION "240 Kinect frames.*from the eyes, [1-9][0-9]+ of them in the active head's images.*face +found \\(IoU >= 0.5 with the truth's face box\\) in (9[5-9]|100)\\.[0-9]% of 240 frames.*events +[0-9.]+% of 240 frames.*none .*mean .*median .*lmeds .*wrote")
+  PASS_REGULAR_EXPRESSION "240 Kinect frames.*from the eyes, [1-9][0-9]+ of them in the active head's images.*face +found \\(IoU >= 0.5 with the truth's face box\\) in (9[5-9]|100)\\.[0-9]% of 240 frames.*events +[0-9.]+% of 240 frames.*true bias +-?[0-9.]+, -?[0-9.]+ deg.*none .*mean .*median .*lmeds .*tracker +its own offset -?[0-9.]+, -?[0-9.]+ deg.*wrote")
 # The real-image pipeline on a real photograph (dlib's landmarks), as an operator runs it: the
 # face, the winking eye shut, the gaze from the open one; and its benchmark runs. Not added when
 # GazeLab is built without dlib or the shared test data is not beside the checkout.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iterator>
 #include <map>
 #include <stdexcept>
@@ -58,6 +59,29 @@ GazeErrorStats stats(std::vector<double> errors_deg, const std::vector<double>& 
   return s;
 }
 
+// The participant's bias_pan_deg and bias_tilt_deg from truth/parameters.yaml (its participant
+// section); nothing when the file or either key is missing (sessions recorded before it had them).
+std::optional<Eigen::Vector2d> readTrueBias(const std::string& file) {
+  std::ifstream in(file);
+  std::optional<double> pan, tilt;
+  bool participant = false;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] != ' ' && line[0] != '#') participant = line.rfind("participant:", 0) == 0;
+    if (!participant) continue;
+    const size_t colon = line.find(':');
+    if (colon == std::string::npos) continue;
+    const std::string key = line.substr(line.find_first_not_of(' '), colon - line.find_first_not_of(' '));
+    if (key != "bias_pan_deg" && key != "bias_tilt_deg") continue;
+    try {
+      (key == "bias_pan_deg" ? pan : tilt) = std::stod(line.substr(colon + 1));
+    } catch (const std::exception&) {
+      throw std::runtime_error(file + ": " + key + " is not a number");
+    }
+  }
+  if (!pan || !tilt) return std::nullopt;
+  return Eigen::Vector2d(*pan, *tilt);
+}
+
 }  // namespace
 
 GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationOptions& o) {
@@ -86,6 +110,8 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
       throw std::runtime_error(truth_file + ":" + std::to_string(i + 2) + ": " + e.what());
     }
   }
+
+  ev.true_bias_deg = readTrueBias(dir + "/truth/parameters.yaml");
 
   // Track every frame as the live pipeline would; the sample's target at the second tau.
   SessionTrackingOptions to;
@@ -223,6 +249,12 @@ std::string gazeEvaluationTable(const GazeEvaluation& e) {
     std::snprintf(buf, sizeof buf, "  %-24s %5d\n", pair.c_str(), count);
     out += buf;
   }
+  if (e.true_bias_deg) {
+    // What a perfect tracker's correction would be, and what the tracker adds to it by itself.
+    std::snprintf(buf, sizeof buf, "true bias    %.2f, %.2f deg (pan, tilt; undone by a correction of %.2f, %.2f)\n", e.true_bias_deg->x(),
+                  e.true_bias_deg->y(), -e.true_bias_deg->x(), -e.true_bias_deg->y());
+    out += buf;
+  }
   std::snprintf(buf, sizeof buf, "calibration  %d frames (fixations on known targets in the first part)%s\n", e.calibration_frames,
                 e.outlier_frames ? (", " + std::to_string(e.outlier_frames) + " of them given a wrong target").c_str() : "");
   out += buf;
@@ -246,6 +278,12 @@ std::string gazeEvaluationTable(const GazeEvaluation& e) {
     }
     out += "\n";
   }
+  for (const GazeMethodResult& m : e.methods)
+    if (m.method == "lmeds" && e.true_bias_deg) {
+      std::snprintf(buf, sizeof buf, "tracker      its own offset %.2f, %.2f deg (pan, tilt: the LMedS correction less the true bias's)\n",
+                    rad2deg(m.bias.pan) + e.true_bias_deg->x(), rad2deg(m.bias.tilt) + e.true_bias_deg->y());
+      out += buf;
+    }
   return out;
 }
 
@@ -273,6 +311,10 @@ std::string gazeEvaluationJson(const GazeEvaluation& e) {
   std::snprintf(buf, sizeof buf, "  \"event_agreement\": %.4f,\n  \"event_frames\": %d,\n  \"face_frames\": %d,\n  \"face_found\": %d,\n  \"face_iou_mean\": %.4f,\n",
                 e.event_agreement, e.event_frames, e.face_frames, e.face_found, e.face_iou_mean);
   out += buf;
+  if (e.true_bias_deg) {
+    std::snprintf(buf, sizeof buf, "  \"true_bias_deg\": [%.4f, %.4f],\n", e.true_bias_deg->x(), e.true_bias_deg->y());
+    out += buf;
+  }
   std::snprintf(buf, sizeof buf, "  \"head_forward_error_mean_deg\": %.4f,\n  \"calibration_frames\": %d,\n  \"outlier_frames\": %d,\n  \"tau_deg\": [",
                 e.head_forward_error_mean_deg, e.calibration_frames, e.outlier_frames);
   out += buf;

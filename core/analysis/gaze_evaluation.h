@@ -6,8 +6,11 @@
 // correction, and the accuracy of the looked-at target at thresholds tau (seed 001 Fig. 11).
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "attention/bias_correction.h"
 #include "analysis/session_tracking.h"
@@ -57,6 +60,10 @@ struct GazeEvaluation {
   double event_agreement = 0;              // share of frames whose event is the truth's
   int event_frames = 0;
   std::map<std::string, int> event_confusion;  // "truth as classified" -> frames
+  // The participant's true personal bias (optical minus visual axis, head frame; truth/parameters.yaml),
+  // when the session has it. The correction that undoes it alone is its negative: a fitted bias
+  // further from that is what the tracker adds on its own.
+  std::optional<Eigen::Vector2d> true_bias_deg;
   int calibration_frames = 0, outlier_frames = 0;
   std::vector<GazeMethodResult> methods;   // "none" first
   std::vector<double> tau_deg;
