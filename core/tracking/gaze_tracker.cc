@@ -371,16 +371,27 @@ std::vector<EyeAxis> GazeTracker::eyeAxes(const cv::Mat& image, const FaceFeatur
     // The eyeball's centre: behind the middle of the eye's two corners, which sit level with it
     // either side (the opening's centroid is not: the lids are not symmetric about the eye, and a
     // view from the side foreshortens one half), the corners seen on the eye's plane.
+    //
+    // The corners lie behind that plane (corners_behind on average). Seen from the side, a corner
+    // put on the plane slides across the face by its depth times the tangent of the view angle,
+    // and the eyeball's centre with it, so that the eye's angle gained a part of the head's angle
+    // to the camera (the head cameras see the face from 20-30 deg aside: a pan gain of 1.2-1.35).
+    // Across the face the corners are therefore placed at their depth. Their height stays the
+    // plane's: placing it at their depth too made the tilt worse on three of six participants
+    // (docs/tracking.md).
     const Eigen::Vector3d q = lab_to_camera * eye_surface_lab[static_cast<size_t>(k)];
-    Eigen::Vector3d corner[2];
+    const double plane = n.dot(q), deeper = plane - options_.eyeball.corners_behind;
+    Eigen::Vector3d mid = Eigen::Vector3d::Zero(), slide = Eigen::Vector3d::Zero();
     bool seen = true;
     for (int c = 0; c < 2; ++c) {
       const Ray ray{Eigen::Vector3d::Zero(), camera.pixelRay({e.corners[c].x, e.corners[c].y})};
-      const double t = intersectPlane(ray, n, n.dot(q));
+      const double t = intersectPlane(ray, n, plane);
       if (t <= 0) seen = false;
-      else corner[c] = t * ray.direction;
+      mid += 0.5 * t * ray.direction;
+      slide += 0.5 * (intersectPlane(ray, n, deeper) - t) * ray.direction;
     }
-    if (seen) centres[static_cast<size_t>(k)] = 0.5 * (corner[0] + corner[1]) - head.col(0) * options_.eyeball.centre_behind;
+    const Eigen::Vector3d across = head.col(1);
+    if (seen) centres[static_cast<size_t>(k)] = mid + across * across.dot(slide) - head.col(0) * options_.eyeball.centre_behind;
   }
   std::vector<EyeAxis> out = fitEyeAxes(image, f, camera, centres, options_.eyeball.radius, head, options_.eye_model);
   for (EyeAxis& a : out) {

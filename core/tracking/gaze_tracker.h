@@ -42,6 +42,9 @@ cv::Rect projectedFaceRegion(const CameraModel& camera, const Pose& camera_to_la
 struct EyeballModel {
   double radius = 0.012;          // m
   double centre_behind = 0.011;   // m, from the eye opening back to the eyeball's centre
+  // m, how far the eye's two corners lie behind the eye's plane on average: the face curves back
+  // towards the temple, so the outer corner lies far behind the eye and the inner one in front.
+  double corners_behind = 0.0025;
 };
 
 struct GazeTrackerOptions {

@@ -16,6 +16,7 @@ struct TrackerErrors {
   int frames = 0, eyes = 0;
   std::map<std::string, int> reasons;
   Eigen::Vector3d origin_head = Eigen::Vector3d::Zero();  // summed error in the head frame, mm
+  std::vector<double> true_pan, pan_error;  // the eyes' optical axes' pan in the true head frame and the gaze's error in it, deg
 };
 
 // The Kinect's true calibration, as a perfect calibration would give it.
@@ -32,11 +33,11 @@ RgbdCalibration trueKinectCalibration(const SimLab& lab) {
 // (pointed at the face by the harness, zoomed in) with the true Kinect calibration: how far its
 // eyeball centres and gaze are from the truth (the optical axes' mean, which is what the eyes
 // show; the personal bias is the calibration's to remove).
-TrackerErrors track(std::uint64_t seed) {
+TrackerErrors track(std::uint64_t seed, const GazeTrackerOptions& options = {}) {
   const LabConfig cfg = LabConfig::load(defaultLabFilePath());
   SimLab lab(cfg, seed);
   lab.setFreeViewing(false);
-  GazeTracker tracker(ChromaChart::defaultChart(), trueKinectCalibration(lab), lab.kinectColorPose(), {}, &cfg.active_head);
+  GazeTracker tracker(ChromaChart::defaultChart(), trueKinectCalibration(lab), lab.kinectColorPose(), options, &cfg.active_head);
   TrackerErrors e;
   for (const std::string target : {"robot_face", "marker:m1", "marker:m2", "marker:m4", "object:mug", "object:ball"}) {
     lab.setGazeGoal(target);
@@ -70,6 +71,10 @@ TrackerErrors track(std::uint64_t seed) {
       e.origin_head += 1e3 * dh;
       const Eigen::Vector3d optical = (st.opticalAxis(tr, 0) + st.opticalAxis(tr, 1)).normalized();
       e.gaze_deg.push_back(rad2deg(angleBetween(s.gaze.direction, optical)));
+      const Eigen::Matrix3d to_head = st.headPose().linear().transpose();
+      const double true_pan = panTiltFromDirection(to_head * optical).x();
+      e.true_pan.push_back(rad2deg(true_pan));
+      e.pan_error.push_back(rad2deg(panTiltFromDirection(to_head * s.gaze.direction).x() - true_pan));
       e.head_deg.push_back(rad2deg(angleBetween(s.head_pose.linear().col(0), forward)));
     }
   }
@@ -125,6 +130,36 @@ TEST(GazeTracker, PlacesTheEyeballsAndFollowsTheOpticalAxes) {
     EXPECT_LT(mean(e.origin_mm), 15.0);
     EXPECT_LT(mean(e.head_deg), 8.0);
     EXPECT_LT(mean(e.gaze_deg), darker ? 8.5 : 7.0);
+  }
+}
+
+// The least-squares slope of y against x.
+double slope(const std::vector<double>& x, const std::vector<double>& y) {
+  const double mx = mean(x), my = mean(y);
+  double sxy = 0, sxx = 0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    sxy += (x[i] - mx) * (y[i] - my);
+    sxx += (x[i] - mx) * (x[i] - mx);
+  }
+  return sxx > 0 ? sxy / sxx : 0.0;
+}
+
+// The head's cameras see the face from 20-30 deg aside, and the head turns with the gaze. Eye
+// corners put on the eye's plane, in front of where they are, slide across the face with that
+// angle, and the eyeball's centre with them: the eyes' pan then grows with the head's angle to the
+// camera, a gain a constant bias correction cannot undo. Placed at their depth, the error in pan
+// does not grow with the eyes' angle.
+TEST(GazeTracker, TheEyesPanHasNoGainFromTheHeadsAngleToTheCameras) {
+  GazeTrackerOptions on_plane;
+  on_plane.eyeball.corners_behind = 0;
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const TrackerErrors e = track(seed), flat = track(seed, on_plane);
+    ASSERT_GE(e.true_pan.size(), 15u);
+    const double gain = slope(e.true_pan, e.pan_error), flat_gain = slope(flat.true_pan, flat.pan_error);
+    std::printf("seed %d: the pan error's slope against the eyes' pan %.2f (%zu samples; %.2f with the corners on the eye's plane)\n", int(seed), gain,
+                e.true_pan.size(), flat_gain);
+    EXPECT_LT(std::abs(gain), 0.15);
+    EXPECT_GT(flat_gain, 0.2) << "the corners on the eye's plane no longer give the gain this test is about";
   }
 }
 
