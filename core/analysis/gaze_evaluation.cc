@@ -68,9 +68,9 @@ std::optional<Eigen::Vector2d> readTrueBias(const std::string& file) {
   for (std::string line; std::getline(in, line);) {
     if (!line.empty() && line[0] != ' ' && line[0] != '#') participant = line.rfind("participant:", 0) == 0;
     if (!participant) continue;
-    const size_t colon = line.find(':');
+    const size_t colon = line.find(':'), start = line.find_first_not_of(' ');
     if (colon == std::string::npos) continue;
-    const std::string key = line.substr(line.find_first_not_of(' '), colon - line.find_first_not_of(' '));
+    const std::string key = line.substr(start, colon - start);
     if (key != "bias_pan_deg" && key != "bias_tilt_deg") continue;
     try {
       (key == "bias_pan_deg" ? pan : tilt) = std::stod(line.substr(colon + 1));

@@ -377,8 +377,8 @@ std::vector<EyeAxis> GazeTracker::eyeAxes(const cv::Mat& image, const FaceFeatur
     // and the eyeball's centre with it, so that the eye's angle gained a part of the head's angle
     // to the camera (the head cameras see the face from 20-30 deg aside: a pan gain of 1.2-1.35).
     // Across the face the corners are therefore placed at their depth. Their height stays the
-    // plane's: placing it at their depth too made the tilt worse on three of six participants
-    // (docs/tracking.md).
+    // plane's: placing it at their depth too made the error after calibration worse on two of six
+    // participants (docs/tracking.md).
     const Eigen::Vector3d q = lab_to_camera * eye_surface_lab[static_cast<size_t>(k)];
     const double plane = n.dot(q), deeper = plane - options_.eyeball.corners_behind;
     Eigen::Vector3d mid = Eigen::Vector3d::Zero(), slide = Eigen::Vector3d::Zero();

@@ -10,6 +10,7 @@
 #include "sim/sim_lab.h"
 #include "tracking/face_features.h"
 #include "tracking/gaze_tracker.h"
+#include "error_slope.h"
 
 namespace gazelab {
 namespace {
@@ -75,22 +76,6 @@ EyeErrors fitWithTrueEyeballs(std::uint64_t seed, bool true_radius, bool head_ca
     }
   }
   return out;
-}
-
-double slope(const std::vector<double>& x, const std::vector<double>& y) {
-  double mx = 0, my = 0;
-  for (size_t i = 0; i < x.size(); ++i) {
-    mx += x[i];
-    my += y[i];
-  }
-  mx /= x.size();
-  my /= y.size();
-  double sxy = 0, sxx = 0;
-  for (size_t i = 0; i < x.size(); ++i) {
-    sxy += (x[i] - mx) * (y[i] - my);
-    sxx += (x[i] - mx) * (x[i] - mx);
-  }
-  return sxy / sxx;
 }
 
 // On the Kinect's 640x480 image an eye is 10x4 px: the axis is found within a few degrees (the

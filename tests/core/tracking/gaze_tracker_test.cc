@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
+#include "error_slope.h"
 #include "sim/sim_lab.h"
 
 namespace gazelab {
@@ -131,17 +132,6 @@ TEST(GazeTracker, PlacesTheEyeballsAndFollowsTheOpticalAxes) {
     EXPECT_LT(mean(e.head_deg), 8.0);
     EXPECT_LT(mean(e.gaze_deg), darker ? 8.5 : 7.0);
   }
-}
-
-// The least-squares slope of y against x.
-double slope(const std::vector<double>& x, const std::vector<double>& y) {
-  const double mx = mean(x), my = mean(y);
-  double sxy = 0, sxx = 0;
-  for (size_t i = 0; i < x.size(); ++i) {
-    sxy += (x[i] - mx) * (y[i] - my);
-    sxx += (x[i] - mx) * (x[i] - mx);
-  }
-  return sxx > 0 ? sxy / sxx : 0.0;
 }
 
 // The head's cameras see the face from 20-30 deg aside, and the head turns with the gaze. Eye
