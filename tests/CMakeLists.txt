@@ -32,6 +32,7 @@ add_executable(gazelab_core_tests
   core/recording/tiff_image_test.cc
   core/recording/jpeg_image_test.cc
   core/tracking/skin_face_detector_test.cc
+  core/tracking/face_locator_test.cc
   core/tracking/participant_skin_chart_test.cc
   core/tracking/stereo_head_pose_test.cc
   core/tracking/eye_model_fit_test.cc

@@ -33,7 +33,10 @@ void FaceFollowLoop::headFrames(ActiveHead& head, const ImageFrame* left, const 
   const ActiveHeadState state = head.state();
   std::optional<double> distance;
   if (kinect_face_) distance = (*kinect_face_ - head_position_).norm();
-  const HeadCommand cmd = seen[0] && seen[1] ? follower_.updateFromImages(state, *seen[0], *seen[1], distance, dt) : follower_.update(state, kinect_face_, dt);
+  const HeadCommand cmd = seen[0] && seen[1] ? follower_.updateFromImages(state, *seen[0], *seen[1], distance, dt)
+                         : seen[0]           ? follower_.updateFromImage(state, 0, *seen[0], distance, dt)
+                         : seen[1]           ? follower_.updateFromImage(state, 1, *seen[1], distance, dt)
+                                             : follower_.update(state, kinect_face_, dt);
   head.commandVelocity(cmd.velocity);
   head.setZoomFocus(HeadCamera::Left, cmd.zoom[0], cmd.focus[0]);
   head.setZoomFocus(HeadCamera::Right, cmd.zoom[1], cmd.focus[1]);

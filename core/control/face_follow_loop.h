@@ -1,7 +1,7 @@
 #pragma once
 // The live loop that keeps the active head on the participant's face (seed 000 §5's arbitration):
 // each Kinect frame places the face in the lab by skin colour and depth; each pair of head
-// images looks for the face in both. With both cameras on the face the visual servo moves the
+// images looks for the face in both. With a camera on the face the visual servo moves the
 // head; otherwise the Kinect's face points it; without either it holds still. Used by the
 // recorder and by the workstation's live lab, on the devices' factory calibration.
 #include <memory>

@@ -58,18 +58,41 @@ HeadCommand HeadFaceFollower::updateFromImages(const ActiveHeadState& state, con
   c.velocity[1] = limited(-options_.gain * 0.5 * (v[0] + v[1]));
   c.velocity[2] = limited(-options_.gain * (h[0] - mean_h));
   c.velocity[3] = limited(-options_.gain * (h[1] - mean_h));
-  for (size_t k = 0; k < 2; ++k) {
-    const double width = faces[k]->width;
-    if (width > 0) {
-      // Zoom scales the width about proportionally to fx: move towards the fx that would give the
-      // wanted width.
-      const double want = zoomForFocalLength(faces[k]->camera.fx * options_.face_width_px / width);
-      const double step = options_.zoom_rate * std::max(dt, 0.0);
-      c.zoom[k] = std::clamp(want, state.zoom[k] - step, state.zoom[k] + step);
-    }
-    if (distance) c.focus[k] = head_.focusFor(c.zoom[k], *distance);
-  }
+  for (size_t k = 0; k < 2; ++k) zoomTowards(state, k, *faces[k], distance, dt, c);
   return c;
+}
+
+HeadCommand HeadFaceFollower::updateFromImage(const ActiveHeadState& state, int which, const FaceInImage& f, std::optional<double> distance,
+                                              double dt) const {
+  HeadCommand c;
+  c.zoom = state.zoom;
+  c.focus = state.focus;
+  auto limited = [&](double x) { return std::clamp(x, -options_.max_velocity, options_.max_velocity); };
+  const double h = std::atan((f.centre.x - f.camera.cx) / f.camera.fx), v = std::atan((f.centre.y - f.camera.cy) / f.camera.fy);
+  c.velocity[0] = limited(-options_.gain * h);
+  c.velocity[1] = limited(-options_.gain * v);
+  if (distance) {
+    const double verge = std::atan2(head_.baseline / 2, *distance);
+    const double want[2] = {std::clamp(-verge, head_.vergence_limits.x(), head_.vergence_limits.y()),
+                            std::clamp(verge, head_.vergence_limits.x(), head_.vergence_limits.y())};
+    // The seen camera's vergence change moves its image as pan does: pan takes it back.
+    for (size_t k = 0; k < 2; ++k) c.velocity[2 + k] = limited(options_.gain * (want[k] - state.position[2 + k]));
+    c.velocity[0] = limited(c.velocity[0] - c.velocity[2 + static_cast<size_t>(which)]);
+  }
+  for (size_t k = 0; k < 2; ++k) zoomTowards(state, k, f, distance, dt, c);
+  return c;
+}
+
+void HeadFaceFollower::zoomTowards(const ActiveHeadState& state, size_t k, const FaceInImage& face, std::optional<double> distance, double dt,
+                                   HeadCommand& c) const {
+  if (face.width > 0) {
+    // Zoom scales the width about proportionally to fx: move towards the fx that would give the
+    // wanted width.
+    const double want = zoomForFocalLength(face.camera.fx * options_.face_width_px / face.width);
+    const double step = options_.zoom_rate * std::max(dt, 0.0);
+    c.zoom[k] = std::clamp(want, state.zoom[k] - step, state.zoom[k] + step);
+  }
+  if (distance) c.focus[k] = head_.focusFor(c.zoom[k], *distance);
 }
 
 }  // namespace gazelab

@@ -6,7 +6,8 @@
 // the face's width in the image towards the width wanted. Otherwise the face's lab position
 // from the Kinect points the head (pan and tilt at it, vergence alpha/2 = atan((b/2)/z), zoom
 // from its distance). Focus follows the lens's focus law at the face's distance. Commands are
-// velocities within the head's limits; without a face the head holds still.
+// velocities within the head's limits; without a face the head holds still. When one camera
+// alone sees the face, that camera's servo moves pan and tilt.
 #include <array>
 #include <optional>
 
@@ -45,10 +46,18 @@ class HeadFaceFollower {
   };
   HeadCommand updateFromImages(const ActiveHeadState& state, const FaceInImage& left, const FaceInImage& right,
                                std::optional<double> distance, double dt) const;
+  // One camera's visual servo, when the other has lost the face (cut by its image's edge, an arm
+  // before it): pan and tilt centre the face in camera `which` (0 left, 1 right); the vergence
+  // joints turn to meet at `distance` (alpha/2 = atan((b/2)/z)), where a face centred in one
+  // camera lies on both cameras' axes, and hold without it. Both zooms follow the face's width.
+  HeadCommand updateFromImage(const ActiveHeadState& state, int which, const FaceInImage& face, std::optional<double> distance, double dt) const;
   // The zoom (0..1) at which the nominal lens gives focal length fx (at mid focus).
   double zoomForFocalLength(double fx) const;
 
  private:
+  // Camera k's zoom a step towards the one that gives `face` the wanted width, and its focus at `distance`.
+  void zoomTowards(const ActiveHeadState& state, size_t k, const FaceInImage& face, std::optional<double> distance, double dt, HeadCommand& c) const;
+
   ActiveHeadConfig head_;
   FaceFollowerOptions options_;
 };

@@ -64,7 +64,28 @@ std::vector<EyeAxis> pupilEyeAxes(const FaceFeatures& f, const CameraModel& came
   return out;
 }
 
-EyePairGaze combineEyeAxes(const std::vector<EyeAxis>& axes, double max_disagreement_deg) {
+EyePairGaze combineEyeAxes(const std::vector<EyeAxis>& all, double max_disagreement_deg) {
+  // Two cameras give up to four axes of nearly one direction (the eyes verge by a few degrees):
+  // the axis with the most others within half the limit is the consensus, and an axis further
+  // from it than that (a fit on a lid, or on the socket's shadow) is dropped.
+  std::vector<EyeAxis> axes = all;
+  if (axes.size() > 2) {
+    const double near = std::cos(deg2rad(0.5 * max_disagreement_deg));
+    size_t best = 0;
+    int best_support = -1;
+    for (size_t i = 0; i < axes.size(); ++i) {
+      int support = 0;
+      for (size_t j = 0; j < axes.size(); ++j) support += j != i && axes[i].axis.dot(axes[j].axis) >= near;
+      if (support > best_support) {
+        best_support = support;
+        best = i;
+      }
+    }
+    if (best_support >= 1) {
+      const Eigen::Vector3d consensus = axes[best].axis;
+      axes.erase(std::remove_if(axes.begin(), axes.end(), [&](const EyeAxis& a) { return a.axis.dot(consensus) < near; }), axes.end());
+    }
+  }
   Eigen::Vector3d g[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}, c[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   double quality[2] = {0, 0};
   int seen[2] = {0, 0};

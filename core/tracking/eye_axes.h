@@ -44,7 +44,8 @@ struct EyePairGaze {
 };
 
 // Each eye's axis the mean over the cameras that saw it (axes in one frame), the gaze the two
-// eyes' mean; their directions `max_disagreement_deg` apart give confidence 0.
+// eyes' mean; their directions `max_disagreement_deg` apart give confidence 0. Of more than two
+// axes, those more than half that limit from the consensus are left out.
 EyePairGaze combineEyeAxes(const std::vector<EyeAxis>& axes, double max_disagreement_deg);
 
 // The sample's gaze from its eyes' axes (lab frame; s.head_pose set): the two eyes' combined,

@@ -53,7 +53,7 @@ cv::Point2d irisCentre(const cv::Mat& L, const cv::Mat& skin_light, cv::Point2d 
 
 }  // namespace
 
-FaceFeatures findFaceFeatures(const cv::Mat& bgr, const cv::Rect& face, const FaceFeatureOptions& o) {
+FaceFeatures findFaceFeatures(const cv::Mat& bgr, const cv::Rect& face, const FaceFeatureOptions& o, const ExpectedEyes* expected) {
   FaceFeatures out;
   out.face = face & cv::Rect(0, 0, bgr.cols, bgr.rows);
   const cv::Rect R = out.face;
@@ -196,15 +196,28 @@ FaceFeatures findFaceFeatures(const cv::Mat& bgr, const cv::Rect& face, const Fa
         e1 = &b;
       }
     }
-  if (!e0) {
+  const cv::Point2d origin(R.x, R.y);
+  const Patch* pair[2] = {e0, e1};
+  if (!e0 && expected) {
+    // A lone eye: the candidate nearest to where an eye is expected, if near enough.
+    double nearest = expected->tolerance_px;
+    for (const Patch* p : eyes)
+      for (int k = 0; k < 2; ++k) {
+        const double d = cv::norm(p->centroid + origin - expected->at[k]);
+        if (d <= nearest) {
+          nearest = d;
+          pair[k] = p;
+          pair[1 - k] = nullptr;
+        }
+      }
+  }
+  if (!pair[0] && !pair[1]) {
     out.reason = eyes.empty() ? "no open eye in the face (closed, or turned away)" : "no pair of eyes at one height in the face";
     out.no_open_eye = eyes.empty();
     return out;
   }
-
-  const cv::Point2d origin(R.x, R.y);
-  const Patch* pair[2] = {e0, e1};
   for (int k = 0; k < 2; ++k) {
+    if (!pair[k]) continue;
     const Patch& p = *pair[k];
     EyeFeature& e = out.eye[k];
     // The opening is an almond, convex along each row: every pixel between a row's first and
@@ -270,8 +283,12 @@ FaceFeatures findFaceFeatures(const cv::Mat& bgr, const cv::Rect& face, const Fa
     e.contrast = lmax > 0 ? std::clamp((lmax - lmin) / lmax, 0.0, 1.0) : 0.0;
     e.iris = irisCentre(L, skin_light, e.opening, std::max(1.5, 1.3 * o.iris_to_opening * e.width), o.iris_iterations) + origin;
     e.opening += origin;
+    ++out.eyes;
   }
 
+  out.found = out.eyes > 0;
+  if (!out.found) out.reason = "no open eye in the face (closed, or turned away)";
+  if (out.eyes < 2) return out;
   // The mouth: the largest feature patch below the eyes and between them.
   const double eye_y = 0.5 * (e0->centroid.y + e1->centroid.y);
   const double span = e1->centroid.x - e0->centroid.x;
@@ -288,7 +305,6 @@ FaceFeatures findFaceFeatures(const cv::Mat& bgr, const cv::Rect& face, const Fa
       out.has_mouth = true;
     }
   }
-  out.found = true;
   return out;
 }
 

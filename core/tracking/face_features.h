@@ -3,8 +3,8 @@
 // are not to be had (the Kinect's 640x480 face is 50-60 px wide, an eye 10 px). Features are the
 // pixels that differ from the face's own skin: in chromaticity (r, g, b over their sum) or much darker than the skin
 // around them. An eye is a feature patch holding both white (sclera) and dark (iris, pupil)
-// pixels, paired with another at the same height; the mouth is the largest feature patch below
-// the pair. The iris centre is a darkness-weighted centroid inside a disc of the iris's size,
+// pixels, paired with another at the same height (or alone, near where a head pose expects it);
+// the mouth is the largest feature patch below the pair. The iris centre is a darkness-weighted centroid inside a disc of the iris's size,
 // iterated from the opening's centre, which keeps the eye corners out.
 #include <optional>
 #include <string>
@@ -32,8 +32,17 @@ struct EyeFeature {
   std::vector<cv::Point> pixels;  // the opening's pixels, image coordinates
 };
 
+// Where each eye should be in the image (pixels), from a head pose seen by another camera. With
+// it, when no pair of eyes is found, a lone eye within `tolerance_px` of its expected place is
+// taken: the other may be hidden by the face's turn from the camera or by an arm before it.
+struct ExpectedEyes {
+  cv::Point2d at[2];  // the participant's right eye, left eye
+  double tolerance_px = 0;
+};
+
 struct FaceFeatures {
   bool found = false;
+  int eyes = 0;                // 2, or 1 when found alone near its expected place (the other's pixels are empty)
   std::string reason;          // why not, when not found
   bool no_open_eye = false;    // not found because no patch in the face looked like an open eye
   EyeFeature eye[2];           // 0: the participant's right eye (left in the image), 1: left eye
@@ -43,6 +52,7 @@ struct FaceFeatures {
 };
 
 // `bgr`: 8-bit colour image; `face`: the face's box (the skin patch's, which may include the neck).
-FaceFeatures findFaceFeatures(const cv::Mat& bgr, const cv::Rect& face, const FaceFeatureOptions& options = {});
+FaceFeatures findFaceFeatures(const cv::Mat& bgr, const cv::Rect& face, const FaceFeatureOptions& options = {},
+                              const ExpectedEyes* expected = nullptr);
 
 }  // namespace gazelab

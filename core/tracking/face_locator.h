@@ -2,7 +2,8 @@
 // The skin-colour tracker of seed 000 §3 and §5: where the face is in the lab, from the largest
 // face-shaped skin patch of the Kinect's colour image and the depth at its upper middle (where
 // the eyes are), for keeping the active head on the face when nothing better is to be had. Once
-// a face's eyes are seen, the skin chart is ParticipantSkinChart's following chart.
+// a face's eyes are seen, the skin chart is ParticipantSkinChart's following chart, and that
+// face is followed (FollowedFace) against larger skin-coloured patches elsewhere.
 #include <optional>
 
 #include "devices/samples.h"
@@ -21,6 +22,7 @@ class FaceLocator {
 
  private:
   ParticipantSkinChart skin_chart_;
+  FollowedFace followed_face_;
   RegisteredDepth depth_;
   Pose camera_to_lab_;
 };

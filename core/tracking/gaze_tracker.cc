@@ -128,7 +128,7 @@ cv::Rect projectedFaceRegion(const CameraModel& camera, const Pose& camera_to_la
 
 GazeTracker::GazeTracker(const ChromaChart& chart, const RgbdCalibration& kinect, const Pose& camera_to_lab,
                          const GazeTrackerOptions& options, const ActiveHeadConfig* head)
-    : options_(options), skin_chart_(chart, options.skin, options.own_chart), depth_(kinect),
+    : options_(options), skin_chart_(chart, options.skin, options.own_chart), followed_face_(options.skin.follow_s), depth_(kinect),
       camera_to_lab_(camera_to_lab) {
   if (head) head_config_ = std::make_unique<ActiveHeadConfig>(*head);
 }
@@ -142,15 +142,8 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
     s.reason = "no colour image";
     return s;
   }
-  // The face being followed keeps its place against larger skin-coloured patches (a poster)
-  // while each frame's patch overlaps the last; a patch is followed once its eyes are seen.
-  const bool follow = followed_face_stamp_ > 0 && frame.stamp >= followed_face_stamp_ &&
-                      frame.stamp - followed_face_stamp_ <= fromSeconds(options_.follow_face_s);
-  const std::optional<SkinFace> face = skin_chart_.detector(frame.stamp).detect(frame.color, follow ? followed_face_ : cv::Rect());
-  if (face && follow && face->followed) {
-    followed_face_ = face->box;
-    followed_face_stamp_ = frame.stamp;
-  }
+  // The face being followed keeps its place against larger skin-coloured patches (a poster).
+  const std::optional<SkinFace> face = skin_chart_.detector(frame.stamp).detect(frame.color, followed_face_.box(frame.stamp));
   if (!face) {
     s.reason = "no face (no face-shaped skin patch)";
     return s;
@@ -162,11 +155,8 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
     return s;
   }
   const FaceFeatures features = findFaceFeatures(frame.color, face->box, options_.features);
-  if (features.found) {
-    followed_face_ = face->box;
-    followed_face_stamp_ = frame.stamp;
-    skin_chart_.eyesSeen(frame.color, features, frame.stamp);
-  }
+  followed_face_.update(*face, features.found, frame.stamp);
+  if (features.found) skin_chart_.eyesSeen(frame.color, features, frame.stamp);
   // Without the Kinect's eyes (10 px wide, they are lost when the lids lower as the participant
   // looks down) the head pose of a moment ago stands in, if the head's cameras can look for the
   // eyes themselves.
@@ -190,7 +180,7 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
 
   // The eyes: from the active head's zoomed cameras when they see them (an eye there is 20-30 px
   // wide, against 10 px in the Kinect's image), else from the Kinect.
-  std::vector<EyeAxis> axes;
+  std::vector<EyeAxis> axes, lone_eyes;
   bool head_saw_lids = false;  // open or closed
   if (head) {
     for (int k = 0; k < 2; ++k) {
@@ -202,7 +192,17 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
       // Where the face is in this camera: the Kinect's head pose projected.
       const cv::Rect hbox = projectedFaceRegion(model, pose, s.head_pose) & cv::Rect(0, 0, img.image.cols, img.image.rows);
       if (hbox.width < 40 || hbox.height < 40) continue;  // behind the camera, or mostly outside the image
-      const FaceFeatures hf = findFaceFeatures(img.image, hbox, options_.features);
+      // Where the eyes are, by the head pose: an eye alone there is taken when the other is
+      // hidden (the face turned from this camera, an arm before it).
+      ExpectedEyes expected;
+      expected.tolerance_px = options_.lone_eye_tolerance * hbox.width;
+      bool expect = true;
+      for (int e = 0; e < 2; ++e) {
+        const auto px = model.project(pose.inverse() * eye_surface[static_cast<size_t>(e)]);
+        if (px) expected.at[e] = cv::Point2d(px->x(), px->y());
+        expect = expect && px.has_value();
+      }
+      const FaceFeatures hf = findFaceFeatures(img.image, hbox, options_.features, expect ? &expected : nullptr);
       if (!hf.found) {
         // No open eye there: closed lids, if this camera saw the eyes open a moment ago (a
         // camera that has not, for the face's angle to it, is not asked), the eyes are in its
@@ -218,14 +218,18 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
       }
       head_saw_lids = true;
       head_eyes_seen_stamp_[static_cast<size_t>(k)] = frame.stamp;
-      for (const EyeAxis& a : eyeAxes(img.image, hf, model, pose, normal_lab, eye_surface, s.head_pose.linear())) axes.push_back(a);
+      // A lone eye has no partner to check it against: it counts only when no camera sees both.
+      std::vector<EyeAxis>& into = hf.eyes == 2 ? axes : lone_eyes;
+      for (const EyeAxis& a : eyeAxes(img.image, hf, model, pose, normal_lab, eye_surface, s.head_pose.linear())) into.push_back(a);
     }
-    s.eyes_camera = axes.empty() ? "" : "head";
   }
+  const bool recent = held_.stamp > 0 && frame.stamp - held_.stamp <= fromSeconds(options_.max_hold_s);
+  // Lone eyes stand in when no camera sees both eyes and no pair of a moment ago is held.
+  if (axes.empty() && !(recent && !held_.closed)) axes = lone_eyes;
+  if (head) s.eyes_camera = axes.empty() ? "" : "head";
   // The zoomed cameras saw the lids and no open eye: they are closed (the Kinect's 10-pixel
   // eyes are not asked), until the head's next frames.
-  const bool recent = held_.stamp > 0 && frame.stamp - held_.stamp <= fromSeconds(options_.max_hold_s);
-  const bool head_sees_closed = head && head_saw_lids && axes.empty();
+  const bool head_sees_closed = head && head_saw_lids && axes.empty() && lone_eyes.empty();
   if (head_sees_closed) held_ = Held{frame.stamp, {}, true};
   if (head_sees_closed || (!head && recent && held_.closed)) {
     s.source = GazeSource::Head;
@@ -341,7 +345,8 @@ bool GazeTracker::kinectHeadPose(const RgbdFrame& frame, const SkinFace& face, c
   normal_lab = camera_to_lab_.linear() * plane->normal;
   // Each eye's own surface: the plane through the face's middle lies millimetres in front of the
   // eyes (the face curves back towards its sides), which would put the eyeballs' centres too far
-  // forward; the median depth of the eye's own pixels, along the normal, places each eye's plane.
+  // forward; the median depth of the eye's own pixels, along the normal, places each eye's plane,
+  // and the eye's point on it is where the opening's centre meets it.
   const Pose lab_to_head = s.head_pose.inverse();
   for (int k = 0; k < 2; ++k) {
     const cv::Rect& b = features.eye[k].box;
@@ -353,7 +358,7 @@ bool GazeTracker::kinectHeadPose(const RgbdFrame& frame, const SkinFace& face, c
       std::nth_element(along.begin(), along.begin() + static_cast<long>(along.size() / 2), along.end());
       offset = std::clamp(along[along.size() / 2], -0.015, 0.015);
     }
-    eye_surface[static_cast<size_t>(k)] = camera_to_lab_ * (plane->point + offset * plane->normal);
+    eye_surface[static_cast<size_t>(k)] = camera_to_lab_ * ((k == 0 ? e0 : e1) + offset * plane->normal);
     eye_surface_head_[static_cast<size_t>(k)] = lab_to_head * eye_surface[static_cast<size_t>(k)];
   }
   return true;
@@ -368,6 +373,7 @@ std::vector<EyeAxis> GazeTracker::eyeAxes(const cv::Mat& image, const FaceFeatur
   std::array<std::optional<Eigen::Vector3d>, 2> centres;
   for (int k = 0; k < 2; ++k) {
     const EyeFeature& e = f.eye[k];
+    if (e.pixels.empty()) continue;  // this eye was not seen
     // The eyeball's centre: behind the middle of the eye's two corners, which sit level with it
     // either side (the opening's centroid is not: the lids are not symmetric about the eye, and a
     // view from the side foreshortens one half), the corners seen on the eye's plane.

@@ -55,12 +55,12 @@ struct GazeTrackerOptions {
   double min_confidence = 0.3;    // below it, the head pose stands in for the eyes (seed 000 §6)
   double max_eye_disagreement_deg = 25.0;  // the two eyes' directions this far apart: confidence 0
   double max_hold_s = 0.07;       // how long the head cameras' last eyes stand for the present
+  double lone_eye_tolerance = 0.12;  // of the face's width in a head camera: how far a lone eye may lie from where the head pose puts it
   double closed_lids_min_skin = 0.25;  // skin share about the eyes for a head camera without open eyes to see them closed
   double max_blink_s = 0.5;       // a head camera sees closed lids only this long after it saw the eyes open
   double max_head_pose_age_s = 0.3;  // how long the last head pose stands in when the Kinect loses the eyes
   double head_filter_deg = 6.0;   // a head pose change this large is taken whole; smaller ones in part (0: no filter)
   double head_filter_m = 0.004;   // the same for the head's position
-  double follow_face_s = 1.0;     // how long a followed face may go unseen before a larger skin patch elsewhere is taken
   ParticipantSkinChartOptions own_chart;  // the participant's own skin chart
 };
 
@@ -90,13 +90,10 @@ class GazeTracker {
 
   GazeTrackerOptions options_;
   ParticipantSkinChart skin_chart_;
+  FollowedFace followed_face_;
   RegisteredDepth depth_;
   Pose camera_to_lab_;
   std::unique_ptr<ActiveHeadConfig> head_config_;
-  // The face followed from frame to frame: from a skin patch whose eyes were seen, on through
-  // each frame's patch that overlaps it.
-  cv::Rect followed_face_;
-  TimestampNs followed_face_stamp_ = 0;
   Pose filtered_head_ = Pose::Identity();
   TimestampNs filtered_head_stamp_ = 0;
   std::array<Eigen::Vector3d, 2> eye_surface_head_{};  // each eye's surface point, head frame, last seen

@@ -131,4 +131,14 @@ std::optional<SkinFace> SkinFaceDetector::detect(const cv::Mat& image, const cv:
   return f;
 }
 
+cv::Rect FollowedFace::box(TimestampNs now) const {
+  return stamp_ > 0 && now >= stamp_ && now - stamp_ <= fromSeconds(hold_s_) ? box_ : cv::Rect();
+}
+
+void FollowedFace::update(const SkinFace& face, bool eyes_seen, TimestampNs now) {
+  if (!eyes_seen && !face.followed) return;
+  box_ = face.box;
+  stamp_ = now;
+}
+
 }  // namespace gazelab

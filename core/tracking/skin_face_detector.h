@@ -9,6 +9,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include "tracking/chroma_chart.h"
+#include "util/clock.h"
 
 namespace gazelab {
 
@@ -19,6 +20,8 @@ struct SkinFaceOptions {
   // A face with its neck fills an ellipse-like outline, under 0.88 of its bounding rectangle;
   // patches that fill more are flat rectangles (posters, boxes) of skin colour, not faces.
   double max_fill = 0.88;
+  // How long a followed face (FollowedFace) may go unseen before a larger patch elsewhere is taken.
+  double follow_s = 1.0;
 };
 
 struct SkinFace {
@@ -42,6 +45,24 @@ class SkinFaceDetector {
  private:
   cv::Mat table_;  // [a][b] -> 255 skin
   SkinFaceOptions options_;
+};
+
+// The face followed from frame to frame: a patch becomes the followed face once its eyes are
+// seen, and stays so on through each frame's patch that overlaps it, until it goes unseen for
+// `hold_s`. Without it a skin-coloured poster larger than the face takes the face's place in a
+// frame where the face's patch shrinks (a hand before it, the head bowed).
+class FollowedFace {
+ public:
+  explicit FollowedFace(double hold_s) : hold_s_(hold_s) {}
+  // The box to pass to SkinFaceDetector::detect at `now`: empty when no face is followed.
+  cv::Rect box(TimestampNs now) const;
+  // After detection: this frame's face, and whether its eyes were found.
+  void update(const SkinFace& face, bool eyes_seen, TimestampNs now);
+
+ private:
+  double hold_s_;
+  cv::Rect box_;
+  TimestampNs stamp_ = 0;
 };
 
 }  // namespace gazelab

@@ -69,6 +69,53 @@ TEST(SkinFaceDetector, AFollowedFaceKeepsItsPlace) {
   EXPECT_NEAR(nothing_there->centre.x, 80, 6);
 }
 
+// The followed face, frame to frame: a patch whose eyes were not seen is not followed; once they
+// are, that face keeps its place against the larger patch while each frame's patch overlaps it,
+// and when it is gone for longer than the hold, the larger patch is taken.
+TEST(FollowedFace, KeepsTheFaceWhoseEyesWereSeenUntilItIsGoneForTheHold) {
+  const SkinFaceDetector detector(ChromaChart::defaultChart());
+  const cv::Scalar skin(170, 181, 211);
+  cv::Mat image(240, 320, CV_8UC3, cv::Scalar(120, 120, 120));
+  cv::ellipse(image, cv::Point(80, 110), cv::Size(40, 50), 0, 0, 360, skin, cv::FILLED);  // a larger patch: a poster's face
+  auto withFaceAt = [&](int x) {
+    cv::Mat m = image.clone();
+    cv::ellipse(m, cv::Point(x, 120), cv::Size(22, 30), 0, 0, 360, skin, cv::FILLED);
+    return m;
+  };
+  FollowedFace followed(1.0);
+  const TimestampNs dt = fromSeconds(1.0 / 30);
+  TimestampNs t = dt;
+  EXPECT_TRUE(followed.box(t).empty());
+  // Eyes unseen: nothing is followed, the larger patch stays the face.
+  auto face = detector.detect(withFaceAt(230), followed.box(t));
+  ASSERT_TRUE(face);
+  followed.update(*face, false, t);
+  EXPECT_NEAR(face->centre.x, 80, 6);
+  // The participant's eyes are seen on the smaller patch (the tracker looked for them there).
+  const auto own = detector.detect(withFaceAt(230), cv::Rect(205, 88, 50, 64));
+  ASSERT_TRUE(own);
+  followed.update(*own, true, t);
+  // Then the face moves 4 px a frame with no eyes seen: it is followed all the way.
+  for (int i = 1; i <= 10; ++i) {
+    t += dt;
+    face = detector.detect(withFaceAt(230 - 4 * i), followed.box(t));
+    ASSERT_TRUE(face);
+    followed.update(*face, false, t);
+    EXPECT_NEAR(face->centre.x, 230 - 4 * i, 6) << "frame " << i;
+  }
+  // The face leaves; within the hold its box is still followed, after it the larger patch is the face.
+  t += fromSeconds(0.9);
+  EXPECT_FALSE(followed.box(t).empty());
+  face = detector.detect(image, followed.box(t));
+  ASSERT_TRUE(face);
+  followed.update(*face, false, t);
+  t += fromSeconds(0.2);
+  EXPECT_TRUE(followed.box(t).empty());
+  face = detector.detect(withFaceAt(230), followed.box(t));
+  ASSERT_TRUE(face);
+  EXPECT_NEAR(face->centre.x, 80, 6);
+}
+
 // A face joined by its neck to a skin-coloured shirt: the face's box ends at the neck, as wide as
 // the face; a face with its neck alone keeps its neck.
 TEST(SkinFaceDetector, AShirtOfSkinColourIsCutAtTheNeck) {
