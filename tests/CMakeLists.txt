@@ -33,9 +33,11 @@ add_executable(gazelab_core_tests
   core/recording/jpeg_image_test.cc
   core/tracking/skin_face_detector_test.cc
   core/tracking/face_locator_test.cc
+  core/control/head_face_follower_test.cc
   core/tracking/participant_skin_chart_test.cc
   core/tracking/stereo_head_pose_test.cc
   core/tracking/eye_model_fit_test.cc
+  core/tracking/eye_axes_test.cc
   core/tracking/gaze_tracker_test.cc
   core/tracking/eye_centre_test.cc
   core/tracking/face_landmarks_test.cc

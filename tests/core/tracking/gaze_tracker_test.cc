@@ -1,10 +1,12 @@
 #include "tracking/gaze_tracker.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "error_slope.h"
 #include "sim/sim_lab.h"
@@ -237,6 +239,67 @@ TEST(GazeTracker, AnArmBeforeTheHeadCamerasIsNoBlink) {
       EXPECT_GE(blinks_seen, 0.5 * blink_frames);
     } else {
       EXPECT_GE(covered_closed, covered / 2) << "without the skin check, covered images should look like closed lids";
+    }
+  }
+}
+
+// An arm before one head camera, and before one eye in the other (the face turned from a camera
+// hides its far eye the same way): with no pair of eyes in either image, the eye that shows is
+// read alone where the head pose expects an eye. Its gaze follows that eye's optical axis; with
+// the lone eye's tolerance at zero the head's cameras give nothing and the Kinect's 10-pixel
+// eyes are all there is. Participant 1, fixating six targets in turn; frames with a head pose.
+TEST(GazeTracker, AnEyeTheOtherCannotBeSeenWithIsReadAlone) {
+  const LabConfig cfg = LabConfig::load(defaultLabFilePath());
+  GazeTrackerOptions no_lone_eye;
+  no_lone_eye.lone_eye_tolerance = 0;
+  for (const bool lone : {true, false}) {
+    SimLab lab(cfg, 1);
+    lab.setFreeViewing(false);
+    GazeTracker tracker(ChromaChart::defaultChart(), trueKinectCalibration(lab), lab.kinectColorPose(), lone ? GazeTrackerOptions{} : no_lone_eye, &cfg.active_head);
+    int frames = 0, from_head = 0;
+    std::vector<double> err;
+    for (const std::string target : {"robot_face", "marker:m1", "marker:m2", "marker:m4", "object:mug", "screen"}) {
+      lab.setGazeGoal(target);
+      lab.step(1.2);
+      for (int k = 0; k < 5; ++k) {
+        lab.step(0.1);
+        const GroundTruth gt = lab.groundTruth();
+        if (gt.event != GazeEvent::Fixation || gt.eyelid < 1.0) continue;
+        const ParticipantState& st = lab.participantState();
+        const ParticipantTraits& tr = lab.participantTraits();
+        lab.aimActiveHead(st.cyclopeanEye(tr), 0.7);
+        RgbdFrame f;
+        lab.renderKinect(f);
+        ActiveHeadFrames h;
+        h.state = lab.activeHead().state();
+        lab.renderHeadCamera(0, h.left);
+        lab.renderHeadCamera(1, h.right);
+        h.right.image.setTo(cv::Scalar(35, 30, 150));
+        // The left eye covered in the left image: from between the eyes to the image's edge.
+        const CameraModel model = lab.activeHeadCameraModel(0);
+        const Pose to_camera = lab.activeHeadCameraPose(0).inverse();
+        const auto right_eye = model.project(to_camera * st.eyeCenter(tr, 0)), left_eye = model.project(to_camera * st.eyeCenter(tr, 1));
+        ASSERT_TRUE(right_eye && left_eye);
+        const double x0 = 0.5 * (right_eye->x() + left_eye->x()), y = left_eye->y();
+        cv::rectangle(h.left.image, cv::Rect(cvRound(x0), cvRound(y - 25), h.left.image.cols, 50), cv::Scalar(35, 30, 150), cv::FILLED);
+        const GazeSample s = tracker.process(f, &h);
+        if (!s.has_head_pose) continue;  // the Kinect lost the eyes too (looking down): no face to look for eyes in
+        ++frames;
+        if (s.source != GazeSource::Eyes || s.eyes_camera != "head") continue;
+        ++from_head;
+        err.push_back(rad2deg(angleBetween(s.gaze.direction, st.opticalAxis(tr, 0))));
+      }
+    }
+    std::sort(err.begin(), err.end());
+    const double median = err.empty() ? 0 : err[err.size() / 2];
+    std::printf("lone eyes %s: gaze from the head's cameras in %d of %d frames, median error against the seen eye's optical axis %.2f deg\n",
+                lone ? "on" : "off", from_head, frames, median);
+    ASSERT_GE(frames, 20);
+    if (lone) {
+      EXPECT_GE(from_head, 0.9 * frames);
+      EXPECT_LT(median, 5.0);
+    } else {
+      EXPECT_EQ(from_head, 0);
     }
   }
 }
