@@ -226,6 +226,11 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
   return ev;
 }
 
+double errorRemoved(const GazeEvaluation& e, const GazeMethodResult& m) {
+  const double before = e.methods.empty() ? 0.0 : e.methods.front().test.mean_deg;
+  return before > 0 ? 1.0 - m.test.mean_deg / before : 0.0;
+}
+
 std::string gazeEvaluationTable(const GazeEvaluation& e) {
   std::string out;
   char buf[512];
@@ -258,7 +263,7 @@ std::string gazeEvaluationTable(const GazeEvaluation& e) {
   std::snprintf(buf, sizeof buf, "calibration  %d frames (fixations on known targets in the first part)%s\n", e.calibration_frames,
                 e.outlier_frames ? (", " + std::to_string(e.outlier_frames) + " of them given a wrong target").c_str() : "");
   out += buf;
-  out += "method   bias_pan  bias_tilt  gain_pan  gain_tilt  inliers  test_frames  mean_err  median_err  std_err";
+  out += "method   bias_pan  bias_tilt  gain_pan  gain_tilt  inliers  test_frames  mean_err  median_err  std_err  removed";
   for (double t : e.tau_deg) {
     std::snprintf(buf, sizeof buf, "  acc@%-3g", t);
     out += buf;
@@ -271,6 +276,9 @@ std::string gazeEvaluationTable(const GazeEvaluation& e) {
                     m.bias.gain_tilt, m.bias.inliers);
     out += buf;
     std::snprintf(buf, sizeof buf, "  %11d  %8.2f  %10.2f  %7.2f", m.test.frames, m.test.mean_deg, m.test.median_deg, m.test.std_deg);
+    out += buf;
+    if (m.method == "none") std::snprintf(buf, sizeof buf, "  %7s", "-");
+    else std::snprintf(buf, sizeof buf, "  %6.0f%%", 100 * errorRemoved(e, m));
     out += buf;
     for (double a : m.test.accuracy) {
       std::snprintf(buf, sizeof buf, "  %7.2f", a);
@@ -325,9 +333,9 @@ std::string gazeEvaluationJson(const GazeEvaluation& e) {
     std::snprintf(buf, sizeof buf,
                   "    {\"method\": \"%s\", \"bias_pan_deg\": %.4f, \"bias_tilt_deg\": %.4f, \"gain_pan\": %.4f, \"gain_tilt\": %.4f, "
                   "\"inliers\": %d, \"test_frames\": %d, \"mean_error_deg\": %.4f, \"median_error_deg\": %.4f, \"std_error_deg\": %.4f, "
-                  "\"accuracy\": [",
+                  "\"removed_share\": %.4f, \"accuracy\": [",
                   m.method.c_str(), rad2deg(m.bias.pan), rad2deg(m.bias.tilt), m.bias.gain_pan, m.bias.gain_tilt, m.bias.inliers, m.test.frames,
-                  m.test.mean_deg, m.test.median_deg, m.test.std_deg);
+                  m.test.mean_deg, m.test.median_deg, m.test.std_deg, errorRemoved(e, m));
     out += buf;
     for (size_t k = 0; k < m.test.accuracy.size(); ++k) {
       std::snprintf(buf, sizeof buf, "%s%.4f", k ? ", " : "", m.test.accuracy[k]);

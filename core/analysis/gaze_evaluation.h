@@ -75,6 +75,9 @@ struct GazeEvaluation {
 // missing or unreadable.
 GazeEvaluation evaluateGazeSession(const std::string& session_dir, const GazeEvaluationOptions& options = {});
 
+// The share of the uncorrected ("none") mean error that method m's correction removes.
+double errorRemoved(const GazeEvaluation& e, const GazeMethodResult& m);
+
 std::string gazeEvaluationTable(const GazeEvaluation& e);
 std::string gazeEvaluationJson(const GazeEvaluation& e);
 
