@@ -198,6 +198,12 @@ FaceFeatures findFaceFeatures(const cv::Mat& bgr, const cv::Rect& face, const Fa
     }
   const cv::Point2d origin(R.x, R.y);
   const Patch* pair[2] = {e0, e1};
+  // A pair far from where the head pose puts both eyes is something else (the brows over lids
+  // lowered to look at the table): the eyes are looked for alone.
+  if (e0 && expected) {
+    const double d0 = cv::norm(e0->centroid + origin - expected->at[0]), d1 = cv::norm(e1->centroid + origin - expected->at[1]);
+    if (d0 > expected->tolerance_px && d1 > expected->tolerance_px) e0 = e1 = pair[0] = pair[1] = nullptr;
+  }
   if (!e0 && expected) {
     // A lone eye: the candidate nearest to where an eye is expected, if near enough.
     double nearest = expected->tolerance_px;

@@ -33,7 +33,8 @@ struct EyeFeature {
 };
 
 // Where each eye should be in the image (pixels), from a head pose seen by another camera. With
-// it, when no pair of eyes is found, a lone eye within `tolerance_px` of its expected place is
+// it, a pair of which neither eye lies within `tolerance_px` of its place is refused (brows above
+// lowered lids), and when no pair is found a lone eye within `tolerance_px` of its place is
 // taken: the other may be hidden by the face's turn from the camera or by an arm before it.
 struct ExpectedEyes {
   cv::Point2d at[2];  // the participant's right eye, left eye
