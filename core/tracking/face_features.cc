@@ -292,7 +292,8 @@ FaceFeatures findFaceFeatures(const cv::Mat& bgr, const cv::Rect& face, const Fa
     ++out.eyes;
   }
 
-  out.found = out.eyes > 0;
+  // Without expectations only a pair is an answer (an eye of it may have come out empty).
+  out.found = expected ? out.eyes > 0 : out.eyes == 2;
   if (!out.found) out.reason = "no open eye in the face (closed, or turned away)";
   if (out.eyes < 2) return out;
   // The mouth: the largest feature patch below the eyes and between them.
