@@ -28,7 +28,7 @@ HeadCommand HeadFaceFollower::update(const ActiveHeadState& state, const std::op
   if (!face) return c;  // hold: velocities zero
   const std::array<double, 4> want = activeHeadLookAt(head_, *face);
   for (size_t j = 0; j < 4; ++j)
-    c.velocity[j] = std::clamp(options_.gain * wrapAngle(want[j] - state.position[j]), -options_.max_velocity, options_.max_velocity);
+    c.velocity[j] = limited(options_.gain * wrapAngle(want[j] - state.position[j]));
   const double distance = (*face - head_.position).norm();
   const double zoom = zoomForFocalLength(options_.face_width_px * distance / options_.face_width_m);
   for (size_t k = 0; k < 2; ++k) {
@@ -52,7 +52,6 @@ HeadCommand HeadFaceFollower::updateFromImages(const ActiveHeadState& state, con
     v[k] = std::atan((f.centre.y - f.camera.cy) / f.camera.fy);  // + : below
   }
   const double mean_h = 0.5 * (h[0] + h[1]);
-  auto limited = [&](double x) { return std::clamp(x, -options_.max_velocity, options_.max_velocity); };
   // Turning a camera left (positive pan or vergence) moves what it sees to the right.
   c.velocity[0] = limited(-options_.gain * mean_h);
   c.velocity[1] = limited(-options_.gain * 0.5 * (v[0] + v[1]));
@@ -67,7 +66,6 @@ HeadCommand HeadFaceFollower::updateFromImage(const ActiveHeadState& state, int 
   HeadCommand c;
   c.zoom = state.zoom;
   c.focus = state.focus;
-  auto limited = [&](double x) { return std::clamp(x, -options_.max_velocity, options_.max_velocity); };
   const double h = std::atan((f.centre.x - f.camera.cx) / f.camera.fx), v = std::atan((f.centre.y - f.camera.cy) / f.camera.fy);
   c.velocity[0] = limited(-options_.gain * h);
   c.velocity[1] = limited(-options_.gain * v);
@@ -82,6 +80,8 @@ HeadCommand HeadFaceFollower::updateFromImage(const ActiveHeadState& state, int 
   for (size_t k = 0; k < 2; ++k) zoomTowards(state, k, f, distance, dt, c);
   return c;
 }
+
+double HeadFaceFollower::limited(double velocity) const { return std::clamp(velocity, -options_.max_velocity, options_.max_velocity); }
 
 void HeadFaceFollower::zoomTowards(const ActiveHeadState& state, size_t k, const FaceInImage& face, std::optional<double> distance, double dt,
                                    HeadCommand& c) const {

@@ -55,6 +55,7 @@ class HeadFaceFollower {
   double zoomForFocalLength(double fx) const;
 
  private:
+  double limited(double velocity) const;  // within +-max_velocity
   // Camera k's zoom a step towards the one that gives `face` the wanted width, and its focus at `distance`.
   void zoomTowards(const ActiveHeadState& state, size_t k, const FaceInImage& face, std::optional<double> distance, double dt, HeadCommand& c) const;
 

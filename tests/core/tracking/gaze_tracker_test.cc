@@ -32,6 +32,30 @@ RgbdCalibration trueKinectCalibration(const SimLab& lab) {
   return kinect;
 }
 
+// The participant fixating each target in turn (1.2 s to get there, then five frames 0.1 s
+// apart): for each frame of an open-eyed fixation, the active head aimed at the eyes and zoomed
+// in, and the Kinect's and the head's images of that moment given to `frame`.
+template <typename Frame>
+void eachFixationFrame(SimLab& lab, const std::vector<std::string>& targets, Frame&& frame) {
+  for (const std::string& target : targets) {
+    lab.setGazeGoal(target);
+    lab.step(1.2);
+    for (int k = 0; k < 5; ++k) {
+      lab.step(0.1);
+      const GroundTruth gt = lab.groundTruth();
+      if (gt.event != GazeEvent::Fixation || gt.eyelid < 1.0) continue;
+      lab.aimActiveHead(lab.participantState().cyclopeanEye(lab.participantTraits()), 0.7);
+      RgbdFrame f;
+      lab.renderKinect(f);
+      ActiveHeadFrames h;
+      h.state = lab.activeHead().state();
+      lab.renderHeadCamera(0, h.left);
+      lab.renderHeadCamera(1, h.right);
+      frame(f, h);
+    }
+  }
+}
+
 // The simulated participant fixating targets; the tracker on the Kinect and the active head
 // (pointed at the face by the harness, zoomed in) with the true Kinect calibration: how far its
 // eyeball centres and gaze are from the truth (the optical axes' mean, which is what the eyes
@@ -42,45 +66,31 @@ TrackerErrors track(std::uint64_t seed, const GazeTrackerOptions& options = {}) 
   lab.setFreeViewing(false);
   GazeTracker tracker(ChromaChart::defaultChart(), trueKinectCalibration(lab), lab.kinectColorPose(), options, &cfg.active_head);
   TrackerErrors e;
-  for (const std::string target : {"robot_face", "marker:m1", "marker:m2", "marker:m4", "object:mug", "object:ball"}) {
-    lab.setGazeGoal(target);
-    lab.step(1.2);
-    for (int k = 0; k < 5; ++k) {
-      lab.step(0.1);
-      const GroundTruth gt = lab.groundTruth();
-      if (gt.event != GazeEvent::Fixation || gt.eyelid < 1.0) continue;
-      const ParticipantState& st = lab.participantState();
-      const ParticipantTraits& tr = lab.participantTraits();
-      const Eigen::Vector3d eyes = st.cyclopeanEye(tr);
-      lab.aimActiveHead(eyes, 0.7);
-      RgbdFrame f;
-      lab.renderKinect(f);
-      ActiveHeadFrames h;
-      h.state = lab.activeHead().state();
-      lab.renderHeadCamera(0, h.left);
-      lab.renderHeadCamera(1, h.right);
-      ++e.frames;
-      const GazeSample s = tracker.process(f, &h);
-      if (s.source != GazeSource::Eyes) {
-        ++e.reasons[s.reason.empty() ? std::string("confidence ") + std::to_string(s.confidence).substr(0, 4) : s.reason];
-        continue;
-      }
-      ++e.eyes;
-      const Eigen::Vector3d forward = st.headPose().linear().col(0);
-      const Eigen::Vector3d d = s.gaze.origin - eyes;
-      e.origin_mm.push_back(1e3 * d.norm());
-      e.origin_forward_mm.push_back(1e3 * d.dot(forward));
-      const Eigen::Vector3d dh = st.headPose().linear().transpose() * d;
-      e.origin_head += 1e3 * dh;
-      const Eigen::Vector3d optical = (st.opticalAxis(tr, 0) + st.opticalAxis(tr, 1)).normalized();
-      e.gaze_deg.push_back(rad2deg(angleBetween(s.gaze.direction, optical)));
-      const Eigen::Matrix3d to_head = st.headPose().linear().transpose();
-      const double true_pan = panTiltFromDirection(to_head * optical).x();
-      e.true_pan.push_back(rad2deg(true_pan));
-      e.pan_error.push_back(rad2deg(panTiltFromDirection(to_head * s.gaze.direction).x() - true_pan));
-      e.head_deg.push_back(rad2deg(angleBetween(s.head_pose.linear().col(0), forward)));
+  eachFixationFrame(lab, {"robot_face", "marker:m1", "marker:m2", "marker:m4", "object:mug", "object:ball"}, [&](const RgbdFrame& f, ActiveHeadFrames& h) {
+    const ParticipantState& st = lab.participantState();
+    const ParticipantTraits& tr = lab.participantTraits();
+    const Eigen::Vector3d eyes = st.cyclopeanEye(tr);
+    ++e.frames;
+    const GazeSample s = tracker.process(f, &h);
+    if (s.source != GazeSource::Eyes) {
+      ++e.reasons[s.reason.empty() ? std::string("confidence ") + std::to_string(s.confidence).substr(0, 4) : s.reason];
+      return;
     }
-  }
+    ++e.eyes;
+    const Eigen::Vector3d forward = st.headPose().linear().col(0);
+    const Eigen::Vector3d d = s.gaze.origin - eyes;
+    e.origin_mm.push_back(1e3 * d.norm());
+    e.origin_forward_mm.push_back(1e3 * d.dot(forward));
+    const Eigen::Vector3d dh = st.headPose().linear().transpose() * d;
+    e.origin_head += 1e3 * dh;
+    const Eigen::Vector3d optical = (st.opticalAxis(tr, 0) + st.opticalAxis(tr, 1)).normalized();
+    e.gaze_deg.push_back(rad2deg(angleBetween(s.gaze.direction, optical)));
+    const Eigen::Matrix3d to_head = st.headPose().linear().transpose();
+    const double true_pan = panTiltFromDirection(to_head * optical).x();
+    e.true_pan.push_back(rad2deg(true_pan));
+    e.pan_error.push_back(rad2deg(panTiltFromDirection(to_head * s.gaze.direction).x() - true_pan));
+    e.head_deg.push_back(rad2deg(angleBetween(s.head_pose.linear().col(0), forward)));
+  });
   return e;
 }
 
@@ -258,38 +268,24 @@ TEST(GazeTracker, AnEyeTheOtherCannotBeSeenWithIsReadAlone) {
     GazeTracker tracker(ChromaChart::defaultChart(), trueKinectCalibration(lab), lab.kinectColorPose(), lone ? GazeTrackerOptions{} : no_lone_eye, &cfg.active_head);
     int frames = 0, from_head = 0;
     std::vector<double> err;
-    for (const std::string target : {"robot_face", "marker:m1", "marker:m2", "marker:m4", "object:mug", "screen"}) {
-      lab.setGazeGoal(target);
-      lab.step(1.2);
-      for (int k = 0; k < 5; ++k) {
-        lab.step(0.1);
-        const GroundTruth gt = lab.groundTruth();
-        if (gt.event != GazeEvent::Fixation || gt.eyelid < 1.0) continue;
-        const ParticipantState& st = lab.participantState();
-        const ParticipantTraits& tr = lab.participantTraits();
-        lab.aimActiveHead(st.cyclopeanEye(tr), 0.7);
-        RgbdFrame f;
-        lab.renderKinect(f);
-        ActiveHeadFrames h;
-        h.state = lab.activeHead().state();
-        lab.renderHeadCamera(0, h.left);
-        lab.renderHeadCamera(1, h.right);
-        h.right.image.setTo(cv::Scalar(35, 30, 150));
-        // The left eye covered in the left image: from between the eyes to the image's edge.
-        const CameraModel model = lab.activeHeadCameraModel(0);
-        const Pose to_camera = lab.activeHeadCameraPose(0).inverse();
-        const auto right_eye = model.project(to_camera * st.eyeCenter(tr, 0)), left_eye = model.project(to_camera * st.eyeCenter(tr, 1));
-        ASSERT_TRUE(right_eye && left_eye);
-        const double x0 = 0.5 * (right_eye->x() + left_eye->x()), y = left_eye->y();
-        cv::rectangle(h.left.image, cv::Rect(cvRound(x0), cvRound(y - 25), h.left.image.cols, 50), cv::Scalar(35, 30, 150), cv::FILLED);
-        const GazeSample s = tracker.process(f, &h);
-        if (!s.has_head_pose) continue;  // the Kinect lost the eyes too (looking down): no face to look for eyes in
-        ++frames;
-        if (s.source != GazeSource::Eyes || s.eyes_camera != "head") continue;
-        ++from_head;
-        err.push_back(rad2deg(angleBetween(s.gaze.direction, st.opticalAxis(tr, 0))));
-      }
-    }
+    eachFixationFrame(lab, {"robot_face", "marker:m1", "marker:m2", "marker:m4", "object:mug", "screen"}, [&](const RgbdFrame& f, ActiveHeadFrames& h) {
+      const ParticipantState& st = lab.participantState();
+      const ParticipantTraits& tr = lab.participantTraits();
+      h.right.image.setTo(cv::Scalar(35, 30, 150));
+      // The left eye covered in the left image: from between the eyes to the image's edge.
+      const CameraModel model = lab.activeHeadCameraModel(0);
+      const Pose to_camera = lab.activeHeadCameraPose(0).inverse();
+      const auto right_eye = model.project(to_camera * st.eyeCenter(tr, 0)), left_eye = model.project(to_camera * st.eyeCenter(tr, 1));
+      ASSERT_TRUE(right_eye && left_eye);
+      const double x0 = 0.5 * (right_eye->x() + left_eye->x()), y = left_eye->y();
+      cv::rectangle(h.left.image, cv::Rect(cvRound(x0), cvRound(y - 25), h.left.image.cols, 50), cv::Scalar(35, 30, 150), cv::FILLED);
+      const GazeSample s = tracker.process(f, &h);
+      if (!s.has_head_pose) return;  // the Kinect lost the eyes too (looking down): no face to look for eyes in
+      ++frames;
+      if (s.source != GazeSource::Eyes || s.eyes_camera != "head") return;
+      ++from_head;
+      err.push_back(rad2deg(angleBetween(s.gaze.direction, st.opticalAxis(tr, 0))));
+    });
     std::sort(err.begin(), err.end());
     const double median = err.empty() ? 0 : err[err.size() / 2];
     std::printf("lone eyes %s: gaze from the head's cameras in %d of %d frames, median error against the seen eye's optical axis %.2f deg\n",
