@@ -1,6 +1,7 @@
 #include "tracking/eye_model_fit.h"
 
 #include <cmath>
+#include <optional>
 
 #include <ceres/ceres.h>
 #include <Eigen/Dense>
@@ -26,13 +27,13 @@ T sigmoid(const T& x) {
   return T(1.0) / (T(1.0) + exp(-x));
 }
 
-// Share of a pixel's samples inside the iris about the unit axis g (head frame). The pupil
-// counts as iris: at these resolutions the two are not told apart.
-template <typename T>
-T irisCoverage(const PixelSamples& p, const T* g, double cos_iris, double softness) {
-  T iris(0);
-  for (const Eigen::Vector3d& w : p.w) iris += sigmoid((g[0] * w.x() + g[1] * w.y() + g[2] * w.z() - cos_iris) / softness);
-  return iris / static_cast<double>(p.w.size());
+// Share of a pixel's samples inside a disc about the unit axis g (head frame) whose edge lies
+// where g.w = cos_edge.
+template <typename T, typename C>
+T discCoverage(const PixelSamples& p, const T* g, const C& cos_edge, const C& softness) {
+  T inside(0);
+  for (const Eigen::Vector3d& w : p.w) inside += sigmoid((g[0] * w.x() + g[1] * w.y() + g[2] * w.z() - cos_edge) / softness);
+  return inside / static_cast<double>(p.w.size());
 }
 
 // The refinement's unknowns are the axis as a unit vector (on Ceres' sphere manifold) and the
@@ -43,9 +44,26 @@ struct EyePixelResidual {
   double cos_iris, softness, shade;
   template <typename T>
   bool operator()(const T* axis, const T* levels, T* r) const {
-    const T iris = irisCoverage(*p, axis, cos_iris, softness);
+    const T iris = discCoverage(*p, axis, T(cos_iris), T(softness));
     // The sclera, less what the iris takes off; Lambert's shading scales what the surface reflects: sclera and iris alike.
     r[0] = T(p->lightness) - (levels[0] - (levels[0] - levels[1]) * iris) * (T(1.0) + shade * (levels[2] * p->mean_w.y() + levels[3] * p->mean_w.z()));
+    return true;
+  }
+};
+
+// With the pupil: a darker disc inside the iris, of a given size and its own lightness. The lids
+// hide the iris's top and bottom when the eye looks ahead, so that the iris alone hardly says its
+// height; the pupil they do not hide. Its size is chosen before (fitted with the axis it took
+// three times as many iterations).
+struct EyePupilPixelResidual {
+  const PixelSamples* p;
+  double cos_iris, cos_pupil, softness, shade;
+  template <typename T>
+  bool operator()(const T* axis, const T* levels, const T* pupil_level, T* r) const {
+    const T iris = discCoverage(*p, axis, T(cos_iris), T(softness));
+    const T pupil = discCoverage(*p, axis, T(cos_pupil), T(softness));
+    const T albedo = levels[0] - (levels[0] - levels[1]) * iris - (levels[1] - pupil_level[0]) * pupil;
+    r[0] = T(p->lightness) - albedo * (T(1.0) + shade * (levels[2] * p->mean_w.y() + levels[3] * p->mean_w.z()));
     return true;
   }
 };
@@ -56,6 +74,7 @@ EyeModelOptions eyeModelOptionsFor(size_t pixels, EyeModelOptions o) {
   if (pixels > 80) {
     o.samples = 1;
     o.shading = true;
+    o.pupil = true;
     o.grid_step_deg = 9.0;
   }
   return o;
@@ -104,7 +123,7 @@ EyeModelFit fitEyeModel(const cv::Mat& L, const cv::Point& origin, const std::ve
     Eigen::Matrix4d AtA = Eigen::Matrix4d::Identity() * 1e-6;
     Eigen::Vector4d Atb = Eigen::Vector4d::Zero();
     for (size_t i = 0; i < pixels.size(); ++i) {
-      const double iris = irisCoverage(pixels[i], g.data(), cos_iris, softness);
+      const double iris = discCoverage(pixels[i], g.data(), cos_iris, softness);
       cover[i] = iris;
       const Eigen::Vector4d a = basis(pixels[i], iris);
       AtA += a * a.transpose();
@@ -142,13 +161,6 @@ EyeModelFit fitEyeModel(const cv::Mat& L, const cv::Point& origin, const std::ve
 
   double lv[4] = {levels(0), levels(1), 0.0, 0.0};
   Eigen::Vector3d axis = directionFromPanTilt(angles[0], angles[1]);
-  ceres::Problem problem;
-  for (const PixelSamples& p : pixels)
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<EyePixelResidual, 1, 3, 4>(new EyePixelResidual{&p, cos_iris, softness, shade}),
-                             new ceres::CauchyLoss(scale), axis.data(), lv);
-  problem.SetManifold(axis.data(), new ceres::SphereManifold<3>());
-  // Without shading its two levels are not observed: held at zero.
-  if (!o.shading) problem.SetManifold(lv, new ceres::SubsetManifold(4, {2, 3}));
   ceres::Solver::Options so;
   // Six unknowns against hundreds of pixels: the normal equations are small and well posed.
   so.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
@@ -157,7 +169,55 @@ EyeModelFit fitEyeModel(const cv::Mat& L, const cv::Point& origin, const std::ve
   so.parameter_tolerance = 1e-4;  // of the angles: hundredths of a degree
   so.num_threads = 1;
   ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
+  // The axis and the levels, with the pupil (of the given size) or without it.
+  double pupil_level = 0;
+  auto refine = [&](std::optional<double> cos_pupil) {
+    ceres::Problem problem;
+    for (const PixelSamples& p : pixels) {
+      if (cos_pupil)
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<EyePupilPixelResidual, 1, 3, 4, 1>(
+                                     new EyePupilPixelResidual{&p, cos_iris, *cos_pupil, softness, shade}),
+                                 new ceres::CauchyLoss(scale), axis.data(), lv, &pupil_level);
+      else
+        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<EyePixelResidual, 1, 3, 4>(new EyePixelResidual{&p, cos_iris, softness, shade}),
+                                 new ceres::CauchyLoss(scale), axis.data(), lv);
+    }
+    problem.SetManifold(axis.data(), new ceres::SphereManifold<3>());
+    // Without shading its two levels are not observed: held at zero.
+    if (!o.shading) problem.SetManifold(lv, new ceres::SubsetManifold(4, {2, 3}));
+    ceres::Solve(so, &problem, &summary);
+  };
+  refine(std::nullopt);
+  if (o.pupil && summary.IsSolutionUsable()) {
+    // The pupil's size, among a person's in room light, is the one whose disc about the axis
+    // explains the pixels best (the levels linear in it); then the axis again with it.
+    axis.normalize();
+    double best_cost = 1e300, best_cos = 0;
+    for (double r = 1.6e-3; r <= 3.61e-3; r += 0.4e-3) {
+      const double cos_pupil = std::cos(std::asin(std::min(1.0, r / radius)));
+      Eigen::Matrix3d AtA = Eigen::Matrix3d::Identity() * 1e-6;
+      Eigen::Vector3d Atb = Eigen::Vector3d::Zero();
+      std::vector<Eigen::Vector3d> rows(pixels.size());
+      for (size_t i = 0; i < pixels.size(); ++i) {
+        const PixelSamples& p = pixels[i];
+        const double iris = discCoverage(p, axis.data(), cos_iris, softness), pupil = discCoverage(p, axis.data(), cos_pupil, softness);
+        const double lit = 1.0 + shade * (lv[2] * p.mean_w.y() + lv[3] * p.mean_w.z());
+        rows[i] = lit * Eigen::Vector3d(1.0 - iris, iris - pupil, pupil);
+        AtA += rows[i] * rows[i].transpose();
+        Atb += rows[i] * p.lightness;
+      }
+      const Eigen::Vector3d x = AtA.ldlt().solve(Atb);
+      if (!(x(2) < x(1))) continue;  // no pupil darker than the iris at this size
+      double cost = 0;
+      for (size_t i = 0; i < pixels.size(); ++i) cost += robust(std::pow(pixels[i].lightness - rows[i].dot(x), 2));
+      if (cost < best_cost) {
+        best_cost = cost;
+        best_cos = cos_pupil;
+        pupil_level = x(2);
+      }
+    }
+    if (best_cost < 1e300) refine(best_cos);
+  }
 
   axis.normalize();
   const Eigen::Vector2d refined = panTiltFromDirection(axis);

@@ -7,9 +7,11 @@
 // the part of the iris that shows, and the sclera beside it, place the disc. With `shading`, a
 // term linear in the surface normal (Lambert's law about the front of the eye) takes up the
 // light's gradient across the eyeball; on a 10-pixel eye it trades with the iris's position
-// and costs accuracy (measured in docs/tracking.md), so it is off by default.
+// and costs accuracy (measured in docs/tracking.md), so it is off by default. With `pupil`, the
+// refinement adds the pupil as a disc of its own (its level unknown), which the lids do not
+// hide when the iris fills the opening's height.
 // Pose: a coarse grid over the axis, then Ceres (each pixel one residual under a Cauchy loss, the
-// axis and the two lightness levels refined together).
+// axis and the lightness levels refined together).
 #include <vector>
 
 #include <Eigen/Core>
@@ -20,25 +22,27 @@
 namespace gazelab {
 
 struct EyeModelOptions {
-  double iris_radius = 0.006;    // m, human average (the pupil counts as iris)
+  double iris_radius = 0.006;    // m, human average
   double edge_softness_deg = 3.0;  // the disc's edge, as an angle on the eyeball
   double search_deg = 45.0;      // the coarse grid's half range about the head's forward axis
   double grid_step_deg = 5.0;    // 9 on eyes of more than 80 pixels, whose cost has a wider basin
   double robust_scale = 15.0;    // lightness residual (8-bit L) beyond which a pixel counts less (Cauchy)
   int samples = 3;               // per pixel, along each axis
   bool shading = false;
+  bool pupil = false;            // a darker pupil disc inside the iris (else the pupil counts as iris)
 };
 
 // The options for an eye of `pixels` opening pixels: a large eye (over 80, as in the active
-// head's zoomed images) has enough pixels to place the disc with fewer rays each and to measure
-// the light's gradient across the eyeball, which a 10-pixel eye cannot tell from the disc.
+// head's zoomed images) has enough pixels to place the disc with fewer rays each, to measure
+// the light's gradient across the eyeball, which a 10-pixel eye cannot tell from the disc, and
+// to see the pupil.
 EyeModelOptions eyeModelOptionsFor(size_t pixels, EyeModelOptions base = {});
 
 struct EyeModelFit {
   bool ok = false;
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit optical axis, camera frame
   Eigen::Vector2d angles{0, 0};  // pan, tilt of the axis in the head frame, rad
-  double sclera = 0, iris = 0;  // lightness levels (8-bit L); the pupil counts as iris
+  double sclera = 0, iris = 0;  // lightness levels (8-bit L)
   double rms = 0;                // lightness residual over the opening
   int pixels = 0;
 };

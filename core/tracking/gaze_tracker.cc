@@ -382,11 +382,15 @@ std::vector<EyeAxis> GazeTracker::eyeAxes(const cv::Mat& image, const FaceFeatur
     // put on the plane slides across the face by its depth times the tangent of the view angle,
     // and the eyeball's centre with it, so that the eye's angle gained a part of the head's angle
     // to the camera (the head cameras see the face from 20-30 deg aside: a pan gain of 1.2-1.35).
-    // Across the face the corners are therefore placed at their depth. Their height stays the
-    // plane's: placing it at their depth too made the error after calibration worse on two of six
-    // participants (docs/tracking.md).
+    // Seen from below it slides down the face likewise, and the tilt gained. Both are undone by
+    // placing the corners at their depth (the height at corners_behind_for_height).
     const Eigen::Vector3d q = lab_to_camera * eye_surface_lab[static_cast<size_t>(k)];
-    const double plane = n.dot(q), deeper = plane - options_.eyeball.corners_behind;
+    const Eigen::Vector3d across = head.col(1), up = head.col(2);
+    // From the nose's side and far off the face's axis, the outer corner is at the silhouette.
+    const Eigen::Vector3d to_camera = head.transpose() * (-q).normalized();
+    const bool from_nose_side = (k == 0 ? -1.0 : 1.0) * to_camera.y() < 0;
+    if (from_nose_side && std::acos(std::clamp(to_camera.x(), -1.0, 1.0)) > deg2rad(options_.max_nasal_view_deg)) continue;
+    const double plane = n.dot(q);
     Eigen::Vector3d mid = Eigen::Vector3d::Zero(), slide = Eigen::Vector3d::Zero();
     bool seen = true;
     for (int c = 0; c < 2; ++c) {
@@ -394,10 +398,11 @@ std::vector<EyeAxis> GazeTracker::eyeAxes(const cv::Mat& image, const FaceFeatur
       const double t = intersectPlane(ray, n, plane);
       if (t <= 0) seen = false;
       mid += 0.5 * t * ray.direction;
-      slide += 0.5 * (intersectPlane(ray, n, deeper) - t) * ray.direction;
+      const Eigen::Vector3d aside = (intersectPlane(ray, n, plane - options_.eyeball.corners_behind) - t) * ray.direction;
+      const Eigen::Vector3d below = (intersectPlane(ray, n, plane - options_.eyeball.corners_behind_for_height) - t) * ray.direction;
+      slide += 0.5 * (across * across.dot(aside) + up * up.dot(below));
     }
-    const Eigen::Vector3d across = head.col(1);
-    if (seen) centres[static_cast<size_t>(k)] = mid + across * across.dot(slide) - head.col(0) * options_.eyeball.centre_behind;
+    if (seen) centres[static_cast<size_t>(k)] = mid + slide - head.col(0) * options_.eyeball.centre_behind;
   }
   std::vector<EyeAxis> out = fitEyeAxes(image, f, camera, centres, options_.eyeball.radius, head, options_.eye_model);
   for (EyeAxis& a : out) {

@@ -45,6 +45,14 @@ struct EyeballModel {
   // m, how far the eye's two corners lie behind the eye's plane on average: the face curves back
   // towards the temple, so the outer corner lies far behind the eye and the inner one in front.
   double corners_behind = 0.0025;
+  // m, the same depth as the corners' height sees it. The head's cameras look up at the face
+  // from 10-36 deg below its forward axis, the more the higher the participant looks, so a
+  // corner put on the plane sits too low by its depth times the tangent of that angle, and the
+  // eyes' tilt gains. With the true plane the whole depth undoes it; against the Kinect's eye
+  // plane the whole depth over-corrects (the tracker's own tilt offset 3-5 deg on four
+  // participants, its error after calibration up on five of eight), half of it does not
+  // (docs/tracking.md).
+  double corners_behind_for_height = 0.00125;
 };
 
 struct GazeTrackerOptions {
@@ -55,6 +63,9 @@ struct GazeTrackerOptions {
   double min_confidence = 0.3;    // below it, the head pose stands in for the eyes (seed 000 §6)
   double max_eye_disagreement_deg = 25.0;  // the two eyes' directions this far apart: confidence 0
   double max_hold_s = 0.07;       // how long the head cameras' last eyes stand for the present
+  // An eye whose camera sees it from the nose's side, this far off the face's forward axis, is
+  // not read there: its outer corner lies at the face's silhouette and is found short of it.
+  double max_nasal_view_deg = 38.0;
   double lone_eye_tolerance = 0.12;  // of the face's width in a head camera: how far a lone eye may lie from where the head pose puts it
   double closed_lids_min_skin = 0.25;  // skin share about the eyes for a head camera without open eyes to see them closed
   double max_blink_s = 0.5;       // a head camera sees closed lids only this long after it saw the eyes open

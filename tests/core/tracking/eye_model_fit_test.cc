@@ -22,11 +22,13 @@ struct EyeErrors {
 
 // Renders the simulated participant looking at each target and fits the eye model to each eye
 // with the true eyeball centre and radius: what is left is the model's and the image's own error.
-EyeErrors fitWithTrueEyeballs(std::uint64_t seed, bool true_radius, bool head_camera = false, const EyeModelOptions& options = {}) {
+EyeErrors fitWithTrueEyeballs(std::uint64_t seed, bool true_radius, bool head_camera = false, const EyeModelOptions& options = {},
+                              const std::vector<std::string>& targets = {"robot_face", "marker:m1", "marker:m2", "marker:m3", "object:mug",
+                                                                         "object:ball", "screen"}) {
   SimLab lab(LabConfig::load(defaultLabFilePath()), seed);
   lab.setFreeViewing(false);
   EyeErrors out;
-  for (const std::string target : {"robot_face", "marker:m1", "marker:m2", "marker:m3", "object:mug", "object:ball", "screen"}) {
+  for (const std::string& target : targets) {
     lab.setGazeGoal(target);
     lab.step(1.5);
     for (int k = 0; k < 4; ++k) {
@@ -118,6 +120,36 @@ TEST(EyeModelFit, RecoversTheOpticalAxisInTheActiveHeadsZoomedImage) {
     EXPECT_LT(std::abs(slope(e.true_pan, e.pan)), 0.2);
     EXPECT_LT(std::abs(slope(e.true_tilt, e.tilt)), 0.2);
   }
+}
+
+// Looking at the robot's face, an iris taller than the opening fills it from lid to lid: only
+// its sides show, which hardly say its height. The pupil shows whole, and places it. Over ten
+// participants (irises of 5.5-6.5 mm radius) the tilt error is measured with and without it.
+TEST(EyeModelFit, ThePupilPlacesTheIrisTheLidsCutAtTopAndBottom) {
+  EyeModelOptions iris_only = eyeModelOptionsFor(1000);
+  iris_only.pupil = false;
+  auto meanAbs = [](const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += std::abs(x);
+    return s / v.size();
+  };
+  double sum_with = 0, sum_without = 0;
+  int participants = 0;
+  for (std::uint64_t seed : {1, 2, 3, 4, 5, 6, 7, 8, 12, 13}) {
+    const EyeErrors with = fitWithTrueEyeballs(seed, true, true, eyeModelOptionsFor(1000), {"robot_face"});
+    const EyeErrors without = fitWithTrueEyeballs(seed, true, true, iris_only, {"robot_face"});
+    ASSERT_GE(with.tilt.size(), 4u) << "seed " << seed;
+    ASSERT_GE(without.tilt.size(), 4u) << "seed " << seed;
+    std::printf("seed %d, looking at the robot: mean |tilt error| %.2f deg with the pupil, %.2f with the iris alone (%zu eyes)\n", int(seed),
+                meanAbs(with.tilt), meanAbs(without.tilt), with.tilt.size());
+    EXPECT_LT(meanAbs(with.tilt), meanAbs(without.tilt) + 1.0) << "seed " << seed;
+    sum_with += meanAbs(with.tilt);
+    sum_without += meanAbs(without.tilt);
+    ++participants;
+  }
+  std::printf("mean over %d participants: %.2f deg with the pupil, %.2f without\n", participants, sum_with / participants, sum_without / participants);
+  EXPECT_LT(sum_with / participants, sum_without / participants - 0.7);
+  EXPECT_LT(sum_with / participants, 2.7);
 }
 
 }  // namespace

@@ -20,6 +20,7 @@ struct TrackerErrors {
   std::map<std::string, int> reasons;
   Eigen::Vector3d origin_head = Eigen::Vector3d::Zero();  // summed error in the head frame, mm
   std::vector<double> true_pan, pan_error;  // the eyes' optical axes' pan in the true head frame and the gaze's error in it, deg
+  std::vector<double> true_tilt, tilt_error;  // the same for the tilt
 };
 
 // The Kinect's true calibration, as a perfect calibration would give it.
@@ -86,9 +87,11 @@ TrackerErrors track(std::uint64_t seed, const GazeTrackerOptions& options = {}) 
     const Eigen::Vector3d optical = (st.opticalAxis(tr, 0) + st.opticalAxis(tr, 1)).normalized();
     e.gaze_deg.push_back(rad2deg(angleBetween(s.gaze.direction, optical)));
     const Eigen::Matrix3d to_head = st.headPose().linear().transpose();
-    const double true_pan = panTiltFromDirection(to_head * optical).x();
-    e.true_pan.push_back(rad2deg(true_pan));
-    e.pan_error.push_back(rad2deg(panTiltFromDirection(to_head * s.gaze.direction).x() - true_pan));
+    const Eigen::Vector2d truth = panTiltFromDirection(to_head * optical), seen = panTiltFromDirection(to_head * s.gaze.direction);
+    e.true_pan.push_back(rad2deg(truth.x()));
+    e.pan_error.push_back(rad2deg(seen.x() - truth.x()));
+    e.true_tilt.push_back(rad2deg(truth.y()));
+    e.tilt_error.push_back(rad2deg(seen.y() - truth.y()));
     e.head_deg.push_back(rad2deg(angleBetween(s.head_pose.linear().col(0), forward)));
   });
   return e;
@@ -151,17 +154,47 @@ TEST(GazeTracker, PlacesTheEyeballsAndFollowsTheOpticalAxes) {
 // angle, and the eyeball's centre with them: the eyes' pan then grows with the head's angle to the
 // camera, a gain a constant bias correction cannot undo. Placed at their depth, the error in pan
 // does not grow with the eyes' angle.
+// The slope of the gaze's error against the eyes' own pan or tilt (true head frame), with the
+// corners placed as the tracker places them and with `on_plane`'s options.
+struct Gains {
+  double placed = 0, on_plane = 0;
+  size_t samples = 0;
+};
+Gains errorSlopes(std::uint64_t seed, const GazeTrackerOptions& on_plane, bool tilt) {
+  const TrackerErrors e = track(seed), flat = track(seed, on_plane);
+  auto of = [&](const TrackerErrors& t) { return tilt ? slope(t.true_tilt, t.tilt_error) : slope(t.true_pan, t.pan_error); };
+  return {of(e), of(flat), e.true_pan.size()};
+}
+
 TEST(GazeTracker, TheEyesPanHasNoGainFromTheHeadsAngleToTheCameras) {
   GazeTrackerOptions on_plane;
   on_plane.eyeball.corners_behind = 0;
   for (std::uint64_t seed : {1, 2, 3}) {
-    const TrackerErrors e = track(seed), flat = track(seed, on_plane);
-    ASSERT_GE(e.true_pan.size(), 15u);
-    const double gain = slope(e.true_pan, e.pan_error), flat_gain = slope(flat.true_pan, flat.pan_error);
-    std::printf("seed %d: the pan error's slope against the eyes' pan %.2f (%zu samples; %.2f with the corners on the eye's plane)\n", int(seed), gain,
-                e.true_pan.size(), flat_gain);
-    EXPECT_LT(std::abs(gain), 0.15);
-    EXPECT_GT(flat_gain, 0.2) << "the corners on the eye's plane no longer give the gain this test is about";
+    const Gains g = errorSlopes(seed, on_plane, false);
+    ASSERT_GE(g.samples, 15u);
+    std::printf("seed %d: the pan error's slope against the eyes' pan %.2f (%zu samples; %.2f with the corners on the eye's plane)\n", int(seed),
+                g.placed, g.samples, g.on_plane);
+    EXPECT_LT(std::abs(g.placed), 0.15);
+    EXPECT_GT(g.on_plane, 0.2) << "the corners on the eye's plane no longer give the gain this test is about";
+  }
+}
+
+// The head's cameras look up at the face from 10-36 deg below its forward axis, the more the
+// higher the participant looks (at the robot's face, against the table). The eye's corners lie
+// behind the eye's plane; put on it, they sit too low by their depth times the tangent of that
+// angle, and the eyeball's centre with them, so that the eyes' tilt gains. With their height
+// taken at (part of) their depth, the tilt error grows less with the eyes' tilt.
+TEST(GazeTracker, TheEyesTiltGainsLessWithTheCornersHeightAtTheirDepth) {
+  GazeTrackerOptions on_plane;
+  on_plane.eyeball.corners_behind_for_height = 0;
+  for (std::uint64_t seed : {1, 12, 13}) {
+    const Gains g = errorSlopes(seed, on_plane, true);
+    ASSERT_GE(g.samples, 15u);
+    std::printf("seed %d: the tilt error's slope against the eyes' tilt %.2f (%zu samples; %.2f with the corners' height on the eye's plane)\n",
+                int(seed), g.placed, g.samples, g.on_plane);
+    EXPECT_LT(std::abs(g.placed), 0.25);
+    EXPECT_LT(g.placed, g.on_plane - 0.07);
+    EXPECT_GT(g.on_plane, 0.15) << "the corners' height on the eye's plane no longer gives the gain this test is about";
   }
 }
 
