@@ -61,13 +61,14 @@ void eachFixationFrame(SimLab& lab, const std::vector<std::string>& targets, Fra
 // (pointed at the face by the harness, zoomed in) with the true Kinect calibration: how far its
 // eyeball centres and gaze are from the truth (the optical axes' mean, which is what the eyes
 // show; the personal bias is the calibration's to remove).
-TrackerErrors track(std::uint64_t seed, const GazeTrackerOptions& options = {}) {
+TrackerErrors track(std::uint64_t seed, const GazeTrackerOptions& options = {},
+                    const std::vector<std::string>& targets = {"robot_face", "marker:m1", "marker:m2", "marker:m4", "object:mug", "object:ball"}) {
   const LabConfig cfg = LabConfig::load(defaultLabFilePath());
   SimLab lab(cfg, seed);
   lab.setFreeViewing(false);
   GazeTracker tracker(ChromaChart::defaultChart(), trueKinectCalibration(lab), lab.kinectColorPose(), options, &cfg.active_head);
   TrackerErrors e;
-  eachFixationFrame(lab, {"robot_face", "marker:m1", "marker:m2", "marker:m4", "object:mug", "object:ball"}, [&](const RgbdFrame& f, ActiveHeadFrames& h) {
+  eachFixationFrame(lab, targets, [&](const RgbdFrame& f, ActiveHeadFrames& h) {
     const ParticipantState& st = lab.participantState();
     const ParticipantTraits& tr = lab.participantTraits();
     const Eigen::Vector3d eyes = st.cyclopeanEye(tr);
@@ -195,6 +196,23 @@ TEST(GazeTracker, TheEyesTiltGainsLessWithTheCornersHeightAtTheirDepth) {
     EXPECT_LT(std::abs(g.placed), 0.25);
     EXPECT_LT(g.placed, g.on_plane - 0.07);
     EXPECT_GT(g.on_plane, 0.15) << "the corners' height on the eye's plane no longer gives the gain this test is about";
+  }
+}
+
+// Turned towards the robot's face, the participant is seen by a head camera from below and
+// aside: the eye on the camera's far side is seen from the nose's side, its outer corner at the
+// face's silhouette, found short of it, and its eyeball placed too high. Left out of that camera,
+// the gaze on the robot's face and the screen comes from the eyes seen well.
+TEST(GazeTracker, AnEyeSeenFromTheNosesSideFarOffTheFacesAxisIsLeftOut) {
+  GazeTrackerOptions every_eye;
+  every_eye.max_nasal_view_deg = 180;
+  for (std::uint64_t seed : {3, 8, 12}) {
+    const TrackerErrors e = track(seed, {}, {"robot_face", "screen"}), all = track(seed, every_eye, {"robot_face", "screen"});
+    ASSERT_GE(e.eyes, 8) << "seed " << seed;
+    std::printf("seed %d, looking at the robot and the screen: gaze %.2f deg from the optical axes (%d of %d frames), %.2f with every eye read (%d)\n",
+                int(seed), mean(e.gaze_deg), e.eyes, e.frames, mean(all.gaze_deg), all.eyes);
+    EXPECT_GE(e.eyes, all.eyes - 1) << "seed " << seed;
+    EXPECT_LT(mean(e.gaze_deg), mean(all.gaze_deg) - 0.5) << "seed " << seed;
   }
 }
 
