@@ -150,11 +150,6 @@ TEST(GazeTracker, PlacesTheEyeballsAndFollowsTheOpticalAxes) {
   }
 }
 
-// The head's cameras see the face from 20-30 deg aside, and the head turns with the gaze. Eye
-// corners put on the eye's plane, in front of where they are, slide across the face with that
-// angle, and the eyeball's centre with them: the eyes' pan then grows with the head's angle to the
-// camera, a gain a constant bias correction cannot undo. Placed at their depth, the error in pan
-// does not grow with the eyes' angle.
 // The slope of the gaze's error against the eyes' own pan or tilt (true head frame), with the
 // corners placed as the tracker places them and with `on_plane`'s options.
 struct Gains {
@@ -167,6 +162,11 @@ Gains errorSlopes(std::uint64_t seed, const GazeTrackerOptions& on_plane, bool t
   return {of(e), of(flat), e.true_pan.size()};
 }
 
+// The head's cameras see the face from 20-30 deg aside, and the head turns with the gaze. Eye
+// corners put on the eye's plane, in front of where they are, slide across the face with that
+// angle, and the eyeball's centre with them: the eyes' pan then grows with the head's angle to the
+// camera, a gain a constant bias correction cannot undo. Placed at their depth, the error in pan
+// does not grow with the eyes' angle.
 TEST(GazeTracker, TheEyesPanHasNoGainFromTheHeadsAngleToTheCameras) {
   GazeTrackerOptions on_plane;
   on_plane.eyeball.corners_behind = 0;
