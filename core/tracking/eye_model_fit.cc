@@ -36,6 +36,30 @@ T discCoverage(const PixelSamples& p, const T* g, const C& cos_edge, const C& so
   return inside / static_cast<double>(p.w.size());
 }
 
+// Lambert's shading about the front of the eye: it scales what the surface reflects, sclera,
+// iris and pupil alike (levels[2], levels[3] its gradient across the eyeball).
+template <typename T>
+T lambert(const PixelSamples& p, const T* levels, double shade) {
+  return T(1.0) + shade * (levels[2] * p.mean_w.y() + levels[3] * p.mean_w.z());
+}
+
+// The levels whose rows (one per pixel, the levels' weights there) best explain the pixels'
+// lightness by least squares, and the robust cost of what is left.
+template <int N, typename Robust>
+double linearLevels(const std::vector<Eigen::Matrix<double, N, 1>>& rows, const std::vector<PixelSamples>& pixels, const Robust& robust,
+                    Eigen::Matrix<double, N, 1>& levels) {
+  Eigen::Matrix<double, N, N> AtA = Eigen::Matrix<double, N, N>::Identity() * 1e-6;
+  Eigen::Matrix<double, N, 1> Atb = Eigen::Matrix<double, N, 1>::Zero();
+  for (size_t i = 0; i < pixels.size(); ++i) {
+    AtA += rows[i] * rows[i].transpose();
+    Atb += rows[i] * pixels[i].lightness;
+  }
+  levels = AtA.ldlt().solve(Atb);
+  double cost = 0;
+  for (size_t i = 0; i < pixels.size(); ++i) cost += robust(std::pow(pixels[i].lightness - rows[i].dot(levels), 2));
+  return cost;
+}
+
 // The refinement's unknowns are the axis as a unit vector (on Ceres' sphere manifold) and the
 // four levels: a pixel's residual is then a few products and its samples' sigmoids, with no
 // trigonometry per pixel and per evaluation.
@@ -45,8 +69,8 @@ struct EyePixelResidual {
   template <typename T>
   bool operator()(const T* axis, const T* levels, T* r) const {
     const T iris = discCoverage(*p, axis, T(cos_iris), T(softness));
-    // The sclera, less what the iris takes off; Lambert's shading scales what the surface reflects: sclera and iris alike.
-    r[0] = T(p->lightness) - (levels[0] - (levels[0] - levels[1]) * iris) * (T(1.0) + shade * (levels[2] * p->mean_w.y() + levels[3] * p->mean_w.z()));
+    // The sclera, less what the iris takes off, shaded.
+    r[0] = T(p->lightness) - (levels[0] - (levels[0] - levels[1]) * iris) * lambert(*p, levels, shade);
     return true;
   }
 };
@@ -63,7 +87,7 @@ struct EyePupilPixelResidual {
     const T iris = discCoverage(*p, axis, T(cos_iris), T(softness));
     const T pupil = discCoverage(*p, axis, T(cos_pupil), T(softness));
     const T albedo = levels[0] - (levels[0] - levels[1]) * iris - (levels[1] - pupil_level[0]) * pupil;
-    r[0] = T(p->lightness) - albedo * (T(1.0) + shade * (levels[2] * p->mean_w.y() + levels[3] * p->mean_w.z()));
+    r[0] = T(p->lightness) - albedo * lambert(*p, levels, shade);
     return true;
   }
 };
@@ -113,26 +137,17 @@ EyeModelFit fitEyeModel(const cv::Mat& L, const cv::Point& origin, const std::ve
   // socket shows past the eyeball, are outliers to the model.
   const double scale = o.robust_scale;
   auto robust = [&](double r2) { return scale * scale * std::log1p(r2 / (scale * scale)); };
-  std::vector<double> cover(pixels.size());
   const double shade = o.shading ? 1.0 : 0.0;
   // The grid leaves shading out (it would trade with the disc's place over a coarse grid); the
   // refinement adds it.
-  auto basis = [&](const PixelSamples&, double iris) { return Eigen::Vector4d(1.0 - iris, iris, 0.0, 0.0); };
+  std::vector<Eigen::Vector4d> grid_rows(pixels.size());
   auto levelsFor = [&](const Eigen::Vector3d& g, Eigen::Vector4d& levels) {
     // L = sclera (1 - iris) + iris_level iris + shading, linear in the four unknowns.
-    Eigen::Matrix4d AtA = Eigen::Matrix4d::Identity() * 1e-6;
-    Eigen::Vector4d Atb = Eigen::Vector4d::Zero();
     for (size_t i = 0; i < pixels.size(); ++i) {
       const double iris = discCoverage(pixels[i], g.data(), cos_iris, softness);
-      cover[i] = iris;
-      const Eigen::Vector4d a = basis(pixels[i], iris);
-      AtA += a * a.transpose();
-      Atb += a * pixels[i].lightness;
+      grid_rows[i] = Eigen::Vector4d(1.0 - iris, iris, 0.0, 0.0);
     }
-    levels = AtA.ldlt().solve(Atb);
-    double cost = 0;
-    for (size_t i = 0; i < pixels.size(); ++i) cost += robust(std::pow(pixels[i].lightness - basis(pixels[i], cover[i]).dot(levels), 2));
-    return cost;
+    return linearLevels(grid_rows, pixels, robust, levels);
   };
   double best = 1e300;
   double angles[2] = {0, 0};
@@ -192,24 +207,23 @@ EyeModelFit fitEyeModel(const cv::Mat& L, const cv::Point& origin, const std::ve
     // The pupil's size, among a person's in room light, is the one whose disc about the axis
     // explains the pixels best (the levels linear in it); then the axis again with it.
     axis.normalize();
+    // The iris and the shading at the refined axis do not depend on the pupil's size.
+    std::vector<double> iris(pixels.size()), lit(pixels.size());
+    for (size_t i = 0; i < pixels.size(); ++i) {
+      iris[i] = discCoverage(pixels[i], axis.data(), cos_iris, softness);
+      lit[i] = lambert(pixels[i], lv, shade);
+    }
+    std::vector<Eigen::Vector3d> rows(pixels.size());
     double best_cost = 1e300, best_cos = 0;
     for (double r = 1.6e-3; r <= 3.61e-3; r += 0.4e-3) {
       const double cos_pupil = std::cos(std::asin(std::min(1.0, r / radius)));
-      Eigen::Matrix3d AtA = Eigen::Matrix3d::Identity() * 1e-6;
-      Eigen::Vector3d Atb = Eigen::Vector3d::Zero();
-      std::vector<Eigen::Vector3d> rows(pixels.size());
       for (size_t i = 0; i < pixels.size(); ++i) {
-        const PixelSamples& p = pixels[i];
-        const double iris = discCoverage(p, axis.data(), cos_iris, softness), pupil = discCoverage(p, axis.data(), cos_pupil, softness);
-        const double lit = 1.0 + shade * (lv[2] * p.mean_w.y() + lv[3] * p.mean_w.z());
-        rows[i] = lit * Eigen::Vector3d(1.0 - iris, iris - pupil, pupil);
-        AtA += rows[i] * rows[i].transpose();
-        Atb += rows[i] * p.lightness;
+        const double pupil = discCoverage(pixels[i], axis.data(), cos_pupil, softness);
+        rows[i] = lit[i] * Eigen::Vector3d(1.0 - iris[i], iris[i] - pupil, pupil);
       }
-      const Eigen::Vector3d x = AtA.ldlt().solve(Atb);
+      Eigen::Vector3d x;
+      const double cost = linearLevels(rows, pixels, robust, x);
       if (!(x(2) < x(1))) continue;  // no pupil darker than the iris at this size
-      double cost = 0;
-      for (size_t i = 0; i < pixels.size(); ++i) cost += robust(std::pow(pixels[i].lightness - rows[i].dot(x), 2));
       if (cost < best_cost) {
         best_cost = cost;
         best_cos = cos_pupil;
