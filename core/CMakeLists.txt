@@ -58,6 +58,7 @@ add_library(gazelab_core STATIC
   tracking/landmark_head_pose.cc
   tracking/landmark_gaze_tracker.cc
   tracking/eye_axes.cc
+  tracking/iris_radius_estimate.cc
   control/head_face_follower.cc
   control/face_follow_loop.cc
   attention/lab_targets.cc

@@ -38,6 +38,7 @@ add_executable(gazelab_core_tests
   core/tracking/stereo_head_pose_test.cc
   core/tracking/eye_model_fit_test.cc
   core/tracking/eye_axes_test.cc
+  core/tracking/iris_radius_estimate_test.cc
   core/tracking/face_features_test.cc
   core/tracking/gaze_tracker_test.cc
   core/tracking/eye_centre_test.cc

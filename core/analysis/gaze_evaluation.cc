@@ -59,11 +59,11 @@ GazeErrorStats stats(std::vector<double> errors_deg, const std::vector<double>& 
   return s;
 }
 
-// The participant's bias_pan_deg and bias_tilt_deg from truth/parameters.yaml (its participant
-// section); nothing when the file or either key is missing (sessions recorded before it had them).
-std::optional<Eigen::Vector2d> readTrueBias(const std::string& file) {
+// The participant's `keys` from truth/parameters.yaml (its participant section); a key missing
+// there is missing from the result (sessions recorded before the file had it).
+std::map<std::string, double> readParticipantTruth(const std::string& file, const std::vector<std::string>& keys) {
   std::ifstream in(file);
-  std::optional<double> pan, tilt;
+  std::map<std::string, double> out;
   bool participant = false;
   for (std::string line; std::getline(in, line);) {
     if (!line.empty() && line[0] != ' ' && line[0] != '#') participant = line.rfind("participant:", 0) == 0;
@@ -71,15 +71,14 @@ std::optional<Eigen::Vector2d> readTrueBias(const std::string& file) {
     const size_t colon = line.find(':'), start = line.find_first_not_of(' ');
     if (colon == std::string::npos) continue;
     const std::string key = line.substr(start, colon - start);
-    if (key != "bias_pan_deg" && key != "bias_tilt_deg") continue;
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) continue;
     try {
-      (key == "bias_pan_deg" ? pan : tilt) = std::stod(line.substr(colon + 1));
+      out[key] = std::stod(line.substr(colon + 1));
     } catch (const std::exception&) {
       throw std::runtime_error(file + ": " + key + " is not a number");
     }
   }
-  if (!pan || !tilt) return std::nullopt;
-  return Eigen::Vector2d(*pan, *tilt);
+  return out;
 }
 
 }  // namespace
@@ -111,7 +110,11 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
     }
   }
 
-  ev.true_bias_deg = readTrueBias(dir + "/truth/parameters.yaml");
+  const std::map<std::string, double> participant =
+      readParticipantTruth(dir + "/truth/parameters.yaml", {"bias_pan_deg", "bias_tilt_deg", "iris_radius"});
+  if (participant.count("bias_pan_deg") && participant.count("bias_tilt_deg"))
+    ev.true_bias_deg = Eigen::Vector2d(participant.at("bias_pan_deg"), participant.at("bias_tilt_deg"));
+  if (participant.count("iris_radius")) ev.true_iris_radius = participant.at("iris_radius");
 
   // Track every frame as the live pipeline would; the sample's target at the second tau.
   SessionTrackingOptions to;
@@ -128,6 +131,8 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
   const std::vector<std::string> names = labTargetNames(lab);
   ev.samples = tracked.samples;
   ev.stopped = tracked.stopped;
+  ev.iris_radius = tracked.iris_radius;
+  ev.iris_readings = tracked.iris_readings;
   const size_t n = ev.samples.size();
   ev.frames = static_cast<int>(tracked.kinect_frames);
   std::vector<const TruthRow*> truth_of(n, nullptr);
@@ -248,6 +253,14 @@ std::string gazeEvaluationTable(const GazeEvaluation& e) {
   out += buf;
   std::snprintf(buf, sizeof buf, "head pose    forward axis error %.2f deg (mean)\n", e.head_forward_error_mean_deg);
   out += buf;
+  std::snprintf(buf, sizeof buf, "iris         radius %.2f mm (%d readings in the active head's images%s)", 1e3 * e.iris_radius, e.iris_readings,
+                e.iris_readings ? "" : ": the human average");
+  out += buf;
+  if (e.true_iris_radius) {
+    std::snprintf(buf, sizeof buf, ", the truth's %.2f mm", 1e3 * *e.true_iris_radius);
+    out += buf;
+  }
+  out += "\n";
   std::snprintf(buf, sizeof buf, "events       %.1f%% of %d frames agree with the truth (I-VT/I-VVT)\n", 100 * e.event_agreement, e.event_frames);
   out += buf;
   for (const auto& [pair, count] : e.event_confusion) {
@@ -321,6 +334,12 @@ std::string gazeEvaluationJson(const GazeEvaluation& e) {
   out += buf;
   if (e.true_bias_deg) {
     std::snprintf(buf, sizeof buf, "  \"true_bias_deg\": [%.4f, %.4f],\n", e.true_bias_deg->x(), e.true_bias_deg->y());
+    out += buf;
+  }
+  std::snprintf(buf, sizeof buf, "  \"iris_radius_mm\": %.4f,\n  \"iris_readings\": %d,\n", 1e3 * e.iris_radius, e.iris_readings);
+  out += buf;
+  if (e.true_iris_radius) {
+    std::snprintf(buf, sizeof buf, "  \"true_iris_radius_mm\": %.4f,\n", 1e3 * *e.true_iris_radius);
     out += buf;
   }
   std::snprintf(buf, sizeof buf, "  \"head_forward_error_mean_deg\": %.4f,\n  \"calibration_frames\": %d,\n  \"outlier_frames\": %d,\n  \"tau_deg\": [",

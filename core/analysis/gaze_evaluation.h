@@ -64,6 +64,9 @@ struct GazeEvaluation {
   // when the session has it. The correction that undoes it alone is its negative: a fitted bias
   // further from that is what the tracker adds on its own.
   std::optional<Eigen::Vector2d> true_bias_deg;
+  double iris_radius = 0;                  // m, the tracker's measure of the participant's iris at the end
+  int iris_readings = 0;
+  std::optional<double> true_iris_radius;  // m, the truth's, when the session has it
   int calibration_frames = 0, outlier_frames = 0;
   std::vector<GazeMethodResult> methods;   // "none" first
   std::vector<double> tau_deg;

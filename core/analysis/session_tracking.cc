@@ -64,7 +64,7 @@ std::vector<std::pair<std::int64_t, RobotPosture>> readPostures(const std::strin
 
 TrackedSession trackRecordedSession(const std::string& dir, const SessionTrackingOptions& o) {
   const SessionReader session(dir);
-  TrackedSession t{sessionTrackingSetup(dir, o.chart_file, o.rgbd_calibration), session.kinectFrameCount(), {}, {}, {}, false};
+  TrackedSession t{sessionTrackingSetup(dir, o.chart_file, o.rgbd_calibration), session.kinectFrameCount(), {}, {}, {}, false, 0, 0};
   // Objects the operator placed on markers (E3) are where the session's events put them.
   if (std::filesystem::exists(dir + "/streams/events.csv")) {
     const CsvTable ev = readCsv(dir + "/streams/events.csv");
@@ -90,6 +90,8 @@ TrackedSession trackRecordedSession(const std::string& dir, const SessionTrackin
     if (o.on_frame) o.on_frame(i, frame, t.samples.back());
     if (o.progress) o.progress(static_cast<double>(i + 1 - o.from) / static_cast<double>(to - o.from));
   }
+  t.iris_radius = tracker.irisRadius().estimate();
+  t.iris_readings = tracker.irisRadius().readings();
   // Events need the whole sequence (a blink is a gap bounded by eye samples).
   t.events = classifyGazeEvents(t.samples, o.events);
   for (size_t i = 0; i < t.samples.size(); ++i) t.samples[i].event = t.events[i];

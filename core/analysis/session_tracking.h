@@ -53,6 +53,8 @@ struct TrackedSession {
   std::vector<GazeEvent> events;         // as classified, before the fixation filter
   std::vector<std::vector<NamedTarget>> targets;  // where each lab target was at each sample (empty without gaze)
   bool stopped = false;
+  double iris_radius = 0;                // m, the participant's iris as the tracker measured it at the end
+  int iris_readings = 0;                 // how many readings (none: the human average)
   std::optional<Eigen::Vector3d> targetPoint(std::size_t sample, const std::string& name) const;
 };
 

@@ -21,7 +21,7 @@ double shapeQuality(const EyeFeature& e) {
 
 std::vector<EyeAxis> fitEyeAxes(const cv::Mat& bgr, const FaceFeatures& f, const CameraModel& camera,
                                 const std::array<std::optional<Eigen::Vector3d>, 2>& centres, double radius, const Eigen::Matrix3d& head,
-                                const EyeModelOptions& options) {
+                                const EyeModelOptions& options, IrisRadiusProbe* probe) {
   std::vector<EyeAxis> out;
   cv::Rect box = f.eye[0].box | f.eye[1].box;
   box = cv::Rect(box.x - 2, box.y - 2, box.width + 4, box.height + 4) & cv::Rect(0, 0, bgr.cols, bgr.rows);
@@ -39,6 +39,9 @@ std::vector<EyeAxis> fitEyeAxes(const cv::Mat& bgr, const FaceFeatures& f, const
     const EyeModelOptions mo = eyeModelOptionsFor(e.pixels.size(), options);
     const EyeModelFit fit = fitEyeModel(lightness, box.tl(), e.pixels, camera, *centre, radius, head, mo);
     if (!fit.ok) continue;
+    if (probe && mo.pupil && fit.angles.y() <= probe->max_tilt_rad)
+      if (const auto r = irisRadiusOfLeastResidual(lightness, box.tl(), e.pixels, camera, *centre, radius, head, mo, *probe))
+        probe->radii.push_back(*r);
     // A fit whose residual is large against the iris's contrast has not found the iris.
     const double quality = shape * clamp01(1.0 - fit.rms / (0.5 * (fit.sclera - fit.iris)));
     out.push_back({k, fit.axis, *centre, quality});

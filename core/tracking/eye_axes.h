@@ -25,10 +25,12 @@ struct EyeAxis {
 
 // The eye model fitted to each eye of `features` (image `bgr`) whose eyeball centre is given
 // (camera frame); `head`: the head's rotation in the camera frame. Axes and centres come back
-// in the camera frame; eyes too closed, without contrast or not fitted are left out.
+// in the camera frame; eyes too closed, without contrast or not fitted are left out. With a
+// `probe`, each large eye (eyeModelOptionsFor's pupil fit) looking down as far as it asks also
+// gives its iris radius of least residual.
 std::vector<EyeAxis> fitEyeAxes(const cv::Mat& bgr, const FaceFeatures& features, const CameraModel& camera,
                                 const std::array<std::optional<Eigen::Vector3d>, 2>& centres, double radius, const Eigen::Matrix3d& head,
-                                const EyeModelOptions& options = {});
+                                const EyeModelOptions& options = {}, IrisRadiusProbe* probe = nullptr);
 
 // Each open eye's axis through its pupil (features' iris centre, found by its gradients on eyes
 // large enough, eye_centre.h): the camera's ray to it meets the sphere the iris's centre moves

@@ -1,5 +1,6 @@
 #include "tracking/eye_model_fit.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -244,6 +245,27 @@ EyeModelFit fitEyeModel(const cv::Mat& L, const cv::Point& origin, const std::ve
   fit.iris = lv[1];
   fit.rms = std::sqrt(2.0 * summary.final_cost / static_cast<double>(pixels.size()));
   return fit;
+}
+
+std::optional<double> irisRadiusOfLeastResidual(const cv::Mat& L, const cv::Point& origin, const std::vector<cv::Point>& opening,
+                                                const CameraModel& camera, const Eigen::Vector3d& centre, double radius,
+                                                const Eigen::Matrix3d& head, const EyeModelOptions& o, const IrisRadiusProbe& probe) {
+  if (probe.step <= 0 || probe.steps < 1) return std::nullopt;
+  std::vector<double> rms;
+  for (int k = -probe.steps; k <= probe.steps; ++k) {
+    EyeModelOptions trial = o;
+    trial.iris_radius = probe.around + k * probe.step;
+    const EyeModelFit f = fitEyeModel(L, origin, opening, camera, centre, radius, head, trial);
+    if (!f.ok) return std::nullopt;
+    rms.push_back(f.rms);
+  }
+  const size_t best = static_cast<size_t>(std::min_element(rms.begin(), rms.end()) - rms.begin());
+  double offset = 0;
+  if (best > 0 && best + 1 < rms.size()) {
+    const double curve = rms[best - 1] - 2 * rms[best] + rms[best + 1];
+    if (curve > 0) offset = std::clamp(0.5 * (rms[best - 1] - rms[best + 1]) / curve, -0.5, 0.5);
+  }
+  return probe.around + (static_cast<double>(best) - probe.steps + offset) * probe.step;
 }
 
 }  // namespace gazelab

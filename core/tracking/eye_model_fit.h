@@ -12,6 +12,7 @@
 // hide when the iris fills the opening's height.
 // Pose: a coarse grid over the axis, then Ceres (each pixel one residual under a Cauchy loss, the
 // axis and the lightness levels refined together).
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -53,5 +54,21 @@ struct EyeModelFit {
 EyeModelFit fitEyeModel(const cv::Mat& lightness, const cv::Point& origin, const std::vector<cv::Point>& opening,
                         const CameraModel& camera, const Eigen::Vector3d& centre, double radius,
                         const Eigen::Matrix3d& head, const EyeModelOptions& options = {});
+
+// Asks an eye fit for the iris radius that explains the eye best (iris_radius_estimate.h).
+struct IrisRadiusProbe {
+  double around = 0.006;      // m, the middle trial radius
+  double step = 0.0005;       // m, between the trial radii
+  int steps = 2;              // trial radii either side of the middle one
+  double max_tilt_rad = 0;    // only eyes looking down this far in the head frame are read
+  std::vector<double> radii;  // m, what each read eye gave
+};
+
+// The iris radius that leaves the least residual: the eye fitted at each of the probe's trial
+// radii, the least residual's refined by the parabola through it and its neighbours. Nothing
+// when a fit fails.
+std::optional<double> irisRadiusOfLeastResidual(const cv::Mat& lightness, const cv::Point& origin, const std::vector<cv::Point>& opening,
+                                                const CameraModel& camera, const Eigen::Vector3d& centre, double radius,
+                                                const Eigen::Matrix3d& head, const EyeModelOptions& options, const IrisRadiusProbe& probe);
 
 }  // namespace gazelab

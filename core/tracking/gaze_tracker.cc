@@ -128,7 +128,7 @@ cv::Rect projectedFaceRegion(const CameraModel& camera, const Pose& camera_to_la
 
 GazeTracker::GazeTracker(const ChromaChart& chart, const RgbdCalibration& kinect, const Pose& camera_to_lab,
                          const GazeTrackerOptions& options, const ActiveHeadConfig* head)
-    : options_(options), skin_chart_(chart, options.skin, options.own_chart), followed_face_(options.skin.follow_s), depth_(kinect),
+    : options_(options), skin_chart_(chart, options.skin, options.own_chart), iris_(options.eye_model.iris_radius, options.iris), followed_face_(options.skin.follow_s), depth_(kinect),
       camera_to_lab_(camera_to_lab) {
   if (head) head_config_ = std::make_unique<ActiveHeadConfig>(*head);
 }
@@ -156,7 +156,10 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
   }
   const FaceFeatures features = findFaceFeatures(frame.color, face->box, options_.features);
   followed_face_.update(*face, features.found, frame.stamp);
-  if (features.found) skin_chart_.eyesSeen(frame.color, features, frame.stamp);
+  if (features.found) {
+    skin_chart_.eyesSeen(frame.color, features, frame.stamp);
+    iris_.eyesSeen(frame.stamp);
+  }
   // Without the Kinect's eyes (10 px wide, they are lost when the lids lower as the participant
   // looks down) the head pose of a moment ago stands in, if the head's cameras can look for the
   // eyes themselves.
@@ -182,7 +185,10 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
   // wide, against 10 px in the Kinect's image), else from the Kinect.
   std::vector<EyeAxis> axes, lone_eyes;
   bool head_saw_lids = false;  // open or closed
+  const double iris_radius = iris_.radius(frame.stamp);
   if (head) {
+    // The participant's iris is measured where an eye is large enough to show it.
+    std::optional<IrisRadiusProbe> probe = iris_.probe(frame.stamp);
     for (int k = 0; k < 2; ++k) {
       const ImageFrame& img = k == 0 ? head->left : head->right;
       if (img.image.empty() || img.image.type() != CV_8UC3) continue;
@@ -218,10 +224,13 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
       }
       head_saw_lids = true;
       head_eyes_seen_stamp_[static_cast<size_t>(k)] = frame.stamp;
+      iris_.eyesSeen(frame.stamp);
       // A lone eye has no partner to check it against: it counts only when no camera sees both.
       std::vector<EyeAxis>& into = hf.eyes == 2 ? axes : lone_eyes;
-      for (const EyeAxis& a : eyeAxes(img.image, hf, model, pose, normal_lab, eye_surface, s.head_pose.linear())) into.push_back(a);
+      for (const EyeAxis& a : eyeAxes(img.image, hf, model, pose, normal_lab, eye_surface, s.head_pose.linear(), iris_radius, probe ? &*probe : nullptr))
+        into.push_back(a);
     }
+    if (probe) iris_.add(*probe, frame.stamp);
   }
   const bool recent = held_.stamp > 0 && frame.stamp - held_.stamp <= fromSeconds(options_.max_hold_s);
   // Lone eyes stand in when no camera sees both eyes and no pair of a moment ago is held.
@@ -268,7 +277,7 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
       s.has_head_pose = false;
       return s;
     }
-    axes = eyeAxes(frame.color, features, depth_.calibration().color, camera_to_lab_, normal_lab, eye_surface, s.head_pose.linear());
+    axes = eyeAxes(frame.color, features, depth_.calibration().color, camera_to_lab_, normal_lab, eye_surface, s.head_pose.linear(), iris_radius);
     s.eyes_camera = "kinect";
   }
 
@@ -366,7 +375,7 @@ bool GazeTracker::kinectHeadPose(const RgbdFrame& frame, const SkinFace& face, c
 
 std::vector<EyeAxis> GazeTracker::eyeAxes(const cv::Mat& image, const FaceFeatures& f, const CameraModel& camera, const Pose& camera_to_lab,
                                           const Eigen::Vector3d& normal_lab, const std::array<Eigen::Vector3d, 2>& eye_surface_lab,
-                                          const Eigen::Matrix3d& head_lab) const {
+                                          const Eigen::Matrix3d& head_lab, double iris_radius, IrisRadiusProbe* probe) const {
   const Pose lab_to_camera = camera_to_lab.inverse();
   const Eigen::Vector3d n = lab_to_camera.linear() * normal_lab;
   const Eigen::Matrix3d head = lab_to_camera.linear() * head_lab;
@@ -404,7 +413,9 @@ std::vector<EyeAxis> GazeTracker::eyeAxes(const cv::Mat& image, const FaceFeatur
     }
     if (seen) centres[static_cast<size_t>(k)] = mid + slide - head.col(0) * options_.eyeball.centre_behind;
   }
-  std::vector<EyeAxis> out = fitEyeAxes(image, f, camera, centres, options_.eyeball.radius, head, options_.eye_model);
+  EyeModelOptions eye_model = options_.eye_model;
+  eye_model.iris_radius = iris_radius;
+  std::vector<EyeAxis> out = fitEyeAxes(image, f, camera, centres, options_.eyeball.radius, head, eye_model, probe);
   for (EyeAxis& a : out) {
     a.axis = camera_to_lab.linear() * a.axis;
     a.centre = camera_to_lab * a.centre;

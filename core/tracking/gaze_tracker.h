@@ -15,6 +15,7 @@
 #include "tracking/eye_axes.h"
 #include "tracking/eye_model_fit.h"
 #include "tracking/face_features.h"
+#include "tracking/iris_radius_estimate.h"
 #include "tracking/gaze_sample.h"
 #include "tracking/participant_skin_chart.h"
 #include "tracking/registered_depth.h"
@@ -73,6 +74,7 @@ struct GazeTrackerOptions {
   double head_filter_deg = 6.0;   // a head pose change this large is taken whole; smaller ones in part (0: no filter)
   double head_filter_m = 0.004;   // the same for the head's position
   ParticipantSkinChartOptions own_chart;  // the participant's own skin chart
+  IrisRadiusEstimateOptions iris;         // the participant's iris radius, from the head's images
 };
 
 class GazeTracker {
@@ -86,13 +88,15 @@ class GazeTracker {
 
   // `head`: the active head's frames of the same moment, when there are any.
   GazeSample process(const RgbdFrame& frame, const ActiveHeadFrames* head = nullptr);
+  // The participant's iris radius the eyes are fitted at (the average until it is measured).
+  const IrisRadiusEstimate& irisRadius() const { return iris_; }
 
  private:
   // Both eyes' optical axes as one camera sees them, each eyeball behind its opening on the plane
   // with the face's normal through that eye's surface (axes and centres in the lab frame).
   std::vector<EyeAxis> eyeAxes(const cv::Mat& image, const FaceFeatures& features, const CameraModel& camera, const Pose& camera_to_lab,
                                const Eigen::Vector3d& normal_lab, const std::array<Eigen::Vector3d, 2>& eye_surface_lab,
-                               const Eigen::Matrix3d& head_lab) const;
+                               const Eigen::Matrix3d& head_lab, double iris_radius, IrisRadiusProbe* probe = nullptr) const;
 
   // The head pose from the Kinect's depth and eyes, filtered (into s), with the face's normal
   // and each eye's surface point (lab frame); false, with s.reason, without depth on the face.
@@ -101,6 +105,7 @@ class GazeTracker {
 
   GazeTrackerOptions options_;
   ParticipantSkinChart skin_chart_;
+  IrisRadiusEstimate iris_;
   FollowedFace followed_face_;
   RegisteredDepth depth_;
   Pose camera_to_lab_;

@@ -57,10 +57,37 @@ void eachFixationFrame(SimLab& lab, const std::vector<std::string>& targets, Fra
   }
 }
 
+// One sample against the simulated participant's truth: how far its eyeball centres and gaze are
+// from the truth (the optical axes' mean, which is what the eyes show; the personal bias is the
+// calibration's to remove).
+void addSample(TrackerErrors& e, const SimLab& lab, const GazeSample& s) {
+  const ParticipantState& st = lab.participantState();
+  const ParticipantTraits& tr = lab.participantTraits();
+  ++e.frames;
+  if (s.source != GazeSource::Eyes) {
+    ++e.reasons[s.reason.empty() ? std::string("confidence ") + std::to_string(s.confidence).substr(0, 4) : s.reason];
+    return;
+  }
+  ++e.eyes;
+  const Eigen::Vector3d forward = st.headPose().linear().col(0);
+  const Eigen::Vector3d d = s.gaze.origin - st.cyclopeanEye(tr);
+  e.origin_mm.push_back(1e3 * d.norm());
+  e.origin_forward_mm.push_back(1e3 * d.dot(forward));
+  const Eigen::Vector3d dh = st.headPose().linear().transpose() * d;
+  e.origin_head += 1e3 * dh;
+  const Eigen::Vector3d optical = (st.opticalAxis(tr, 0) + st.opticalAxis(tr, 1)).normalized();
+  e.gaze_deg.push_back(rad2deg(angleBetween(s.gaze.direction, optical)));
+  const Eigen::Matrix3d to_head = st.headPose().linear().transpose();
+  const Eigen::Vector2d truth = panTiltFromDirection(to_head * optical), seen = panTiltFromDirection(to_head * s.gaze.direction);
+  e.true_pan.push_back(rad2deg(truth.x()));
+  e.pan_error.push_back(rad2deg(seen.x() - truth.x()));
+  e.true_tilt.push_back(rad2deg(truth.y()));
+  e.tilt_error.push_back(rad2deg(seen.y() - truth.y()));
+  e.head_deg.push_back(rad2deg(angleBetween(s.head_pose.linear().col(0), forward)));
+}
+
 // The simulated participant fixating targets; the tracker on the Kinect and the active head
-// (pointed at the face by the harness, zoomed in) with the true Kinect calibration: how far its
-// eyeball centres and gaze are from the truth (the optical axes' mean, which is what the eyes
-// show; the personal bias is the calibration's to remove).
+// (pointed at the face by the harness, zoomed in) with the true Kinect calibration.
 TrackerErrors track(std::uint64_t seed, const GazeTrackerOptions& options = {},
                     const std::vector<std::string>& targets = {"robot_face", "marker:m1", "marker:m2", "marker:m4", "object:mug", "object:ball"}) {
   const LabConfig cfg = LabConfig::load(defaultLabFilePath());
@@ -68,33 +95,7 @@ TrackerErrors track(std::uint64_t seed, const GazeTrackerOptions& options = {},
   lab.setFreeViewing(false);
   GazeTracker tracker(ChromaChart::defaultChart(), trueKinectCalibration(lab), lab.kinectColorPose(), options, &cfg.active_head);
   TrackerErrors e;
-  eachFixationFrame(lab, targets, [&](const RgbdFrame& f, ActiveHeadFrames& h) {
-    const ParticipantState& st = lab.participantState();
-    const ParticipantTraits& tr = lab.participantTraits();
-    const Eigen::Vector3d eyes = st.cyclopeanEye(tr);
-    ++e.frames;
-    const GazeSample s = tracker.process(f, &h);
-    if (s.source != GazeSource::Eyes) {
-      ++e.reasons[s.reason.empty() ? std::string("confidence ") + std::to_string(s.confidence).substr(0, 4) : s.reason];
-      return;
-    }
-    ++e.eyes;
-    const Eigen::Vector3d forward = st.headPose().linear().col(0);
-    const Eigen::Vector3d d = s.gaze.origin - eyes;
-    e.origin_mm.push_back(1e3 * d.norm());
-    e.origin_forward_mm.push_back(1e3 * d.dot(forward));
-    const Eigen::Vector3d dh = st.headPose().linear().transpose() * d;
-    e.origin_head += 1e3 * dh;
-    const Eigen::Vector3d optical = (st.opticalAxis(tr, 0) + st.opticalAxis(tr, 1)).normalized();
-    e.gaze_deg.push_back(rad2deg(angleBetween(s.gaze.direction, optical)));
-    const Eigen::Matrix3d to_head = st.headPose().linear().transpose();
-    const Eigen::Vector2d truth = panTiltFromDirection(to_head * optical), seen = panTiltFromDirection(to_head * s.gaze.direction);
-    e.true_pan.push_back(rad2deg(truth.x()));
-    e.pan_error.push_back(rad2deg(seen.x() - truth.x()));
-    e.true_tilt.push_back(rad2deg(truth.y()));
-    e.tilt_error.push_back(rad2deg(seen.y() - truth.y()));
-    e.head_deg.push_back(rad2deg(angleBetween(s.head_pose.linear().col(0), forward)));
-  });
+  eachFixationFrame(lab, targets, [&](const RgbdFrame& f, ActiveHeadFrames& h) { addSample(e, lab, tracker.process(f, &h)); });
   return e;
 }
 
@@ -151,13 +152,13 @@ TEST(GazeTracker, PlacesTheEyeballsAndFollowsTheOpticalAxes) {
 }
 
 // The slope of the gaze's error against the eyes' own pan or tilt (true head frame), with the
-// corners placed as the tracker places them and with `on_plane`'s options.
+// corners placed as the tracker places them (`placed`'s options) and with `on_plane`'s.
 struct Gains {
   double placed = 0, on_plane = 0;
   size_t samples = 0;
 };
-Gains errorSlopes(std::uint64_t seed, const GazeTrackerOptions& on_plane, bool tilt) {
-  const TrackerErrors e = track(seed), flat = track(seed, on_plane);
+Gains errorSlopes(std::uint64_t seed, const GazeTrackerOptions& on_plane, bool tilt, const GazeTrackerOptions& placed = {}) {
+  const TrackerErrors e = track(seed, placed), flat = track(seed, on_plane);
   auto of = [&](const TrackerErrors& t) { return tilt ? slope(t.true_tilt, t.tilt_error) : slope(t.true_pan, t.pan_error); };
   return {of(e), of(flat), e.true_pan.size()};
 }
@@ -186,10 +187,13 @@ TEST(GazeTracker, TheEyesPanHasNoGainFromTheHeadsAngleToTheCameras) {
 // angle, and the eyeball's centre with them, so that the eyes' tilt gains. With their height
 // taken at (part of) their depth, the tilt error grows less with the eyes' tilt.
 TEST(GazeTracker, TheEyesTiltGainsLessWithTheCornersHeightAtTheirDepth) {
-  GazeTrackerOptions on_plane;
+  // At the average iris, in both: a measured iris changes the tilt's gain too (the test after).
+  GazeTrackerOptions placed, on_plane;
+  placed.iris.enabled = false;
+  on_plane = placed;
   on_plane.eyeball.corners_behind_for_height = 0;
   for (std::uint64_t seed : {1, 12, 13}) {
-    const Gains g = errorSlopes(seed, on_plane, true);
+    const Gains g = errorSlopes(seed, on_plane, true, placed);
     ASSERT_GE(g.samples, 15u);
     std::printf("seed %d: the tilt error's slope against the eyes' tilt %.2f (%zu samples; %.2f with the corners' height on the eye's plane)\n",
                 int(seed), g.placed, g.samples, g.on_plane);
@@ -214,6 +218,52 @@ TEST(GazeTracker, AnEyeSeenFromTheNosesSideFarOffTheFacesAxisIsLeftOut) {
     EXPECT_GE(e.eyes, all.eyes - 1) << "seed " << seed;
     EXPECT_LT(mean(e.gaze_deg), mean(all.gaze_deg) - 0.5) << "seed " << seed;
   }
+}
+
+// Participants' irises differ (the simulated ones 5.5-6.5 mm); the eye model's disc of the
+// average 6 mm reads a smaller iris's gaze too low as the eyes look down, where the lower lid
+// hides the iris's lower part. Fixating the table's markers first, the tracker measures the
+// participant's iris; then, at the objects on the table and the robot's face, the gaze's tilt
+// error grows less with the eyes' tilt than at the average's radius, on the participants with
+// the smallest irises (seeds 12, 6: 5.52 and 5.69 mm), and the participant with a large one
+// (seed 2: 6.30 mm) is measured larger than them.
+TEST(GazeTracker, MeasuresTheParticipantsIrisWhereTheEyesLookDown) {
+  const LabConfig cfg = LabConfig::load(defaultLabFilePath());
+  GazeTrackerOptions average;
+  average.iris.enabled = false;
+  std::map<std::uint64_t, double> measured;
+  for (std::uint64_t seed : {12, 6, 2}) {
+    double slopes[2] = {0, 0};
+    size_t samples = 0;
+    for (const bool measure : {true, false}) {
+      SimLab lab(cfg, seed);
+      lab.setFreeViewing(false);
+      GazeTracker tracker(ChromaChart::defaultChart(), trueKinectCalibration(lab), lab.kinectColorPose(), measure ? GazeTrackerOptions{} : average,
+                          &cfg.active_head);
+      eachFixationFrame(lab, {"marker:m1", "marker:m2", "marker:m3", "marker:m4", "marker:m5", "marker:m1", "marker:m3"},
+                        [&](const RgbdFrame& f, ActiveHeadFrames& h) { tracker.process(f, &h); });
+      if (measure) {
+        measured[seed] = tracker.irisRadius().estimate();
+        std::printf("seed %d: iris measured %.2f mm from %d readings (truth %.2f mm)\n", int(seed), 1e3 * measured[seed], tracker.irisRadius().readings(),
+                    1e3 * lab.participantTraits().iris_radius);
+        EXPECT_GE(tracker.irisRadius().readings(), 40) << "seed " << seed;
+      }
+      TrackerErrors e;
+      eachFixationFrame(lab, {"robot_face", "object:mug", "object:ball", "robot_face", "object:box_tall", "screen"},
+                        [&](const RgbdFrame& f, ActiveHeadFrames& h) { addSample(e, lab, tracker.process(f, &h)); });
+      slopes[measure ? 0 : 1] = slope(e.true_tilt, e.tilt_error);
+      samples = e.true_tilt.size();
+    }
+    std::printf("seed %d: the tilt error's slope against the eyes' tilt %.2f with the iris measured, %.2f at the average's (%zu samples)\n", int(seed),
+                slopes[0], slopes[1], samples);
+    ASSERT_GE(samples, 15u);
+    if (seed != 2) {
+      EXPECT_LT(measured[seed], 5.85e-3) << "seed " << seed;
+      // Measured: -0.07 against 0.18 on seed 12, 0.13 against 0.18 on seed 6.
+      EXPECT_LT(std::abs(slopes[0]), std::abs(slopes[1]) - (seed == 12 ? 0.1 : 0.03)) << "seed " << seed;
+    }
+  }
+  EXPECT_GT(measured[2], std::max(measured[12], measured[6]) + 0.3e-3);
 }
 
 // The share of a seated session's frames (the skin-coloured poster in view) whose skin-colour face
