@@ -165,9 +165,13 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
   // eyes themselves.
   const bool head_pose_recent = filtered_head_stamp_ > 0 && frame.stamp >= filtered_head_stamp_ &&
                                 frame.stamp - filtered_head_stamp_ <= fromSeconds(options_.max_head_pose_age_s);
+  // The head's last eyes (its cameras run at half the Kinect's rate), standing for the present.
+  const bool recent = held_.stamp > 0 && frame.stamp - held_.stamp <= fromSeconds(options_.max_hold_s);
   if (!features.found && !(head && head_pose_recent)) {
-    s.reason = features.reason;
-    s.lids_closed = features.no_open_eye;
+    // Between the head's frames, lids its cameras saw closed are closed still.
+    const bool held_closed = !head && recent && held_.closed;
+    s.reason = held_closed ? "eyes closed (the active head's cameras saw them closed a moment ago)" : features.reason;
+    s.lids_closed = features.no_open_eye || held_closed;
     return s;
   }
   Eigen::Vector3d normal_lab;
@@ -232,7 +236,6 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
     }
     if (probe) iris_.add(*probe, frame.stamp);
   }
-  const bool recent = held_.stamp > 0 && frame.stamp - held_.stamp <= fromSeconds(options_.max_hold_s);
   // Lone eyes stand in when no camera sees both eyes and no pair of a moment ago is held.
   if (axes.empty() && !(recent && !held_.closed)) axes = lone_eyes;
   if (head) s.eyes_camera = axes.empty() ? "" : "head";

@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "attention/gaze_events.h"
 #include "error_slope.h"
 #include "sim/sim_lab.h"
 
@@ -352,6 +353,51 @@ TEST(GazeTracker, AnArmBeforeTheHeadCamerasIsNoBlink) {
       EXPECT_GE(covered_closed, covered / 2) << "without the skin check, covered images should look like closed lids";
     }
   }
+}
+
+// The head's cameras run at half the Kinect's rate (15 Hz in a recording), and a blink of
+// 0.1-0.2 s shows them the lids closed in one frame, seldom two. In the Kinect's frame after it,
+// without the head's images, the lids they saw closed are closed still, whether or not the
+// Kinect's 10-pixel eyes are found (they are lost as the lids lower): the blink then has the two
+// closed samples it needs. Participant 2 looking about for 24 s, the head's images given with
+// every other Kinect frame, as a session has them (measured: 3 of 3 closed, 2 of 3 before the
+// lids were held where the Kinect lost the eyes).
+TEST(GazeTracker, LidsTheHeadCamerasSawClosedAreClosedUntilTheirNextFrame) {
+  const LabConfig cfg = LabConfig::load(defaultLabFilePath());
+  SimLab lab(cfg, 2);
+  lab.setFreeViewing(false);
+  GazeTracker tracker(ChromaChart::defaultChart(), trueKinectCalibration(lab), lab.kinectColorPose(), {}, &cfg.active_head);
+  std::vector<GazeSample> samples;
+  std::vector<bool> head_saw_closed;
+  const std::vector<std::string> targets = {"robot_face", "marker:m1", "robot_face", "screen"};
+  for (int i = 0; i < 720; ++i) {
+    if (i % 180 == 0) lab.setGazeGoal(targets[static_cast<size_t>(i / 180)]);
+    lab.step(1.0 / 30);
+    lab.aimActiveHead(lab.participantState().cyclopeanEye(lab.participantTraits()), 0.7);
+    RgbdFrame f;
+    lab.renderKinect(f);
+    ActiveHeadFrames h;
+    const bool with_head = i % 2 == 0;
+    if (with_head) {
+      h.state = lab.activeHead().state();
+      lab.renderHeadCamera(0, h.left);
+      lab.renderHeadCamera(1, h.right);
+    }
+    samples.push_back(tracker.process(f, with_head ? &h : nullptr));
+    // The head's cameras saw the face and no open eye in it.
+    head_saw_closed.push_back(with_head && samples.back().lids_closed && samples.back().has_head_pose);
+  }
+  int after_closed = 0, still_closed = 0;
+  for (size_t i = 1; i < samples.size(); i += 2)
+    if (head_saw_closed[i - 1]) {
+      ++after_closed;
+      still_closed += samples[i].lids_closed;
+    }
+  const std::vector<GazeEvent> events = classifyGazeEvents(samples);
+  std::printf("the head's cameras saw the lids closed in %d frames; the Kinect's frame after each says closed in %d; %ld samples are blinks\n",
+              after_closed, still_closed, static_cast<long>(std::count(events.begin(), events.end(), GazeEvent::Blink)));
+  ASSERT_GE(after_closed, 3);
+  EXPECT_EQ(still_closed, after_closed);
 }
 
 // An arm before one head camera, and before one eye in the other (the face turned from a camera
