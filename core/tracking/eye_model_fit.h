@@ -56,10 +56,11 @@ EyeModelFit fitEyeModel(const cv::Mat& lightness, const cv::Point& origin, const
                         const Eigen::Matrix3d& head, const EyeModelOptions& options = {});
 
 // Asks an eye fit for the iris radius that explains the eye best (iris_radius_estimate.h).
+// IrisRadiusEstimate::probe fills in its trial radii from its options.
 struct IrisRadiusProbe {
-  double around = 0.006;      // m, the middle trial radius
-  double step = 0.0005;       // m, between the trial radii
-  int steps = 2;              // trial radii either side of the middle one
+  double around = 0;          // m, the middle trial radius
+  double step = 0;            // m, between the trial radii
+  int steps = 0;              // trial radii either side of the middle one
   double max_tilt_rad = 0;    // only eyes looking down this far in the head frame are read
   std::vector<double> radii;  // m, what each read eye gave
 };
