@@ -165,11 +165,11 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
   // eyes themselves.
   const bool head_pose_recent = filtered_head_stamp_ > 0 && frame.stamp >= filtered_head_stamp_ &&
                                 frame.stamp - filtered_head_stamp_ <= fromSeconds(options_.max_head_pose_age_s);
-  // The head's last eyes (its cameras run at half the Kinect's rate), standing for the present.
+  // The head's last eyes (its cameras run at half the Kinect's rate), standing for the present;
+  // between the head's frames, lids its cameras saw closed are closed still.
   const bool recent = held_.stamp > 0 && frame.stamp - held_.stamp <= fromSeconds(options_.max_hold_s);
+  const bool held_closed = !head && recent && held_.closed;
   if (!features.found && !(head && head_pose_recent)) {
-    // Between the head's frames, lids its cameras saw closed are closed still.
-    const bool held_closed = !head && recent && held_.closed;
     s.reason = held_closed ? "eyes closed (the active head's cameras saw them closed a moment ago)" : features.reason;
     s.lids_closed = features.no_open_eye || held_closed;
     return s;
@@ -243,7 +243,7 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
   // eyes are not asked), until the head's next frames.
   const bool head_sees_closed = head && head_saw_lids && axes.empty() && lone_eyes.empty();
   if (head_sees_closed) held_ = Held{frame.stamp, {}, true};
-  if (head_sees_closed || (!head && recent && held_.closed)) {
+  if (head_sees_closed || held_closed) {
     s.source = GazeSource::Head;
     s.reason = "eyes closed (the active head's cameras see the face but no open eye)";
     s.lids_closed = true;
