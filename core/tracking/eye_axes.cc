@@ -40,7 +40,7 @@ std::vector<EyeAxis> fitEyeAxes(const cv::Mat& bgr, const FaceFeatures& f, const
     const EyeModelFit fit = fitEyeModel(lightness, box.tl(), e.pixels, camera, *centre, radius, head, mo);
     if (!fit.ok) continue;
     if (probe && mo.pupil && fit.angles.y() <= probe->max_tilt_rad)
-      if (const auto r = irisRadiusOfLeastResidual(lightness, box.tl(), e.pixels, camera, *centre, radius, head, mo, *probe))
+      if (const auto r = irisRadiusOfLeastResidual(lightness, box.tl(), e.pixels, camera, *centre, radius, head, mo, fit, *probe))
         probe->radii.push_back(*r);
     // A fit whose residual is large against the iris's contrast has not found the iris.
     const double quality = shape * clamp01(1.0 - fit.rms / (0.5 * (fit.sclera - fit.iris)));

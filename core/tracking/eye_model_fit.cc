@@ -249,13 +249,14 @@ EyeModelFit fitEyeModel(const cv::Mat& L, const cv::Point& origin, const std::ve
 
 std::optional<double> irisRadiusOfLeastResidual(const cv::Mat& L, const cv::Point& origin, const std::vector<cv::Point>& opening,
                                                 const CameraModel& camera, const Eigen::Vector3d& centre, double radius,
-                                                const Eigen::Matrix3d& head, const EyeModelOptions& o, const IrisRadiusProbe& probe) {
+                                                const Eigen::Matrix3d& head, const EyeModelOptions& o, const EyeModelFit& fit,
+                                                const IrisRadiusProbe& probe) {
   if (probe.step <= 0 || probe.steps < 1) return std::nullopt;
   std::vector<double> rms;
   for (int k = -probe.steps; k <= probe.steps; ++k) {
     EyeModelOptions trial = o;
     trial.iris_radius = probe.around + k * probe.step;
-    const EyeModelFit f = fitEyeModel(L, origin, opening, camera, centre, radius, head, trial);
+    const EyeModelFit f = trial.iris_radius == o.iris_radius ? fit : fitEyeModel(L, origin, opening, camera, centre, radius, head, trial);
     if (!f.ok) return std::nullopt;
     rms.push_back(f.rms);
   }

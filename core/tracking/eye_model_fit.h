@@ -66,10 +66,11 @@ struct IrisRadiusProbe {
 };
 
 // The iris radius that leaves the least residual: the eye fitted at each of the probe's trial
-// radii, the least residual's refined by the parabola through it and its neighbours. Nothing
-// when a fit fails.
+// radii, the least residual's refined by the parabola through it and its neighbours. `fit` is
+// the eye's fit at `options`, which stands for the trial at its radius. Nothing when a fit fails.
 std::optional<double> irisRadiusOfLeastResidual(const cv::Mat& lightness, const cv::Point& origin, const std::vector<cv::Point>& opening,
                                                 const CameraModel& camera, const Eigen::Vector3d& centre, double radius,
-                                                const Eigen::Matrix3d& head, const EyeModelOptions& options, const IrisRadiusProbe& probe);
+                                                const Eigen::Matrix3d& head, const EyeModelOptions& options, const EyeModelFit& fit,
+                                                const IrisRadiusProbe& probe);
 
 }  // namespace gazelab
