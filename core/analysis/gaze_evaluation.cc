@@ -194,7 +194,8 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
     }
     const auto p = pointOf(i, target);
     if (!p) continue;
-    calibration.push_back(biasFrame(s.head_pose, s.gaze, *p));
+    // The seated participant's body faces the robot: its face is the head-to-gaze model's reference.
+    calibration.push_back(biasFrame(s.head_pose, s.gaze, *p, pointOf(i, "robot_face")));
   }
   ev.calibration_frames = static_cast<int>(calibration.size());
 
@@ -213,6 +214,8 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
       if (!t || !s.hasGaze() || (t->event != "fixation" && t->event != "pursuit")) continue;
       Eigen::Vector3d dir = s.gaze.direction;
       if (bias && s.source == GazeSource::Eyes) dir = correctGaze(s.head_pose, dir, *bias);
+      if (bias && s.source == GazeSource::Head)
+        if (const auto face = pointOf(i, "robot_face")) dir = standInGaze(s.head_pose, *face, bias->head);
       errors.push_back(rad2deg(angleBetween(dir, t->gaze)));
       if (t->target.empty()) continue;
       // Seed 001 Eq. 18: the target at the smallest angle, if below tau.
@@ -300,6 +303,16 @@ std::string gazeEvaluationTable(const GazeEvaluation& e) {
     out += "\n";
   }
   for (const GazeMethodResult& m : e.methods)
+    if (m.method == "lmeds" && m.bias.head.fitted()) {
+      // The same for every method: fitted on the head poses and the targets alone.
+      const HeadGazeModel& h = m.bias.head;
+      std::snprintf(buf, sizeof buf,
+                    "head model   for the head pose's samples: eyes turned %.2f, %.2f times the head's turn from the robot's face (alpha %.2f, %.2f), "
+                    "offset %.2f, %.2f deg; %d of %d frames\n",
+                    h.gain_pan, h.gain_tilt, 1 / (1 + h.gain_pan), 1 / (1 + h.gain_tilt), rad2deg(h.pan), rad2deg(h.tilt), h.inliers, h.frames);
+      out += buf;
+    }
+  for (const GazeMethodResult& m : e.methods)
     if (m.method == "lmeds" && e.true_bias_deg) {
       std::snprintf(buf, sizeof buf, "tracker      its own offset %.2f, %.2f deg (pan, tilt: the LMedS correction less the true bias's)\n",
                     rad2deg(m.bias.pan) + e.true_bias_deg->x(), rad2deg(m.bias.tilt) + e.true_bias_deg->y());
@@ -352,9 +365,14 @@ std::string gazeEvaluationJson(const GazeEvaluation& e) {
     std::snprintf(buf, sizeof buf,
                   "    {\"method\": \"%s\", \"bias_pan_deg\": %.4f, \"bias_tilt_deg\": %.4f, \"gain_pan\": %.4f, \"gain_tilt\": %.4f, "
                   "\"inliers\": %d, \"test_frames\": %d, \"mean_error_deg\": %.4f, \"median_error_deg\": %.4f, \"std_error_deg\": %.4f, "
-                  "\"removed_share\": %.4f, \"accuracy\": [",
+                  "\"removed_share\": %.4f, ",
                   m.method.c_str(), rad2deg(m.bias.pan), rad2deg(m.bias.tilt), m.bias.gain_pan, m.bias.gain_tilt, m.bias.inliers, m.test.frames,
                   m.test.mean_deg, m.test.median_deg, m.test.std_deg, errorRemoved(e, m));
+    out += buf;
+    std::snprintf(buf, sizeof buf,
+                  "\"head_model\": {\"gain_pan\": %.4f, \"gain_tilt\": %.4f, \"offset_pan_deg\": %.4f, \"offset_tilt_deg\": %.4f, \"frames\": %d, "
+                  "\"inliers\": %d}, \"accuracy\": [",
+                  m.bias.head.gain_pan, m.bias.head.gain_tilt, rad2deg(m.bias.head.pan), rad2deg(m.bias.head.tilt), m.bias.head.frames, m.bias.head.inliers);
     out += buf;
     for (size_t k = 0; k < m.test.accuracy.size(); ++k) {
       std::snprintf(buf, sizeof buf, "%s%.4f", k ? ", " : "", m.test.accuracy[k]);

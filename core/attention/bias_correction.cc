@@ -179,6 +179,29 @@ double heldOutError(const std::vector<BiasFrame>& frames, BiasMethod method) {
   return used ? sum / used : 1e300;
 }
 
+// The head-to-gaze model (seed 001 Eq. 2) from the frames with a reference: the eyes in the head
+// (the target's direction there) against the head's turn from the reference (the reference's
+// direction in the head, mirrored), a line per angle fitted as the affine bias is, robust to
+// frames that look elsewhere or whose head still lags its gaze. Too few frames: not fitted.
+HeadGazeModel estimateHeadGazeModel(const std::vector<BiasFrame>& frames) {
+  std::vector<BiasFrame> turns;
+  for (const BiasFrame& f : frames) {
+    if (!f.reference) continue;
+    const Eigen::Vector2d r = panTiltFromDirection(*f.reference);
+    turns.push_back({directionFromPanTilt(-r.x(), -r.y()), f.target, std::nullopt});
+  }
+  HeadGazeModel m;
+  if (turns.size() < 20) return m;
+  const GazeBias line = estimateAffineBias(turns);
+  m.gain_pan = line.gain_pan;
+  m.gain_tilt = line.gain_tilt;
+  m.pan = line.pan;
+  m.tilt = line.tilt;
+  m.frames = line.frames;
+  m.inliers = line.inliers;
+  return m;
+}
+
 }  // namespace
 
 const char* biasMethodName(BiasMethod m) {
@@ -199,14 +222,20 @@ std::optional<BiasMethod> biasMethodFromName(const std::string& name) {
 
 GazeBias estimateGazeBias(const std::vector<BiasFrame>& frames, BiasMethod method) {
   if (frames.empty()) throw std::invalid_argument("gaze bias: no calibration frames");
-  if (method != BiasMethod::Affine) return estimateConstantBias(frames, method);
-  // The gains only where they predict held-out stretches of the calibration better than LMedS's
-  // constant bias: a set whose other targets are few (most frames on the robot's face) can fit
-  // gains that its test frames do not bear out.
-  const GazeBias affine = estimateAffineBias(frames);
-  if (frames.size() < 20 || (affine.gain_pan == 1.0 && affine.gain_tilt == 1.0)) return affine;
-  if (heldOutError(frames, BiasMethod::Affine) < heldOutError(frames, BiasMethod::LMedS)) return affine;
-  return estimateConstantBias(frames, BiasMethod::LMedS);
+  GazeBias b;
+  if (method != BiasMethod::Affine) {
+    b = estimateConstantBias(frames, method);
+  } else {
+    // The gains only where they predict held-out stretches of the calibration better than LMedS's
+    // constant bias: a set whose other targets are few (most frames on the robot's face) can fit
+    // gains that its test frames do not bear out.
+    b = estimateAffineBias(frames);
+    if (frames.size() >= 20 && (b.gain_pan != 1.0 || b.gain_tilt != 1.0) &&
+        heldOutError(frames, BiasMethod::Affine) >= heldOutError(frames, BiasMethod::LMedS))
+      b = estimateConstantBias(frames, BiasMethod::LMedS);
+  }
+  b.head = estimateHeadGazeModel(frames);
+  return b;
 }
 
 namespace {
@@ -268,9 +297,20 @@ Eigen::Vector3d correctGaze(const Pose& head_pose, const Eigen::Vector3d& measur
   return head_pose.linear() * correctGaze(head_pose.linear().transpose() * measured_lab, bias);
 }
 
-BiasFrame biasFrame(const Pose& head_pose, const Ray& gaze, const Eigen::Vector3d& target) {
+BiasFrame biasFrame(const Pose& head_pose, const Ray& gaze, const Eigen::Vector3d& target, const std::optional<Eigen::Vector3d>& reference) {
   const Eigen::Matrix3d Rt = head_pose.linear().transpose();
-  return {Rt * gaze.direction, Rt * (target - gaze.origin).normalized()};
+  BiasFrame f{Rt * gaze.direction, Rt * (target - gaze.origin).normalized(), std::nullopt};
+  if (reference) f.reference = Rt * (*reference - head_pose.translation()).normalized();
+  return f;
+}
+
+Eigen::Vector3d standInGaze(const Pose& head_pose, const Eigen::Vector3d& reference, const HeadGazeModel& model) {
+  if (!model.fitted()) return head_pose.linear().col(0);
+  const Eigen::Vector2d r = panTiltFromDirection(head_pose.linear().transpose() * (reference - head_pose.translation()));
+  const double limit = deg2rad(40.0);
+  const double pan = std::clamp(-model.gain_pan * r.x() + model.pan, -limit, limit);
+  const double tilt = std::clamp(-model.gain_tilt * r.y() + model.tilt, -limit, limit);
+  return head_pose.linear() * directionFromPanTilt(pan, tilt);
 }
 
 double meanGazeErrorDeg(const std::vector<BiasFrame>& frames, const std::optional<GazeBias>& bias) {
@@ -300,6 +340,13 @@ void saveGazeProfile(const std::string& path, const GazeProfile& p) {
                   p.participant.c_str(), p.method.c_str(), rad2deg(p.bias.pan), rad2deg(p.bias.tilt), p.bias.gain_pan, p.bias.gain_tilt, p.bias.frames,
                   p.bias.inliers);
     out << buf;
+    if (p.bias.head.fitted()) {
+      // The head-to-gaze model for the samples whose gaze is the head pose's.
+      std::snprintf(buf, sizeof buf, "head_gain_pan = %.6f\nhead_gain_tilt = %.6f\nhead_pan_deg = %.6f\nhead_tilt_deg = %.6f\nhead_frames = %d\nhead_inliers = %d\n",
+                    p.bias.head.gain_pan, p.bias.head.gain_tilt, rad2deg(p.bias.head.pan), rad2deg(p.bias.head.tilt), p.bias.head.frames,
+                    p.bias.head.inliers);
+      out << buf;
+    }
     if (!out.flush()) throw FileError({{path, 0, "", "cannot be written"}});
   }
   std::error_code ec;
@@ -326,6 +373,16 @@ GazeProfile loadGazeProfile(const std::string& path) {
   p.bias.gain_tilt = r.number("gain_tilt", 1.0, 0.4, 2.5);
   p.bias.frames = r.integer("frames", std::nullopt, 1);
   p.bias.inliers = r.integer("inliers", std::nullopt, 0, p.bias.frames);
+  // Profiles without a head-to-gaze model leave the head's forward axis standing in as it is.
+  if (r.has("head_frames")) {
+    HeadGazeModel& h = p.bias.head;
+    h.frames = r.integer("head_frames", std::nullopt, 1);
+    h.inliers = r.integer("head_inliers", std::nullopt, 0, h.frames);
+    h.gain_pan = r.number("head_gain_pan", std::nullopt, 0.4, 2.5);
+    h.gain_tilt = r.number("head_gain_tilt", std::nullopt, 0.4, 2.5);
+    h.pan = deg2rad(r.number("head_pan_deg", std::nullopt, -40, 40));
+    h.tilt = deg2rad(r.number("head_tilt_deg", std::nullopt, -40, 40));
+  }
   r.finish();
   if (!issues.empty()) throw FileError(issues);
   return p;

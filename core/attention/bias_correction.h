@@ -17,6 +17,11 @@
 //    keeps gain 1; and the gains are kept only if they predict held-out stretches of the
 //    calibration frames (five, each left out once) better than LMedS's constant bias does,
 //    which is returned otherwise.
+// The head pose standing in for the eyes (seed 000 §6) is corrected by a head-to-gaze model fitted
+// on the same frames (seed 001 Eq. 2): the head covers a fraction alpha of a gaze shift away
+// from the body's reference direction (for a seated participant the robot's face, seed 001 §1's
+// results), so the eyes are turned by (1/alpha - 1) times the head's turn from that reference,
+// per angle. Alone, the head's axis reads a look at the table 20-30 deg too high.
 // Supervised frames come from annotations (the target looked at); the speaker-based variant
 // takes the frames from about 1 s after the robot starts to speak, before the listener's gaze
 // aversion, as looking at the robot's face.
@@ -33,22 +38,38 @@ inline constexpr BiasMethod kBiasMethods[] = {BiasMethod::Mean, BiasMethod::Medi
 const char* biasMethodName(BiasMethod m);
 std::optional<BiasMethod> biasMethodFromName(const std::string& name);
 
+// The eyes in the head while the head pose stands in for them: gain * (the head's turn from the
+// reference, pan and tilt in the head frame) + offset per angle. The gain is 1/alpha - 1 of
+// Eq. 2; the offset takes up the head pose's own error. Fitted as affine is, on the frames with
+// a reference; frames = 0: not fitted, and the head's forward axis stands in as it is.
+struct HeadGazeModel {
+  double gain_pan = 0, gain_tilt = 0;
+  double pan = 0, tilt = 0;  // rad
+  int frames = 0, inliers = 0;
+  bool fitted() const { return frames > 0; }
+};
+
 struct GazeBias {
   double pan = 0, tilt = 0;  // rad, added to the measured head-frame gaze angles
   int frames = 0;            // calibration frames it was fitted on
   int inliers = 0;           // of them, the ones the fit kept (all for mean and median)
   double gain_pan = 1, gain_tilt = 1;  // what the measured angles are multiplied by first (affine only)
+  HeadGazeModel head;                  // for the samples whose gaze is the head pose's
 };
 
 // One calibration frame: the measured gaze and the direction to the known target from the
-// measured eye position, both as unit vectors in the head frame.
+// measured eye position, both as unit vectors in the head frame; and, when it is known, the
+// direction from the head to the body's reference (the head-to-gaze model's).
 struct BiasFrame {
   Eigen::Vector3d measured;
   Eigen::Vector3d target;
+  std::optional<Eigen::Vector3d> reference;
 };
 
-// The frame of a gaze sample (head pose and gaze ray, lab frame) whose target is at `target`.
-BiasFrame biasFrame(const Pose& head_pose, const Ray& gaze, const Eigen::Vector3d& target);
+// The frame of a gaze sample (head pose and gaze ray, lab frame) whose target is at `target`;
+// `reference`: the body's reference point (lab frame), when known.
+BiasFrame biasFrame(const Pose& head_pose, const Ray& gaze, const Eigen::Vector3d& target,
+                    const std::optional<Eigen::Vector3d>& reference = std::nullopt);
 
 // Throws std::invalid_argument for no frames.
 GazeBias estimateGazeBias(const std::vector<BiasFrame>& frames, BiasMethod method);
@@ -56,6 +77,10 @@ GazeBias estimateGazeBias(const std::vector<BiasFrame>& frames, BiasMethod metho
 Eigen::Vector3d correctGaze(const Eigen::Vector3d& measured_in_head, const GazeBias& bias);
 // The corrected lab-frame direction of a gaze measured with the head at `head_pose`.
 Eigen::Vector3d correctGaze(const Pose& head_pose, const Eigen::Vector3d& measured_lab, const GazeBias& bias);
+// The gaze (lab frame) the head pose stands in for, by the head-to-gaze model, the body's
+// reference at `reference` (lab frame); the head's forward axis when the model is not fitted.
+// The eyes turn at most 40 deg in the head.
+Eigen::Vector3d standInGaze(const Pose& head_pose, const Eigen::Vector3d& reference, const HeadGazeModel& model);
 // Mean angle (deg) between each frame's gaze, corrected when a bias is given, and its target;
 // 0 for no frames.
 double meanGazeErrorDeg(const std::vector<BiasFrame>& frames, const std::optional<GazeBias>& bias);

@@ -102,7 +102,7 @@ void GazeCalibrationPage::addSamples(const std::vector<LiveGaze>& samples) {
     if (g.sim_time > collect_until_) break;
     // The eyes' own gaze (before any correction applied now) on a known target.
     if (g.sample.source != GazeSource::Eyes || !g.known_target_point) continue;
-    frames_.push_back(biasFrame(g.sample.head_pose, {g.sample.gaze.origin, g.measured}, *g.known_target_point));
+    frames_.push_back(biasFrame(g.sample.head_pose, {g.sample.gaze.origin, g.measured}, *g.known_target_point, g.robot_face_point));
   }
   const double now = samples.back().sim_time;
   progress_->setValue(static_cast<int>(100.0 * std::clamp((now - start_time_) / seconds_->value(), 0.0, 1.0)));

@@ -121,10 +121,14 @@ void LiveGazeTracker::run() {
     g.known_target = s.target;
     g.bias = bias();
     g.measured = g.sample.gaze.direction;
-    if (g.bias && g.sample.source == GazeSource::Eyes) g.sample.gaze.direction = correctGaze(g.sample.head_pose, g.sample.gaze.direction, *g.bias);
     if (g.sample.hasGaze()) {
       const RobotPosture posture{s.robot.arm[static_cast<int>(Arm::Left)], s.robot.arm[static_cast<int>(Arm::Right)], s.robot.head_pan};
       const std::vector<NamedTarget> targets = labTargets(lab_, *kinematics_, posture, names);
+      for (const NamedTarget& t : targets)
+        if (t.name == "robot_face") g.robot_face_point = t.point;
+      if (g.bias && g.sample.source == GazeSource::Eyes) g.sample.gaze.direction = correctGaze(g.sample.head_pose, g.sample.gaze.direction, *g.bias);
+      if (g.bias && g.sample.source == GazeSource::Head && g.robot_face_point)
+        g.sample.gaze.direction = standInGaze(g.sample.head_pose, *g.robot_face_point, g.bias->head);
       placeGaze(g.sample, targets, lab_, deg2rad(tau_deg_));
       for (const NamedTarget& t : targets) {
         if (t.name == g.known_target) {

@@ -28,7 +28,8 @@ struct LiveGaze {
   std::optional<double> error_deg;       // gaze against that target's direction, when both exist
   std::optional<Eigen::Vector3d> target_point;  // where the looked-at target (sample.target) is
   std::optional<Eigen::Vector3d> known_target_point;  // where known_target is
-  std::optional<GazeBias> bias;          // the participant's correction applied to the eyes' gaze
+  std::optional<Eigen::Vector3d> robot_face_point;    // the head-to-gaze model's reference (a seated participant faces the robot)
+  std::optional<GazeBias> bias;          // the participant's correction applied to the eyes' gaze, and its head model to the head pose's
   Eigen::Vector3d measured = Eigen::Vector3d::UnitX();  // the gaze's direction before it (lab frame)
   double process_ms = 0;                 // the tracker's time for this frame
 };
@@ -47,7 +48,8 @@ class LiveGazeTracker {
   std::vector<LiveGaze> takeHistory();
   std::int64_t processed() const;
   // The participant's bias correction, applied to every later sample whose gaze is from the
-  // eyes (seed 001 Eq. 55); nothing to measure uncorrected.
+  // eyes (seed 001 Eq. 55), and its head-to-gaze model to those whose gaze is the head pose's
+  // (Eq. 2); nothing to measure uncorrected.
   void setBias(const std::optional<GazeBias>& bias);
   std::optional<GazeBias> bias() const;
   // Where the lab's objects are, for the targets: a protocol's placement moves one onto a

@@ -113,6 +113,75 @@ TEST(GazeBias, AffineFallsBackToTheConstantBiasWhenItsGainsDoNotHold) {
   EXPECT_DOUBLE_EQ(affine.tilt, lmeds.tilt);
 }
 
+// A participant whose head covers alpha = (0.55, 0.33) of each gaze shift from the body's
+// reference (seed 001 Eq. 2), with a head pose read 3 deg too low and 0.7 deg of noise, and a
+// third of the frames looking elsewhere: the head-to-gaze model finds 1/alpha - 1 per angle.
+// (More noise in the head's turn lowers the least-squares gain, as it should for predicting from
+// equally noisy head poses: 1.5 deg gives 1.80 for 2.03.)
+struct HeadTurns {
+  std::vector<BiasFrame> frames;
+  std::vector<Eigen::Vector2d> shifts;  // each frame's true gaze shift from the reference (pan, tilt)
+};
+HeadTurns framesOfAHeadThatTurnsPartWay(const Eigen::Vector2d& alpha, std::uint64_t seed, double outliers) {
+  Random rng(seed);
+  HeadTurns out;
+  for (int i = 0; i < 300; ++i) {
+    const Eigen::Vector2d shift(deg2rad(rng.uniform(-30, 30)), deg2rad(rng.uniform(-40, 5)));
+    const Eigen::Vector2d turn = alpha.cwiseProduct(shift);
+    const Eigen::Vector2d measured_turn = turn + Eigen::Vector2d(deg2rad(rng.normal(0, 0.7)), deg2rad(rng.normal(-3.0, 0.7)));
+    Eigen::Vector2d eyes = shift - turn;
+    if (rng.bernoulli(outliers)) eyes = Eigen::Vector2d(deg2rad(rng.uniform(-35, 35)), deg2rad(rng.uniform(-35, 20)));
+    BiasFrame f;
+    f.measured = directionFromPanTilt(eyes.x() + deg2rad(4), eyes.y());  // the eyes' own reading: unused by the head model
+    f.target = directionFromPanTilt(eyes.x(), eyes.y());
+    f.reference = directionFromPanTilt(-measured_turn.x(), -measured_turn.y());
+    out.frames.push_back(f);
+    out.shifts.push_back(shift);
+  }
+  return out;
+}
+
+TEST(GazeBias, HeadGazeModelFindsTheShareOfTheGazeTheHeadCovers) {
+  const Eigen::Vector2d alpha(0.55, 0.33);
+  const HeadTurns turns = framesOfAHeadThatTurnsPartWay(alpha, 11, 0.3);
+  for (BiasMethod m : kBiasMethods) {
+    const HeadGazeModel h = estimateGazeBias(turns.frames, m).head;
+    ASSERT_TRUE(h.fitted()) << biasMethodName(m);
+    EXPECT_NEAR(h.gain_pan, 1 / alpha.x() - 1, 0.1) << biasMethodName(m);
+    EXPECT_NEAR(h.gain_tilt, 1 / alpha.y() - 1, 0.15) << biasMethodName(m);
+    EXPECT_NEAR(rad2deg(h.tilt), 3.0 * (1 / alpha.y() - 1), 1.0) << biasMethodName(m);  // the head read low: the eyes look higher
+    EXPECT_LT(h.inliers, 260);
+  }
+  // Without a reference there is no model, and the head's axis stands in as it is.
+  std::vector<BiasFrame> without = turns.frames;
+  for (BiasFrame& f : without) f.reference.reset();
+  EXPECT_FALSE(estimateGazeBias(without, BiasMethod::LMedS).head.fitted());
+}
+
+// In the lab: the participant at (1.5, 0, 1.2) faces the robot's face at the origin and looks at
+// the table, 30 deg down and 10 deg to the side; the head turns a third of the tilt and half
+// the pan. The head's axis is 18 deg off; the model's stand-in, fitted on other frames, a fifth of that.
+TEST(GazeBias, StandInGazeTurnsTheHeadAxisToWhereTheEyesLook) {
+  const Eigen::Vector2d alpha(0.5, 0.33);
+  const HeadGazeModel model = estimateGazeBias(framesOfAHeadThatTurnsPartWay(alpha, 12, 0.0).frames, BiasMethod::LMedS).head;
+  const Eigen::Vector3d head_at(1.5, 0, 1.2), face(0, 0, 1.2);
+  const Eigen::Vector2d reference = panTiltFromDirection(face - head_at);
+  const Eigen::Vector2d shift(deg2rad(10), deg2rad(-30));
+  const Eigen::Vector3d truth = directionFromPanTilt(reference.x() + shift.x(), reference.y() + shift.y());
+  Pose head = Pose::Identity();
+  head.translation() = head_at;
+  // The head pose as the tracker reads it: 3 deg low, as the frames the model was fitted on.
+  head.linear() = (Eigen::AngleAxisd(reference.x() + alpha.x() * shift.x(), Eigen::Vector3d::UnitZ()) *
+                   Eigen::AngleAxisd(-(alpha.y() * shift.y() - deg2rad(3.0)), Eigen::Vector3d::UnitY()))
+                      .toRotationMatrix();
+  const double axis_error = rad2deg(angleBetween(head.linear().col(0), truth));
+  const double stand_in_error = rad2deg(angleBetween(standInGaze(head, face, model), truth));
+  std::printf("looking at the table: the head's axis %.1f deg off, the head-to-gaze model's %.1f\n", axis_error, stand_in_error);
+  EXPECT_GT(axis_error, 15.0);
+  EXPECT_LT(stand_in_error, 0.2 * axis_error);  // 2.7: the model's angles add in the head frame, the shift's in the lab's
+  EXPECT_LT(rad2deg(angleBetween(standInGaze(head, face, HeadGazeModel{}), head.linear().col(0))), 1e-9);
+}
+
 TEST(GazeBias, NoFramesIsRefused) { EXPECT_THROW(estimateGazeBias({}, BiasMethod::Mean), std::invalid_argument); }
 
 TEST(GazeBias, SpeakerWindowsFollowEachOnset) {
@@ -135,6 +204,16 @@ TEST(GazeBias, ProfileRoundTripAndBadFieldsNamed) {
   EXPECT_NEAR(rad2deg(q.bias.pan), 6.5, 1e-6);
   EXPECT_NEAR(rad2deg(q.bias.tilt), -3.25, 1e-6);
   EXPECT_EQ(q.bias.inliers, 90);
+  EXPECT_FALSE(q.bias.head.fitted());
+  p.bias.head = {0.9, 1.8, deg2rad(1.5), deg2rad(5.25), 80, 70};
+  saveGazeProfile(path, p);
+  const HeadGazeModel h = loadGazeProfile(path).bias.head;
+  EXPECT_NEAR(h.gain_pan, 0.9, 1e-6);
+  EXPECT_NEAR(h.gain_tilt, 1.8, 1e-6);
+  EXPECT_NEAR(rad2deg(h.pan), 1.5, 1e-6);
+  EXPECT_NEAR(rad2deg(h.tilt), 5.25, 1e-6);
+  EXPECT_EQ(h.frames, 80);
+  EXPECT_EQ(h.inliers, 70);
   // A profile from before the gains: gain 1.
   std::ofstream(path) << "[gaze_profile]\nparticipant = P07\nmethod = lmeds\nbias_pan_deg = 6.5\nbias_tilt_deg = 2\nframes = 10\ninliers = 5\n";
   EXPECT_EQ(loadGazeProfile(path).bias.gain_pan, 1.0);
