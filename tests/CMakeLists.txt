@@ -83,9 +83,10 @@ set_tests_properties(app.cli.SimThenEvaluateGaze PROPERTIES TIMEOUT 600
 # Issue 4's acceptance as an operator measures it: a 40-s session of a participant whose personal
 # bias the seed draws at 5-10 deg, the Kinect calibrated from the simulated checkerboard's
 # captures, then the evaluation, as it is and with 40% of the calibration frames given a wrong
-# target: LMedS removes at least half of the uncorrected error. Participant 3 (81% measured) and
-# 4 (61%: the head's camera behind Baxter's arm, a lone eye in the other).
-foreach(seed 3 4)
+# target: LMedS removes at least half of the uncorrected error. Participant 3 (76% measured),
+# 4 (70%: the head's camera behind Baxter's arm, a lone eye in the other) and 6 (59%: its eyes
+# are slits at the table, where the head pose stands in, by the head-to-gaze model).
+foreach(seed 3 4 6)
   add_test(NAME app.cli.BiasCorrectionRemovesHalfTheError.participant${seed}
     COMMAND sh -c "set -e; rm -rf \"$1\"; mkdir -p \"$1\"; \"$0\" sim --seconds 40 --seed $2 --bias-deg 5,10 --out \"$1/session\" > /dev/null; \"$0\" sim capture rgbd --seed $2 --out \"$1/capture\" > /dev/null; \"$0\" calibrate rgbd --images \"$1/capture\" --board 9x6 --square 0.04 --out \"$1/rgbd.yaml\" > /dev/null; for outliers in 0 0.4; do \"$0\" evaluate \"$1/session\" --rgbd \"$1/rgbd.yaml\" --outliers $outliers 2> /dev/null > \"$1/evaluation.txt\"; cat \"$1/evaluation.txt\"; grep -Eq '^lmeds .* (5[0-9]|[6-9][0-9]|100)%' \"$1/evaluation.txt\"; done"
             $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_bias_participant${seed} ${seed})
