@@ -282,6 +282,16 @@ Profile (all frames): bias pan %8°, tilt %9°; gain pan %10, tilt %11.</source>
 Profil (toutes les images) : biais en lacet %8°, en tangage %9° ; gain en lacet %10, en tangage %11.</translation>
     </message>
     <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="150"/>
+        <source>Where the head pose stands in for the eyes, the head covers %1 of a gaze shift in pan and %2 in tilt (the head-to-gaze model, %3 of %4 frames).</source>
+        <translation>Là où la pose de la tête remplace les yeux, la tête couvre %1 d’un déplacement du regard en lacet et %2 en tangage (le modèle tête-regard, %3 images sur %4).</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="156"/>
+        <source>No head-to-gaze model (too few frames): where the head pose stands in, its axis is the gaze.</source>
+        <translation>Pas de modèle tête-regard (trop peu d’images) : là où la pose de la tête remplace les yeux, son axe est le regard.</translation>
+    </message>
+    <message>
         <location filename="../ui/tracking/gaze_calibration_page.cc" line="153"/>
         <source>Not saved: the participant ID is letters, digits, &apos;-&apos; and &apos;_&apos; (a pseudonym, never a name).</source>
         <translation>Non enregistré : l’identifiant du participant est fait de lettres, de chiffres, de « - » et de « _ » (un pseudonyme, jamais un nom).</translation>

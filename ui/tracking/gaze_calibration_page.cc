@@ -144,7 +144,16 @@ void GazeCalibrationPage::compute() {
                        .arg(rad2deg(p.bias.pan), 0, 'f', 2)
                        .arg(rad2deg(p.bias.tilt), 0, 'f', 2)
                        .arg(p.bias.gain_pan, 0, 'f', 3)
-                       .arg(p.bias.gain_tilt, 0, 'f', 3));
+                       .arg(p.bias.gain_tilt, 0, 'f', 3) +
+                   "\n" +
+                   (p.bias.head.fitted()
+                        ? tr("Where the head pose stands in for the eyes, the head covers %1 of a gaze shift in pan and %2 in tilt (the "
+                             "head-to-gaze model, %3 of %4 frames).")
+                              .arg(1 / (1 + p.bias.head.gain_pan), 0, 'f', 2)
+                              .arg(1 / (1 + p.bias.head.gain_tilt), 0, 'f', 2)
+                              .arg(p.bias.head.inliers)
+                              .arg(p.bias.head.frames)
+                        : tr("No head-to-gaze model (too few frames): where the head pose stands in, its axis is the gaze.")));
 }
 
 void GazeCalibrationPage::save() {

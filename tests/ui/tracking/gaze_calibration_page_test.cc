@@ -51,6 +51,10 @@ class GazeCalibrationPageTest : public QObject {
     QVERIFY(page->collectedFrames() > 100);
     QVERIFY(page->errorBeforeDeg() > 0 && page->errorAfterDeg() > 0);
     QVERIFY(page->profile() && page->profile()->bias.frames == page->collectedFrames());
+    // The head-to-gaze model comes with it (the frames know the robot's face), and the page says so.
+    const HeadGazeModel& head = page->profile()->bias.head;
+    QVERIFY(head.fitted() && head.frames == page->collectedFrames());
+    QVERIFY(page->findChild<QLabel*>("result")->text().contains("head-to-gaze model"));
 
     // The live error with the correction and without it, on the same samples (the gaze as
     // measured, before the correction): two stretches of time would hold different targets, on
@@ -62,6 +66,7 @@ class GazeCalibrationPageTest : public QObject {
     QCOMPARE(back.participant, std::string("P07"));
     QCOMPARE(back.method, std::string("lmeds"));
     QVERIFY(std::abs(back.bias.pan - page->profile()->bias.pan) < 1e-6);
+    QVERIFY(std::abs(back.bias.head.gain_tilt - head.gain_tilt) < 1e-6 && back.bias.head.frames == head.frames);
     std::vector<double> corrected, uncorrected;
     TimestampNs last = 0;
     for (int i = 0; i < 4000 && corrected.size() < 120; ++i) {
