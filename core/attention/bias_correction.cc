@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 #include "config/key_value_file.h"
@@ -373,8 +374,10 @@ GazeProfile loadGazeProfile(const std::string& path) {
   p.bias.gain_tilt = r.number("gain_tilt", 1.0, 0.4, 2.5);
   p.bias.frames = r.integer("frames", std::nullopt, 1);
   p.bias.inliers = r.integer("inliers", std::nullopt, 0, p.bias.frames);
-  // Profiles without a head-to-gaze model leave the head's forward axis standing in as it is.
-  if (r.has("head_frames")) {
+  // Profiles without a head-to-gaze model leave the head's forward axis standing in as it is;
+  // one of its keys asks for all of them.
+  const char* head_keys[] = {"head_frames", "head_inliers", "head_gain_pan", "head_gain_tilt", "head_pan_deg", "head_tilt_deg"};
+  if (std::any_of(std::begin(head_keys), std::end(head_keys), [&](const char* k) { return r.has(k); })) {
     HeadGazeModel& h = p.bias.head;
     h.frames = r.integer("head_frames", std::nullopt, 1);
     h.inliers = r.integer("head_inliers", std::nullopt, 0, h.frames);

@@ -214,6 +214,15 @@ TEST(GazeBias, ProfileRoundTripAndBadFieldsNamed) {
   EXPECT_NEAR(rad2deg(h.tilt), 5.25, 1e-6);
   EXPECT_EQ(h.frames, 80);
   EXPECT_EQ(h.inliers, 70);
+  // Half a head-to-gaze model: the missing key is named.
+  std::ofstream(path) << "[gaze_profile]\nparticipant = P07\nmethod = lmeds\nbias_pan_deg = 6.5\nbias_tilt_deg = 2\nframes = 10\ninliers = 5\n"
+                         "head_gain_pan = 0.8\nhead_gain_tilt = 1.5\nhead_pan_deg = 0\nhead_tilt_deg = 4\nhead_inliers = 9\n";
+  try {
+    loadGazeProfile(path);
+    FAIL() << "a profile with half a head model was accepted";
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("head_frames"), std::string::npos) << e.what();
+  }
   // A profile from before the gains: gain 1.
   std::ofstream(path) << "[gaze_profile]\nparticipant = P07\nmethod = lmeds\nbias_pan_deg = 6.5\nbias_tilt_deg = 2\nframes = 10\ninliers = 5\n";
   EXPECT_EQ(loadGazeProfile(path).bias.gain_pan, 1.0);
