@@ -309,7 +309,7 @@ std::string gazeEvaluationTable(const GazeEvaluation& e) {
       std::snprintf(buf, sizeof buf,
                     "head model   for the head pose's samples: eyes turned %.2f, %.2f times the head's turn from the robot's face (alpha %.2f, %.2f), "
                     "offset %.2f, %.2f deg; %d of %d frames\n",
-                    h.gain_pan, h.gain_tilt, 1 / (1 + h.gain_pan), 1 / (1 + h.gain_tilt), rad2deg(h.pan), rad2deg(h.tilt), h.inliers, h.frames);
+                    h.gain_pan, h.gain_tilt, h.alpha().x(), h.alpha().y(), rad2deg(h.pan), rad2deg(h.tilt), h.inliers, h.frames);
       out += buf;
     }
   for (const GazeMethodResult& m : e.methods)

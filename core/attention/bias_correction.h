@@ -47,6 +47,8 @@ struct HeadGazeModel {
   double pan = 0, tilt = 0;  // rad
   int frames = 0, inliers = 0;
   bool fitted() const { return frames > 0; }
+  // Eq. 2's alpha per angle (pan, tilt): the share of a gaze shift the head covers.
+  Eigen::Vector2d alpha() const { return {1 / (1 + gain_pan), 1 / (1 + gain_tilt)}; }
 };
 
 struct GazeBias {

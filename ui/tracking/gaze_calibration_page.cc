@@ -149,8 +149,8 @@ void GazeCalibrationPage::compute() {
                    (p.bias.head.fitted()
                         ? tr("Where the head pose stands in for the eyes, the head covers %1 of a gaze shift in pan and %2 in tilt (the "
                              "head-to-gaze model, %3 of %4 frames).")
-                              .arg(1 / (1 + p.bias.head.gain_pan), 0, 'f', 2)
-                              .arg(1 / (1 + p.bias.head.gain_tilt), 0, 'f', 2)
+                              .arg(p.bias.head.alpha().x(), 0, 'f', 2)
+                              .arg(p.bias.head.alpha().y(), 0, 'f', 2)
                               .arg(p.bias.head.inliers)
                               .arg(p.bias.head.frames)
                         : tr("No head-to-gaze model (too few frames): where the head pose stands in, its axis is the gaze.")));
