@@ -92,13 +92,9 @@ TrackedSession trackRecordedSession(const std::string& dir, const SessionTrackin
   }
   t.iris_radius = tracker.irisRadius().estimate();
   t.iris_readings = tracker.irisRadius().readings();
-  // Events need the whole sequence (a blink is a gap bounded by eye samples).
-  t.events = classifyGazeEvents(t.samples, o.events);
-  for (size_t i = 0; i < t.samples.size(); ++i) t.samples[i].event = t.events[i];
-  smoothFixations(t.samples, t.events, o.smooth_fixations_s);
-
   // Where every target is at each sample's time (the robot's face and hands move); then each
-  // sample's gaze point and looked-at target.
+  // sample's gaze point and looked-at target, a lone eye's ray first re-aimed from between the
+  // eyes, so that events and smoothing see one eye's samples as they see both eyes'.
   const std::vector<std::pair<std::int64_t, RobotPosture>> postures = readPostures(dir);
   auto postureAt = [&](std::int64_t stamp) {  // the last posture at or before the stamp
     const auto after = std::upper_bound(postures.begin(), postures.end(), stamp, [](std::int64_t v, const auto& row) { return v < row.first; });
@@ -107,12 +103,19 @@ TrackedSession trackRecordedSession(const std::string& dir, const SessionTrackin
   const BaxterKinematics kinematics(robotUrdfPath(lab));
   const std::vector<std::string> names = labTargetNames(lab);
   t.targets.resize(t.samples.size());
+  const double tau = deg2rad(o.tau_deg);
   for (size_t i = 0; i < t.samples.size(); ++i) {
     GazeSample& s = t.samples[i];
     if (!s.hasGaze()) continue;
     t.targets[i] = labTargets(lab, kinematics, postureAt(s.stamp), names);
-    placeGaze(s, t.targets[i], lab, deg2rad(o.tau_deg));
+    placeGaze(s, t.targets[i], lab, tau);
   }
+  // Events need the whole sequence (a blink is a gap bounded by eye samples).
+  t.events = classifyGazeEvents(t.samples, o.events);
+  for (size_t i = 0; i < t.samples.size(); ++i) t.samples[i].event = t.events[i];
+  smoothFixations(t.samples, t.events, o.smooth_fixations_s);
+  for (size_t i = 0; i < t.samples.size(); ++i)  // the smoothed rays' points and targets
+    if (t.samples[i].hasGaze()) placeGaze(t.samples[i], t.targets[i], lab, tau);
   return t;
 }
 

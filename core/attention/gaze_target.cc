@@ -1,5 +1,6 @@
 #include "attention/gaze_target.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace gazelab {
@@ -39,8 +40,25 @@ std::optional<Eigen::Vector3d> gazePoint(const Ray& gaze, const LabConfig& lab) 
 
 void placeGaze(GazeSample& s, const std::vector<NamedTarget>& targets, const LabConfig& lab, double tau) {
   if (!s.hasGaze()) return;
+  if (s.between_eyes) {
+    // One eye's ray, re-aimed from between the eyes through where it meets the lab: the target it
+    // is on (at the target's distance along it), else the table or the screen. A ray that meets
+    // nothing looks far away, where the eyes' directions agree.
+    std::optional<Eigen::Vector3d> on;
+    if (const auto t = nearestTarget(s.gaze, targets); t && t->angle < tau) {
+      for (const NamedTarget& n : targets)
+        if (n.name == t->name) on = s.gaze.origin + std::max(0.0, (n.point - s.gaze.origin).dot(s.gaze.direction)) * s.gaze.direction;
+    }
+    if (!on) on = gazePoint(s.gaze, lab);
+    if (on && (*on - *s.between_eyes).norm() > 0.05)
+      s.gaze = {*s.between_eyes, (*on - *s.between_eyes).normalized()};
+    else
+      s.gaze.origin = *s.between_eyes;
+    s.between_eyes.reset();
+  }
   s.point = gazePoint(s.gaze, lab);
-  if (const auto t = nearestTarget(s.gaze, targets); t && t->angle < tau) s.target = t->name;
+  const auto t = nearestTarget(s.gaze, targets);
+  s.target = t && t->angle < tau ? t->name : std::string();
 }
 
 }  // namespace gazelab

@@ -116,11 +116,13 @@ EyePairGaze combineEyeAxes(const std::vector<EyeAxis>& all, double max_disagreem
     out.direction = g[k];
     out.origin = c[k];
     out.confidence = 0.7 * quality[k];  // one eye: no check against the other
+    out.lone_eye = k;
   }
   return out;
 }
 
-void setGazeFromEyes(GazeSample& s, const std::vector<EyeAxis>& axes, double max_disagreement_deg, double min_confidence) {
+void setGazeFromEyes(GazeSample& s, const std::vector<EyeAxis>& axes, double max_disagreement_deg, double min_confidence,
+                     const std::array<Eigen::Vector3d, 2>* eye_points) {
   const EyePairGaze pair = combineEyeAxes(axes, max_disagreement_deg);
   s.confidence = pair.confidence;
   const Eigen::Vector3d origin = pair.ok ? pair.origin : Eigen::Vector3d(s.head_pose.translation());
@@ -128,6 +130,11 @@ void setGazeFromEyes(GazeSample& s, const std::vector<EyeAxis>& axes, double max
   if (s.confidence >= min_confidence) {
     s.source = GazeSource::Eyes;
     s.gaze = {origin, pair.direction};
+    // Half the way from this eye to the other, as the face's surface places them.
+    if (pair.lone_eye >= 0 && eye_points) {
+      const auto k = static_cast<size_t>(pair.lone_eye);
+      s.between_eyes = origin + 0.5 * ((*eye_points)[1 - k] - (*eye_points)[k]);
+    }
   } else {
     s.source = GazeSource::Head;
     s.gaze = {origin, s.head_pose.linear().col(0)};

@@ -43,6 +43,7 @@ struct EyePairGaze {
   bool ok = false;
   Eigen::Vector3d direction = Eigen::Vector3d::UnitX(), origin = Eigen::Vector3d::Zero();
   double confidence = 0;  // the lower eye's quality times the eyes' agreement; one eye alone 0.7 of its own
+  int lone_eye = -1;      // the eye (0 right, 1 left) when only one was seen; its centre is the origin
 };
 
 // Each eye's axis the mean over the cameras that saw it (axes in one frame), the gaze the two
@@ -53,6 +54,10 @@ EyePairGaze combineEyeAxes(const std::vector<EyeAxis>& axes, double max_disagree
 // The sample's gaze from its eyes' axes (lab frame; s.head_pose set): the two eyes' combined,
 // when their confidence reaches `min_confidence`, else the head's forward axis from the same
 // origin (seed 000 §6); with no axis at all, the head's from its own origin, and a reason.
-void setGazeFromEyes(GazeSample& s, const std::vector<EyeAxis>& axes, double max_disagreement_deg, double min_confidence);
+// With `eye_points` (the two eyes' points on the face, lab frame), a lone eye's sample gets the
+// point between the eyes (GazeSample::between_eyes), which its ray is re-aimed from once where it
+// meets the lab is known (placeGaze).
+void setGazeFromEyes(GazeSample& s, const std::vector<EyeAxis>& axes, double max_disagreement_deg, double min_confidence,
+                     const std::array<Eigen::Vector3d, 2>* eye_points = nullptr);
 
 }  // namespace gazelab

@@ -31,6 +31,10 @@ struct GazeSample {
   std::string eyes_camera;            // which camera's image the eyes were read in: "kinect", "head" or "camera"
   bool eyes_held = false;             // the eyes are the head cameras' of their last frame, turned with the head (they run slower)
   bool lids_closed = false;           // the face was seen with no open eye in it (a blink, or eyes shut)
+  // One eye's gaze: the point between the eyes (lab frame). Its ray starts at that eye, and its
+  // direction differs from the two eyes' by their vergence (3 deg at the table); placeGaze re-aims
+  // it from here through where it meets the lab, and clears this.
+  std::optional<Eigen::Vector3d> between_eyes;
   std::optional<Eigen::Vector3d> point;  // where the gaze meets the lab (screen, table, a target)
   std::string target;                 // what is looked at; "" when nothing is within the threshold
   GazeEvent event = GazeEvent::Fixation;

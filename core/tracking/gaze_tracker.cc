@@ -284,7 +284,7 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
     s.eyes_camera = "kinect";
   }
 
-  setGazeFromEyes(s, axes, options_.max_eye_disagreement_deg, options_.min_confidence);
+  setGazeFromEyes(s, axes, options_.max_eye_disagreement_deg, options_.min_confidence, &eye_surface);
   return s;
 }
 

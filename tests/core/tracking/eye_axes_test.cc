@@ -33,5 +33,26 @@ TEST(CombineEyeAxes, AnAxisFarFromTheOthersIsLeftOut) {
   EXPECT_LT(rad2deg(angleBetween(agree.direction, directionFromPanTilt(deg2rad(2), deg2rad(-30)))), 0.2);
 }
 
+
+// One eye alone: its centre is the gaze's origin, and given the eyes' points on the face the
+// sample carries the point between the eyes, half the way from that eye to the other; a pair's
+// sample starts between its eyes already and carries none.
+TEST(CombineEyeAxes, OneEyesSampleKnowsThePointBetweenTheEyes) {
+  const std::array<Eigen::Vector3d, 2> eye_points = {Eigen::Vector3d(1.49, -0.031, 0.30), Eigen::Vector3d(1.50, 0.033, 0.30)};
+  GazeSample s;
+  setGazeFromEyes(s, {axis(1, 5, -20)}, 25.0, 0.3, &eye_points);
+  ASSERT_EQ(s.source, GazeSource::Eyes);
+  ASSERT_TRUE(s.between_eyes);
+  EXPECT_LT((s.gaze.origin - Eigen::Vector3d(0.0, 0.03, 0.0)).norm(), 1e-12);
+  EXPECT_LT((*s.between_eyes - Eigen::Vector3d(-0.005, -0.002, 0.0)).norm(), 1e-12);
+  EXPECT_EQ(combineEyeAxes({axis(1, 5, -20)}, 25.0).lone_eye, 1);
+
+  GazeSample pair;
+  setGazeFromEyes(pair, {axis(0, 5, -20), axis(1, 4, -20)}, 25.0, 0.3, &eye_points);
+  ASSERT_EQ(pair.source, GazeSource::Eyes);
+  EXPECT_FALSE(pair.between_eyes);
+  EXPECT_EQ(combineEyeAxes({axis(0, 5, -20), axis(1, 4, -20)}, 25.0).lone_eye, -1);
+}
+
 }  // namespace
 }  // namespace gazelab

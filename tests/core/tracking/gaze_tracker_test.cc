@@ -414,7 +414,7 @@ TEST(GazeTracker, AnEyeTheOtherCannotBeSeenWithIsReadAlone) {
     lab.setFreeViewing(false);
     GazeTracker tracker(ChromaChart::defaultChart(), trueKinectCalibration(lab), lab.kinectColorPose(), lone ? GazeTrackerOptions{} : no_lone_eye, &cfg.active_head);
     int frames = 0, from_head = 0;
-    std::vector<double> err;
+    std::vector<double> err, between_mm, origin_mm;  // the last two: from the truth's point between the eyes
     eachFixationFrame(lab, {"robot_face", "marker:m1", "marker:m2", "marker:m4", "object:mug", "screen"}, [&](const RgbdFrame& f, ActiveHeadFrames& h) {
       const ParticipantState& st = lab.participantState();
       const ParticipantTraits& tr = lab.participantTraits();
@@ -432,15 +432,29 @@ TEST(GazeTracker, AnEyeTheOtherCannotBeSeenWithIsReadAlone) {
       if (s.source != GazeSource::Eyes || s.eyes_camera != "head") return;
       ++from_head;
       err.push_back(rad2deg(angleBetween(s.gaze.direction, st.opticalAxis(tr, 0))));
+      if (s.between_eyes) {
+        between_mm.push_back(1e3 * (*s.between_eyes - st.cyclopeanEye(tr)).norm());
+        origin_mm.push_back(1e3 * (s.gaze.origin - st.cyclopeanEye(tr)).norm());
+      }
     });
     std::sort(err.begin(), err.end());
     const double median = err.empty() ? 0 : err[err.size() / 2];
-    std::printf("lone eyes %s: gaze from the head's cameras in %d of %d frames, median error against the seen eye's optical axis %.2f deg\n",
-                lone ? "on" : "off", from_head, frames, median);
+    auto medianOf = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v.empty() ? 0.0 : v[v.size() / 2];
+    };
+    const double between_median = medianOf(between_mm), origin_median = medianOf(origin_mm);
+    std::printf("lone eyes %s: gaze from the head's cameras in %d of %d frames, median error against the seen eye's optical axis %.2f deg; "
+                "the point between the eyes in %zu, median %.1f mm from the truth's (the seen eye's centre %.1f mm)\n",
+                lone ? "on" : "off", from_head, frames, median, between_mm.size(), between_median, origin_median);
     ASSERT_GE(frames, 20);
     if (lone) {
       EXPECT_GE(from_head, 0.9 * frames);
       EXPECT_LT(median, 5.0);
+      // The seen eye's centre is half the eyes' distance (about 32 mm) from between them; the
+      // point between them has the eyeball centres' own error (their depth, mostly).
+      EXPECT_GE(between_mm.size(), 0.9 * from_head);
+      EXPECT_LT(between_median, 0.4 * origin_median);
     } else {
       EXPECT_EQ(from_head, 0);
     }
