@@ -11,6 +11,7 @@ add_executable(gazelab_core_tests
   core/sim/sim_lab_test.cc
   core/sim/board_holder_test.cc
   core/sim/calibration_capture_test.cc
+  core/camera/camera_model_test.cc
   core/camera/kinect_disparity_model_test.cc
   core/calibration/calibration_test_data.cc
   core/calibration/board_test.cc

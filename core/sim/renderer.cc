@@ -200,10 +200,10 @@ ViewRenderer::ViewRenderer(const CameraModel& model) : model_(model) {
   col_max_.assign(static_cast<size_t>(model.width), -1e30);
   row_min_.assign(static_cast<size_t>(model.height), 1e30);
   row_max_.assign(static_cast<size_t>(model.height), -1e30);
+  rays_ = model.pixelRays();
   for (int v = 0; v < model.height; ++v)
     for (int u = 0; u < model.width; ++u) {
-      const Eigen::Vector3d r = model.pixelRay({u, v});
-      rays_[static_cast<size_t>(v) * model.width + u] = r;
+      const Eigen::Vector3d& r = rays_[static_cast<size_t>(v) * model.width + u];
       x_over_z_[static_cast<size_t>(v) * model.width + u] = r.x() / r.z();
       ray_z_[static_cast<size_t>(v) * model.width + u] = static_cast<float>(r.z());
       // Half a pixel of slack on each side: a box edge inside a pixel still claims it.
