@@ -32,9 +32,12 @@ HeadCommand HeadFaceFollower::update(const ActiveHeadState& state, const std::op
   const double distance = (*face - head_.position).norm();
   const double zoom = zoomForFocalLength(options_.face_width_px * distance / options_.face_width_m);
   for (size_t k = 0; k < 2; ++k) {
-    const double step = options_.zoom_rate * std::max(dt, 0.0);
-    c.zoom[k] = std::clamp(zoom, state.zoom[k] - step, state.zoom[k] + step);
-    c.focus[k] = head_.focusFor(c.zoom[k], distance);
+    const double width_px = head_.lens.fx(state.zoom[k], state.focus[k]) * options_.face_width_m / distance;
+    if (std::abs(width_px / options_.face_width_px - 1) > options_.zoom_deadband) {
+      const double step = options_.zoom_rate * std::max(dt, 0.0);
+      c.zoom[k] = std::clamp(zoom, state.zoom[k] - step, state.zoom[k] + step);
+    }
+    focusAt(state, k, distance, c);
   }
   return c;
 }
@@ -85,14 +88,20 @@ double HeadFaceFollower::limited(double velocity) const { return std::clamp(velo
 
 void HeadFaceFollower::zoomTowards(const ActiveHeadState& state, size_t k, const FaceInImage& face, std::optional<double> distance, double dt,
                                    HeadCommand& c) const {
-  if (face.width > 0) {
+  if (face.width > 0 && std::abs(face.width / options_.face_width_px - 1) > options_.zoom_deadband) {
     // Zoom scales the width about proportionally to fx: move towards the fx that would give the
     // wanted width.
     const double want = zoomForFocalLength(face.camera.fx * options_.face_width_px / face.width);
     const double step = options_.zoom_rate * std::max(dt, 0.0);
     c.zoom[k] = std::clamp(want, state.zoom[k] - step, state.zoom[k] + step);
   }
-  if (distance) c.focus[k] = head_.focusFor(c.zoom[k], *distance);
+  if (distance) focusAt(state, k, *distance, c);
+}
+
+void HeadFaceFollower::focusAt(const ActiveHeadState& state, size_t k, double distance, HeadCommand& c) const {
+  const Eigen::Vector3d& d = head_.focus_dioptres;  // in focus at 1/distance = a + b focus + c zoom
+  const double in_focus = d.x() + d.y() * state.focus[k] + d.z() * c.zoom[k];
+  if (std::abs(1.0 / distance - in_focus) > options_.focus_deadband_dioptres) c.focus[k] = head_.focusFor(c.zoom[k], distance);
 }
 
 }  // namespace gazelab

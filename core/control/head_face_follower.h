@@ -5,7 +5,8 @@
 // difference, tilt by the mean vertical error, all under proportional control; the zoom moves
 // the face's width in the image towards the width wanted. Otherwise the face's lab position
 // from the Kinect points the head (pan and tilt at it, vergence alpha/2 = atan((b/2)/z), zoom
-// from its distance). Focus follows the lens's focus law at the face's distance. Commands are
+// from its distance), each within a dead band. Focus follows the lens's focus law at the face's
+// distance, within its own dead band. Commands are
 // velocities within the head's limits; without a face the head holds still. When one camera
 // alone sees the face, that camera's servo moves pan and tilt.
 #include <array>
@@ -24,6 +25,12 @@ struct FaceFollowerOptions {
   double face_width_px = 150.0;  // the face's width wanted in the image
   double face_width_m = 0.15;
   double zoom_rate = 0.5;        // per second, at most
+  // The zoom holds while the face's width is within this share of the wanted width, and the
+  // focus while the face is within this many dioptres of the distance in focus (0.02 D blurs by
+  // 0.03 px at the lens's aperture): chasing each frame's width and distance, whose noise is a
+  // few pixels and millimetres, would hunt, and every move changes the cameras' intrinsics.
+  double zoom_deadband = 0.05;
+  double focus_deadband_dioptres = 0.02;
   double max_velocity = 1.5;     // rad/s, below the head's own limit
 };
 
@@ -58,6 +65,8 @@ class HeadFaceFollower {
   double limited(double velocity) const;  // within +-max_velocity
   // Camera k's zoom a step towards the one that gives `face` the wanted width, and its focus at `distance`.
   void zoomTowards(const ActiveHeadState& state, size_t k, const FaceInImage& face, std::optional<double> distance, double dt, HeadCommand& c) const;
+  // Camera k's focus at `distance` for its commanded zoom, unless it is in focus there already.
+  void focusAt(const ActiveHeadState& state, size_t k, double distance, HeadCommand& c) const;
 
   ActiveHeadConfig head_;
   FaceFollowerOptions options_;

@@ -80,5 +80,38 @@ TEST(HeadFaceFollower, OneCameraOnTheFaceCentresItAndTheVergenceMeetsAtItsDistan
   }
 }
 
+
+// The zoom and the focus hold within their dead bands and move outside them: a face 3% narrower
+// than wanted, at 0.01 D from the distance in focus, changes neither (each frame's width and
+// distance carry that much noise); 20% narrower the zoom moves in, and 0.1 D nearer the focus
+// follows. Then the face is sharp and as wide as wanted within the bands.
+TEST(HeadFaceFollower, ZoomAndFocusHoldWithinTheirDeadBands) {
+  const ActiveHeadConfig hc = LabConfig::load(defaultLabFilePath()).active_head;
+  const FaceFollowerOptions o;
+  HeadFaceFollower follower(hc, o);
+  ActiveHeadState st;
+  st.zoom = {0.5, 0.5};
+  st.focus = {0.5, 0.5};
+  const Eigen::Vector3d& d = hc.focus_dioptres;
+  const double sharp = 1.0 / (d.x() + d.y() * 0.5 + d.z() * 0.5);  // m, in focus now
+  auto face = [&](double width_share) {
+    HeadFaceFollower::FaceInImage f;
+    f.camera = hc.lens.at(0.5, 0.5, hc.width, hc.height);
+    f.centre = {f.camera.cx, f.camera.cy};
+    f.width = width_share * o.face_width_px;
+    return f;
+  };
+  const HeadCommand hold = follower.updateFromImages(st, face(0.97), face(0.97), 1.0 / (1.0 / sharp + 0.01), 1.0 / 15);
+  EXPECT_EQ(hold.zoom, st.zoom);
+  EXPECT_EQ(hold.focus, st.focus);
+  const HeadCommand move = follower.updateFromImages(st, face(0.8), face(0.8), 1.0 / (1.0 / sharp + 0.1), 1.0 / 15);
+  for (size_t k = 0; k < 2; ++k) {
+    EXPECT_GT(move.zoom[k], st.zoom[k]) << "a face too narrow: zoom in";
+    EXPECT_NE(move.focus[k], st.focus[k]);
+    const double in_focus = d.x() + d.y() * move.focus[k] + d.z() * move.zoom[k];
+    EXPECT_NEAR(in_focus, 1.0 / sharp + 0.1, 1e-9) << "the focus is on the face at the zoom commanded";
+  }
+}
+
 }  // namespace
 }  // namespace gazelab
