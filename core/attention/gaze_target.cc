@@ -50,7 +50,7 @@ void placeGaze(GazeSample& s, const std::vector<NamedTarget>& targets, const Lab
         if (n.name == t->name) on = s.gaze.origin + std::max(0.0, (n.point - s.gaze.origin).dot(s.gaze.direction)) * s.gaze.direction;
     }
     if (!on) on = gazePoint(s.gaze, lab);
-    if (on && (*on - *s.between_eyes).norm() > 0.05)
+    if (on && (*on - *s.between_eyes).norm() > 0.05)  // a point at the eyes gives no direction
       s.gaze = {*s.between_eyes, (*on - *s.between_eyes).normalized()};
     else
       s.gaze.origin = *s.between_eyes;

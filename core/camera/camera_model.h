@@ -23,7 +23,7 @@ struct CameraModel {
   Eigen::Vector3d pixelRay(const Eigen::Vector2d& pixel) const;
   // pixelRay of every pixel (u, v), row-major. With radial distortion alone the undistortion
   // depends on the distorted radius only: it is tabulated over the image's radii and
-  // interpolated (within 1e-8 rad of pixelRay), a zoomed camera's rays in a tenth of the time.
+  // interpolated (within 1e-8 rad of pixelRay), once per radius instead of once per pixel.
   std::vector<Eigen::Vector3d> pixelRays() const;
 
   bool hasDistortion() const { return k1 != 0 || k2 != 0 || p1 != 0 || p2 != 0 || k3 != 0; }
