@@ -92,9 +92,9 @@ TrackedSession trackRecordedSession(const std::string& dir, const SessionTrackin
   }
   t.iris_radius = tracker.irisRadius().estimate();
   t.iris_readings = tracker.irisRadius().readings();
-  // Where every target is at each sample's time (the robot's face and hands move); then each
-  // sample's gaze point and looked-at target, a lone eye's ray first re-aimed from between the
-  // eyes, so that events and smoothing see one eye's samples as they see both eyes'.
+  // Where every target is at each sample's time (the robot's face and hands move). A lone eye's
+  // ray is re-aimed from between the eyes first, so that events and smoothing see one eye's
+  // samples as they see both eyes'; then each smoothed sample's gaze point and looked-at target.
   const std::vector<std::pair<std::int64_t, RobotPosture>> postures = readPostures(dir);
   auto postureAt = [&](std::int64_t stamp) {  // the last posture at or before the stamp
     const auto after = std::upper_bound(postures.begin(), postures.end(), stamp, [](std::int64_t v, const auto& row) { return v < row.first; });
@@ -108,14 +108,13 @@ TrackedSession trackRecordedSession(const std::string& dir, const SessionTrackin
     GazeSample& s = t.samples[i];
     if (!s.hasGaze()) continue;
     t.targets[i] = labTargets(lab, kinematics, postureAt(s.stamp), names);
-    placeGaze(s, t.targets[i], lab, tau);
+    reaimFromBetweenTheEyes(s, t.targets[i], lab, tau);
   }
   // Events need the whole sequence (a blink is a gap bounded by eye samples).
   t.events = classifyGazeEvents(t.samples, o.events);
   for (size_t i = 0; i < t.samples.size(); ++i) t.samples[i].event = t.events[i];
   smoothFixations(t.samples, t.events, o.smooth_fixations_s);
-  for (size_t i = 0; i < t.samples.size(); ++i)  // the smoothed rays' points and targets
-    if (t.samples[i].hasGaze()) placeGaze(t.samples[i], t.targets[i], lab, tau);
+  for (size_t i = 0; i < t.samples.size(); ++i) placeGaze(t.samples[i], t.targets[i], lab, tau);
   return t;
 }
 

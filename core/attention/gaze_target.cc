@@ -9,7 +9,7 @@ std::optional<NearestTarget> nearestTarget(const Ray& gaze, const std::vector<Na
   std::optional<NearestTarget> best;
   for (const NamedTarget& t : targets) {
     const double a = angleBetween(gaze.direction, (t.point - gaze.origin).normalized());
-    if (!best || a < best->angle) best = NearestTarget{t.name, a};
+    if (!best || a < best->angle) best = NearestTarget{t.name, a, t.point};
   }
   return best;
 }
@@ -38,24 +38,23 @@ std::optional<Eigen::Vector3d> gazePoint(const Ray& gaze, const LabConfig& lab) 
   return hit;
 }
 
+void reaimFromBetweenTheEyes(GazeSample& s, const std::vector<NamedTarget>& targets, const LabConfig& lab, double tau) {
+  if (!s.hasGaze() || !s.between_eyes) return;
+  // A ray that meets nothing looks far away, where the eyes' directions agree.
+  std::optional<Eigen::Vector3d> on;
+  if (const auto t = nearestTarget(s.gaze, targets); t && t->angle < tau)
+    on = s.gaze.origin + std::max(0.0, (t->point - s.gaze.origin).dot(s.gaze.direction)) * s.gaze.direction;
+  if (!on) on = gazePoint(s.gaze, lab);
+  if (on && (*on - *s.between_eyes).norm() > 0.05)  // a point at the eyes gives no direction
+    s.gaze = {*s.between_eyes, (*on - *s.between_eyes).normalized()};
+  else
+    s.gaze.origin = *s.between_eyes;
+  s.between_eyes.reset();
+}
+
 void placeGaze(GazeSample& s, const std::vector<NamedTarget>& targets, const LabConfig& lab, double tau) {
   if (!s.hasGaze()) return;
-  if (s.between_eyes) {
-    // One eye's ray, re-aimed from between the eyes through where it meets the lab: the target it
-    // is on (at the target's distance along it), else the table or the screen. A ray that meets
-    // nothing looks far away, where the eyes' directions agree.
-    std::optional<Eigen::Vector3d> on;
-    if (const auto t = nearestTarget(s.gaze, targets); t && t->angle < tau) {
-      for (const NamedTarget& n : targets)
-        if (n.name == t->name) on = s.gaze.origin + std::max(0.0, (n.point - s.gaze.origin).dot(s.gaze.direction)) * s.gaze.direction;
-    }
-    if (!on) on = gazePoint(s.gaze, lab);
-    if (on && (*on - *s.between_eyes).norm() > 0.05)  // a point at the eyes gives no direction
-      s.gaze = {*s.between_eyes, (*on - *s.between_eyes).normalized()};
-    else
-      s.gaze.origin = *s.between_eyes;
-    s.between_eyes.reset();
-  }
+  reaimFromBetweenTheEyes(s, targets, lab, tau);
   s.point = gazePoint(s.gaze, lab);
   const auto t = nearestTarget(s.gaze, targets);
   s.target = t && t->angle < tau ? t->name : std::string();

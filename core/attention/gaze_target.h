@@ -17,6 +17,7 @@ namespace gazelab {
 struct NearestTarget {
   std::string name;
   double angle = 0;  // rad, between the gaze and the target's direction
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
 };
 
 // The target nearest the gaze in angle (nothing without targets); the caller compares its
@@ -26,8 +27,14 @@ std::optional<NearestTarget> nearestTarget(const Ray& gaze, const std::vector<Na
 // The nearest point ahead where the gaze meets the table top or the screen, within their edges.
 std::optional<Eigen::Vector3d> gazePoint(const Ray& gaze, const LabConfig& lab);
 
-// A sample's gaze point and looked-at target (below `tau`, rad) among `targets`; nothing for a
-// sample without gaze.
+// A lone eye's ray (GazeSample::between_eyes set) re-aimed from between the eyes through where it
+// meets the lab: the target it is on (below `tau`, at that target's distance along it), else the
+// table or the screen; a ray that meets nothing keeps its direction. Clears between_eyes; any
+// other sample is left as it is.
+void reaimFromBetweenTheEyes(GazeSample& sample, const std::vector<NamedTarget>& targets, const LabConfig& lab, double tau);
+
+// A sample's gaze point and looked-at target (below `tau`, rad) among `targets`, a lone eye's ray
+// re-aimed first; nothing for a sample without gaze.
 void placeGaze(GazeSample& sample, const std::vector<NamedTarget>& targets, const LabConfig& lab, double tau);
 
 }  // namespace gazelab

@@ -127,7 +127,7 @@ void LiveGazeTracker::run() {
       for (const NamedTarget& t : targets)
         if (t.name == "robot_face") g.robot_face_point = t.point;
       // A lone eye's ray re-aimed from between the eyes first: what a profile was fitted on.
-      placeGaze(g.sample, targets, lab_, deg2rad(tau_deg_));
+      reaimFromBetweenTheEyes(g.sample, targets, lab_, deg2rad(tau_deg_));
       g.measured = g.sample.gaze.direction;
       if (g.bias && g.sample.source == GazeSource::Eyes) g.sample.gaze.direction = correctGaze(g.sample.head_pose, g.sample.gaze.direction, *g.bias);
       if (g.bias && g.sample.source == GazeSource::Head && g.robot_face_point)
