@@ -77,7 +77,7 @@ std::string frameName(std::int64_t index, const std::string& ext) {
 
 struct SessionWriter::Encoders {
   JpegWriter jpeg{95};
-  Tiff16Writer tiff;
+  TiffWriter tiff;
 };
 
 struct SessionWriter::Stream {
@@ -203,8 +203,8 @@ void SessionWriter::writeKinectFrame(const RgbdFrame& frame) {
   enqueue([this, frame, cname, dname, ext] {
     if (ext == "jpg") writeAtomically(fs::path(dir_) / cname, [&](const std::string& tmp) { encoders_->jpeg.write(tmp, frame.color); });
     else writeImageAtomically(fs::path(dir_) / cname, frame.color, {cv::IMWRITE_PNG_COMPRESSION, 1});
-    // Lossless 16-bit TIFF (recording/tiff_image.h): PNG's per-row filter search, then
-    // OpenCV's LZW, were the recorder's bottleneck.
+    // Lossless TIFF (recording/tiff_image.h): PNG's per-row filter search, then OpenCV's LZW,
+    // were the recorder's bottleneck.
     writeAtomically(fs::path(dir_) / dname, [&](const std::string& tmp) { encoders_->tiff.write(tmp, frame.disparity); });
     ++frames_written_;
   });
@@ -224,10 +224,11 @@ void SessionWriter::writeImage(const std::string& camera, const ImageFrame& fram
     declareStream(stream, {"t_ns", "index", "image"});
   }
   // Lossless: the eyes are read in these images, and a JPEG's halved chroma would smear an
-  // iris's colour into the lids and brows around it.
-  const std::string name = camera + "/" + frameName(index, "png");
+  // iris's colour into the lids and brows around it. TIFF as the disparity: PNG took four times
+  // as long, and the head's images were half of what the recorder wrote.
+  const std::string name = camera + "/" + frameName(index, "tiff");
   enqueue([this, frame, name] {
-    writeImageAtomically(fs::path(dir_) / name, frame.image, {cv::IMWRITE_PNG_COMPRESSION, 1});
+    writeAtomically(fs::path(dir_) / name, [&](const std::string& tmp) { encoders_->tiff.write(tmp, frame.image); });
     ++frames_written_;
   });
   writeRow(stream, {format(frame.stamp), std::to_string(frame.index), name});
