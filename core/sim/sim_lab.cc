@@ -519,7 +519,9 @@ void SimLab::renderHeadCamera(int which, ImageFrame& out) {
     constexpr double kLevels[] = {0.0, 0.15, 0.3, 0.45, 0.6, 0.8, 1.1, 1.5, 2.0, 2.8, 3.6};
     constexpr int kCount = sizeof(kLevels) / sizeof(kLevels[0]);
     cv::Mat level(depth.size(), CV_8U);
-    bool used[kCount] = {};
+    // Each level's pixels' bounding box: only there is its blur needed.
+    int u0[kCount], u1[kCount], v0[kCount], v1[kCount];
+    std::fill(u0, u0 + kCount, depth.cols), std::fill(u1, u1 + kCount, -1), std::fill(v0, v0 + kCount, depth.rows), std::fill(v1, v1 + kCount, -1);
     for (int v = 0; v < depth.rows; ++v)
       for (int u = 0; u < depth.cols; ++u) {
         const float z = depth.at<float>(v, u);
@@ -527,14 +529,21 @@ void SimLab::renderHeadCamera(int which, ImageFrame& out) {
         int k = 0;
         while (k + 1 < kCount && sigma > 0.5 * (kLevels[k] + kLevels[k + 1])) ++k;
         level.at<uchar>(v, u) = static_cast<uchar>(k);
-        used[k] = true;
+        u0[k] = std::min(u0[k], u), u1[k] = std::max(u1[k], u), v0[k] = std::min(v0[k], v), v1[k] = std::max(v1[k], v);
       }
     const cv::Mat sharp = out.image.clone();
     for (int k = 1; k < kCount; ++k) {
-      if (!used[k]) continue;
+      if (u1[k] < 0) continue;
+      // The box grown by the kernel's reach (3 sigma) and blurred on its own, reflected at its
+      // edges as the whole image is at its own: within the box, the whole image's blur to the bit.
+      // (Blurred as a view that reads past its edges, OpenCV takes another path, a level off.)
+      const cv::Rect box(u0[k], v0[k], u1[k] - u0[k] + 1, v1[k] - v0[k] + 1);
+      const int reach = static_cast<int>(std::ceil(4 * kLevels[k])) + 1;  // more than the kernel's radius
+      const cv::Rect grown = (box - cv::Point(reach, reach) + cv::Size(2 * reach, 2 * reach)) & cv::Rect(0, 0, depth.cols, depth.rows);
       cv::Mat blurred;
-      cv::GaussianBlur(sharp, blurred, cv::Size(), kLevels[k]);
-      blurred.copyTo(out.image, level == k);
+      cv::GaussianBlur(sharp(grown), blurred, cv::Size(), kLevels[k], 0, cv::BORDER_REFLECT_101 | cv::BORDER_ISOLATED);
+      const cv::Rect inner = box - grown.tl();
+      blurred(inner).copyTo(out.image(box), level(box) == k);
     }
   }
   const cv::Rect win(noise_rng_.uniformInt(0, 63), noise_rng_.uniformInt(0, 63), out.image.cols, out.image.rows);
