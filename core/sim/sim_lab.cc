@@ -174,7 +174,7 @@ SimLab::SimLab(const LabConfig& lab, std::uint64_t seed) : lab_(lab), seed_(seed
   head_sim_->q = activeHeadLookAt(hc, Eigen::Vector3d(lab.participant.seat.x(), lab.participant.seat.y(), lab.participant.seat_eye_height));
 
   kinect_color_view_ = std::make_unique<ViewRenderer>(kinect_truth_.color);
-  kinect_helper_ = std::make_unique<HelperThread>();
+  render_helper_ = std::make_unique<HelperThread>();
   kinect_depth_view_ = std::make_unique<ViewRenderer>(kinect_truth_.depth);
   robot_view_ = std::make_unique<ViewRenderer>(baxterHeadCameraModel());
   for (int i = 0; i < 2; ++i) head_view_[i] = std::make_unique<ViewRenderer>(activeHeadCameraModel(i));
@@ -371,16 +371,16 @@ void SimLab::renderKinect(RgbdFrame& out) {
   // The depth camera's image on the helper thread while the colour camera's renders here: the
   // two share only what they read (the scenes, the lighting).
   const Pose depth_pose = color_pose * kinect_truth_.depth_to_color;
-  kinect_helper_->start([&] { renderKinectDisparity(dyn, depth_pose, dx, dy, out.disparity); });
+  render_helper_->start([&] { renderKinectDisparity(dyn, depth_pose, dx, dy, out.disparity); });
   try {
     kinect_color_view_->setPose(color_pose);
     kinect_color_view_->render(static_scene_, dyn, lighting_, &out.color, nullptr);
     addColorNoise(out.color, cv::Rect(cx, cy, out.color.cols, out.color.rows));
   } catch (...) {
-    kinect_helper_->wait();  // it reads this frame's scene
+    render_helper_->wait();  // it reads this frame's scene
     throw;
   }
-  kinect_helper_->wait();
+  render_helper_->wait();
 }
 
 void SimLab::renderKinectDisparity(const DynamicScene& dyn, const Pose& depth_pose, int dx, int dy, cv::Mat& disparity) {
@@ -502,15 +502,59 @@ Pose SimLab::activeHeadCameraPose(int i) const {
 }
 
 void SimLab::renderHeadCamera(int which, ImageFrame& out) {
-  out.stamp = now_;
-  out.index = head_frames_[which]++;
+  const DynamicScene dyn = dynamicScene();
+  const cv::Rect noise = headNoiseWindow();
+  prepareHeadView(which);
+  renderHeadView(which, dyn, noise, out);
+}
+
+ImageFrame SimLab::grabHeadCamera(int which) {
+  ImageFrame out;
+  if (pending_head_[which] && pending_head_[which]->stamp == now_) {
+    out = std::move(*pending_head_[which]);
+    pending_head_[which].reset();
+    return out;
+  }
+  // Both at once, the other camera on the helper thread: the two share only what they read (the
+  // scenes, the lighting); each has its own view and depth. The noise windows are drawn in the
+  // order of a left grab then a right one, so that frames are those of two grabs in turn.
+  const DynamicScene dyn = dynamicScene();
+  const cv::Rect noise[2] = {headNoiseWindow(), headNoiseWindow()};
+  prepareHeadView(0);
+  prepareHeadView(1);
+  const int other = 1 - which;
+  pending_head_[other].emplace();
+  render_helper_->start([&] { renderHeadView(other, dyn, noise[other], *pending_head_[other]); });
+  try {
+    renderHeadView(which, dyn, noise[which], out);
+  } catch (...) {
+    render_helper_->wait();  // it reads this frame's scene
+    throw;
+  }
+  render_helper_->wait();
+  return out;
+}
+
+cv::Rect SimLab::headNoiseWindow() {
+  // (y before x: the order GCC gave the draws when they were a constructor's arguments.)
+  const int y = noise_rng_.uniformInt(0, 63), x = noise_rng_.uniformInt(0, 63);
+  return {x, y, lab_.active_head.width, lab_.active_head.height};
+}
+
+void SimLab::prepareHeadView(int which) {
   const CameraModel m = activeHeadCameraModel(which);
   const CameraModel& cur = head_view_[which]->model();
   if (m.fx != cur.fx || m.fy != cur.fy || m.cx != cur.cx || m.cy != cur.cy || m.k1 != cur.k1)
     head_view_[which] = std::make_unique<ViewRenderer>(m);  // the zoom moved: new rays
   head_view_[which]->setPose(activeHeadCameraPose(which));
+}
+
+void SimLab::renderHeadView(int which, const DynamicScene& dyn, const cv::Rect& noise, ImageFrame& out) {
+  out.stamp = now_;
+  out.index = head_frames_[which]++;
+  const CameraModel& m = head_view_[which]->model();
   cv::Mat& depth = head_depth_[which];
-  head_view_[which]->render(static_scene_, dynamicScene(), lighting_, &out.image, &depth);
+  head_view_[which]->render(static_scene_, dyn, lighting_, &out.image, &depth);
   // Defocus by depth: each pixel blurred by the mismatch of its distance with the distance in
   // focus, sigma = aperture * fx * |1/z - in focus| (lab file), composed from a few blur levels.
   const double aperture = lab_.active_head.aperture;
@@ -546,8 +590,7 @@ void SimLab::renderHeadCamera(int which, ImageFrame& out) {
       blurred(inner).copyTo(out.image(box), level(box) == k);
     }
   }
-  const cv::Rect win(noise_rng_.uniformInt(0, 63), noise_rng_.uniformInt(0, 63), out.image.cols, out.image.rows);
-  addColorNoise(out.image, win);
+  addColorNoise(out.image, noise);
 }
 
 void SimLab::renderRobotCamera(ImageFrame& out) {

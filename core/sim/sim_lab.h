@@ -112,6 +112,10 @@ class SimLab {
   // Rendering, used by the simulated devices.
   void renderKinect(RgbdFrame& out);
   void renderHeadCamera(int which, ImageFrame& out);   // active head: 0 left, 1 right
+  // The active head's camera `which` as its device gives it. Its two cameras are triggered
+  // together: the first grab at a lab time renders both, and the other's frame waits for its
+  // own grab at that time (a grab at a later time renders anew).
+  ImageFrame grabHeadCamera(int which);
   void renderRobotCamera(ImageFrame& out);
   Pose kinectColorPose() const;
   // Ground truth for tests: the depth camera's noise-free depth (metres along its axis).
@@ -141,6 +145,9 @@ class SimLab {
   // The Kinect's disparity image of this frame's scene, its noise window at (dx, dy).
   void renderKinectDisparity(const DynamicScene& dyn, const Pose& depth_pose, int dx, int dy, cv::Mat& disparity);
   std::vector<Primitive> robotParts() const;
+  cv::Rect headNoiseWindow();        // the next head frame's noise window (draws noise_rng_)
+  void prepareHeadView(int which);  // the view at the head's current lens and pose
+  void renderHeadView(int which, const DynamicScene& dyn, const cv::Rect& noise, ImageFrame& out);
 
   LabConfig lab_;
   std::uint64_t seed_;
@@ -165,7 +172,9 @@ class SimLab {
   double tilt_deg_ = 0, tilt_target_deg_ = 0;
 
   std::unique_ptr<ViewRenderer> kinect_color_view_, kinect_depth_view_, robot_view_;
-  std::unique_ptr<HelperThread> kinect_helper_;  // renders the depth while the colour renders
+  // The second core's share: the Kinect's depth image while its colour image renders, and one
+  // head camera while the other renders.
+  std::unique_ptr<HelperThread> render_helper_;
   std::unique_ptr<ViewRenderer> head_view_[2];
   // Colour noise, larger than a frame (a random window per frame), split by sign so that two
   // saturating 8-bit passes add it: + color_noise_up_, - color_noise_down_.
@@ -175,6 +184,7 @@ class SimLab {
   cv::Mat static_depth_;     // CV_32F depth of the static lab
   cv::Mat depth_z_;          // this frame's depth, reused between frames
   cv::Mat head_depth_[2];    // the head cameras' depth, for their defocus
+  std::optional<ImageFrame> pending_head_[2];  // rendered with the other camera, not yet grabbed
   Pose static_disparity_pose_ = Pose::Identity();
   std::int64_t kinect_frames_ = 0, head_frames_[2] = {0, 0}, robot_frames_ = 0;
 

@@ -34,7 +34,7 @@ DeviceStatus SimCamera::status() const {
 std::optional<ImageFrame> SimCamera::grab() {
   ImageFrame f;
   if (which_ == Which::RobotHead) lab_.renderRobotCamera(f);
-  else lab_.renderHeadCamera(which_ == Which::HeadLeft ? 0 : 1, f);
+  else f = lab_.grabHeadCamera(which_ == Which::HeadLeft ? 0 : 1);
   return f;
 }
 
