@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
+#include "devices/active_head.h"
+#include "devices/camera.h"
 #include "devices/rgbd_camera.h"
 #include "devices/robot.h"
 #include "recording/sim_recorder.h"
@@ -57,6 +59,39 @@ TEST(SimLab, SameSeedGivesIdenticalSessions) {
   EXPECT_GT(compared, 90u);
   EXPECT_TRUE(any_differs_for_other_seed);
   for (const auto& d : dirs) fs::remove_all(d);
+}
+
+// The head's two cameras are triggered together: the first grab at a lab time renders both (the
+// other on the helper thread), the other's grab at that time takes its frame. Each frame is
+// bit for bit the one two renders in turn give on a lab of the same seed, with the face in view
+// and the head moving between frames; a grab at a later time renders anew.
+TEST(SimLab, TheHeadsTwoCamerasGrabbedTogetherGiveTheFramesOfTwoRendersInTurn) {
+  const LabConfig lab = LabConfig::load(defaultLabFilePath());
+  SimLab paired(lab, 5), in_turn(lab, 5);
+  for (SimLab* l : {&paired, &in_turn}) {
+    l->aimActiveHead(l->groundTruth().head_pose.translation(), 0.6);
+    l->activeHead().commandVelocity({0.05, -0.03, 0.01, -0.01});
+  }
+  for (int frame = 0; frame < 4; ++frame) {
+    for (SimLab* l : {&paired, &in_turn}) l->step(1.0 / 15);
+    ImageFrame expected[2];
+    in_turn.renderHeadCamera(0, expected[0]);
+    in_turn.renderHeadCamera(1, expected[1]);
+    // Right first in odd frames: either camera's grab renders the pair.
+    const HeadCamera first = frame % 2 ? HeadCamera::Right : HeadCamera::Left, second = frame % 2 ? HeadCamera::Left : HeadCamera::Right;
+    const auto a = paired.activeHead().camera(first)->grab(), b = paired.activeHead().camera(second)->grab();
+    ASSERT_TRUE(a && b);
+    const ImageFrame& left = frame % 2 ? *b : *a;
+    const ImageFrame& right = frame % 2 ? *a : *b;
+    for (int k = 0; k < 2; ++k) {
+      const ImageFrame& got = k == 0 ? left : right;
+      ASSERT_EQ(got.image.size(), expected[k].image.size());
+      EXPECT_EQ(got.stamp, expected[k].stamp);
+      EXPECT_EQ(got.index, expected[k].index);
+      EXPECT_EQ(cv::norm(got.image, expected[k].image, cv::NORM_INF), 0.0) << "frame " << frame << " camera " << k;
+    }
+    if (frame == 0) EXPECT_GT(cv::norm(left.image, right.image, cv::NORM_L1), 0.0) << "two cameras, two views";
+  }
 }
 
 TEST(SimLab, FramesHaveTheKinectFormatAndShowTheParticipant) {
