@@ -252,6 +252,9 @@ void ViewRenderer::cacheStatic(const std::vector<Primitive>& scene, const Lighti
   const size_t n = rays_.size();
   std::vector<double> nearest_t(n, 1e30);
   std::vector<int> nearest(n, -1);
+  // A box's colour is its face's shade, known where the ray enters it: the room's slabs and the
+  // table, most of the static pixels, need no second intersection.
+  std::vector<cv::Vec3b> nearest_bgr(n);
   std::vector<std::pair<int, int>> spans;
   for (size_t i = 0; i < scene.size(); ++i) {
     const Primitive& p = scene[i];
@@ -262,11 +265,21 @@ void ViewRenderer::cacheStatic(const std::vector<Primitive>& scene, const Lighti
     // intersect()'s transforms, with the origin's hoisted: the same rays to the last bit.
     const Eigen::Vector3d o = p.inverse * ray.origin;
     const Eigen::Matrix3d to_local = p.inverse.linear();
+    std::optional<BoxCaster> box_caster;
+    if (p.kind == Primitive::Kind::Box) box_caster.emplace(p, o, light);
     for (int v = box.y; v < box.y + box.height; ++v) {
       const auto [u_first, u_last] = spans[static_cast<size_t>(v - box.y)];
       for (int u = u_first; u <= u_last; ++u) {
         const size_t k = static_cast<size_t>(v) * model_.width + u;
         const Eigen::Vector3d direction = R * rays_[k];
+        if (box_caster) {
+          const double t = box_caster->cast(to_local * direction, nearest_t[k], &nearest_bgr[k]);
+          if (t >= 0) {
+            nearest_t[k] = t;
+            nearest[k] = static_cast<int>(i);
+          }
+          continue;
+        }
         Hit hit;
         hit.t = nearest_t[k];
         if (intersectLocal(p, o, to_local * direction, hit, false)) {
@@ -281,6 +294,11 @@ void ViewRenderer::cacheStatic(const std::vector<Primitive>& scene, const Lighti
     auto* rrow = static_range_.ptr<float>(v);
     for (int u = 0; u < model_.width; ++u) {
       const size_t k = static_cast<size_t>(v) * model_.width + u;
+      if (nearest[k] >= 0 && scene[static_cast<size_t>(nearest[k])].kind == Primitive::Kind::Box) {
+        crow[u] = nearest_bgr[k];
+        rrow[u] = static_cast<float>(nearest_t[k]);
+        continue;
+      }
       Hit hit;
       if (nearest[k] >= 0) {
         ray.direction = R * rays_[k];
