@@ -371,16 +371,12 @@ void SimLab::renderKinect(RgbdFrame& out) {
   // The depth camera's image on the helper thread while the colour camera's renders here: the
   // two share only what they read (the scenes, the lighting).
   const Pose depth_pose = color_pose * kinect_truth_.depth_to_color;
-  render_helper_->start([&] { renderKinectDisparity(dyn, depth_pose, dx, dy, out.disparity); });
-  try {
-    kinect_color_view_->setPose(color_pose);
-    kinect_color_view_->render(static_scene_, dyn, lighting_, &out.color, nullptr);
-    addColorNoise(out.color, cv::Rect(cx, cy, out.color.cols, out.color.rows));
-  } catch (...) {
-    render_helper_->wait();  // it reads this frame's scene
-    throw;
-  }
-  render_helper_->wait();
+  render_helper_->runBeside([&] { renderKinectDisparity(dyn, depth_pose, dx, dy, out.disparity); },
+                            [&] {
+                              kinect_color_view_->setPose(color_pose);
+                              kinect_color_view_->render(static_scene_, dyn, lighting_, &out.color, nullptr);
+                              addColorNoise(out.color, cv::Rect(cx, cy, out.color.cols, out.color.rows));
+                            });
 }
 
 void SimLab::renderKinectDisparity(const DynamicScene& dyn, const Pose& depth_pose, int dx, int dy, cv::Mat& disparity) {
@@ -524,14 +520,8 @@ ImageFrame SimLab::grabHeadCamera(int which) {
   prepareHeadView(1);
   const int other = 1 - which;
   pending_head_[other].emplace();
-  render_helper_->start([&] { renderHeadView(other, dyn, noise[other], *pending_head_[other]); });
-  try {
-    renderHeadView(which, dyn, noise[which], out);
-  } catch (...) {
-    render_helper_->wait();  // it reads this frame's scene
-    throw;
-  }
-  render_helper_->wait();
+  render_helper_->runBeside([&] { renderHeadView(other, dyn, noise[other], *pending_head_[other]); },
+                            [&] { renderHeadView(which, dyn, noise[which], out); });
   return out;
 }
 

@@ -32,6 +32,17 @@ void HelperThread::wait() {
   if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
 }
 
+void HelperThread::runBeside(std::function<void()> there, const std::function<void()>& here) {
+  start(std::move(there));
+  try {
+    here();
+  } catch (...) {
+    wait();
+    throw;
+  }
+  wait();
+}
+
 void HelperThread::run() {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {

@@ -20,6 +20,10 @@ class HelperThread {
   void start(std::function<void()> job);
   // Waits for the job to end; rethrows what it threw.
   void wait();
+  // `there` on the helper while `here` runs on the caller's thread; returns when both have ended
+  // (also when `here` throws: `there` may read what the caller is about to unwind), rethrowing
+  // what either threw.
+  void runBeside(std::function<void()> there, const std::function<void()>& here);
 
  private:
   void run();
