@@ -139,7 +139,8 @@ int cmdTrack(const Args& a) {
   if (a.has("help") || a.positional.size() != 1) {
     std::puts("usage: gazelab-cli track SESSION [--out GAZE.csv] [--overlay DIR] [--from N] [--to N] [--chart CHART.png] [--rgbd RGBD.yaml] [--kinect-only]\n"
               "  runs the tracking pipeline (face, eyes, head pose, gaze) on a session's Kinect frames and writes\n"
-              "  one gaze sample per frame: t_ns, source (eyes, head, none), reason, confidence, lids closed, event\n"
+              "  one gaze sample per frame: t_ns, source (eyes, head, none), which camera's image the eyes were read in, whether\n"
+              "  they are held from the head's last frame, whether the head pose was moved by the head's stereo pair, reason, confidence, lids closed, event\n"
               "  (fixation, saccade, pursuit, blink), the skin-colour face's box, head position and forward axis, gaze origin and direction (lab frame). The eyes are read in the active head's images\n"
               "  where the session has them, unless --kinect-only. --overlay writes each frame with what was found.");
     return a.has("help") ? 0 : 2;
@@ -177,12 +178,12 @@ int cmdTrack(const Args& a) {
   const std::vector<GazeEvent>& events = tracked.events;
   int with_gaze = 0;
   for (const GazeSample& s : samples) with_gaze += s.hasGaze();
-  std::fputs("t_ns,source,eyes_camera,eyes_held,reason,confidence,lids_closed,event,face_x,face_y,face_w,face_h,head_x,head_y,head_z,head_fx,head_fy,head_fz,gaze_ox,gaze_oy,gaze_oz,gaze_dx,gaze_dy,gaze_dz\n", out);
+  std::fputs("t_ns,source,eyes_camera,eyes_held,head_stereo,reason,confidence,lids_closed,event,face_x,face_y,face_w,face_h,head_x,head_y,head_z,head_fx,head_fy,head_fz,gaze_ox,gaze_oy,gaze_oz,gaze_dx,gaze_dy,gaze_dz\n", out);
   for (size_t i = 0; i < samples.size(); ++i) {
     const GazeSample& s = samples[i];
     const Eigen::Vector3d hp = s.head_pose.translation(), hf = s.head_pose.linear().col(0);
-    std::fprintf(out, "%lld,%s,%s,%d,\"%s\",%.3f,%d,%s,%d,%d,%d,%d,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f\n", static_cast<long long>(s.stamp),
-                 gazeSourceName(s.source), s.eyes_camera.c_str(), s.eyes_held ? 1 : 0, s.reason.c_str(), s.confidence, s.lids_closed ? 1 : 0, gazeEventName(events[i]), s.face.x, s.face.y, s.face.width, s.face.height, hp.x(), hp.y(),
+    std::fprintf(out, "%lld,%s,%s,%d,%d,\"%s\",%.3f,%d,%s,%d,%d,%d,%d,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f\n", static_cast<long long>(s.stamp),
+                 gazeSourceName(s.source), s.eyes_camera.c_str(), s.eyes_held ? 1 : 0, s.head_from_stereo ? 1 : 0, s.reason.c_str(), s.confidence, s.lids_closed ? 1 : 0, gazeEventName(events[i]), s.face.x, s.face.y, s.face.width, s.face.height, hp.x(), hp.y(),
                  hp.z(), hf.x(), hf.y(), hf.z(), s.gaze.origin.x(), s.gaze.origin.y(), s.gaze.origin.z(), s.gaze.direction.x(), s.gaze.direction.y(),
                  s.gaze.direction.z());
   }

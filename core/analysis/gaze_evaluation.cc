@@ -154,6 +154,7 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
       ++ev.with_gaze;
       (s.source == GazeSource::Eyes ? ev.from_eyes : ev.from_head)++;
       if (s.source == GazeSource::Eyes && s.eyes_camera == "head") ++ev.from_head_cameras;
+      ev.head_from_stereo += s.head_from_stereo;
     } else {
       ++ev.no_gaze_reasons[s.reason];
     }
@@ -244,8 +245,10 @@ std::string gazeEvaluationTable(const GazeEvaluation& e) {
   char buf[512];
   std::snprintf(buf, sizeof buf, "session      %s: %d Kinect frames%s\n", e.session.c_str(), e.frames, e.stopped ? " (stopped early)" : "");
   out += buf;
-  std::snprintf(buf, sizeof buf, "tracking     %d with gaze (%d from the eyes, %d of them in the active head's images; %d from the head pose), %d without\n",
-                e.with_gaze, e.from_eyes, e.from_head_cameras, e.from_head, e.frames - e.with_gaze);
+  std::snprintf(buf, sizeof buf,
+                "tracking     %d with gaze (%d from the eyes, %d of them in the active head's images; %d from the head pose; %d with the head pose "
+                "moved by the head's stereo pair), %d without\n",
+                e.with_gaze, e.from_eyes, e.from_head_cameras, e.from_head, e.head_from_stereo, e.frames - e.with_gaze);
   out += buf;
   for (const auto& [reason, count] : e.no_gaze_reasons) {
     std::snprintf(buf, sizeof buf, "  no gaze    %5d  %s\n", count, reason.c_str());
@@ -332,8 +335,8 @@ std::string gazeEvaluationJson(const GazeEvaluation& e) {
   };
   std::string out = "{\n";
   char buf[512];
-  std::snprintf(buf, sizeof buf, "  \"session\": \"%s\",\n  \"frames\": %d,\n  \"with_gaze\": %d,\n  \"from_eyes\": %d,\n  \"from_head\": %d,\n",
-                esc(e.session).c_str(), e.frames, e.with_gaze, e.from_eyes, e.from_head);
+  std::snprintf(buf, sizeof buf, "  \"session\": \"%s\",\n  \"frames\": %d,\n  \"with_gaze\": %d,\n  \"from_eyes\": %d,\n  \"from_head\": %d,\n  \"head_from_stereo\": %d,\n",
+                esc(e.session).c_str(), e.frames, e.with_gaze, e.from_eyes, e.from_head, e.head_from_stereo);
   out += buf;
   out += "  \"no_gaze_reasons\": {";
   bool first = true;

@@ -53,6 +53,7 @@ struct GazeEvaluation {
   int frames = 0;
   int with_gaze = 0, from_eyes = 0, from_head = 0;
   int from_head_cameras = 0;  // of from_eyes, the eyes read in the active head's images
+  int head_from_stereo = 0;   // of with_gaze, the head pose the Kinect's last moved by the active head's stereo pair
   std::map<std::string, int> no_gaze_reasons;
   double head_forward_error_mean_deg = 0;  // estimated head forward axis against the truth's
   int face_frames = 0, face_found = 0;     // frames with the face in view; of them, the skin-colour face's IoU >= 0.5 with the truth's

@@ -29,6 +29,7 @@ struct GazeSample {
   Ray gaze;                           // lab frame
   double confidence = 0;              // of the eyes' direction, 0..1
   std::string eyes_camera;            // which camera's image the eyes were read in: "kinect", "head" or "camera"
+  bool head_from_stereo = false;      // the head pose is the Kinect's last, moved as the active head's two cameras saw the head move
   bool eyes_held = false;             // the eyes are the head cameras' of their last frame, turned with the head (they run slower)
   bool lids_closed = false;           // the face was seen with no open eye in it (a blink, or eyes shut)
   // One eye's gaze: the point between the eyes (lab frame). Its ray starts at that eye, and its

@@ -191,38 +191,40 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
   bool head_saw_lids = false;  // open or closed
   const double iris_radius = iris_.radius(frame.stamp);
   if (head) {
-    // The participant's iris is measured where an eye is large enough to show it.
-    std::optional<IrisRadiusProbe> probe = iris_.probe(frame.stamp);
+    std::array<HeadView, 2> views = {headView(*head, 0, s.head_pose, eye_surface), headView(*head, 1, s.head_pose, eye_surface)};
+    // The two cameras' features give the head's motion, though not its pose (their nominal
+    // kinematics misplace it by centimetres): with the Kinect's eyes each frame ties the two,
+    // without them the Kinect's last pose is moved as the stereo pair saw the head move.
+    std::optional<StereoHeadPose> stereo;
+    if (views[0].features.found && views[1].features.found && views[0].features.eyes == 2 && views[1].features.eyes == 2)
+      stereo = stereoHeadPose(views[0].features, views[0].camera, views[0].pose, views[1].features, views[1].camera, views[1].pose);
+    if (stereo && features.found) {
+      tieStereoToKinect(stereo->head, s.head_pose, frame.stamp);
+    } else if (stereo && stereo_tie_.stamp > 0 && frame.stamp - stereo_tie_.stamp <= fromSeconds(options_.max_stereo_tie_age_s) &&
+               movedByStereo(stereo->head, s.head_pose)) {
+      filterHeadPose(s.head_pose, frame.stamp);
+      s.head_from_stereo = true;
+      normal_lab = s.head_pose.linear().col(0);
+      for (int k = 0; k < 2; ++k) eye_surface[static_cast<size_t>(k)] = s.head_pose * eye_surface_head_[static_cast<size_t>(k)];
+      views = {headView(*head, 0, s.head_pose, eye_surface), headView(*head, 1, s.head_pose, eye_surface)};
+    }
+    // The participant's iris is measured where an eye is large enough to show it, and where the
+    // Kinect's own head pose places it (the stereo pair's moved one reads it 2% small).
+    std::optional<IrisRadiusProbe> probe = s.head_from_stereo ? std::nullopt : iris_.probe(frame.stamp);
     for (int k = 0; k < 2; ++k) {
-      const ImageFrame& img = k == 0 ? head->left : head->right;
-      if (img.image.empty() || img.image.type() != CV_8UC3) continue;
-      const CameraModel model = head_config_->lens.at(head->state.zoom[static_cast<size_t>(k)], head->state.focus[static_cast<size_t>(k)],
-                                                      head_config_->width, head_config_->height);
-      const Pose pose = activeHeadCameraPose(*head_config_, head->state.position, k);
-      // Where the face is in this camera: the Kinect's head pose projected.
-      const cv::Rect hbox = projectedFaceRegion(model, pose, s.head_pose) & cv::Rect(0, 0, img.image.cols, img.image.rows);
-      if (hbox.width < 40 || hbox.height < 40) continue;  // behind the camera, or mostly outside the image
-      // Where the eyes are, by the head pose: an eye alone there is taken when the other is
-      // hidden (the face turned from this camera, an arm before it).
-      ExpectedEyes expected;
-      expected.tolerance_px = options_.lone_eye_tolerance * hbox.width;
-      bool expect = true;
-      for (int e = 0; e < 2; ++e) {
-        const auto px = model.project(pose.inverse() * eye_surface[static_cast<size_t>(e)]);
-        if (px) expected.at[e] = cv::Point2d(px->x(), px->y());
-        expect = expect && px.has_value();
-      }
-      const FaceFeatures hf = findFaceFeatures(img.image, hbox, options_.features, expect ? &expected : nullptr);
+      const HeadView& v = views[static_cast<size_t>(k)];
+      if (!v.image) continue;
+      const FaceFeatures& hf = v.features;
       if (!hf.found) {
         // No open eye there: closed lids, if this camera saw the eyes open a moment ago (a
         // camera that has not, for the face's angle to it, is not asked), the eyes are in its
         // image, and they are skin (an arm in front of the face is not).
-        const cv::Rect eyes = projectedHeadRect(model, pose, s.head_pose, 0.055, 0.02, -0.02);
+        const cv::Rect eyes = projectedHeadRect(v.camera, v.pose, s.head_pose, 0.055, 0.02, -0.02);
         const SkinFaceDetector* skin = skin_chart_.followingDetector(frame.stamp);
         const TimestampNs seen_open = head_eyes_seen_stamp_[static_cast<size_t>(k)];
         if (seen_open > 0 && frame.stamp - seen_open <= fromSeconds(options_.max_blink_s) &&
-            (eyes & cv::Rect(0, 0, img.image.cols, img.image.rows)) == eyes && eyes.area() > 0 &&
-            skinShare(skin ? *skin : skin_chart_.detector(frame.stamp), img.image, eyes) >= options_.closed_lids_min_skin)
+            (eyes & cv::Rect(0, 0, v.image->cols, v.image->rows)) == eyes && eyes.area() > 0 &&
+            skinShare(skin ? *skin : skin_chart_.detector(frame.stamp), *v.image, eyes) >= options_.closed_lids_min_skin)
           head_saw_lids = true;
         continue;
       }
@@ -231,7 +233,7 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
       iris_.eyesSeen(frame.stamp);
       // A lone eye has no partner to check it against: it counts only when no camera sees both.
       std::vector<EyeAxis>& into = hf.eyes == 2 ? axes : lone_eyes;
-      for (const EyeAxis& a : eyeAxes(img.image, hf, model, pose, normal_lab, eye_surface, s.head_pose.linear(), iris_radius, probe ? &*probe : nullptr))
+      for (const EyeAxis& a : eyeAxes(*v.image, hf, v.camera, v.pose, normal_lab, eye_surface, s.head_pose.linear(), iris_radius, probe ? &*probe : nullptr))
         into.push_back(a);
     }
     if (probe) iris_.add(*probe, frame.stamp);
@@ -278,6 +280,7 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
       s.reason = features.reason;
       s.lids_closed = features.no_open_eye;
       s.has_head_pose = false;
+      s.head_from_stereo = false;
       return s;
     }
     axes = eyeAxes(frame.color, features, depth_.calibration().color, camera_to_lab_, normal_lab, eye_surface, s.head_pose.linear(), iris_radius);
@@ -286,6 +289,71 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
 
   setGazeFromEyes(s, axes, options_.max_eye_disagreement_deg, options_.min_confidence, &eye_surface);
   return s;
+}
+
+GazeTracker::HeadView GazeTracker::headView(const ActiveHeadFrames& head, int k, const Pose& head_pose, const std::array<Eigen::Vector3d, 2>& eye_surface) const {
+  HeadView v;
+  const ImageFrame& img = k == 0 ? head.left : head.right;
+  if (img.image.empty() || img.image.type() != CV_8UC3) return v;
+  v.camera = head_config_->lens.at(head.state.zoom[static_cast<size_t>(k)], head.state.focus[static_cast<size_t>(k)], head_config_->width, head_config_->height);
+  v.pose = activeHeadCameraPose(*head_config_, head.state.position, k);
+  // Where the face is in this camera: the head pose projected.
+  const cv::Rect hbox = projectedFaceRegion(v.camera, v.pose, head_pose) & cv::Rect(0, 0, img.image.cols, img.image.rows);
+  if (hbox.width < 40 || hbox.height < 40) return v;  // behind the camera, or mostly outside the image
+  v.image = &img.image;
+  // Where the eyes are, by the head pose: an eye alone there is taken when the other is
+  // hidden (the face turned from this camera, an arm before it).
+  ExpectedEyes expected;
+  expected.tolerance_px = options_.lone_eye_tolerance * hbox.width;
+  bool expect = true;
+  for (int e = 0; e < 2; ++e) {
+    const auto px = v.camera.project(v.pose.inverse() * eye_surface[static_cast<size_t>(e)]);
+    if (px) expected.at[e] = cv::Point2d(px->x(), px->y());
+    expect = expect && px.has_value();
+  }
+  v.features = findFaceFeatures(img.image, hbox, options_.features, expect ? &expected : nullptr);
+  return v;
+}
+
+void GazeTracker::tieStereoToKinect(const Pose& stereo, const Pose& kinect, TimestampNs stamp) {
+  // Averaged over the last frames (each new tie weighs a quarter), so that one frame's feature
+  // noise is not carried through a whole stretch without the Kinect's eyes.
+  const Eigen::Quaterniond rotation(stereo.linear().transpose() * kinect.linear());
+  const Eigen::Vector3d offset = stereo.inverse() * kinect.translation();
+  if (stereo_tie_.stamp > 0 && stamp > stereo_tie_.stamp && stamp - stereo_tie_.stamp <= fromSeconds(0.2)) {
+    stereo_tie_.rotation = stereo_tie_.rotation.slerp(0.25, rotation);
+    stereo_tie_.offset += 0.25 * (offset - stereo_tie_.offset);
+  } else {
+    stereo_tie_.rotation = rotation;
+    stereo_tie_.offset = offset;
+  }
+  stereo_tie_.stamp = stamp;
+}
+
+bool GazeTracker::movedByStereo(const Pose& stereo, Pose& head_pose) const {
+  Pose moved = Pose::Identity();
+  moved.linear() = (Eigen::Quaterniond(stereo.linear()) * stereo_tie_.rotation).toRotationMatrix();
+  moved.translation() = stereo * stereo_tie_.offset;
+  // A head turns a few degrees between the head's frames: a larger step is a wrong feature.
+  if (Eigen::Quaterniond(moved.linear()).angularDistance(Eigen::Quaterniond(head_pose.linear())) > deg2rad(options_.max_stereo_step_deg)) return false;
+  head_pose = moved;
+  return true;
+}
+
+void GazeTracker::filterHeadPose(Pose& pose, TimestampNs stamp) {
+  // The head turns smoothly: between frames a small change of the estimate is mostly the depth's
+  // and the features' noise, a large one the head moving. Each frame moves the estimate a share
+  // of the way from the last, the larger the change the larger the share (all of it from the
+  // filter's limit on); rotation and position each so.
+  if (filtered_head_stamp_ > 0 && stamp > filtered_head_stamp_ && stamp - filtered_head_stamp_ <= fromSeconds(0.1)) {
+    auto share = [](double change, double limit) { return limit > 0 ? std::clamp(change / limit, 0.3, 1.0) : 1.0; };
+    const Eigen::Quaterniond last(filtered_head_.linear()), now(pose.linear());
+    pose.linear() = last.slerp(share(last.angularDistance(now), deg2rad(options_.head_filter_deg)), now).toRotationMatrix();
+    const Eigen::Vector3d moved = pose.translation() - filtered_head_.translation();
+    pose.translation() = filtered_head_.translation() + share(moved.norm(), options_.head_filter_m) * moved;
+  }
+  filtered_head_ = pose;
+  filtered_head_stamp_ = stamp;
 }
 
 bool GazeTracker::kinectHeadPose(const RgbdFrame& frame, const SkinFace& face, const FaceFeatures& features, GazeSample& s, Eigen::Vector3d& normal_lab,
@@ -338,19 +406,7 @@ bool GazeTracker::kinectHeadPose(const RgbdFrame& frame, const SkinFace& face, c
   head_cam.linear() << x, y, z;
   head_cam.translation() = 0.5 * (e0 + e1);
   s.head_pose = camera_to_lab_ * head_cam;
-  // The head turns smoothly: between frames a small change of the estimate is mostly the depth's
-  // and the features' noise, a large one the head moving. Each frame moves the estimate a share
-  // of the way from the last, the larger the change the larger the share (all of it from the
-  // filter's limit on); rotation and position each so.
-  if (filtered_head_stamp_ > 0 && frame.stamp > filtered_head_stamp_ && frame.stamp - filtered_head_stamp_ <= fromSeconds(0.1)) {
-    auto share = [](double change, double limit) { return limit > 0 ? std::clamp(change / limit, 0.3, 1.0) : 1.0; };
-    const Eigen::Quaterniond last(filtered_head_.linear()), now(s.head_pose.linear());
-    s.head_pose.linear() = last.slerp(share(last.angularDistance(now), deg2rad(options_.head_filter_deg)), now).toRotationMatrix();
-    const Eigen::Vector3d moved = s.head_pose.translation() - filtered_head_.translation();
-    s.head_pose.translation() = filtered_head_.translation() + share(moved.norm(), options_.head_filter_m) * moved;
-  }
-  filtered_head_ = s.head_pose;
-  filtered_head_stamp_ = frame.stamp;
+  filterHeadPose(s.head_pose, frame.stamp);
   s.has_head_pose = true;
 
   // The face's normal in the lab: what every camera's eye fit starts from.

@@ -20,6 +20,7 @@
 #include "tracking/participant_skin_chart.h"
 #include "tracking/registered_depth.h"
 #include "tracking/skin_face_detector.h"
+#include "tracking/stereo_head_pose.h"
 
 namespace gazelab {
 
@@ -71,6 +72,10 @@ struct GazeTrackerOptions {
   double closed_lids_min_skin = 0.25;  // skin share about the eyes for a head camera without open eyes to see them closed
   double max_blink_s = 0.5;       // a head camera sees closed lids only this long after it saw the eyes open
   double max_head_pose_age_s = 0.3;  // how long the last head pose stands in when the Kinect loses the eyes
+  // How long after the Kinect last saw the eyes the head's stereo pair may move its last head pose
+  // on (the pair's features measure the head's motion well, its pose not: docs/tracking.md).
+  double max_stereo_tie_age_s = 3.0;
+  double max_stereo_step_deg = 12.0;  // the stereo pair's head moved further from the last pose: refused
   double head_filter_deg = 6.0;   // a head pose change this large is taken whole; smaller ones in part (0: no filter)
   double head_filter_m = 0.004;   // the same for the head's position
   ParticipantSkinChartOptions own_chart;  // the participant's own skin chart
@@ -103,6 +108,23 @@ class GazeTracker {
   bool kinectHeadPose(const RgbdFrame& frame, const SkinFace& face, const FaceFeatures& features, GazeSample& s, Eigen::Vector3d& normal_lab,
                       std::array<Eigen::Vector3d, 2>& eye_surface);
 
+  // One head camera's view of the face: its lens and pose, and the features found where the head
+  // pose puts the face (no image: the face is not in it).
+  struct HeadView {
+    const cv::Mat* image = nullptr;
+    CameraModel camera;
+    Pose pose = Pose::Identity();
+    FaceFeatures features;
+  };
+  HeadView headView(const ActiveHeadFrames& head, int k, const Pose& head_pose, const std::array<Eigen::Vector3d, 2>& eye_surface) const;
+  // Keeps how the Kinect's head pose sits in the stereo pair's, averaged over the last frames.
+  void tieStereoToKinect(const Pose& stereo, const Pose& kinect, TimestampNs stamp);
+  // `head_pose` (the last one) moved to the stereo pair's `stereo` by the tie; false, leaving it,
+  // when that is too far from it.
+  bool movedByStereo(const Pose& stereo, Pose& head_pose) const;
+  // Moves `pose` a share of the way from the last filtered head pose, and keeps it as that.
+  void filterHeadPose(Pose& pose, TimestampNs stamp);
+
   GazeTrackerOptions options_;
   ParticipantSkinChart skin_chart_;
   IrisRadiusEstimate iris_;
@@ -112,6 +134,11 @@ class GazeTracker {
   std::unique_ptr<ActiveHeadConfig> head_config_;
   Pose filtered_head_ = Pose::Identity();
   TimestampNs filtered_head_stamp_ = 0;
+  struct StereoTie {
+    TimestampNs stamp = 0;  // of the last frame with both
+    Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();  // the Kinect's head rotation in the stereo pair's head frame
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();              // the Kinect's head origin there
+  } stereo_tie_;
   std::array<Eigen::Vector3d, 2> eye_surface_head_{};  // each eye's surface point, head frame, last seen
   std::array<TimestampNs, 2> head_eyes_seen_stamp_{};  // each head camera's last frame with open eyes
   struct Held {

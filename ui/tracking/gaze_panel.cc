@@ -77,6 +77,7 @@ void GazePanel::addSamples(const std::vector<LiveGaze>& samples) {
                .arg(s.confidence, 0, 'f', 2)
                .arg(s.target.empty() ? tr("nothing within tau") : QString::fromStdString(s.target));
     if (s.source == GazeSource::Head && !s.reason.empty()) text += "\n" + QString::fromStdString(s.reason);
+    if (s.head_from_stereo) text += "\n" + tr("Head pose: the Kinect lost the eyes; moved by the active head's stereo pair");
   }
   state_->setText(text);
   figures_->setText(tr("Target: %1 · mean error over %2 s: %3 · tracker %4 ms per frame")

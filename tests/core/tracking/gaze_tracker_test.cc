@@ -461,5 +461,80 @@ TEST(GazeTracker, AnEyeTheOtherCannotBeSeenWithIsReadAlone) {
   }
 }
 
+
+// The Kinect's eyes hidden (painted over with the cheek's colour, as when the far eye is
+// foreshortened or the lids lower) from the moment the participant turns from the robot's face to
+// the screen: the head's two cameras, which see the eyes larger, move the Kinect's last head pose
+// as they see the head turn, and read the eyes with it; with the tie to the stereo pair off the
+// last pose stands in for 0.3 s only, and the turn is not followed. Participant 9, whose head
+// turns 25 deg; the head cameras' frames of the 1.5 s after the turn begins.
+TEST(GazeTracker, WithoutTheKinectsEyesTheHeadsStereoPairMovesTheLastHeadPose) {
+  const LabConfig cfg = LabConfig::load(defaultLabFilePath());
+  GazeTrackerOptions no_tie;
+  no_tie.max_stereo_tie_age_s = 0;
+  for (const bool tie : {true, false}) {
+    SimLab lab(cfg, 9);
+    lab.setFreeViewing(false);
+    GazeTracker tracker(ChromaChart::defaultChart(), trueKinectCalibration(lab), lab.kinectColorPose(), tie ? GazeTrackerOptions{} : no_tie, &cfg.active_head);
+    const CameraModel kinect = lab.kinectTruth().color;
+    const Pose to_kinect = lab.kinectColorPose().inverse();
+    lab.setGazeGoal("robot_face");
+    int frames = 0, from_stereo = 0, from_eyes = 0;
+    std::vector<double> head_err, held_err;  // the sample's head pose and the Kinect's last against the truth, deg
+    Eigen::Vector3d last_kinect_forward = Eigen::Vector3d::Zero();
+    for (int i = 0; i < 150; ++i) {
+      const bool hidden = i >= 105;
+      if (i == 105) lab.setGazeGoal("screen");
+      lab.step(1.0 / 30);
+      const ParticipantState& st = lab.participantState();
+      const ParticipantTraits& tr = lab.participantTraits();
+      lab.aimActiveHead(st.cyclopeanEye(tr), 0.7);
+      RgbdFrame f;
+      lab.renderKinect(f);
+      if (hidden) {
+        const auto r = kinect.project(to_kinect * st.eyeCenter(tr, 0)), l = kinect.project(to_kinect * st.eyeCenter(tr, 1));
+        ASSERT_TRUE(r && l);
+        const cv::Point a(cvRound(std::min(r->x(), l->x())) - 9, cvRound(std::min(r->y(), l->y())) - 6);
+        const cv::Point b(cvRound(std::max(r->x(), l->x())) + 9, cvRound(std::max(r->y(), l->y())) + 6);
+        const cv::Vec3b cheek = f.color.at<cv::Vec3b>(b.y + 4, cvRound(r->x()));
+        cv::rectangle(f.color, cv::Rect(a, b), cv::Scalar(cheek[0], cheek[1], cheek[2]), cv::FILLED);
+      }
+      ActiveHeadFrames h;
+      const bool with_head = i % 2 == 0;
+      if (with_head) {
+        h.state = lab.activeHead().state();
+        lab.renderHeadCamera(0, h.left);
+        lab.renderHeadCamera(1, h.right);
+      }
+      const GazeSample s = tracker.process(f, with_head ? &h : nullptr);
+      if (!hidden) {
+        if (s.has_head_pose && !s.head_from_stereo) last_kinect_forward = s.head_pose.linear().col(0);
+        continue;
+      }
+      EXPECT_NE(s.eyes_camera, "kinect");
+      if (!with_head || lab.groundTruth().event == GazeEvent::Blink) continue;
+      ++frames;
+      from_eyes += s.source == GazeSource::Eyes;
+      const Eigen::Vector3d forward = st.headPose().linear().col(0);
+      held_err.push_back(rad2deg(angleBetween(last_kinect_forward, forward)));
+      if (!s.head_from_stereo) continue;
+      ++from_stereo;
+      head_err.push_back(rad2deg(angleBetween(s.head_pose.linear().col(0), forward)));
+    }
+    std::printf("tie %s: of %d head frames with the Kinect's eyes hidden, %d have gaze from the eyes, %d the stereo pair's head pose, "
+                "mean error %.1f deg (the Kinect's last pose %.1f deg off)\n",
+                tie ? "on" : "off", frames, from_eyes, from_stereo, mean(head_err), mean(held_err));
+    ASSERT_GE(frames, 18);
+    if (tie) {
+      EXPECT_GE(from_stereo, 0.8 * frames);
+      EXPECT_GE(from_eyes, 0.8 * frames);
+      EXPECT_LT(mean(head_err), 0.5 * mean(held_err));
+    } else {
+      EXPECT_EQ(from_stereo, 0);
+      EXPECT_LE(from_eyes, 0.3 * frames);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace gazelab
