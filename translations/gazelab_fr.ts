@@ -355,6 +355,11 @@ Profil (toutes les images) : biais en lacet %8°, en tangage %9° ; gain en lace
         <translation>rien sous tau</translation>
     </message>
     <message>
+        <location filename="../ui/tracking/gaze_panel.cc" line="80"/>
+        <source>Head pose: the Kinect lost the eyes; moved by the active head&apos;s stereo pair</source>
+        <translation>Pose de la tête : la Kinect a perdu les yeux ; déplacée par la paire stéréo de la tête active</translation>
+    </message>
+    <message>
         <location filename="../ui/tracking/gaze_panel.cc" line="82"/>
         <source>Target: %1 · mean error over %2 s: %3 · tracker %4 ms per frame</source>
         <translation>Cible : %1 · erreur moyenne sur %2 s : %3 · suivi %4 ms par image</translation>
