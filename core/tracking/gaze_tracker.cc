@@ -368,12 +368,11 @@ bool GazeTracker::kinectHeadPose(const RgbdFrame& frame, const SkinFace& face, c
   const double eye_y = 0.5 * (r_eye.opening.y + l_eye.opening.y);
   const double bottom = features.has_mouth ? features.mouth.y + 0.15 * span : eye_y + 1.4 * span;
   const cv::Rect surface(cvRound(r_eye.opening.x - 0.35 * span), cvRound(eye_y - 0.25 * span), cvRound(1.7 * span), cvRound(bottom - eye_y + 0.25 * span));
-  // Depth is needed on that surface and on the eyes only. The face is at least as far as an
-  // adult's narrowest face (0.12 m wide, hairline to chin) at its box's width in pixels, and its
-  // nose no more than a fifth nearer.
+  // Depth is needed on that surface and on the eyes only, of the face (nothing nearer than a face
+  // of its box's width can be).
   const cv::Rect eyes_region = cv::Rect(r_eye.box.tl() - cv::Point(1, 1), r_eye.box.br() + cv::Point(1, 1)) |
                                cv::Rect(l_eye.box.tl() - cv::Point(1, 1), l_eye.box.br() + cv::Point(1, 1));
-  depth_.update(frame.disparity, surface | eyes_region, 0.8 * depth_.calibration().color.fx * 0.12 / std::max(1, face.box.width));
+  depth_.update(frame.disparity, surface | eyes_region, depth_.nearestFace(face.box.width));
   const std::vector<Eigen::Vector3d> points = depth_.pointsIn(surface);
   std::optional<FacePlane> plane = fitFacePlane(points);
   if (!plane) {

@@ -3,6 +3,7 @@
 // model, seed 001 Eq. 43-45), each depth pixel moved into the colour camera's frame and
 // projected into the colour image. Done only inside a region of interest (the face), which keeps
 // it well under a millisecond.
+#include <algorithm>
 #include <optional>
 
 #include <Eigen/Core>
@@ -26,6 +27,9 @@ class RegisteredDepth {
   // knows what it looks at (a face of so many pixels is no nearer than so far) saves that time.
   void update(const cv::Mat& disparity, const cv::Rect& roi, double nearest_m = kNearestDepth);
   static constexpr double kNearestDepth = 0.3;  // m, the Kinect's nearest reading
+  // How near a face `face_width_px` wide in the colour image can be: an adult's narrowest face
+  // (0.12 m, hairline to chin) at that width, its nose a fifth nearer.
+  double nearestFace(int face_width_px) const { return 0.8 * cal_.color.fx * 0.12 / std::max(1, face_width_px); }
   // The point seen at a colour pixel, colour camera frame: the median depth of the registered
   // pixels within `radius` px (nothing when fewer than 3 have depth).
   std::optional<Eigen::Vector3d> pointAt(const cv::Point2d& pixel, double radius) const;
