@@ -74,12 +74,40 @@ SkinFaceDetector::SkinFaceDetector(const ChromaChart& chart, const SkinFaceOptio
   if (options.step < 1) throw std::invalid_argument("skin face detector: step must be at least 1");
 }
 
+cv::Mat blockMeans(const cv::Mat& bgr, int step) {
+  cv::Mat out;
+  // OpenCV's own 2x2 path is vectorised (and rounds halves up, not to even).
+  if (step < 3 || bgr.cols % step != 0 || bgr.rows % step != 0 || bgr.type() != CV_8UC3) {
+    cv::resize(bgr, out, cv::Size(bgr.cols / step, bgr.rows / step), 0, 0, cv::INTER_AREA);
+    return out;
+  }
+  out.create(bgr.rows / step, bgr.cols / step, CV_8UC3);
+  const int samples = bgr.cols * 3;
+  std::vector<int> column_sums(static_cast<size_t>(samples));
+  const float scale = 1.f / static_cast<float>(step * step);  // OpenCV's: the sum times the area's reciprocal, rounded
+  for (int y = 0; y < out.rows; ++y) {
+    std::fill(column_sums.begin(), column_sums.end(), 0);
+    for (int r = 0; r < step; ++r) {
+      const uchar* in = bgr.ptr<uchar>(y * step + r);
+      for (int k = 0; k < samples; ++k) column_sums[static_cast<size_t>(k)] += in[k];
+    }
+    uchar* o = out.ptr<uchar>(y);
+    for (int x = 0; x < out.cols; ++x)
+      for (int c = 0; c < 3; ++c) {
+        int sum = 0;
+        for (int i = 0; i < step; ++i) sum += column_sums[static_cast<size_t>((x * step + i) * 3 + c)];
+        o[x * 3 + c] = cv::saturate_cast<uchar>(static_cast<float>(sum) * scale);
+      }
+  }
+  return out;
+}
+
 cv::Mat SkinFaceDetector::skinMask(const cv::Mat& image) const {
   if (image.type() != CV_8UC3) throw std::invalid_argument("skin face detector: needs an 8-bit colour image");
   // One sample per step x step block, its mean: as cheap as skipping pixels, and the sensor's
   // noise, which scatters single pixels' chroma off the chart, averages out.
   cv::Mat sampled = image;
-  if (options_.step > 1) cv::resize(image, sampled, cv::Size(image.cols / options_.step, image.rows / options_.step), 0, 0, cv::INTER_AREA);
+  if (options_.step > 1) sampled = blockMeans(image, options_.step);
   cv::Mat lab;
   cv::cvtColor(sampled, lab, cv::COLOR_BGR2Lab);
   cv::Mat mask(lab.size(), CV_8U);

@@ -24,6 +24,11 @@ struct SkinFaceOptions {
   double follow_s = 1.0;
 };
 
+// The mean of each step x step block of an 8-bit colour image: cv::resize's INTER_AREA to the
+// bit, faster when the image is a whole number of blocks of 3 px or more (OpenCV then sums each
+// output sample's inputs through an offset table); otherwise cv::resize itself.
+cv::Mat blockMeans(const cv::Mat& bgr, int step);
+
 struct SkinFace {
   cv::Rect box;         // in image pixels
   cv::Point2d centre;   // of the box

@@ -222,5 +222,21 @@ TEST(ChromaChart, PublishedSkinColoursAsSamples) {
   EXPECT_EQ(loadSkinColourMeasurements(resourceDirectory() + "/tracking/skin_colours.csv").size(), 7u);
 }
 
+// Random images (every sum a block can have, ties at a half included) of the Kinect's and the
+// head cameras' sizes, in steps of 2 to 5; and one that is not a whole number of blocks.
+TEST(BlockMeans, AreOpenCVsAreaResizeToTheBit) {
+  cv::RNG rng(7);
+  for (const cv::Size size : {cv::Size(640, 480), cv::Size(320, 240), cv::Size(642, 481)})
+    for (int step = 2; step <= 5; ++step) {
+      cv::Mat image(size, CV_8UC3);
+      rng.fill(image, cv::RNG::UNIFORM, 0, 256);
+      cv::Mat expected;
+      cv::resize(image, expected, cv::Size(size.width / step, size.height / step), 0, 0, cv::INTER_AREA);
+      const cv::Mat got = blockMeans(image, step);
+      ASSERT_EQ(got.size(), expected.size()) << size << " step " << step;
+      EXPECT_EQ(cv::norm(got, expected, cv::NORM_INF), 0.0) << size << " step " << step;
+    }
+}
+
 }  // namespace
 }  // namespace gazelab
