@@ -34,6 +34,17 @@ RgbdCalibration trueKinectCalibration(const SimLab& lab) {
   return kinect;
 }
 
+// One moment of the lab as the tracker gets it: the active head aimed at the eyes and zoomed in,
+// the Kinect's frame, and, when `head` is given, both head cameras' frames.
+void renderAimed(SimLab& lab, RgbdFrame& kinect, ActiveHeadFrames* head) {
+  lab.aimActiveHead(lab.participantState().cyclopeanEye(lab.participantTraits()), 0.7);
+  lab.renderKinect(kinect);
+  if (!head) return;
+  head->state = lab.activeHead().state();
+  lab.renderHeadCamera(0, head->left);
+  lab.renderHeadCamera(1, head->right);
+}
+
 // The participant fixating each target in turn (1.2 s to get there, then five frames 0.1 s
 // apart): for each frame of an open-eyed fixation, the active head aimed at the eyes and zoomed
 // in, and the Kinect's and the head's images of that moment given to `frame`.
@@ -46,13 +57,9 @@ void eachFixationFrame(SimLab& lab, const std::vector<std::string>& targets, Fra
       lab.step(0.1);
       const GroundTruth gt = lab.groundTruth();
       if (gt.event != GazeEvent::Fixation || gt.eyelid < 1.0) continue;
-      lab.aimActiveHead(lab.participantState().cyclopeanEye(lab.participantTraits()), 0.7);
       RgbdFrame f;
-      lab.renderKinect(f);
       ActiveHeadFrames h;
-      h.state = lab.activeHead().state();
-      lab.renderHeadCamera(0, h.left);
-      lab.renderHeadCamera(1, h.right);
+      renderAimed(lab, f, &h);
       frame(f, h);
     }
   }
@@ -322,13 +329,9 @@ TEST(GazeTracker, AnArmBeforeTheHeadCamerasIsNoBlink) {
     int blink_frames = 0, blinks_seen = 0, covered = 0, covered_closed = 0;
     for (int i = 0; i < 600 && (blink_frames < 4 || covered < 10); ++i) {
       lab.step(1.0 / 30);
-      lab.aimActiveHead(lab.participantState().cyclopeanEye(lab.participantTraits()), 0.7);
       RgbdFrame f;
-      lab.renderKinect(f);
       ActiveHeadFrames h;
-      h.state = lab.activeHead().state();
-      lab.renderHeadCamera(0, h.left);
-      lab.renderHeadCamera(1, h.right);
+      renderAimed(lab, f, &h);
       const double eyelid = lab.groundTruth().eyelid;
       const bool cover = eyelid >= 1.0 && i % 15 == 7;
       if (cover)
@@ -373,16 +376,10 @@ TEST(GazeTracker, LidsTheHeadCamerasSawClosedAreClosedUntilTheirNextFrame) {
   for (int i = 0; i < 720; ++i) {
     if (i % 180 == 0) lab.setGazeGoal(targets[static_cast<size_t>(i / 180)]);
     lab.step(1.0 / 30);
-    lab.aimActiveHead(lab.participantState().cyclopeanEye(lab.participantTraits()), 0.7);
     RgbdFrame f;
-    lab.renderKinect(f);
     ActiveHeadFrames h;
     const bool with_head = i % 2 == 0;
-    if (with_head) {
-      h.state = lab.activeHead().state();
-      lab.renderHeadCamera(0, h.left);
-      lab.renderHeadCamera(1, h.right);
-    }
+    renderAimed(lab, f, with_head ? &h : nullptr);
     samples.push_back(tracker.process(f, with_head ? &h : nullptr));
     // The head's cameras saw the face and no open eye in it.
     head_saw_closed.push_back(with_head && samples.back().lids_closed && samples.back().has_head_pose);
@@ -488,9 +485,10 @@ TEST(GazeTracker, WithoutTheKinectsEyesTheHeadsStereoPairMovesTheLastHeadPose) {
       lab.step(1.0 / 30);
       const ParticipantState& st = lab.participantState();
       const ParticipantTraits& tr = lab.participantTraits();
-      lab.aimActiveHead(st.cyclopeanEye(tr), 0.7);
       RgbdFrame f;
-      lab.renderKinect(f);
+      ActiveHeadFrames h;
+      const bool with_head = i % 2 == 0;
+      renderAimed(lab, f, with_head ? &h : nullptr);
       if (hidden) {
         const auto r = kinect.project(to_kinect * st.eyeCenter(tr, 0)), l = kinect.project(to_kinect * st.eyeCenter(tr, 1));
         ASSERT_TRUE(r && l);
@@ -498,13 +496,6 @@ TEST(GazeTracker, WithoutTheKinectsEyesTheHeadsStereoPairMovesTheLastHeadPose) {
         const cv::Point b(cvRound(std::max(r->x(), l->x())) + 9, cvRound(std::max(r->y(), l->y())) + 6);
         const cv::Vec3b cheek = f.color.at<cv::Vec3b>(b.y + 4, cvRound(r->x()));
         cv::rectangle(f.color, cv::Rect(a, b), cv::Scalar(cheek[0], cheek[1], cheek[2]), cv::FILLED);
-      }
-      ActiveHeadFrames h;
-      const bool with_head = i % 2 == 0;
-      if (with_head) {
-        h.state = lab.activeHead().state();
-        lab.renderHeadCamera(0, h.left);
-        lab.renderHeadCamera(1, h.right);
       }
       const GazeSample s = tracker.process(f, with_head ? &h : nullptr);
       if (!hidden) {
