@@ -176,13 +176,18 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
   }
   Eigen::Vector3d normal_lab;
   std::array<Eigen::Vector3d, 2> eye_surface;
+  // A head pose not read from the Kinect's face: the face's normal is its forward axis, and each
+  // eye's surface where the Kinect last placed it on the head.
+  auto placeByHeadPose = [&] {
+    normal_lab = s.head_pose.linear().col(0);
+    for (int k = 0; k < 2; ++k) eye_surface[static_cast<size_t>(k)] = s.head_pose * eye_surface_head_[static_cast<size_t>(k)];
+  };
   if (features.found) {
     if (!kinectHeadPose(frame, *face, features, s, normal_lab, eye_surface)) return s;
   } else {
     s.head_pose = filtered_head_;
     s.has_head_pose = true;
-    normal_lab = s.head_pose.linear().col(0);
-    for (int k = 0; k < 2; ++k) eye_surface[static_cast<size_t>(k)] = s.head_pose * eye_surface_head_[static_cast<size_t>(k)];
+    placeByHeadPose();
   }
 
   // The eyes: from the active head's zoomed cameras when they see them (an eye there is 20-30 px
@@ -204,8 +209,7 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
                movedByStereo(stereo->head, s.head_pose)) {
       filterHeadPose(s.head_pose, frame.stamp);
       s.head_from_stereo = true;
-      normal_lab = s.head_pose.linear().col(0);
-      for (int k = 0; k < 2; ++k) eye_surface[static_cast<size_t>(k)] = s.head_pose * eye_surface_head_[static_cast<size_t>(k)];
+      placeByHeadPose();
       views = {headView(*head, 0, s.head_pose, eye_surface), headView(*head, 1, s.head_pose, eye_surface)};
     }
     // The participant's iris is measured where an eye is large enough to show it, and where the
