@@ -3,6 +3,7 @@ add_library(gazelab_core STATIC
   util/clock.cc
   util/random.cc
   util/helper_thread.cc
+  util/json_text.cc
   geometry/pose.cc
   camera/camera_model.cc
   camera/kinect_disparity_model.cc
@@ -68,6 +69,7 @@ add_library(gazelab_core STATIC
   analysis/session_tracking.cc
   analysis/gaze_evaluation.cc
   analysis/protocol_evaluation.cc
+  analysis/participants_evaluation.cc
 )
 target_include_directories(gazelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gazelab_core PUBLIC GAZELAB_RESOURCE_DIR="${GAZELAB_RESOURCE_DIR}" GAZELAB_EXPERIMENTS_DIR="${GAZELAB_EXPERIMENTS_DIR}")

@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(gazelab_core_tests
   core/config/lab_config_test.cc
   core/util/helper_thread_test.cc
+  core/util/json_text_test.cc
   core/sim/participant_test.cc
   core/sim/scene_test.cc
   core/sim/renderer_test.cc
@@ -55,6 +56,7 @@ add_executable(gazelab_core_tests
   core/experiment/sequencer_test.cc
   core/experiment/sim_protocol_run_test.cc
   core/analysis/protocol_evaluation_test.cc
+  core/analysis/participants_evaluation_test.cc
 )
 target_link_libraries(gazelab_core_tests PRIVATE gazelab_core opencv_calib3d GTest::gtest GTest::gtest_main)
 target_compile_definitions(gazelab_core_tests PRIVATE GAZELAB_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data"
@@ -91,8 +93,16 @@ foreach(seed 3 4 6)
   add_test(NAME app.cli.BiasCorrectionRemovesHalfTheError.participant${seed}
     COMMAND sh -c "set -e; rm -rf \"$1\"; mkdir -p \"$1\"; \"$0\" sim --seconds 40 --seed $2 --bias-deg 5,10 --out \"$1/session\" > /dev/null; \"$0\" sim capture rgbd --seed $2 --out \"$1/capture\" > /dev/null; \"$0\" calibrate rgbd --images \"$1/capture\" --board 9x6 --square 0.04 --out \"$1/rgbd.yaml\" > /dev/null; for outliers in 0 0.4; do \"$0\" evaluate \"$1/session\" --rgbd \"$1/rgbd.yaml\" --outliers $outliers 2> /dev/null > \"$1/evaluation.txt\"; cat \"$1/evaluation.txt\"; grep -Eq '^lmeds .* (5[0-9]|[6-9][0-9]|100)%' \"$1/evaluation.txt\"; done"
             $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_bias_participant${seed} ${seed})
-  set_tests_properties(app.cli.BiasCorrectionRemovesHalfTheError.participant${seed} PROPERTIES TIMEOUT 900)
+  set_tests_properties(app.cli.BiasCorrectionRemovesHalfTheError.participant${seed} PROPERTIES TIMEOUT 900 FIXTURES_SETUP bias_participants)
 endforeach()
+# The same three participants evaluated together, as seed 001 Fig. 11 reports its figures: the
+# mean over the participants of their errors, before and after, and its standard deviation; each
+# with its own Kinect calibration. LMedS removes at least half of the mean error, also with 40%
+# of the calibration frames given a wrong target, where the plain mean does not.
+add_test(NAME app.cli.BiasCorrectionAcrossParticipants
+  COMMAND sh -c "set -e; d=\"$1\"; rm -rf \"$2\"; mkdir -p \"$2\"; for outliers in 0 0.4; do \"$0\" evaluate \"$d\"3/session \"$d\"4/session \"$d\"6/session --rgbd \"$d\"3/rgbd.yaml,\"$d\"4/rgbd.yaml,\"$d\"6/rgbd.yaml --outliers $outliers 2> /dev/null > \"$2/across.txt\"; cat \"$2/across.txt\"; grep -Eq '^participants 3 simulated sessions' \"$2/across.txt\"; grep -Eq '^mean +lmeds +[0-9.]+ +(5[0-9]|[6-9][0-9])%  3 of 3' \"$2/across.txt\"; done"
+          $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_bias_participant ${CMAKE_CURRENT_BINARY_DIR}/cli_bias_across)
+set_tests_properties(app.cli.BiasCorrectionAcrossParticipants PROPERTIES TIMEOUT 900 FIXTURES_REQUIRED bias_participants)
 # The real-image pipeline on a real photograph (dlib's landmarks), as an operator runs it: the
 # face, the winking eye shut, the gaze from the open one; and its benchmark runs. Not added when
 # GazeLab is built without dlib or the shared test data is not beside the checkout.

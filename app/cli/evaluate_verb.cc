@@ -2,9 +2,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "analysis/gaze_evaluation.h"
+#include "analysis/participants_evaluation.h"
 #include "analysis/protocol_evaluation.h"
 #include "cli/cli_args.h"
 #include "config/key_value_file.h"
@@ -42,12 +45,60 @@ int evaluateProtocols(const Args& a) {
   return e.rows.empty() ? 1 : 0;
 }
 
+// The options of a simulated session's evaluation against its truth, from the command line.
+GazeEvaluationOptions truthEvaluationOptions(const Args& a) {
+  GazeEvaluationOptions o;
+  o.chart_file = a.get("chart");
+  o.rgbd_calibration = a.get("rgbd");
+  o.outlier_share = number(a, "outliers", 0.0);
+  o.calibration_share = number(a, "calibration-share", 0.4);
+  o.smooth_fixations_s = number(a, "smooth", o.smooth_fixations_s);
+  if (o.outlier_share < 0 || o.outlier_share >= 1) throw std::runtime_error("--outliers: a share in [0, 1) is needed");
+  if (o.calibration_share <= 0 || o.calibration_share >= 1) throw std::runtime_error("--calibration-share: a share in (0, 1) is needed");
+  return o;
+}
+
+// Several simulated sessions that are not protocol runs (gazelab-cli sim): each participant
+// against its own truth, then seed 001 Fig. 11's mean and standard deviation across them.
+int evaluateParticipantSessions(const Args& a) {
+  if (a.has("out")) throw std::runtime_error("--out: a report folder is for protocol sessions (gazelab-cli run); here --json FILE writes the figures");
+  std::vector<std::string> rgbd;
+  std::stringstream list(a.get("rgbd"));
+  for (std::string file; std::getline(list, file, ',');)
+    if (!file.empty()) rgbd.push_back(file);
+  std::vector<double> done(a.positional.size(), 0.0);
+  const int workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const ParticipantsEvaluation e = evaluateParticipants(a.positional, rgbd, truthEvaluationOptions(a), workers, [&](std::size_t i, double f) {
+    done[i] = f;
+    double sum = 0;
+    for (double d : done) sum += d;
+    std::fprintf(stderr, "\rtracking %zu sessions %3.0f%%", done.size(), 100 * sum / static_cast<double>(done.size()));
+  });
+  std::fprintf(stderr, "\n");
+  std::fputs(participantsEvaluationTable(e).c_str(), stdout);
+  if (a.has("json")) {
+    writeText(a.get("json"), participantsEvaluationJson(e));
+    std::printf("wrote        %s\n", a.get("json").c_str());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int cmdEvaluate(const Args& a) {
+  if (a.positional.size() > 1 && !a.has("help")) {
+    // Simulated sessions of their own go together across participants; protocol runs get the
+    // protocol evaluation; the two kinds are not mixed.
+    std::string protocol_run, plain;
+    for (const std::string& dir : a.positional) (SessionReader(dir).metadata("protocol").empty() ? plain : protocol_run) = dir;
+    if (!plain.empty() && !protocol_run.empty())
+      throw std::runtime_error("evaluate: " + protocol_run + " is a protocol run and " + plain +
+                               " is not; evaluate protocol runs (gazelab-cli run) and simulated sessions (gazelab-cli sim) apart");
+    if (protocol_run.empty()) return evaluateParticipantSessions(a);
+  }
   if (!a.positional.empty() && !a.has("help")) {
-    // One simulated session is measured against its truth; several, a report folder, or a
-    // protocol session without truth (a real one) get the protocol evaluation.
+    // One simulated session is measured against its truth; several protocol runs, a report
+    // folder, or a protocol session without truth (a real one) get the protocol evaluation.
     bool protocols = a.positional.size() > 1 || a.has("out");
     if (!protocols)
       protocols = !std::filesystem::exists(a.positional[0] + "/truth/ground_truth.csv") && !SessionReader(a.positional[0]).metadata("protocol").empty();
@@ -65,6 +116,13 @@ int cmdEvaluate(const Args& a) {
               "  frames a wrong target; --profile saves the participant's profile of --method (default lmeds).\n"
               "  Within fixations each sample's gaze is averaged over +-S seconds (default 0.1; 0 for none).\n"
               "\n"
+              "usage: gazelab-cli evaluate SESSION SESSION... [--json FILE] [--rgbd RGBD.yaml | --rgbd RGBD1.yaml,RGBD2.yaml,...] [the options above]\n"
+              "  several simulated sessions (gazelab-cli sim), a participant each: every one against its own\n"
+              "  truth as above (with its own Kinect calibration when --rgbd lists one per session, in order),\n"
+              "  then per method the mean and the standard deviation over the participants of their mean\n"
+              "  errors and accuracies (seed 001 Fig. 11's rows), the share of the uncorrected mean the\n"
+              "  corrected mean removes, and how many participants' own corrections remove half.\n"
+              "\n"
               "usage: gazelab-cli evaluate SESSION... [--out REPORT_DIR] [--folds N] [--chart CHART.png] [--rgbd RGBD.yaml]\n"
               "  for protocol sessions (gazelab-cli run E1..E5): the targets come from the protocol's fixation,\n"
               "  pursuit and answer windows, not from any truth. Per participant: N-fold (default 5)\n"
@@ -74,14 +132,7 @@ int cmdEvaluate(const Args& a) {
               "  evaluation.json and report.png (the errors as bars) into REPORT_DIR.");
     return a.has("help") ? 0 : 2;
   }
-  GazeEvaluationOptions o;
-  o.chart_file = a.get("chart");
-  o.rgbd_calibration = a.get("rgbd");
-  o.outlier_share = number(a, "outliers", 0.0);
-  o.calibration_share = number(a, "calibration-share", 0.4);
-  o.smooth_fixations_s = number(a, "smooth", o.smooth_fixations_s);
-  if (o.outlier_share < 0 || o.outlier_share >= 1) throw std::runtime_error("--outliers: a share in [0, 1) is needed");
-  if (o.calibration_share <= 0 || o.calibration_share >= 1) throw std::runtime_error("--calibration-share: a share in (0, 1) is needed");
+  GazeEvaluationOptions o = truthEvaluationOptions(a);
   const std::string method = a.get("method", "lmeds");
   if (!biasMethodFromName(method)) throw std::runtime_error("--method: '" + method + "' is not mean, median, lmeds or affine");
   o.progress = [](double f) { std::fprintf(stderr, "\rtracking %3.0f%%", 100 * f); };

@@ -15,6 +15,7 @@
 #include "calibration/calibration_file.h"
 #include "config/lab_config.h"
 #include "recording/session_reader.h"
+#include "util/json_text.h"
 #include "util/random.h"
 
 namespace gazelab {
@@ -325,23 +326,15 @@ std::string gazeEvaluationTable(const GazeEvaluation& e) {
 }
 
 std::string gazeEvaluationJson(const GazeEvaluation& e) {
-  auto esc = [](const std::string& s) {
-    std::string o;
-    for (char c : s) {
-      if (c == '"' || c == '\\') o += '\\';
-      if (static_cast<unsigned char>(c) >= 0x20) o += c;
-    }
-    return o;
-  };
   std::string out = "{\n";
   char buf[512];
   std::snprintf(buf, sizeof buf, "  \"session\": \"%s\",\n  \"frames\": %d,\n  \"with_gaze\": %d,\n  \"from_eyes\": %d,\n  \"from_head\": %d,\n  \"head_from_stereo\": %d,\n",
-                esc(e.session).c_str(), e.frames, e.with_gaze, e.from_eyes, e.from_head, e.head_from_stereo);
+                jsonEscape(e.session).c_str(), e.frames, e.with_gaze, e.from_eyes, e.from_head, e.head_from_stereo);
   out += buf;
   out += "  \"no_gaze_reasons\": {";
   bool first = true;
   for (const auto& [reason, count] : e.no_gaze_reasons) {
-    out += (first ? "" : ", ") + ("\"" + esc(reason) + "\": " + std::to_string(count));
+    out += (first ? "" : ", ") + ("\"" + jsonEscape(reason) + "\": " + std::to_string(count));
     first = false;
   }
   out += "},\n";

@@ -13,6 +13,7 @@
 #include "analysis/session_tracking.h"
 #include "attention/gaze_target.h"
 #include "recording/session_reader.h"
+#include "util/json_text.h"
 
 namespace gazelab {
 
@@ -273,22 +274,17 @@ std::string protocolEvaluationCsv(const ProtocolEvaluation& e) {
 }
 
 std::string protocolEvaluationJson(const ProtocolEvaluation& e) {
-  auto quote = [](const std::string& s) {
-    std::string q = "\"";
-    for (char c : s) q += c == '"' || c == '\\' ? std::string("\\") + c : std::string(1, c);
-    return q + "\"";
-  };
   std::string out = "{\n  \"sessions\": [";
-  for (size_t i = 0; i < e.sessions.size(); ++i) out += (i ? ", " : "") + quote(e.sessions[i]);
+  for (size_t i = 0; i < e.sessions.size(); ++i) out += (i ? ", " : "") + jsonQuoted(e.sessions[i]);
   out += "],\n  \"tau_deg\": [";
   for (size_t i = 0; i < e.tau_deg.size(); ++i) out += (i ? ", " : "") + std::to_string(e.tau_deg[i]);
   out += "],\n  \"notes\": [";
-  for (size_t i = 0; i < e.notes.size(); ++i) out += (i ? ", " : "") + quote(e.notes[i]);
+  for (size_t i = 0; i < e.notes.size(); ++i) out += (i ? ", " : "") + jsonQuoted(e.notes[i]);
   out += "],\n  \"rows\": [\n";
   char buf[256];
   for (size_t i = 0; i < e.rows.size(); ++i) {
     const EvaluationRow& r = e.rows[i];
-    out += "    {\"participant\": " + quote(r.participant) + ", \"test\": " + quote(r.test) + ", \"train_frames\": " + std::to_string(r.train_frames) +
+    out += "    {\"participant\": " + jsonQuoted(r.participant) + ", \"test\": " + jsonQuoted(r.test) + ", \"train_frames\": " + std::to_string(r.train_frames) +
            ", \"methods\": [";
     for (size_t j = 0; j < r.methods.size(); ++j) {
       const MethodScore& m = r.methods[j];

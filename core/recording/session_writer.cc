@@ -10,6 +10,7 @@
 
 #include "recording/jpeg_image.h"
 #include "recording/tiff_image.h"
+#include "util/json_text.h"
 
 namespace gazelab {
 
@@ -22,26 +23,6 @@ std::string csvEscape(const std::string& s) {
   std::string out = "\"";
   for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
-}
-
-std::string jsonEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out;
 }
 
 // `write` writes the file under a hidden temporary name (with the same extension), renamed
