@@ -74,7 +74,7 @@ set_tests_properties(app.cli.RefusesABadLabFileNamingLineAndField PROPERTIES
   PASS_REGULAR_EXPRESSION "bad.lab:7: \\[table\\] legs: unknown key.*bad.lab:8: \\[kinect\\] look_at: missing required field.*bad.lab:10: \\[kinect\\] noise_disparity: 'lots' is not a number")
 add_test(NAME app.cli.SimRecordsASession
   COMMAND sh -c "rm -rf \"$1\" && \"$0\" sim --seconds 1 --seed 3 --out \"$1\" && test -s \"$1/kinect/disparity/000029.tiff\"" $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_session)
-set_tests_properties(app.cli.SimRecordsASession PROPERTIES TIMEOUT 300)
+set_tests_properties(app.cli.SimRecordsASession PROPERTIES TIMEOUT 300 FIXTURES_SETUP sim_session)
 # The tracking pipeline on a recorded session, as an operator runs it: the active head follows
 # the face while recording (so its zoomed images give the eyes), and the evaluation against the
 # truth prints the error before and after each bias correction.
@@ -120,13 +120,18 @@ endif()
 add_test(NAME app.cli.RunE2OnTheSimulatedLab
   COMMAND sh -c "rm -rf \"$1\" && \"$0\" run E2 --lab sim --participant P01 --seed 7 --out \"$1\" --no-head-cameras && grep -q fixation_window \"$1/streams/events.csv\""
           $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_run_e2)
-set_tests_properties(app.cli.RunE2OnTheSimulatedLab PROPERTIES TIMEOUT 300
+set_tests_properties(app.cli.RunE2OnTheSimulatedLab PROPERTIES TIMEOUT 300 FIXTURES_SETUP e2_session
   PASS_REGULAR_EXPRESSION "protocol +E2 \\(Table fixation\\), participant P01, seed 7.*status +finished \\(10 of 10 steps\\)")
 add_test(NAME app.cli.RunRefusesABadProtocolAndWritesNothing
   COMMAND sh -c "rm -rf \"$2\"; \"$0\" run \"$1\" --lab sim --participant P01 --out \"$2\"; test ! -e \"$2\" && echo nothing-written"
           $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_SOURCE_DIR}/app/bad.protocol ${CMAKE_CURRENT_BINARY_DIR}/cli_run_bad)
 set_tests_properties(app.cli.RunRefusesABadProtocolAndWritesNothing PROPERTIES
   PASS_REGULAR_EXPRESSION "bad.protocol:10: \\[step wave\\] action: 'dance' is not one of.*bad.protocol:16: \\[step hold\\] hold: .*nothing-written")
+# A protocol run and a session of the simulated lab given together: refused, naming both.
+add_test(NAME app.cli.EvaluateRefusesAProtocolRunWithASimulatedSession
+  COMMAND gazelab-cli evaluate ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_session ${CMAKE_CURRENT_BINARY_DIR}/cli_run_e2)
+set_tests_properties(app.cli.EvaluateRefusesAProtocolRunWithASimulatedSession PROPERTIES FIXTURES_REQUIRED "sim_session;e2_session"
+  PASS_REGULAR_EXPRESSION "cli_run_e2 is a protocol run and .*cli_sim_session is not")
 add_test(NAME app.cli.EvaluateRefusesASessionWithoutTruth
   COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && \"$0\" evaluate \"$1\"" $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_no_session)
 set_tests_properties(app.cli.EvaluateRefusesASessionWithoutTruth PROPERTIES WILL_FAIL FALSE
