@@ -62,6 +62,7 @@ GazeEvaluationOptions truthEvaluationOptions(const Args& a) {
 // against its own truth, then seed 001 Fig. 11's mean and standard deviation across them.
 int evaluateParticipantSessions(const Args& a) {
   if (a.has("out")) throw std::runtime_error("--out: a report folder is for protocol sessions (gazelab-cli run); here --json FILE writes the figures");
+  if (a.has("profile")) throw std::runtime_error("--profile: a participant's profile comes from one session at a time");
   std::vector<std::string> rgbd;
   std::stringstream list(a.get("rgbd"));
   for (std::string file; std::getline(list, file, ',');)
