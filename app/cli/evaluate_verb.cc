@@ -1,4 +1,5 @@
 // gazelab-cli evaluate: gaze accuracy of a simulated session before and after bias correction.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>

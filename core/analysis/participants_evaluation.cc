@@ -60,9 +60,9 @@ ParticipantsEvaluation summariseParticipants(std::vector<GazeEvaluation> session
     }
     std::tie(summary.mean_deg, summary.std_deg) = meanAndStd(means);
     for (const auto& a : accuracy) {
-      const auto [mean, std] = meanAndStd(a);
+      const auto [mean, sd] = meanAndStd(a);
       summary.accuracy_mean.push_back(mean);
-      summary.accuracy_std.push_back(std);
+      summary.accuracy_std.push_back(sd);
     }
     e.methods.push_back(summary);
   }
