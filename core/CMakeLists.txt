@@ -17,6 +17,7 @@ add_library(gazelab_core STATIC
   calibration/zoom_lens_fit.cc
   calibration/focus_table.cc
   calibration/rgbd_calibration.cc
+  calibration/rgbd_calibration_check.cc
   calibration/capture_folder.cc
   calibration/robot_marker_poses.cc
   calibration/view_coverage.cc

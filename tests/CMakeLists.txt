@@ -24,6 +24,7 @@ add_executable(gazelab_core_tests
   core/calibration/zoom_lens_fit_test.cc
   core/calibration/focus_table_test.cc
   core/calibration/rgbd_calibration_test.cc
+  core/calibration/rgbd_calibration_check_test.cc
   core/calibration/pose_params_test.cc
   core/calibration/capture_folder_test.cc
   core/calibration/robot_marker_poses_test.cc

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include "calibration/board.h"
@@ -10,11 +11,13 @@
 #include "calibration/camera_calibration.h"
 #include "calibration/capture_folder.h"
 #include "calibration/rgbd_calibration.h"
+#include "calibration/rgbd_calibration_check.h"
 #include "calibration/robot_marker.h"
 #include "calibration/robot_marker_poses.h"
 #include "calibration/stereo_calibration.h"
 #include "calibration/zoom_lens_fit.h"
 #include "cli/cli_args.h"
+#include "cli/progress_line.h"
 
 namespace gazelab::cli {
 
@@ -194,13 +197,18 @@ int calibrateStereoVerb(const Args& a) {
 int calibrateRgbdVerb(const Args& a) {
   if (a.has("help")) {
     std::puts(
-        "usage: gazelab-cli calibrate rgbd --images DIR --board COLSxROWS --square METRES --out FILE.yaml [--lab FILE]\n"
+        "usage: gazelab-cli calibrate rgbd --images DIR --board COLSxROWS --square METRES --out FILE.yaml [--lab FILE] [--force]\n"
         "  DIR/color holds the colour images, DIR/disparity the raw 11-bit disparity of each (16-bit PNG\n"
         "  or PGM, fakenect's d-*.pgm too), paired by file name; DIR/ir may hold IR images (projector\n"
         "  covered) that also show the board. Starts from the lab file's factory values ([kinect]) and\n"
         "  fits Herrera's model: colour and depth intrinsics, z = 1/(c1 d + c0), the spatial distortion\n"
-        "  Ddelta(u,v) exp(alpha0 - alpha1 d) and the depth-to-colour pose. The file holds the colour\n"
-        "  camera under the camera file's keys, depth_camera_matrix, R T (depth to colour) and the model.");
+        "  Ddelta(u,v) exp(alpha0 - alpha1 d) and the depth-to-colour pose, each with its standard\n"
+        "  deviation. Then calibrates the odd and the even views apart and compares them (split half).\n"
+        "  A result a Kinect cannot have (depth fy/fx off 1 by more than 1%, a depth principal point\n"
+        "  more than 40 px from the centre, a depth-to-colour rotation above 5 deg) is reported as\n"
+        "  suspect with its likely cause and written only with --force. The file holds the colour\n"
+        "  camera under the camera file's keys, depth_camera_matrix, R T (depth to colour), the model\n"
+        "  and the standard deviations.");
     return 0;
   }
   require(a, "rgbd", {"images", "out"});
@@ -216,24 +224,57 @@ int calibrateRgbdVerb(const Args& a) {
   o.depth_start = lab.kinect.depth;
   o.depth_to_color_start = poseFromXyzRpy(lab.kinect.depth_to_color_translation, {0, 0, 0});
   o.disparity_start = lab.kinect.disparity;
-  o.progress = [](int round, double cost) {
-    std::fprintf(stderr, "\rround %2d, cost %.4g   ", round, cost);
+  ProgressLine progress("calibrating");
+  o.progress = [&](int round, double cost) {
+    char text[64];
+    std::snprintf(text, sizeof text, "round %d, joint cost %.6g", round, cost);
+    progress.update(static_cast<double>(round) / o.max_rounds, text);
     return true;
   };
   try {
     const RgbdCalibration r = calibrateRgbd(folder.views, folder.color_size, o);
-    std::fprintf(stderr, "\n");
-    std::printf("colour RMS   %.4f px%s\n", r.color_rms, with_ir ? "" : " (no IR corners: the depth intrinsics rest on the planes)");
+    progress.finish();
+    const RgbdUncertainty& sd = r.stddev;
+    std::printf("rounds       %zu, %s (joint cost %.6g -> %.6g)\n", r.round_costs.size() - 1, r.stop_reason.c_str(), r.round_costs.front(),
+                r.round_costs[static_cast<size_t>(r.best_round)]);
+    std::printf("colour RMS   %.4f px%s\n", r.color_rms, with_ir ? "" : " (no IR corners: the depth intrinsics rest on the planes, its lens is held)");
     if (with_ir) std::printf("IR RMS       %.4f px\n", r.ir_rms);
     printCamera("colour", r.color);
-    printCamera("depth", r.depth);
+    std::printf("depth fx, fy %.3f +- %.3f, %.3f +- %.3f px (fy/fx %.4f)\n", r.depth.fx, sd.depth_intrinsics[0], r.depth.fy, sd.depth_intrinsics[1],
+                r.depth.fy / r.depth.fx);
+    std::printf("depth cx, cy %.3f +- %.3f, %.3f +- %.3f px\n", r.depth.cx, sd.depth_intrinsics[2], r.depth.cy, sd.depth_intrinsics[3]);
+    std::printf("depth lens   k1 %.5f k2 %.5f p1 %.6f p2 %.6f k3 %.5f (%s)\n", r.depth.k1, r.depth.k2, r.depth.p1, r.depth.p2, r.depth.k3,
+                r.depth_distortion_fitted ? "fitted on the IR corners" : "held at the lab file's");
     printPose("colour<-depth", r.depth_to_color);
-    std::printf("disparity    c0 %.6f c1 %.8f alpha0 %.4f alpha1 %.6f\n", r.disparity.c0, r.disparity.c1, r.disparity.alpha0, r.disparity.alpha1);
+    std::printf("  sd         rotation (%.5f %.5f %.5f) deg, translation (%.3f %.3f %.3f) mm\n", rad2deg(sd.rotation[0]), rad2deg(sd.rotation[1]),
+                rad2deg(sd.rotation[2]), 1e3 * sd.translation[0], 1e3 * sd.translation[1], 1e3 * sd.translation[2]);
+    std::printf("disparity    c0 %.6f +- %.6f  c1 %.8f +- %.8f  alpha0 %.4f (held)  alpha1 %.6f +- %.6f\n", r.disparity.c0, sd.disparity[0],
+                r.disparity.c1, sd.disparity[1], r.disparity.alpha0, r.disparity.alpha1, sd.alpha1);
     std::printf("residual     %.4f disparity units with Ddelta, %.4f without, over %zu samples\n", r.disparity_rms, r.disparity_rms_before,
                 r.disparity_samples);
-    saveRgbdCalibration(a.get("out"), r, notesFor(board, folder.names));
+    std::optional<SplitHalfCheck> halves;
+    if (folder.views.size() >= 8) {
+      std::fprintf(stderr, "split half: calibrating the odd and the even views apart...\n");
+      halves = splitHalfCheck(folder.views, folder.color_size, o);
+      std::printf("split half   %zu odd views against %zu even: %s\n", halves->odd_views, halves->even_views,
+                  halves->agree() ? "every parameter agrees within 3 standard deviations" : "SOME PARAMETERS DISAGREE");
+      std::printf("  %-14s %16s %12s %16s %12s %8s\n", "parameter", "odd", "sd", "even", "sd", "sigmas");
+      for (const auto& row : halves->rows)
+        std::printf("  %-14s %16.8g %12.4g %16.8g %12.4g %8.2f%s\n", (row.name + (row.unit.empty() ? "" : " (" + row.unit + ")")).c_str(), row.odd,
+                    row.odd_sd, row.even, row.even_sd, row.sigmas(), row.agrees() ? "" : "  disagrees");
+    } else {
+      std::printf("split half   not run: %zu views (it needs 8)\n", folder.views.size());
+    }
+    const std::vector<std::string> suspicions = rgbdSuspicions(r);
+    for (const auto& line : suspicions) std::printf("SUSPECT      %s\n", line.c_str());
+    if (!suspicions.empty() && !a.has("force")) {
+      std::fprintf(stderr, "gazelab-cli: calibrate rgbd: the calibration is suspect (above); %s was not written (--force writes it)\n",
+                   a.get("out").c_str());
+      return 1;
+    }
+    saveRgbdCalibration(a.get("out"), r, notesFor(board, folder.names, suspicions.empty() ? "" : "force"), halves ? &*halves : nullptr);
   } catch (const CalibrationError& e) {
-    std::fprintf(stderr, "\n");
+    progress.finish();
     return failed("rgbd", e);
   }
   std::printf("wrote        %s\n", a.get("out").c_str());

@@ -13,6 +13,7 @@
 
 #include "calibration/camera_calibration.h"
 #include "calibration/rgbd_calibration.h"
+#include "calibration/rgbd_calibration_check.h"
 #include "calibration/robot_marker.h"
 #include "calibration/stereo_calibration.h"
 #include "calibration/zoom_lens_fit.h"
@@ -114,7 +115,7 @@ void saveStereoCalibration(const std::string& path, const StereoCalibration& s, 
   });
 }
 
-void saveRgbdCalibration(const std::string& path, const RgbdCalibration& r, const CalibrationFileNotes& notes) {
+void saveRgbdCalibration(const std::string& path, const RgbdCalibration& r, const CalibrationFileNotes& notes, const SplitHalfCheck* split_half) {
   writeCalibrationYaml(path, [&](cv::FileStorage& fs) {
     // The colour camera under the camera file's keys, so loadCameraCalibration reads it.
     writeCameraFields(fs, "", r.color);
@@ -125,6 +126,21 @@ void saveRgbdCalibration(const std::string& path, const RgbdCalibration& r, cons
     fs << "disparity_alpha0" << r.disparity.alpha0 << "disparity_alpha1" << r.disparity.alpha1;
     fs << "disparity_rms" << r.disparity_rms << "disparity_rms_without_distortion" << r.disparity_rms_before;
     if (r.ir_rms > 0) fs << "ir_reprojection_error" << r.ir_rms;
+    const RgbdUncertainty& sd = r.stddev;
+    fs << "depth_std_deviations_intrinsics" << cv::Mat(std::vector<double>(sd.depth_intrinsics.begin(), sd.depth_intrinsics.end()), true);
+    fs << "depth_distortion_fitted" << static_cast<int>(r.depth_distortion_fitted);
+    fs << "disparity_std_deviations" << (cv::Mat_<double>(3, 1) << sd.disparity[0], sd.disparity[1], sd.alpha1);  // c0 c1 alpha1
+    fs << "R_std_deviations_rad" << cv::Mat(std::vector<double>(sd.rotation.begin(), sd.rotation.end()), true);  // rotation vector
+    fs << "T_std_deviations" << cv::Mat(std::vector<double>(sd.translation.begin(), sd.translation.end()), true);
+    fs << "round_costs" << cv::Mat(r.round_costs, true) << "best_round" << r.best_round << "stop_reason" << r.stop_reason;
+    if (split_half) {
+      fs << "split_half" << "{" << "odd_views" << static_cast<int>(split_half->odd_views) << "even_views" << static_cast<int>(split_half->even_views);
+      fs << "agree" << static_cast<int>(split_half->agree()) << "rows" << "[";
+      for (const auto& row : split_half->rows)
+        fs << "{" << "name" << row.name << "odd" << row.odd << "odd_sd" << row.odd_sd << "even" << row.even << "even_sd" << row.even_sd
+           << "sigmas" << row.sigmas() << "}";
+      fs << "]" << "}";
+    }
     if (!r.disparity.distortion.empty()) fs << "disparity_distortion" << r.disparity.distortion;
     writeNotes(fs, notes);
   });

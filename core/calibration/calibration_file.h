@@ -20,6 +20,7 @@ namespace gazelab {
 struct CameraCalibration;
 struct StereoCalibration;
 struct RgbdCalibration;
+struct SplitHalfCheck;
 struct RobotMarkerCalibration;
 struct ZoomLensFit;
 struct ZoomCalibrationSample;
@@ -48,8 +49,10 @@ void writeCameraFields(cv::FileStorage& fs, const std::string& prefix, const Cam
 void saveStereoCalibration(const std::string& path, const StereoCalibration& calibration, const CalibrationFileNotes& notes);
 // Herrera's RGB-D calibration: the colour camera under the camera file's keys (so that
 // loadCameraCalibration reads it), depth_camera_matrix, R T (depth to colour), the disparity
-// model and its per-pixel distortion.
-void saveRgbdCalibration(const std::string& path, const RgbdCalibration& calibration, const CalibrationFileNotes& notes);
+// model and its per-pixel distortion, every fitted parameter's standard deviation, the rounds'
+// joint costs and why they stopped, and (when given) the split-half check's table.
+void saveRgbdCalibration(const std::string& path, const RgbdCalibration& calibration, const CalibrationFileNotes& notes,
+                         const SplitHalfCheck* split_half = nullptr);
 // Eq. 1's coefficients per intrinsic, the fit's residuals and the samples it was fitted to; with
 // the focus table the settings' focus came from, its distance, line and sweeps' sharpest focus
 // (-1 where a sweep found no peak).

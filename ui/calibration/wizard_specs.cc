@@ -505,7 +505,7 @@ WizardSpec rgbdWizard(const LabConfig& lab) {
     }
     RgbdCalibrationOptions o = factory;
     o.progress = [&](int round, double cost) {
-      return progress(static_cast<double>(round) / o.rounds, WizardTexts::tr("Round %1 of %2, cost %3").arg(round + 1).arg(o.rounds).arg(cost, 0, 'g', 5));
+      return progress(static_cast<double>(round) / o.max_rounds, WizardTexts::tr("Round %1 (at most %2), cost %3").arg(round).arg(o.max_rounds).arg(cost, 0, 'g', 5));
     };
     const RgbdCalibration r = calibrateRgbd(views, fit.front().images[0].size(), o);
     WizardSolution s;
