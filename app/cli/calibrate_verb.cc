@@ -252,6 +252,8 @@ int calibrateRgbdVerb(const Args& a) {
                 r.disparity.c1, sd.disparity[1], r.disparity.alpha0, r.disparity.alpha1, sd.alpha1);
     std::printf("residual     %.4f disparity units with Ddelta, %.4f without, over %zu samples\n", r.disparity_rms, r.disparity_rms_before,
                 r.disparity_samples);
+    std::printf("correlation  the residuals' spatial correlation inflates their variance %.2f times (1: white noise); the deviations count it\n",
+                r.disparity_correlation);
     std::optional<SplitHalfCheck> halves;
     if (folder.views.size() >= 8) {
       std::fprintf(stderr, "split half: calibrating the odd and the even views apart...\n");

@@ -321,16 +321,21 @@ RgbdCalibration calibrateRgbd(const std::vector<RgbdView>& views, cv::Size color
     problem.SetParameterBlockConstant(s.Dc);
     so.max_num_iterations = 100;
     solveCalibration(problem, so, {}, "RGB-D calibration (colour and IR corners)");
-    int free_params = 4 + 4 + 6 + 6 * static_cast<int>(views.size());
+    // Its deviations with the colour camera free: it was fitted on these colour corners, and
+    // its error moves the boards that the IR corners measure the depth camera against.
+    ceres::Problem full;
+    addCorners(full, s);
+    full.SetManifold(s.Dd, new ceres::SubsetManifold(5, {4}));
+    const int free_params = 4 + 5 + 4 + 4 + 6 + 6 * static_cast<int>(views.size());
     size_t corners = 0;
     for (const auto& v : views) corners += v.color.board.size() + v.ir.board.size();
     ceres::Covariance::Options co;
     co.num_threads = 1;
     ceres::Covariance covariance(co);
     double cost = 0;
-    problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr);
+    full.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr);
     const int dof = 2 * static_cast<int>(corners) - free_params;
-    if (dof > 0 && covariance.Compute({{s.Kd, s.Kd}, {s.rel.data(), s.rel.data()}}, &problem)) {
+    if (dof > 0 && covariance.Compute({{s.Kd, s.Kd}, {s.rel.data(), s.rel.data()}}, &full)) {
       const double scale = 2 * cost / dof;
       double ck[16], cr[36];
       covariance.GetCovarianceBlock(s.Kd, s.Kd, ck);

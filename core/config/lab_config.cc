@@ -180,10 +180,15 @@ LabConfig fromDocument(const KeyValueDocument& doc) {
       k.disparity.alpha1 = a(1);
       k.noise_disparity = r.number("noise_disparity", k.noise_disparity, 0.0, 10.0);
       k.pattern_amplitude = r.number("pattern_amplitude", k.pattern_amplitude, 0.0, 20.0);
+      const Eigen::VectorXd corr = r.numbers("noise_correlation_px", 2, k.noise_correlation_px);
+      if (!(corr.minCoeff() >= 0 && corr.maxCoeff() <= 20)) r.fail("noise_correlation_px", "each sigma must be 0-20 px");
+      else k.noise_correlation_px = corr;
+      k.missing_readings = r.number("missing_readings", k.missing_readings, 0.0, 0.5);
       k.intrinsics_spread = r.number("intrinsics_spread", k.intrinsics_spread, 0.0, 0.2);
       k.frame_rate = r.number("frame_rate", k.frame_rate, 1.0, 120.0);
-      if (k.color.width != 640 || k.color.height != 480 || k.depth.width != 640 || k.depth.height != 480)
-        r.fail("color_size", "a Kinect v1 gives 640x480 colour and depth");
+      const bool color_ok = (k.color.width == 640 && k.color.height == 480) || (k.color.width == 1280 && k.color.height == 1024);
+      if (!color_ok) r.fail("color_size", "a Kinect v1 gives 640x480 colour, or 1280x1024 in its high-resolution mode");
+      if (k.depth.width != 640 || k.depth.height != 480) r.fail("depth_size", "a Kinect v1 gives 640x480 depth");
     } else if (s.type == "active_head") {
       ActiveHeadConfig& h = lab.active_head;
       h.position = r.vec3("position");

@@ -43,6 +43,11 @@ struct KinectConfig {
   KinectDisparityModel disparity;
   double noise_disparity = 0.5;          // disparity units, one sigma
   double pattern_amplitude = 2.0;        // Ddelta peak, disparity units
+  // A real Kinect's disparity errors are not white: they are correlated over several pixels,
+  // more along the columns than the rows (Gaussian sigmas, px, horizontal and vertical; 0 0 is
+  // white noise), and a share of the pixels on surfaces in range gives no reading, in clumps.
+  Eigen::Vector2d noise_correlation_px{0.0, 0.0};
+  double missing_readings = 0.0;         // 0..0.5
   double intrinsics_spread = 0.01;       // relative spread of the true intrinsics around nominal
   double frame_rate = 30.0;
 };

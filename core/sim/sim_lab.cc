@@ -193,8 +193,35 @@ SimLab::SimLab(const LabConfig& lab, std::uint64_t seed) : lab_(lab), seed_(seed
         up[c] = cv::saturate_cast<uchar>(std::max(n, 0L));
         down[c] = cv::saturate_cast<uchar>(std::max(-n, 0L));
       }
-      disparity_noise_.at<float>(v, u) = static_cast<float>(noise_rng.normal(0, kc.noise_disparity));
+      // (The colour image is as large as the depth image or larger, 1280x1024: the same draws
+      // as ever where both are 640x480.)
+      if (v < disparity_noise_.rows && u < disparity_noise_.cols)
+        disparity_noise_.at<float>(v, u) = static_cast<float>(noise_rng.normal(0, kc.noise_disparity));
     }
+  if (kc.noise_correlation_px.maxCoeff() > 0) {
+    // Correlated as a real Kinect's block matching makes it, at the same standard deviation.
+    cv::GaussianBlur(disparity_noise_, disparity_noise_, cv::Size(), std::max(1e-3, kc.noise_correlation_px.x()),
+                     std::max(1e-3, kc.noise_correlation_px.y()), cv::BORDER_REFLECT);
+    cv::Scalar mean, sd;
+    cv::meanStdDev(disparity_noise_, mean, sd);
+    if (sd[0] > 0) disparity_noise_ = (disparity_noise_ - mean[0]) * (kc.noise_disparity / sd[0]);
+  }
+  if (kc.missing_readings > 0) {
+    // Clumps without a reading: the top share of a smooth random field; there the noise is far
+    // enough below zero that every reading is lost.
+    Random hole_rng = root.derive("kinect.missing");
+    cv::Mat field(disparity_noise_.size(), CV_32F);
+    for (int v = 0; v < field.rows; ++v)
+      for (int u = 0; u < field.cols; ++u) field.at<float>(v, u) = static_cast<float>(hole_rng.normal(0, 1));
+    cv::GaussianBlur(field, field, cv::Size(), 1.5, 1.5, cv::BORDER_REFLECT);
+    std::vector<float> sorted(field.begin<float>(), field.end<float>());
+    const size_t k = std::min(sorted.size() - 1, static_cast<size_t>((1.0 - kc.missing_readings) * static_cast<double>(sorted.size())));
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(k), sorted.end());
+    const float threshold = sorted[k];
+    for (int v = 0; v < field.rows; ++v)
+      for (int u = 0; u < field.cols; ++u)
+        if (field.at<float>(v, u) > threshold) disparity_noise_.at<float>(v, u) = -1e5f;
+  }
 
   kinect_device_ = std::make_unique<SimKinect>(*this);
   robot_device_ = std::make_unique<SimBaxter>(*this);
