@@ -14,6 +14,16 @@ option(GAZELAB_BUILD_UI "Build the Qt 6 workstation (gazelab) and its UI library
 option(GAZELAB_WITH_ROS "Build the Baxter ROS 1 backend when roscpp is found" ON)
 option(GAZELAB_WITH_FREENECT "Build the libfreenect Kinect backend when libfreenect is found" ON)
 option(GAZELAB_WITH_DLIB "Build face landmarks for real images (dlib) when dlib is found" ON)
+# libFuzzer targets for every reader (tests/fuzz): needs clang; scripts/fuzz.sh builds them in
+# build-fuzz/ with the UI and the test suites off.
+option(GAZELAB_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
+if(GAZELAB_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GAZELAB_BUILD_FUZZERS needs clang (CXX=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Required: every part of the core and the simulated lab.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -73,4 +83,7 @@ endif()
 add_subdirectory(app)
 if(GAZELAB_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(GAZELAB_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

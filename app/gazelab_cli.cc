@@ -1,8 +1,11 @@
 // gazelab-cli: the headless workstation. Verbs: sim, run, demo, check-lab, calibrate, skin, face, track, evaluate, bench.
 #include <cstdio>
+#include <map>
 #include <string>
+#include <vector>
 
 #include "cli/cli_args.h"
+#include "cli/interrupt.h"
 #include "config/key_value_file.h"
 
 namespace {
@@ -36,8 +39,24 @@ int main(int argc, char** argv) {
     return argc < 2 ? 2 : 0;
   }
   const std::string verb = argv[1];
+  installInterruptHandlers();
   try {
-    const Args a = parseArgs(argc, argv, 2, {"no-head-cameras", "fixed-head", "kinect-only", "png", "fix-aspect", "zero-tangent", "fix-k3", "fix-intrinsics", "realtime", "glasses"});
+    const Args a = parseArgs(argc, argv, 2, {"no-head-cameras", "fixed-head", "kinect-only", "png", "fix-aspect", "zero-tangent", "fix-k3", "fix-intrinsics", "realtime", "glasses", "force"});
+    // What each verb reads (its kinds and sub-verbs together); anything else is a typing error.
+    static const std::map<std::string, std::vector<std::string>> kOptions = {
+        {"sim", {"lab", "bias-deg", "fixed-head", "no-head-cameras", "out", "participant", "png", "seconds", "seed", "focus-distance", "settings", "views"}},
+        {"run", {"lab", "bias-deg", "age", "glasses", "handedness", "lab-file", "no-head-cameras", "number", "out", "participant", "png", "realtime", "seed", "sex"}},
+        {"demo", {"lab", "bias-deg", "fixed-head", "no-head-cameras", "out", "participant", "png", "seconds", "seed"}},
+        {"check-lab", {}},
+        {"bench", {"lab", "frames", "repeats", "seed", "images", "no-head-cameras"}},
+        {"calibrate", {"lab", "board", "square", "images", "out", "pattern", "subpix-window", "fix-aspect", "zero-tangent", "fix-k3", "ros", "camera-name",
+                       "fix-intrinsics", "left", "right", "left-pattern", "right-pattern", "force", "camera"}},
+        {"skin", {"out", "published", "exposures", "sigma", "chart", "mask", "step", "threshold"}},
+        {"evaluate", {"chart", "rgbd", "folds", "out", "json", "profile", "method", "calibration-share", "outliers", "smooth"}},
+        {"track", {"chart", "rgbd", "from", "to", "kinect-only", "out", "overlay"}},
+        {"face", {"fov", "model", "overlay", "upsample"}},
+    };
+    if (const auto known = kOptions.find(verb); known != kOptions.end()) refuseUnknownOptions(a, verb, known->second);
     if (verb == "sim") return cmdSim(a);
     if (verb == "demo") return cmdDemo(a);
     if (verb == "check-lab") return cmdCheckLab(a);

@@ -4,6 +4,7 @@ add_library(gazelab_core STATIC
   util/random.cc
   util/helper_thread.cc
   util/json_text.cc
+  util/atomic_file.cc
   geometry/pose.cc
   camera/camera_model.cc
   camera/kinect_disparity_model.cc
@@ -35,6 +36,7 @@ add_library(gazelab_core STATIC
   sim/calibration_capture.cc
   recording/session_writer.cc
   recording/session_reader.cc
+  recording/image_file.cc
   recording/sim_recorder.cc
   recording/tiff_image.cc
   recording/jpeg_image.cc

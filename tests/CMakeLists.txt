@@ -31,6 +31,8 @@ add_executable(gazelab_core_tests
   core/calibration/view_coverage_test.cc
   core/devices/baxter_kinematics_test.cc
   core/devices/speech_synth_test.cc
+  core/recording/image_file_test.cc
+  core/recording/session_reader_test.cc
   core/recording/session_writer_test.cc
   core/recording/tiff_image_test.cc
   core/recording/jpeg_image_test.cc
@@ -137,6 +139,31 @@ add_test(NAME app.cli.EvaluateRefusesASessionWithoutTruth
   COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && \"$0\" evaluate \"$1\"" $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_no_session)
 set_tests_properties(app.cli.EvaluateRefusesASessionWithoutTruth PROPERTIES WILL_FAIL FALSE
   PASS_REGULAR_EXPRESSION "cli_no_session/session.json: not a GazeLab session")
+
+# Bad command lines and interruptions (issue 25): an option a verb does not know is refused
+# with the nearest known one; Ctrl-C and SIGTERM close the session marked aborted, saying why,
+# with the signal's exit status; a refused track leaves its output file as it was.
+add_test(NAME app.cli.RefusesAnUnknownOptionNamingTheNearest
+  COMMAND gazelab-cli sim --secnds 2 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_typo)
+set_tests_properties(app.cli.RefusesAnUnknownOptionNamingTheNearest PROPERTIES
+  PASS_REGULAR_EXPRESSION "sim: unknown option --secnds; did you mean --seconds\\?")
+foreach(signal INT TERM)
+  if(signal STREQUAL "INT")
+    set(status 130)
+    set(name "SIGINT \\(Ctrl-C\\)")
+  else()
+    set(status 143)
+    set(name "SIGTERM")
+  endif()
+  add_test(NAME app.cli.Sig${signal}ClosesTheSessionAborted
+    COMMAND sh -c "rm -rf \"$1\"; \"$0\" sim --seconds 120 --no-head-cameras --out \"$1\" > /dev/null 2>&1 & p=$!; while [ ! -f \"$1/streams/kinect.csv\" ] || [ $(wc -l < \"$1/streams/kinect.csv\") -lt 10 ]; do sleep 0.1; done; kill -${signal} $p; wait $p; echo exit $?; cat \"$1/session.json\" \"$1/streams/events.csv\""
+            $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_sig${signal})
+  set_tests_properties(app.cli.Sig${signal}ClosesTheSessionAborted PROPERTIES TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "exit ${status}.*\"status\": \"aborted\".*session_end,aborted: interrupted by ${name}")
+endforeach()
+add_test(NAME app.cli.ARefusedTrackLeavesItsOutputAsItWas
+  COMMAND sh -c "echo good > \"$1\"; \"$0\" track /nonexistent --out \"$1\"; cat \"$1\"" $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_gaze_kept.csv)
+set_tests_properties(app.cli.ARefusedTrackLeavesItsOutputAsItWas PROPERTIES PASS_REGULAR_EXPRESSION "nonexistent/session.json: not a GazeLab session.*good")
 
 # Camera calibration from a folder, on OpenCV's real sample images (opencv-doc), with the
 # refinement window of OpenCV's own sample: the published calibration within 1 px.

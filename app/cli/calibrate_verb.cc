@@ -17,6 +17,7 @@
 #include "calibration/stereo_calibration.h"
 #include "calibration/zoom_lens_fit.h"
 #include "cli/cli_args.h"
+#include "cli/interrupt.h"
 #include "cli/progress_line.h"
 
 namespace gazelab::cli {
@@ -56,8 +57,9 @@ void printRejected(const std::vector<std::string>& rejected) {
 }
 
 int failed(const std::string& kind, const std::exception& e) {
-  std::fprintf(stderr, "gazelab-cli: calibrate %s: %s\n  nothing was written.\n", kind.c_str(), e.what());
-  return 1;
+  std::fprintf(stderr, "gazelab-cli: calibrate %s: %s%s\n  nothing was written.\n", kind.c_str(), e.what(),
+               interrupted() ? (" (" + interruptReason() + ")").c_str() : "");
+  return exitStatusAfterInterrupt(1);
 }
 
 void printCamera(const char* label, const CameraModel& m) {
@@ -108,6 +110,7 @@ int calibrateCameraVerb(const Args& a) {
   printRejected(folder.rejected);
 
   CameraCalibrationOptions options;
+  options.progress = [](int, double) { return !interrupted(); };
   options.fix_aspect_ratio = a.has("fix-aspect");
   options.zero_tangential_distortion = a.has("zero-tangent");
   options.fix_k3 = a.has("fix-k3");
@@ -229,7 +232,7 @@ int calibrateRgbdVerb(const Args& a) {
     char text[64];
     std::snprintf(text, sizeof text, "round %d, joint cost %.6g", round, cost);
     progress.update(static_cast<double>(round) / o.max_rounds, text);
-    return true;
+    return !interrupted();
   };
   try {
     const RgbdCalibration r = calibrateRgbd(folder.views, folder.color_size, o);
@@ -257,7 +260,9 @@ int calibrateRgbdVerb(const Args& a) {
     std::optional<SplitHalfCheck> halves;
     if (folder.views.size() >= 8) {
       std::fprintf(stderr, "split half: calibrating the odd and the even views apart...\n");
-      halves = splitHalfCheck(folder.views, folder.color_size, o);
+      RgbdCalibrationOptions stop_only = o;
+      stop_only.progress = [](int, double) { return !interrupted(); };
+      halves = splitHalfCheck(folder.views, folder.color_size, stop_only);
       std::printf("split half   %zu odd views against %zu even: %s\n", halves->odd_views, halves->even_views,
                   halves->agree() ? "every parameter agrees within 3 standard deviations" : "SOME PARAMETERS DISAGREE");
       std::printf("  %-14s %16s %12s %16s %12s %8s\n", "parameter", "odd", "sd", "even", "sd", "sigmas");

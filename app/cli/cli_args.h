@@ -20,6 +20,9 @@ struct Args {
 
 // --key value and --flag; flags listed in `flags` (and --help) take no value.
 Args parseArgs(int argc, char** argv, int first, const std::vector<std::string>& flags);
+// Throws naming the first option that `verb` does not know and the nearest one it does
+// ("sim: unknown option --secnds; did you mean --seconds?"). --help is always known.
+void refuseUnknownOptions(const Args& a, const std::string& verb, const std::vector<std::string>& known);
 // The option as a number, or `fallback` when absent; throws naming the option when malformed.
 double number(const Args& a, const std::string& key, double fallback);
 LabConfig loadLab(const Args& a);

@@ -12,17 +12,13 @@
 #include "analysis/protocol_evaluation.h"
 #include "cli/cli_args.h"
 #include "config/key_value_file.h"
+#include "cli/progress_line.h"
 #include "recording/session_reader.h"
+#include "util/atomic_file.h"
 
 namespace gazelab::cli {
 
 namespace {
-
-void writeText(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out.flush()) throw FileError({{path, 0, "", "cannot be written"}});
-}
 
 // Protocol sessions (E1-E5): n-fold cross-validation and the cross-condition tests Q1-Q4.
 int evaluateProtocols(const Args& a) {
@@ -31,15 +27,16 @@ int evaluateProtocols(const Args& a) {
   o.rgbd_calibration = a.get("rgbd");
   o.folds = static_cast<int>(number(a, "folds", 5));
   if (o.folds < 2) throw std::runtime_error("--folds: at least 2");
-  o.progress = [](const std::string& dir, double f) { std::fprintf(stderr, "\rtracking %s %3.0f%%", dir.c_str(), 100 * f); };
+  ProgressLine progress("tracking");
+  o.progress = [&](const std::string& dir, double f) { progress.update(f, dir); };
   const ProtocolEvaluation e = evaluateProtocolSessions(a.positional, o);
-  std::fprintf(stderr, "\n");
+  progress.finish();
   std::fputs(protocolEvaluationTable(e).c_str(), stdout);
   if (a.has("out")) {
     const std::string dir = a.get("out");
     std::filesystem::create_directories(dir);
-    writeText(dir + "/evaluation.csv", protocolEvaluationCsv(e));
-    writeText(dir + "/evaluation.json", protocolEvaluationJson(e));
+    writeTextFile(dir + "/evaluation.csv", protocolEvaluationCsv(e));
+    writeTextFile(dir + "/evaluation.json", protocolEvaluationJson(e), true);
     writeProtocolEvaluationPlot(e, dir + "/report.png");
     std::printf("wrote        %s/evaluation.csv, evaluation.json, report.png\n", dir.c_str());
   }
@@ -69,17 +66,18 @@ int evaluateParticipantSessions(const Args& a) {
   for (std::string file; std::getline(list, file, ',');)
     if (!file.empty()) rgbd.push_back(file);
   std::vector<double> done(a.positional.size(), 0.0);
+  ProgressLine progress("tracking");
   const int workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const ParticipantsEvaluation e = evaluateParticipants(a.positional, rgbd, truthEvaluationOptions(a), workers, [&](std::size_t i, double f) {
     done[i] = f;
     double sum = 0;
     for (double d : done) sum += d;
-    std::fprintf(stderr, "\rtracking %zu sessions %3.0f%%", done.size(), 100 * sum / static_cast<double>(done.size()));
+    progress.update(sum / static_cast<double>(done.size()), std::to_string(done.size()) + " sessions");
   });
-  std::fprintf(stderr, "\n");
+  progress.finish();
   std::fputs(participantsEvaluationTable(e).c_str(), stdout);
   if (a.has("json")) {
-    writeText(a.get("json"), participantsEvaluationJson(e));
+    writeTextFile(a.get("json"), participantsEvaluationJson(e), true);
     std::printf("wrote        %s\n", a.get("json").c_str());
   }
   return 0;
@@ -137,15 +135,14 @@ int cmdEvaluate(const Args& a) {
   GazeEvaluationOptions o = truthEvaluationOptions(a);
   const std::string method = a.get("method", "lmeds");
   if (!biasMethodFromName(method)) throw std::runtime_error("--method: '" + method + "' is not mean, median, lmeds or affine");
-  o.progress = [](double f) { std::fprintf(stderr, "\rtracking %3.0f%%", 100 * f); };
+  ProgressLine progress("tracking");
+  o.progress = [&](double f) { progress.update(f); };
   const GazeEvaluation e = evaluateGazeSession(a.positional[0], o);
-  std::fprintf(stderr, "\n");
+  progress.finish();
   std::fputs(gazeEvaluationTable(e).c_str(), stdout);
   if (a.has("json")) {
     const std::string path = a.get("json");
-    std::ofstream out(path);
-    out << gazeEvaluationJson(e);
-    if (!out.flush()) throw FileError({{path, 0, "", "cannot be written"}});
+    writeTextFile(path, gazeEvaluationJson(e), true);
     std::printf("wrote        %s\n", path.c_str());
   }
   if (a.has("profile")) {

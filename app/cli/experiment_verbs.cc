@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include "cli/cli_args.h"
+#include "cli/interrupt.h"
+#include "cli/progress_line.h"
 #include "experiment/protocol.h"
 #include "experiment/sim_protocol_run.h"
 
@@ -48,14 +50,17 @@ int cmdRun(const Args& a) {
   if (a.has("lab-file")) lab_args.options["lab"] = a.get("lab-file");
   LabConfig lab = loadLab(lab_args);
   applyBiasOption(a, lab);
-  const ProtocolRunSummary s = runSimProtocol(lab, protocol, p, o, [](double f) { std::fprintf(stderr, "\rrunning %3.0f%%", 100 * f); });
-  std::fprintf(stderr, "\n");
+  o.stop_reason = interruptReason;
+  ProgressLine progress("running");
+  const ProtocolRunSummary s = runSimProtocol(lab, protocol, p, o, [&](double f) { progress.update(f); }, interrupted);
+  progress.finish();
   std::printf("protocol     %s (%s), participant %s, seed %llu\n", protocol.name.c_str(), protocol.title.c_str(), p.id.c_str(),
               static_cast<unsigned long long>(o.seed));
   std::printf("status       %s (%d of %d steps)\n", s.status.c_str(), s.steps_done, s.steps);
   std::printf("session      %.1f s on the session clock, %lld Kinect frames, run in %.1f s (%.0f%% of real time)\nwrote        %s\n", s.sim_seconds,
               static_cast<long long>(s.kinect_frames), s.wall_seconds, s.sim_seconds > 0 ? 100 * s.wall_seconds / s.sim_seconds : 0.0, o.out_dir.c_str());
-  return s.status == "finished" ? 0 : 1;
+  if (interrupted()) std::fprintf(stderr, "gazelab-cli: run: %s; %s is closed, marked aborted\n", interruptReason().c_str(), o.out_dir.c_str());
+  return exitStatusAfterInterrupt(s.status == "finished" ? 0 : 1);
 }
 
 int benchRun(const Args& a) {

@@ -13,6 +13,7 @@ ProgressLine::ProgressLine(std::string label) : label_(std::move(label)), termin
 ProgressLine::~ProgressLine() { finish(); }
 
 void ProgressLine::update(double fraction, const std::string& detail) {
+  const std::lock_guard<std::mutex> lock(mutex_);
   fraction = std::clamp(std::isfinite(fraction) ? fraction : 0.0, 0.0, 1.0);
   const std::string tail = detail.empty() ? "" : "  " + detail;
   if (terminal_) {
@@ -27,6 +28,7 @@ void ProgressLine::update(double fraction, const std::string& detail) {
 }
 
 void ProgressLine::finish() {
+  const std::lock_guard<std::mutex> lock(mutex_);
   if (open_) std::fputc('\n', stderr);
   open_ = false;
   tenths_ = -1;

@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "cli/cli_args.h"
+#include "cli/interrupt.h"
+#include "cli/progress_line.h"
 #include "recording/sim_recorder.h"
 #include "sim/calibration_capture.h"
 
@@ -50,9 +52,10 @@ int simCapture(const Args& a) {
   if (!(o.focus_distance >= 0.5 && o.focus_distance <= 5)) throw std::runtime_error("sim capture: --focus-distance must lie in 0.5..5 m");
   if (o.views < 1 || o.views > 500) throw std::runtime_error("sim capture: --views must lie in 1..500");
   if (o.zoom_settings < 7 || o.zoom_settings > 50) throw std::runtime_error("sim capture: --settings must lie in 7..50 (Eq. 1 has six terms)");
-  o.progress = [](double f) { std::fprintf(stderr, "\rcapturing %3.0f%%", 100 * f); };
+  ProgressLine progress("capturing");
+  o.progress = [&](double f) { progress.update(f); };
   const SimCaptureSummary s = captureSimulated(loadLab(a), o);
-  std::fprintf(stderr, "\n");
+  progress.finish();
   std::printf("capture      %s (%s)\n", o.out_dir.c_str(), a.positional[1].c_str());
   std::printf("views        %d kept of %d tried\n", s.views, s.attempts);
   std::printf("board        %s (pass as --board and --square)\n", s.board.c_str());
@@ -84,12 +87,13 @@ int cmdSim(const Args& a) {
   o.follow_face = !a.has("fixed-head");
   LabConfig lab = loadLab(a);
   applyBiasOption(a, lab);
-  const SimRecordSummary s = recordSimSession(lab, o, [](double f) {
-    std::fprintf(stderr, "\rrecording %3.0f%%", 100 * f);
-  });
-  std::fprintf(stderr, "\n");
+  o.stop_reason = interruptReason;
+  ProgressLine progress("recording");
+  const SimRecordSummary s = recordSimSession(lab, o, [&](double f) { progress.update(f); }, interrupted);
+  progress.finish();
   printSummary(s, o.out_dir);
-  return s.status == "complete" ? 0 : 1;
+  if (interrupted()) std::fprintf(stderr, "gazelab-cli: sim: %s; %s is closed, marked aborted\n", interruptReason().c_str(), o.out_dir.c_str());
+  return exitStatusAfterInterrupt(s.status == "complete" ? 0 : 1);
 }
 
 int cmdDemo(const Args& a) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <sstream>
 #include <filesystem>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "cli/cli_args.h"
+#include "recording/image_file.h"
 #include "config/key_value_file.h"
 #include "tracking/chroma_chart.h"
 #include "tracking/skin_face_detector.h"
@@ -20,6 +22,7 @@
 #include "recording/session_reader.h"
 #include "tracking/gaze_overlay.h"
 #include "tracking/gaze_tracker.h"
+#include "util/atomic_file.h"
 #include "tracking/landmark_gaze_tracker.h"
 
 namespace gazelab::cli {
@@ -36,11 +39,7 @@ std::pair<std::string, cv::Rect> sampleSpec(const std::string& word) {
   return {word.substr(0, at), r};
 }
 
-cv::Mat readColour(const std::string& file) {
-  const cv::Mat m = cv::imread(file, cv::IMREAD_COLOR);
-  if (m.empty()) throw FileError({{file, 0, "", "is not a readable image"}});
-  return m;
-}
+cv::Mat readColour(const std::string& file) { return readImageFile(file, cv::IMREAD_COLOR); }
 
 std::vector<double> numberList(const std::string& option, const std::string& text) {
   std::vector<double> out;
@@ -153,8 +152,10 @@ int cmdTrack(const Args& a) {
   o.from = static_cast<size_t>(number(a, "from", 0));
   if (a.has("to")) o.to = static_cast<size_t>(number(a, "to", 0));
   o.smooth_fixations_s = 0;  // each sample as tracked
-  std::FILE* out = a.has("out") ? std::fopen(a.get("out").c_str(), "w") : stdout;
-  if (!out) throw FileError({{a.get("out"), 0, "", "cannot be written"}});
+  // Written whole or not at all: a refused session leaves a good GAZE.csv as it was.
+  std::optional<AtomicFile> file;
+  if (a.has("out")) file.emplace(a.get("out"));
+  std::FILE* out = file ? file->stream() : stdout;
   if (a.has("overlay")) std::filesystem::create_directories(a.get("overlay"));
   Pose camera_to_lab = Pose::Identity();
   CameraModel color;
@@ -174,6 +175,7 @@ int cmdTrack(const Args& a) {
     if (!cv::imwrite(a.get("overlay") + name, view)) throw FileError({{a.get("overlay") + name, 0, "", "cannot be written"}});
   };
   const TrackedSession tracked = trackRecordedSession(dir, o);
+  for (const auto& note : tracked.notes) std::fprintf(stderr, "note: %s\n", note.c_str());
   const std::vector<GazeSample>& samples = tracked.samples;
   const std::vector<GazeEvent>& events = tracked.events;
   int with_gaze = 0;
@@ -187,8 +189,8 @@ int cmdTrack(const Args& a) {
                  hp.z(), hf.x(), hf.y(), hf.z(), s.gaze.origin.x(), s.gaze.origin.y(), s.gaze.origin.z(), s.gaze.direction.x(), s.gaze.direction.y(),
                  s.gaze.direction.z());
   }
-  if (out != stdout) {
-    std::fclose(out);
+  if (file) {
+    file->commit();
     std::printf("tracked      %zu frames, %d with gaze\nwrote        %s\n", samples.size(), with_gaze, a.get("out").c_str());
   }
   return 0;

@@ -132,10 +132,15 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
   const std::vector<std::string> names = labTargetNames(lab);
   ev.samples = tracked.samples;
   ev.stopped = tracked.stopped;
+  ev.notes = tracked.notes;
+  if (truth.truncated) ev.notes.push_back(truth_file + ": its last line was cut short and is left out; " + std::to_string(truth.rows.size()) + " rows read");
   ev.iris_radius = tracked.iris_radius;
   ev.iris_readings = tracked.iris_readings;
   const size_t n = ev.samples.size();
   ev.frames = static_cast<int>(tracked.kinect_frames);
+  // Nothing tracked is nothing to score: every method would report 0 deg of error.
+  if (n == 0 && !ev.stopped) throw std::runtime_error(dir + ": the session holds no Kinect frames to evaluate");
+  if (truth_at.empty()) throw std::runtime_error(truth_file + ": holds no rows of truth to evaluate against");
   std::vector<const TruthRow*> truth_of(n, nullptr);
   double head_err_sum = 0;
   int head_err_n = 0;
@@ -246,6 +251,7 @@ std::string gazeEvaluationTable(const GazeEvaluation& e) {
   char buf[512];
   std::snprintf(buf, sizeof buf, "session      %s: %d Kinect frames%s\n", e.session.c_str(), e.frames, e.stopped ? " (stopped early)" : "");
   out += buf;
+  for (const auto& note : e.notes) out += "note         " + note + "\n";
   std::snprintf(buf, sizeof buf,
                 "tracking     %d with gaze (%d from the eyes, %d of them in the active head's images; %d from the head pose; %d with the head pose "
                 "moved by the head's stereo pair), %d without\n",

@@ -73,6 +73,7 @@ struct GazeEvaluation {
   std::vector<double> tau_deg;
   std::vector<GazeSample> samples;         // every frame's sample, in order
   bool stopped = false;
+  std::vector<std::string> notes;  // the session reader's: not closed, damaged, read in part
 };
 
 // Throws std::runtime_error naming the file when the session, its lab file or its truth is

@@ -55,6 +55,7 @@ struct TrackedSession {
   bool stopped = false;
   double iris_radius = 0;                // m, the participant's iris as the tracker measured it at the end
   int iris_readings = 0;                 // how many readings (none: the human average)
+  std::vector<std::string> notes;        // SessionReader::notes(): not closed, damaged, read in part
   std::optional<Eigen::Vector3d> targetPoint(std::size_t sample, const std::string& name) const;
 };
 

@@ -13,6 +13,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "config/key_value_file.h"
+#include "recording/image_file.h"
 
 namespace gazelab {
 
@@ -96,29 +97,6 @@ bool isImageName(const fs::path& p) {
 [[noreturn]] void fail(const std::string& file, const std::string& message) { throw FileError({FileIssue{file, 0, "", message}}); }
 
 }  // namespace
-
-cv::Mat readImageFile(const std::string& path, int flags) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot be opened");
-  const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (bytes.empty()) fail(path, "is empty");
-  const bool jpeg = bytes.size() >= 2 && bytes[0] == 0xFF && bytes[1] == 0xD8;
-  const bool png = bytes.size() >= 8 && bytes[0] == 0x89 && bytes[1] == 'P' && bytes[2] == 'N' && bytes[3] == 'G';
-  // Decoders fill what is missing of a cut file with grey and only warn: refuse it here.
-  if (jpeg) {
-    auto end = bytes.end();
-    while (end != bytes.begin() && (*(end - 1) == 0x00 || *(end - 1) == 0x0A || *(end - 1) == 0x0D)) --end;  // padding
-    if (end - bytes.begin() < 4 || *(end - 2) != 0xFF || *(end - 1) != 0xD9) fail(path, "is a truncated JPEG (no end-of-image marker)");
-  }
-  if (png) {
-    static const unsigned char kIend[] = {'I', 'E', 'N', 'D'};
-    if (std::search(bytes.end() - std::min<std::ptrdiff_t>(64, static_cast<std::ptrdiff_t>(bytes.size())), bytes.end(), std::begin(kIend), std::end(kIend)) == bytes.end())
-      fail(path, "is a truncated PNG (no IEND chunk)");
-  }
-  cv::Mat image = cv::imdecode(bytes, flags);
-  if (image.empty()) fail(path, "cannot be decoded as an image");
-  return image;
-}
 
 FolderViews loadBoardViews(const std::string& folder, const BoardSpec& board, const std::string& pattern, int refine_half_window) {
   std::error_code ec;

@@ -50,8 +50,4 @@ struct FolderViews {
 FolderViews loadBoardViews(const std::string& folder, const BoardSpec& board, const std::string& pattern = "*",
                            int refine_half_window = 0);
 
-// Decodes an image file, refusing truncated JPEG and PNG files that decoders would half read.
-// Throws FileError naming the file and the reason.
-cv::Mat readImageFile(const std::string& path, int flags);
-
 }  // namespace gazelab

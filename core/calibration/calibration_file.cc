@@ -262,7 +262,7 @@ class FieldReader {
   int size(const std::string& key) {
     const cv::FileNode n = fs_[key];
     if (n.empty()) issue(key, "missing required field");
-    else if (!n.isInt() || static_cast<int>(n) <= 0) issue(key, "must be a positive whole number of pixels");
+    else if (!n.isInt() || static_cast<int>(n) <= 0 || static_cast<int>(n) > 16384) issue(key, "must be a whole number of pixels, 1..16384");
     else return static_cast<int>(n);
     return 0;
   }
@@ -281,12 +281,9 @@ class FieldReader {
         c.fy = K.at<double>(1, 1);
         c.cx = K.at<double>(0, 2);
         c.cy = K.at<double>(1, 2);
-        if (!(c.fx > 0) || !(c.fy > 0)) issue(k_key, "focal lengths fx, fy must be positive");
         if (K.at<double>(0, 1) != 0) issue(k_key, "has skew; GazeLab's camera model has none");
         if (K.at<double>(1, 0) != 0 || K.at<double>(2, 0) != 0 || K.at<double>(2, 1) != 0 || K.at<double>(2, 2) != 1)
           issue(k_key, "is not an intrinsic matrix (bottom row 0 0 1, zero below the diagonal)");
-        if (c.width > 0 && c.height > 0 && (c.cx < 0 || c.cx > c.width || c.cy < 0 || c.cy > c.height))
-          issue(k_key, "principal point lies outside the image");
       }
     }
     const cv::Mat D = matrix(d_key);
@@ -303,6 +300,8 @@ class FieldReader {
         c.k3 = n == 5 ? d[4] : 0.0;
       }
     }
+    if (c.width > 0 && c.height > 0 && !K.empty() && !D.empty())
+      for (const auto& p : cameraModelProblems(c)) issue(p.part == "distortion" ? d_key : p.part == "size" ? width_key : k_key, p.message);
     return c;
   }
 

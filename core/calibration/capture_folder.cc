@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "config/key_value_file.h"
+#include "recording/image_file.h"
 #include "recording/session_reader.h"
 
 namespace gazelab {

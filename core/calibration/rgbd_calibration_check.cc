@@ -67,12 +67,10 @@ SplitHalfCheck splitHalfCheck(const std::vector<RgbdView>& views, cv::Size color
   if (views.size() < 8) throw CalibrationError("the split-half check needs 8 views or more (4 in each half); got " + std::to_string(views.size()));
   std::vector<RgbdView> halves[2];
   for (size_t i = 0; i < views.size(); ++i) halves[i % 2].push_back(views[i]);
-  RgbdCalibrationOptions quiet = options;
-  quiet.progress = nullptr;
   RgbdCalibration r[2];
   auto solve = [&](int h) {
     try {
-      r[h] = calibrateRgbd(halves[h], color_size, quiet);
+      r[h] = calibrateRgbd(halves[h], color_size, options);
     } catch (const CalibrationError& e) {
       throw CalibrationError(std::string("split-half check, the ") + (h == 0 ? "odd" : "even") + " views: " + e.what());
     }

@@ -40,8 +40,9 @@ struct SplitHalfCheck {
 };
 
 // Calibrates the odd-numbered views (1st, 3rd, ...) and the even ones apart, side by side on
-// two threads, and compares them. Throws CalibrationError when either half cannot be
-// calibrated (fewer than 8 views in all), naming the half.
+// two threads (options.progress is called from both: it may only stop them), and compares
+// them. Throws CalibrationError when either half cannot be calibrated (fewer than 8 views in
+// all) or is stopped, naming the half.
 SplitHalfCheck splitHalfCheck(const std::vector<RgbdView>& views, cv::Size color_size, const RgbdCalibrationOptions& options);
 
 }  // namespace gazelab

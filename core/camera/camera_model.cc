@@ -74,4 +74,20 @@ std::vector<Eigen::Vector3d> CameraModel::pixelRays() const {
   return rays;
 }
 
+std::vector<CameraModelProblem> cameraModelProblems(const CameraModel& c) {
+  std::vector<CameraModelProblem> out;
+  if (!(c.width >= 16 && c.height >= 16 && c.width <= 16384 && c.height <= 16384)) {
+    out.push_back({"size", "image size " + std::to_string(c.width) + "x" + std::to_string(c.height) + " is outside 16..16384 px"});
+    return out;  // the rest is judged against the size
+  }
+  const double side = std::max(c.width, c.height);
+  if (!(c.fx > 0 && c.fy > 0 && c.fx <= 50 * side && c.fy <= 50 * side))
+    out.push_back({"intrinsics", "focal lengths must be positive and at most 50 times the image's larger side (" + std::to_string(50 * side) + " px)"});
+  if (!(c.cx >= 0 && c.cx <= c.width && c.cy >= 0 && c.cy <= c.height)) out.push_back({"intrinsics", "the principal point lies outside the image"});
+  const bool radial = std::abs(c.k1) <= 10 && std::abs(c.k2) <= 10 && std::abs(c.k3) <= 10;
+  const bool tangential = std::abs(c.p1) <= 0.1 && std::abs(c.p2) <= 0.1;
+  if (!radial || !tangential) out.push_back({"distortion", "beyond what a lens has (|k1|, |k2|, |k3| at most 10; |p1|, |p2| at most 0.1)"});
+  return out;
+}
+
 }  // namespace gazelab

@@ -3,6 +3,7 @@
 // Herrera's colour model (seed 001 Eq. 38-42) with his k3, k4 as OpenCV's p1, p2.
 #include <Eigen/Core>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace gazelab {
@@ -28,5 +29,14 @@ struct CameraModel {
 
   bool hasDistortion() const { return k1 != 0 || k2 != 0 || p1 != 0 || p2 != 0 || k3 != 0; }
 };
+
+// What a real camera can be, for the readers of lab and calibration files: an image of 16 to
+// 16384 px each way, focal lengths positive and at most 50 times the image's larger side, the
+// principal point inside the image, |k1|, |k2|, |k3| <= 10 and |p1|, |p2| <= 0.1. Each problem
+// is returned with the part it concerns ("size", "intrinsics" or "distortion"); NaN fails all.
+struct CameraModelProblem {
+  std::string part, message;
+};
+std::vector<CameraModelProblem> cameraModelProblems(const CameraModel& camera);
 
 }  // namespace gazelab

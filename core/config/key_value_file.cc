@@ -47,9 +47,12 @@ FileError::FileError(std::vector<FileIssue> issues) : std::runtime_error(joinIss
 KeyValueDocument KeyValueDocument::load(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError({{path, 0, "", "cannot open file"}});
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse(ss.str(), path);
+  constexpr std::streamsize kMaxBytes = 4 << 20;
+  std::string text(static_cast<size_t>(kMaxBytes) + 1, '\0');
+  in.read(text.data(), kMaxBytes + 1);
+  if (in.gcount() > kMaxBytes) throw FileError({{path, 0, "", "is larger than 4 MB: not a lab or protocol file"}});
+  text.resize(static_cast<size_t>(in.gcount()));
+  return parse(text, path);
 }
 
 KeyValueDocument KeyValueDocument::parse(const std::string& text, const std::string& file_name) {
@@ -61,6 +64,14 @@ KeyValueDocument KeyValueDocument::parse(const std::string& text, const std::str
   int line_no = 0;
   while (std::getline(in, raw)) {
     ++line_no;
+    if (raw.size() > 65536) {
+      issues.push_back({file_name, line_no, "", "line of " + std::to_string(raw.size()) + " characters; at most 65536"});
+      continue;
+    }
+    if (raw.find('\0') != std::string::npos) {
+      issues.push_back({file_name, line_no, "", "holds a NUL byte: not a text file"});
+      break;
+    }
     std::string line = raw;
     const auto hash = line.find('#');
     if (hash != std::string::npos) line = line.substr(0, hash);
@@ -150,8 +161,10 @@ bool SectionReader::parseNumbers(const KeyValue& kv, int count, Eigen::VectorXd&
   while (in >> tok) {
     char* end = nullptr;
     errno = 0;
-    const double v = std::strtod(tok.c_str(), &end);
-    if (end == tok.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
+    // Decimal only: strtod would also take hex ("0x1p3"), "inf" and "nan".
+    const bool decimal = tok.find_first_not_of("0123456789+-.eE") == std::string::npos;
+    const double v = decimal ? std::strtod(tok.c_str(), &end) : 0.0;
+    if (!decimal || end == tok.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
       issues_.push_back({doc_.fileName(), kv.line, fieldName(kv.key), "'" + tok + "' is not a number"});
       return false;
     }
@@ -242,13 +255,38 @@ std::string SectionReader::word(const std::string& key, const std::vector<std::s
   return kv->value;
 }
 
-std::string SectionReader::text(const std::string& key, std::optional<std::string> fallback) {
+std::string SectionReader::text(const std::string& key, std::optional<std::string> fallback, size_t max_length) {
   const KeyValue* kv = find(key);
   if (!kv) {
     if (!fallback) issues_.push_back({doc_.fileName(), section_.line, fieldName(key), "missing required field"});
     return fallback.value_or("");
   }
+  if (kv->value.size() > max_length) {
+    issues_.push_back({doc_.fileName(), kv->line, fieldName(key),
+                       "text of " + std::to_string(kv->value.size()) + " characters; at most " + std::to_string(max_length)});
+    return kv->value.substr(0, max_length);
+  }
   return kv->value;
+}
+
+Eigen::Vector3d SectionReader::position(const std::string& key, std::optional<Eigen::Vector3d> fallback) {
+  const size_t before = issues_.size();
+  const Eigen::Vector3d p = vec3(key, fallback);
+  if (issues_.size() == before && p.cwiseAbs().maxCoeff() > 20.0) fail(key, "lies more than 20 m from the robot's base: not a place in a lab");
+  return p;
+}
+
+Eigen::Vector2i SectionReader::imageSize(const std::string& key, std::optional<Eigen::Vector2i> fallback, int min, int max) {
+  std::optional<Eigen::Vector2d> fb;
+  if (fallback) fb = fallback->cast<double>();
+  const size_t before = issues_.size();
+  const Eigen::Vector2d v = vec2(key, fb);
+  if (issues_.size() != before) return fallback.value_or(Eigen::Vector2i(min, min));
+  if (v.x() != std::floor(v.x()) || v.y() != std::floor(v.y()) || v.minCoeff() < min || v.maxCoeff() > max) {
+    fail(key, "an image size is two whole numbers of pixels within " + std::to_string(min) + ".." + std::to_string(max));
+    return fallback.value_or(Eigen::Vector2i(min, min));
+  }
+  return v.cast<int>();
 }
 
 void SectionReader::finish() {

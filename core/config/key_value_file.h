@@ -6,6 +6,8 @@
 //   [section]            or   [section name]
 //   key = value          values are read as numbers, vectors, words or text by the reader
 //
+// Numbers are decimal (no hex, inf or nan); a file is at most 4 MB and a line 64 KB.
+//
 // SectionReader reads typed values; whatever key a reader never asked for is an unknown key.
 #include <map>
 #include <memory>
@@ -83,7 +85,12 @@ class SectionReader {
                         double min = -1e300, double max = 1e300);
   std::string word(const std::string& key, const std::vector<std::string>& choices,
                    std::optional<std::string> fallback = std::nullopt);
-  std::string text(const std::string& key, std::optional<std::string> fallback = std::nullopt);
+  // A point in the lab frame (m), each coordinate within 20 m of the robot's base.
+  Eigen::Vector3d position(const std::string& key, std::optional<Eigen::Vector3d> fallback = std::nullopt);
+  // An image size "W H" in whole pixels, each within min..max.
+  Eigen::Vector2i imageSize(const std::string& key, std::optional<Eigen::Vector2i> fallback = std::nullopt, int min = 16, int max = 4096);
+  // Free text of at most max_length characters (a robot's sentence, a step's instruction).
+  std::string text(const std::string& key, std::optional<std::string> fallback = std::nullopt, size_t max_length = 2000);
   bool has(const std::string& key) const;
 
   void finish();

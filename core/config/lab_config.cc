@@ -22,17 +22,16 @@ Rgb readColor(SectionReader& r, const std::string& key, std::optional<Rgb> fallb
 }
 
 void readCamera(SectionReader& r, const std::string& prefix, CameraModel& cam) {
-  const Eigen::Vector2d size = r.vec2(prefix + "size", Eigen::Vector2d(cam.width, cam.height));
-  cam.width = static_cast<int>(size.x());
-  cam.height = static_cast<int>(size.y());
-  if (cam.width < 16 || cam.height < 16 || cam.width > 4096 || cam.height > 4096) r.fail(prefix + "size", "image size must lie within 16..4096");
+  const Eigen::Vector2i size = r.imageSize(prefix + "size", Eigen::Vector2i(cam.width, cam.height));
+  cam.width = size.x();
+  cam.height = size.y();
   const Eigen::VectorXd f = r.numbers(prefix + "intrinsics", 4, Eigen::Vector4d(cam.fx, cam.fy, cam.cx, cam.cy));
   cam.fx = f(0); cam.fy = f(1); cam.cx = f(2); cam.cy = f(3);
-  if (cam.fx <= 0 || cam.fy <= 0) r.fail(prefix + "intrinsics", "focal lengths must be positive");
   Eigen::VectorXd dist0(5);
   dist0 << cam.k1, cam.k2, cam.p1, cam.p2, cam.k3;
   const Eigen::VectorXd d = r.numbers(prefix + "distortion", 5, dist0);
   cam.k1 = d(0); cam.k2 = d(1); cam.p1 = d(2); cam.p2 = d(3); cam.k3 = d(4);
+  for (const auto& p : cameraModelProblems(cam)) r.fail(prefix + p.part, p.message);
 }
 
 }  // namespace
@@ -133,7 +132,7 @@ LabConfig fromDocument(const KeyValueDocument& doc) {
     } else if (s.type == "marker") {
       TableMarker m;
       m.name = s.name;
-      m.position = r.vec3("position");
+      m.position = r.position("position");
       m.radius = r.number("radius", 0.02, 0.002, 0.2);
       m.color = readColor(r, "color", Rgb{20, 20, 20});
       lab.markers.push_back(m);
@@ -141,7 +140,7 @@ LabConfig fromDocument(const KeyValueDocument& doc) {
       SceneObject o;
       o.name = s.name;
       o.shape = r.word("shape", {"cube", "box", "cylinder", "ball"});
-      o.position = r.vec3("position");
+      o.position = r.position("position");
       o.size = r.vec3("size");
       if ((o.size.array() <= 0).any()) r.fail("size", "object size must be positive");
       o.color = readColor(r, "color", std::nullopt);
@@ -166,8 +165,8 @@ LabConfig fromDocument(const KeyValueDocument& doc) {
       lab.hand_marker_rpy = r.vec3("hand_marker_rpy", lab.hand_marker_rpy);
     } else if (s.type == "kinect") {
       KinectConfig& k = lab.kinect;
-      k.position = r.vec3("position");
-      k.look_at = r.vec3("look_at");
+      k.position = r.position("position");
+      k.look_at = r.position("look_at");
       readCamera(r, "color_", k.color);
       readCamera(r, "depth_", k.depth);
       k.depth_to_color_translation = r.vec3("depth_to_color", k.depth_to_color_translation);
@@ -191,12 +190,12 @@ LabConfig fromDocument(const KeyValueDocument& doc) {
       if (k.depth.width != 640 || k.depth.height != 480) r.fail("depth_size", "a Kinect v1 gives 640x480 depth");
     } else if (s.type == "active_head") {
       ActiveHeadConfig& h = lab.active_head;
-      h.position = r.vec3("position");
+      h.position = r.position("position");
       h.yaw = r.number("yaw", h.yaw, -7.0, 7.0);
       h.baseline = r.number("baseline", h.baseline, 0.02, 1.0);
-      const Eigen::Vector2d size = r.vec2("image_size", Eigen::Vector2d(h.width, h.height));
-      h.width = static_cast<int>(size.x());
-      h.height = static_cast<int>(size.y());
+      const Eigen::Vector2i size = r.imageSize("image_size", Eigen::Vector2i(h.width, h.height));
+      h.width = size.x();
+      h.height = size.y();
       h.pan_limits = r.range("pan_limits", h.pan_limits, -3.2, 3.2);
       h.tilt_limits = r.range("tilt_limits", h.tilt_limits, -1.6, 1.6);
       h.vergence_limits = r.range("vergence_limits", h.vergence_limits, -1.6, 1.6);
@@ -209,6 +208,16 @@ LabConfig fromDocument(const KeyValueDocument& doc) {
       h.lens.k1 = readZoom(r, "zoom_k1");
       h.lens.k2 = readZoom(r, "zoom_k2");
       h.lens.k3 = readZoom(r, "zoom_k3");
+      // The lens must be a camera over the whole range: judged at the four corners of zoom and focus.
+      bool judged = false;
+      for (double zoom : {0.0, 1.0})
+        for (double focus : {0.0, 1.0})
+          for (const auto& p : cameraModelProblems(h.lens.at(zoom, focus, h.width, h.height)))
+            if (!judged && p.part != "size") {
+              r.fail(p.part == "distortion" ? "zoom_k1" : "zoom_fx", p.message + " at zoom " + std::to_string(static_cast<int>(zoom)) + ", focus " +
+                                                                          std::to_string(static_cast<int>(focus)));
+              judged = true;
+            }
       h.lens_spread = r.number("lens_spread", h.lens_spread, 0.0, 0.2);
       h.focus_dioptres = r.vec3("focus_dioptres", h.focus_dioptres);
       h.aperture = r.number("aperture", h.aperture, 0.0, 0.1);

@@ -115,16 +115,18 @@ ProtocolRunSummary SimProtocolRun::finish(const std::string& why) {
   ProtocolRunSummary s;
   if (finished_) return s;
   finished_ = true;
+  std::string reason;
   if (!sequencer_->done()) {
     const bool late = toSeconds(lab_.now() - start_) >= options_.max_seconds;
-    sequencer_->abort(lab_.now(), late ? "still running after " + std::to_string(static_cast<int>(options_.max_seconds)) + " s (the run's limit)" : why);
+    reason = late ? "still running after " + std::to_string(static_cast<int>(options_.max_seconds)) + " s (the run's limit)" : why;
+    sequencer_->abort(lab_.now(), reason);
   }
   s.status = sequencer_->status();
   s.steps = static_cast<int>(sequencer_->plan().steps.size());
   s.steps_done = sequencer_->currentStep();
   s.kinect_frames = recorder_->summary().kinect_frames;
   const bool complete = sequencer_->state() == SequencerState::Finished;
-  writer_->writeEvent(lab_.now(), "session_end", complete ? "complete" : "aborted");
+  writer_->writeEvent(lab_.now(), "session_end", complete ? "complete" : reason.empty() ? "aborted" : "aborted: " + reason);
   writer_->close(complete ? "complete" : "aborted", complete ? "" : s.status);
   if (!writer_->lastError().empty()) s.status = "damaged: " + writer_->lastError();
   s.sim_seconds = toSeconds(lab_.now());
@@ -141,16 +143,17 @@ ProtocolRunSummary runSimProtocol(const LabConfig& config, const Protocol& proto
   // Planned (and refused if the lab lacks a target or the robot a reach) before anything is written.
   ProtocolPlan plan = planProtocol(protocol, config, lab.kinematics(), o.seed, participant.number);
   SimProtocolRun run(lab, protocol, std::move(plan), participant, o);
+  std::string why = "stopped";
   for (std::int64_t i = 0; !run.done(); ++i) {
     if (should_stop && should_stop()) {
-      run.key(OperatorKey::Stop);
+      why = o.stop_reason ? o.stop_reason() : "stopped";
       break;
     }
     run.step();
     if (progress && i % 15 == 0) progress(run.sequencer().progress());
     if (o.realtime) std::this_thread::sleep_until(wall0 + std::chrono::nanoseconds(lab.now()));
   }
-  const ProtocolRunSummary s = run.finish();
+  const ProtocolRunSummary s = run.finish(why);
   if (progress) progress(1.0);
   return s;
 }

@@ -40,6 +40,9 @@ struct ProtocolRunOptions {
   SequencerOptions sequencer;
   // Called once per frame after the sequencer's update (tests press keys here); may be empty.
   std::function<void(Sequencer&, TimestampNs)> on_frame;
+  // Why the run ended when runSimProtocol's should_stop asked it to ("interrupted by SIGINT"):
+  // the protocol_end event's reason. Empty: "stopped".
+  std::function<std::string()> stop_reason;
 };
 
 struct ProtocolRunSummary {

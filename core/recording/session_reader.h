@@ -1,6 +1,9 @@
 #pragma once
-// Reads a session folder back (for replay, analysis and tests). Tolerates what a crash leaves:
-// a CSV whose last line was cut short, a session.json still saying "recording".
+// Reads a session folder back (for replay, analysis and tests). Tolerates what a crash leaves,
+// and says so in notes(): a CSV whose last line was cut short, a session.json still saying
+// "recording". Refuses (naming the file and line) another format_version, an unknown status,
+// a kinect.csv without its columns, stamps that are not whole, negative, repeated or out of
+// order, and a quote never closed.
 #include <map>
 #include <optional>
 #include <string>
@@ -27,6 +30,9 @@ class SessionReader {
 
   const std::string& directory() const { return dir_; }
   std::string metadata(const std::string& key) const;  // a top-level string or number of session.json
+  // What a reader should tell its user: a session not closed, marked damaged, or whose
+  // kinect.csv was cut short, each with how many frames it holds.
+  const std::vector<std::string>& notes() const { return notes_; }
   CsvTable stream(const std::string& relative_path) const;
   std::size_t kinectFrameCount() const { return kinect_.rows.size(); }
   RgbdFrame kinectFrame(std::size_t i) const;  // throws naming the file when unreadable
@@ -38,6 +44,8 @@ class SessionReader {
   std::string dir_;
   std::map<std::string, std::string> meta_;
   CsvTable kinect_;
+  std::vector<long long> stamps_;  // kinect.csv's t_ns, checked increasing
+  std::vector<std::string> notes_;
   std::map<TimestampNs, std::string> head_images_[2];  // stamp -> image path, left and right
   std::map<TimestampNs, ActiveHeadState> head_states_;
 };

@@ -134,10 +134,11 @@ SimRecordSummary recordSimSession(const LabConfig& config, const SimRecordOption
 
   const double period = 1.0 / config.kinect.frame_rate;
   const auto frames = static_cast<std::int64_t>(std::floor(o.seconds * config.kinect.frame_rate + 1e-9));
-  std::string status;
+  std::string status, why;
   for (std::int64_t i = 0; i < frames; ++i) {
     if (should_stop && should_stop()) {
       status = "aborted";
+      why = o.stop_reason ? o.stop_reason() : "stopped";
       break;
     }
     lab.step(period);
@@ -146,14 +147,14 @@ SimRecordSummary recordSimSession(const LabConfig& config, const SimRecordOption
   }
   SimRecordSummary s = recorder.summary();
   s.status = status.empty() ? "complete" : status;
-  writer.writeEvent(lab.now(), "session_end", s.status);
+  writer.writeEvent(lab.now(), "session_end", why.empty() ? s.status : s.status + ": " + why);
   s.events = 0;
   for (const auto& sac : lab.participant().saccades()) {
     s.mean_saccade_amplitude_deg += sac.amplitude_deg;
     ++s.saccades;
   }
   if (s.saccades) s.mean_saccade_amplitude_deg /= s.saccades;
-  writer.close(s.status);
+  writer.close(s.status, why);
   if (!writer.lastError().empty()) s.status = "damaged: " + writer.lastError();
   s.sim_seconds = toSeconds(lab.now());
   s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -27,6 +27,9 @@ struct SimRecordOptions {
   // skin-colour face in the Kinect's frames, as the live pipeline does.
   bool follow_face = true;
   std::string color_format = "jpg";
+  // Why the recording ended when should_stop asked it to: session_end's detail after
+  // "aborted: ". Empty: "stopped".
+  std::function<std::string()> stop_reason;
 };
 
 struct SimRecordSummary {

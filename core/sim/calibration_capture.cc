@@ -14,6 +14,7 @@
 #include "calibration/focus_table.h"
 #include "calibration/robot_marker_poses.h"
 #include "devices/rgbd_camera.h"
+#include "recording/image_file.h"
 #include "sim/board_holder.h"
 #include "sim/sim_lab_internal.h"
 

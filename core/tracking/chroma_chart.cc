@@ -13,6 +13,7 @@
 
 #include "config/key_value_file.h"
 #include "config/lab_config.h"
+#include "recording/image_file.h"
 #include "util/random.h"
 
 namespace gazelab {
@@ -86,8 +87,7 @@ void ChromaChart::save(const std::string& path) const {
 }
 
 ChromaChart ChromaChart::load(const std::string& path) {
-  const cv::Mat in = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (in.empty()) throw FileError({{path, 0, "", "is not a readable image"}});
+  const cv::Mat in = readImageFile(path, cv::IMREAD_UNCHANGED);
   if (in.type() != CV_16UC1 || in.rows != 256 || in.cols != 256)
     throw FileError({{path, 0, "", "a chroma chart is a 256x256 16-bit grey PNG; this is " + std::to_string(in.cols) + "x" +
                                       std::to_string(in.rows) + " of another type"}});

@@ -9,6 +9,7 @@
 
 #include "calibration_test_data.h"
 #include "config/key_value_file.h"
+#include "recording/image_file.h"
 
 namespace gazelab {
 namespace {

@@ -2,8 +2,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cstdio>
+#include <sstream>
 
 #include <gtest/gtest.h>
+
+#include "../mutations.h"
 
 #include "calibration/camera_calibration.h"
 #include "calibration/rgbd_calibration.h"
@@ -84,7 +88,7 @@ TEST(CalibrationFile, RefusesBadFilesNamingTheField) {
     ADD_FAILURE() << "a bad file was accepted";
   } catch (const FileError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("bad.yaml: image_width: must be a positive whole number"), std::string::npos) << m;
+    EXPECT_NE(m.find("bad.yaml: image_width: must be a whole number of pixels, 1..16384"), std::string::npos) << m;
     EXPECT_NE(m.find("image_height: missing required field"), std::string::npos) << m;
     EXPECT_NE(m.find("camera_matrix: must be 3x3, is 2x2"), std::string::npos) << m;
     EXPECT_NE(m.find("distortion_coefficients: must hold 4 or 5 values"), std::string::npos) << m;
@@ -229,6 +233,36 @@ TEST(CalibrationFile, ResultFilesRefuseBadFieldsNamingThem) {
   }
   EXPECT_THROW(loadStereoCalibration(tempPath("bad_rgbd.yaml")), FileError);  // no M1 D1 M2 D2
   EXPECT_THROW(loadZoomLensFit(robot), FileError);
+}
+
+// A thousand seeded mutations each of a camera file and an RGB-D file: each is loaded or
+// refused naming the file, none crashes or hangs.
+TEST(CalibrationFile, SurvivesAThousandMutationsOfEachFileNamingIt) {
+  CameraCalibration cc;
+  cc.camera = someCamera(640, 480, 525);
+  cc.rms = 0.2;
+  cc.per_view_rms = {0.1, 0.2, 0.3};
+  saveCameraCalibration(tempPath("good_camera.yaml"), cc, {});
+  RgbdCalibration rg;
+  rg.color = someCamera(640, 480, 525);
+  rg.depth = someCamera(32, 24, 29);
+  rg.depth_to_color = poseFromXyzRpy({0.025, 0.001, -0.002}, {0.002, 0.003, -0.001});
+  rg.disparity.distortion = cv::Mat(24, 32, CV_32F, cv::Scalar(0.5f));
+  saveRgbdCalibration(tempPath("good_rgbd.yaml"), rg, {});
+  auto text = [](const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  const auto camera = testing::runMutations(text(tempPath("good_camera.yaml")), tempPath("mutant_camera.yaml"), 1000, 31,
+                                            [](const std::string& f) { loadCameraCalibration(f); });
+  const auto rgbd = testing::runMutations(text(tempPath("good_rgbd.yaml")), tempPath("mutant_rgbd.yaml"), 1000, 32,
+                                          [](const std::string& f) { loadRgbdCalibration(f); });
+  std::printf("camera file mutations: %d tried, %d refused naming the file, %d accepted\n", camera.tried, camera.refused, camera.accepted);
+  std::printf("RGB-D file mutations: %d tried, %d refused naming the file, %d accepted\n", rgbd.tried, rgbd.refused, rgbd.accepted);
+  EXPECT_GT(camera.refused, 300);
+  EXPECT_GT(rgbd.refused, 300);
 }
 
 }  // namespace

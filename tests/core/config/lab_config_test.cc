@@ -4,9 +4,13 @@
 #include <regex>
 #include <sstream>
 
+#include <filesystem>
+#include <unistd.h>
+#include <cstdio>
 #include <gtest/gtest.h>
 
 #include "config/key_value_file.h"
+#include "../mutations.h"
 
 namespace gazelab {
 namespace {
@@ -97,6 +101,16 @@ TEST(LabConfig, MissingFileIsNamed) {
   } catch (const FileError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/lab.lab: cannot open file"), std::string::npos);
   }
+}
+
+// A thousand seeded mutations of the default lab file: each is loaded or refused naming the
+// file, none crashes or hangs.
+TEST(LabConfig, SurvivesAThousandMutationsNamingTheFile) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / ("gazelab-mutant-" + std::to_string(::getpid()) + ".lab");
+  const auto c = testing::runMutations(defaultLabText(), path, 1000, 25, [](const std::string& file) { LabConfig::load(file); });
+  std::printf("lab file mutations: %d tried, %d refused naming the file, %d accepted\n", c.tried, c.refused, c.accepted);
+  EXPECT_GT(c.refused, 500);
+  std::filesystem::remove(path);
 }
 
 }  // namespace

@@ -1,8 +1,14 @@
 #include "experiment/protocol.h"
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+#include <cstdio>
 #include <gtest/gtest.h>
 
 #include "config/key_value_file.h"
+#include "../mutations.h"
 
 namespace gazelab {
 namespace {
@@ -60,6 +66,25 @@ TEST(Protocol, RefusesAFileWithoutProtocolSectionOrSteps) {
   EXPECT_NE(refusal("[step s]\naction = pause\nseconds = 1\n").find("[protocol]: missing"), std::string::npos);
   EXPECT_NE(refusal("[protocol]\nname = X\n").find("the protocol has no steps"), std::string::npos);
   EXPECT_NE(refusal("[protocol]\nname = X\n[stage s]\n").find("bad.protocol:3 [stage s]: unknown section"), std::string::npos);
+}
+
+// A thousand seeded mutations of each protocol E1-E5 (200 each): each is read or refused
+// naming the file, none crashes or hangs.
+TEST(Protocol, SurvivesAThousandMutationsNamingTheFile) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / ("gazelab-mutant-" + std::to_string(::getpid()) + ".protocol");
+  testing::MutationCounts all;
+  for (int e = 1; e <= 5; ++e) {
+    std::ifstream in(protocolFilePath("E" + std::to_string(e)));
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const auto c = testing::runMutations(ss.str(), path, 200, 100 + static_cast<std::uint64_t>(e), [](const std::string& file) { loadProtocol(file); });
+    all.tried += c.tried;
+    all.refused += c.refused;
+    all.accepted += c.accepted;
+  }
+  std::printf("protocol mutations: %d tried, %d refused naming the file, %d accepted\n", all.tried, all.refused, all.accepted);
+  EXPECT_GT(all.refused, 300);
+  std::filesystem::remove(path);
 }
 
 }  // namespace
