@@ -39,7 +39,8 @@ int main(int argc, char** argv) {
     return argc < 2 ? 2 : 0;
   }
   const std::string verb = argv[1];
-  installInterruptHandlers();
+  // The verbs that stop at their next step on Ctrl-C; the others end at once, as any program.
+  if (verb == "sim" || verb == "demo" || verb == "run" || verb == "calibrate" || verb == "track" || verb == "evaluate") installInterruptHandlers();
   try {
     const Args a = parseArgs(argc, argv, 2, {"no-head-cameras", "fixed-head", "kinect-only", "png", "fix-aspect", "zero-tangent", "fix-k3", "fix-intrinsics", "realtime", "glasses", "force"});
     // What each verb reads (its kinds and sub-verbs together); anything else is a typing error.

@@ -12,6 +12,7 @@
 #include "analysis/protocol_evaluation.h"
 #include "cli/cli_args.h"
 #include "config/key_value_file.h"
+#include "cli/interrupt.h"
 #include "cli/progress_line.h"
 #include "recording/session_reader.h"
 #include "util/atomic_file.h"
@@ -19,6 +20,11 @@
 namespace gazelab::cli {
 
 namespace {
+
+int stoppedBeforeWriting() {
+  std::fprintf(stderr, "gazelab-cli: evaluate: %s; nothing was written\n", interruptReason().c_str());
+  return exitStatusAfterInterrupt(1);
+}
 
 // Protocol sessions (E1-E5): n-fold cross-validation and the cross-condition tests Q1-Q4.
 int evaluateProtocols(const Args& a) {
@@ -31,6 +37,7 @@ int evaluateProtocols(const Args& a) {
   o.progress = [&](const std::string& dir, double f) { progress.update(f, dir); };
   const ProtocolEvaluation e = evaluateProtocolSessions(a.positional, o);
   progress.finish();
+  if (interrupted()) return stoppedBeforeWriting();
   std::fputs(protocolEvaluationTable(e).c_str(), stdout);
   if (a.has("out")) {
     const std::string dir = a.get("out");
@@ -51,6 +58,7 @@ GazeEvaluationOptions truthEvaluationOptions(const Args& a) {
   o.outlier_share = number(a, "outliers", 0.0);
   o.calibration_share = number(a, "calibration-share", 0.4);
   o.smooth_fixations_s = number(a, "smooth", o.smooth_fixations_s);
+  o.should_stop = interrupted;
   if (o.outlier_share < 0 || o.outlier_share >= 1) throw std::runtime_error("--outliers: a share in [0, 1) is needed");
   if (o.calibration_share <= 0 || o.calibration_share >= 1) throw std::runtime_error("--calibration-share: a share in (0, 1) is needed");
   return o;
@@ -75,6 +83,7 @@ int evaluateParticipantSessions(const Args& a) {
     progress.update(sum / static_cast<double>(done.size()), std::to_string(done.size()) + " sessions");
   });
   progress.finish();
+  if (interrupted()) return stoppedBeforeWriting();
   std::fputs(participantsEvaluationTable(e).c_str(), stdout);
   if (a.has("json")) {
     writeTextFile(a.get("json"), participantsEvaluationJson(e), true);
@@ -139,6 +148,7 @@ int cmdEvaluate(const Args& a) {
   o.progress = [&](double f) { progress.update(f); };
   const GazeEvaluation e = evaluateGazeSession(a.positional[0], o);
   progress.finish();
+  if (interrupted()) return stoppedBeforeWriting();
   std::fputs(gazeEvaluationTable(e).c_str(), stdout);
   if (a.has("json")) {
     const std::string path = a.get("json");

@@ -13,6 +13,8 @@ std::atomic<int> g_signal{0};
 
 extern "C" void onInterrupt(int signal) {
   if (g_signal.exchange(signal) != 0) _exit(128 + signal);  // the second: at once
+  static const char kSaid[] = "\ngazelab-cli: stopping at the next step (again to end at once)\n";
+  [[maybe_unused]] const ssize_t n = write(STDERR_FILENO, kSaid, sizeof kSaid - 1);
 }
 
 }  // namespace

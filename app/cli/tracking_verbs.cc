@@ -13,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "cli/cli_args.h"
+#include "cli/interrupt.h"
 #include "recording/image_file.h"
 #include "config/key_value_file.h"
 #include "tracking/chroma_chart.h"
@@ -174,7 +175,13 @@ int cmdTrack(const Args& a) {
     std::snprintf(name, sizeof name, "/%06zu.png", i);
     if (!cv::imwrite(a.get("overlay") + name, view)) throw FileError({{a.get("overlay") + name, 0, "", "cannot be written"}});
   };
+  o.should_stop = interrupted;
   const TrackedSession tracked = trackRecordedSession(dir, o);
+  if (interrupted()) {
+    std::fprintf(stderr, "gazelab-cli: track: %s after %zu frames; %s\n", interruptReason().c_str(), tracked.samples.size(),
+                 file ? (a.get("out") + " was not written").c_str() : "the rows above are all");
+    return exitStatusAfterInterrupt(1);
+  }
   for (const auto& note : tracked.notes) std::fprintf(stderr, "note: %s\n", note.c_str());
   const std::vector<GazeSample>& samples = tracked.samples;
   const std::vector<GazeEvent>& events = tracked.events;

@@ -200,6 +200,8 @@ class FieldReader {
       throw FileError({{path, 0, "", "is not a readable OpenCV YAML/XML file: " + e.err}});
     }
     if (!fs_.isOpened()) throw FileError({{path, 0, "", "is not a readable OpenCV YAML/XML file"}});
+    // A top level that is not a map of keys would make every look-up throw OpenCV's assertion.
+    if (!fs_.root().isMap()) throw FileError({{path, 0, "", "holds no map of keys: not a calibration file"}});
   }
 
   void issue(const std::string& field, const std::string& message) { issues_.push_back({path_, 0, field, message}); }

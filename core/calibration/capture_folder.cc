@@ -247,7 +247,8 @@ RobotMarkerFolder loadRobotMarkerCapture(const std::string& dir, const BoardSpec
     const std::string image = static_cast<size_t>(image_column) < t.rows[r].size() ? t.rows[r][static_cast<size_t>(image_column)] : "";
     const int line = static_cast<int>(r) + 2;
     if (image.empty()) issues.push_back({file, line, "image", "missing"});
-    else if (!fs::is_regular_file(fs::path(dir) / image)) issues.push_back({file, line, "image", "'" + image + "' is not in " + dir});
+    else if (std::error_code ec; !fs::is_regular_file(fs::path(dir) / image, ec))
+      issues.push_back({file, line, "image", "'" + image.substr(0, 200) + "' is not in " + dir});
     const double qn = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5] + v[6] * v[6]);
     if (std::isfinite(qn) && std::abs(qn - 1) > 1e-3) issues.push_back({file, line, "qw,qx,qy,qz", "is not a unit quaternion (norm " + std::to_string(qn) + ")"});
     if (!issues.empty()) continue;
@@ -303,7 +304,8 @@ std::vector<ZoomSetting> loadZoomSettings(const std::string& dir) {
       if (std::isfinite(v) && (v < 0 || v > 1)) issues.push_back({file, line, name, "must lie in 0..1, is " + std::to_string(v)});
     const std::string folder = static_cast<size_t>(folder_column) < t.rows[r].size() ? t.rows[r][static_cast<size_t>(folder_column)] : "";
     s.folder = (fs::path(dir) / folder).string();
-    if (folder.empty() || !fs::is_directory(s.folder)) issues.push_back({file, line, "folder", "'" + folder + "' is not a folder in " + dir});
+    std::error_code ec;
+    if (folder.empty() || !fs::is_directory(s.folder, ec)) issues.push_back({file, line, "folder", "'" + folder.substr(0, 200) + "' is not a folder in " + dir});
     out.push_back(s);
   }
   if (!issues.empty()) throw FileError(issues);

@@ -146,7 +146,8 @@ ProtocolRunSummary runSimProtocol(const LabConfig& config, const Protocol& proto
   std::string why = "stopped";
   for (std::int64_t i = 0; !run.done(); ++i) {
     if (should_stop && should_stop()) {
-      why = o.stop_reason ? o.stop_reason() : "stopped";
+      if (o.stop_reason) why = o.stop_reason();
+      else run.key(OperatorKey::Stop);  // the operator's Stop, as the workstation's button
       break;
     }
     run.step();

@@ -41,7 +41,7 @@ struct ProtocolRunOptions {
   // Called once per frame after the sequencer's update (tests press keys here); may be empty.
   std::function<void(Sequencer&, TimestampNs)> on_frame;
   // Why the run ended when runSimProtocol's should_stop asked it to ("interrupted by SIGINT"):
-  // the protocol_end event's reason. Empty: "stopped".
+  // the protocol_end event's reason. Empty: the operator's Stop key.
   std::function<std::string()> stop_reason;
 };
 

@@ -97,7 +97,8 @@ inline MutationCounts runMutations(const std::string& good, const std::filesyste
       ++c.accepted;
     } catch (const std::exception& e) {
       ++c.refused;
-      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << "mutant " << k << " refused without naming " << name << ": " << e.what();
+      const std::string what = e.what();
+      EXPECT_NE(what.find(name), std::string::npos) << "mutant " << k << " refused without naming " << name << ": " << what.substr(0, 400);
     }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_LT(s, bound_s) << "mutant " << k << " took " << s << " s: a hang";

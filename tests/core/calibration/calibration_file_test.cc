@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <cstdio>
 #include <sstream>
 
@@ -124,9 +125,7 @@ void expectSameCamera(const CameraModel& a, const CameraModel& b) {
 
 void expectSamePose(const Pose& a, const Pose& b) { EXPECT_LT((a.matrix() - b.matrix()).norm(), 1e-12); }
 
-// The stereo, RGB-D, zoom-lens and robot–marker files read back with every value they were
-// saved with.
-TEST(CalibrationFile, EveryResultFileReadsBack) {
+StereoCalibration exampleStereo() {
   StereoCalibration st;
   st.left_camera = someCamera(320, 240, 400);
   st.right_camera = someCamera(320, 240, 410);
@@ -135,6 +134,41 @@ TEST(CalibrationFile, EveryResultFileReadsBack) {
   st.per_view_rms = {0.2, 0.4};
   st.rotation_sd_deg = 0.1;
   st.translation_sd_m = 0.0007;
+  return st;
+}
+
+ZoomLensFit exampleZoomFit() {
+  ZoomLensFit zf;
+  zf.lens.fx.k << 300, 900, 20, 300, -10, 15;
+  zf.lens.k1.k << -0.25, 0.2, 0.01, -0.05, 0, 0;
+  zf.leave_one_out_fx = {0.01};
+  return zf;
+}
+
+FocusTable exampleFocusTable() {
+  FocusTable table;
+  table.distance = 1.2;
+  table.a = 0.73;
+  table.b = -0.05;
+  table.zoom = {0, 1};
+  table.sharpest = {std::nullopt, 0.68};
+  return table;
+}
+
+RobotMarkerCalibration exampleRobotMarker() {
+  RobotMarkerCalibration rm;
+  rm.camera_from_base = poseFromXyzRpy({0.1, 0.4, -0.1}, {2.1, -0.1, 1.5});
+  rm.hand_from_marker = poseFromXyzRpy({-0.015, 0.105, 0}, {0, 0, -1.57});
+  rm.marker_centre_in_hand = {0.0, 0.12, 0.01};
+  rm.rms = 0.15;
+  rm.per_sample_rms = {0.1, 0.2, 0.15};
+  return rm;
+}
+
+// The stereo, RGB-D, zoom-lens and robot–marker files read back with every value they were
+// saved with.
+TEST(CalibrationFile, EveryResultFileReadsBack) {
+  const StereoCalibration st = exampleStereo();
   saveStereoCalibration(tempPath("stereo.yaml"), st, {});
   const StereoCalibration st2 = loadStereoCalibration(tempPath("stereo.yaml"));
   expectSameCamera(st2.left_camera, st.left_camera);
@@ -165,16 +199,8 @@ TEST(CalibrationFile, EveryResultFileReadsBack) {
   EXPECT_FLOAT_EQ(rg2.disparity.spatial(0, 0), 0.5f);
   expectSameCamera(loadCameraCalibration(tempPath("rgbd.yaml")).camera, rg.color);
 
-  ZoomLensFit zf;
-  zf.lens.fx.k << 300, 900, 20, 300, -10, 15;
-  zf.lens.k1.k << -0.25, 0.2, 0.01, -0.05, 0, 0;
-  zf.leave_one_out_fx = {0.01};
-  FocusTable table;
-  table.distance = 1.2;
-  table.a = 0.73;
-  table.b = -0.05;
-  table.zoom = {0, 1};
-  table.sharpest = {std::nullopt, 0.68};
+  const ZoomLensFit zf = exampleZoomFit();
+  const FocusTable table = exampleFocusTable();
   saveZoomLensFit(tempPath("zoom.yaml"), zf, {{0.5, 0.7, someCamera(320, 240, 800)}}, table);
   const ZoomLensFile zf2 = loadZoomLensFit(tempPath("zoom.yaml"));
   EXPECT_EQ(zf2.lens.fx.k, zf.lens.fx.k);
@@ -184,12 +210,7 @@ TEST(CalibrationFile, EveryResultFileReadsBack) {
   EXPECT_FALSE(zf2.focus_table->sharpest[0].has_value());
   EXPECT_DOUBLE_EQ(*zf2.focus_table->sharpest[1], 0.68);
 
-  RobotMarkerCalibration rm;
-  rm.camera_from_base = poseFromXyzRpy({0.1, 0.4, -0.1}, {2.1, -0.1, 1.5});
-  rm.hand_from_marker = poseFromXyzRpy({-0.015, 0.105, 0}, {0, 0, -1.57});
-  rm.marker_centre_in_hand = {0.0, 0.12, 0.01};
-  rm.rms = 0.15;
-  rm.per_sample_rms = {0.1, 0.2, 0.15};
+  const RobotMarkerCalibration rm = exampleRobotMarker();
   saveRobotMarkerCalibration(tempPath("robot.yaml"), rm, {});
   const RobotMarkerCalibration rm2 = loadRobotMarkerCalibration(tempPath("robot.yaml"));
   expectSamePose(rm2.camera_from_base, rm.camera_from_base);
@@ -235,8 +256,8 @@ TEST(CalibrationFile, ResultFilesRefuseBadFieldsNamingThem) {
   EXPECT_THROW(loadZoomLensFit(robot), FileError);
 }
 
-// A thousand seeded mutations each of a camera file and an RGB-D file: each is loaded or
-// refused naming the file, none crashes or hangs.
+// A thousand seeded mutations each of a camera, an RGB-D, a stereo, a zoom-lens and a
+// robot-marker file: each is loaded or refused naming the file, none crashes or hangs.
 TEST(CalibrationFile, SurvivesAThousandMutationsOfEachFileNamingIt) {
   CameraCalibration cc;
   cc.camera = someCamera(640, 480, 525);
@@ -255,14 +276,22 @@ TEST(CalibrationFile, SurvivesAThousandMutationsOfEachFileNamingIt) {
     ss << in.rdbuf();
     return ss.str();
   };
-  const auto camera = testing::runMutations(text(tempPath("good_camera.yaml")), tempPath("mutant_camera.yaml"), 1000, 31,
-                                            [](const std::string& f) { loadCameraCalibration(f); });
-  const auto rgbd = testing::runMutations(text(tempPath("good_rgbd.yaml")), tempPath("mutant_rgbd.yaml"), 1000, 32,
-                                          [](const std::string& f) { loadRgbdCalibration(f); });
-  std::printf("camera file mutations: %d tried, %d refused naming the file, %d accepted\n", camera.tried, camera.refused, camera.accepted);
-  std::printf("RGB-D file mutations: %d tried, %d refused naming the file, %d accepted\n", rgbd.tried, rgbd.refused, rgbd.accepted);
-  EXPECT_GT(camera.refused, 300);
-  EXPECT_GT(rgbd.refused, 300);
+  saveStereoCalibration(tempPath("good_stereo.yaml"), exampleStereo(), {});
+  saveZoomLensFit(tempPath("good_zoom.yaml"), exampleZoomFit(), {{0.5, 0.7, someCamera(320, 240, 800)}}, exampleFocusTable());
+  saveRobotMarkerCalibration(tempPath("good_robot.yaml"), exampleRobotMarker(), {});
+  const std::pair<const char*, std::function<void(const std::string&)>> kinds[] = {
+      {"camera", [](const std::string& f) { loadCameraCalibration(f); }},
+      {"rgbd", [](const std::string& f) { loadRgbdCalibration(f); }},
+      {"stereo", [](const std::string& f) { loadStereoCalibration(f); }},
+      {"zoom", [](const std::string& f) { loadZoomLensFit(f); }},
+      {"robot", [](const std::string& f) { loadRobotMarkerCalibration(f); }}};
+  std::uint64_t seed = 31;
+  for (const auto& [kind, load] : kinds) {
+    const std::string good = text(tempPath(std::string("good_") + kind + ".yaml"));
+    const auto c = testing::runMutations(good, tempPath(std::string("mutant_") + kind + ".yaml"), 1000, seed++, load);
+    std::printf("%s file mutations: %d tried, %d refused naming the file, %d accepted\n", kind, c.tried, c.refused, c.accepted);
+    EXPECT_GT(c.refused, 300) << kind;
+  }
 }
 
 }  // namespace

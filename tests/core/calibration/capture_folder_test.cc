@@ -1,11 +1,13 @@
 #include "calibration/capture_folder.h"
 
 #include <filesystem>
+#include <cstdio>
 #include <fstream>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include "../mutations.h"
 #include "calibration_test_data.h"
 #include "config/key_value_file.h"
 
@@ -151,6 +153,29 @@ TEST(CaptureFolder, ReadsFocusSweepsAndRefusesBadRows) {
   EXPECT_DOUBLE_EQ(ok->distance, 1.2);
   ASSERT_EQ(ok->sweeps.size(), 2u);
   EXPECT_EQ(ok->sweeps[1].sharpness, (std::vector<double>{10, 20, 90}));
+}
+
+// A thousand seeded mutations each of a capture's poses.csv, settings.csv and
+// focus_sweeps.csv: read or refused naming the file, none crashes or hangs.
+TEST(CaptureFolder, SurvivesAThousandMutationsOfEachCsvNamingIt) {
+  const fs::path dir = freshFolder("mutants");
+  cv::imwrite((dir / "view_000.png").string(), cv::Mat(48, 64, CV_8UC3, cv::Scalar(200, 200, 200)));
+  cv::imwrite((dir / "view_001.png").string(), cv::Mat(48, 64, CV_8UC3, cv::Scalar(200, 200, 200)));
+  fs::create_directories(dir / "zoom_0");
+  fs::create_directories(dir / "zoom_1");
+  const std::string poses = robotMarkerPosesHeader() + "\nview_000.png,0.1,0.2,0.3,1,0,0,0\nview_001.png,0.15,-0.2,0.35,0.7071068,0,0.7071068,0\n";
+  const std::string settings = "zoom,focus,folder\n0.5,0.4,zoom_0\n0.9,0.7,zoom_1\n";
+  const std::string sweeps = "distance,zoom,focus,sharpness\n1.2,0.5,0.0,10\n1.2,0.5,0.5,40\n1.2,0.5,1.0,30\n1.2,1.0,0.0,10\n1.2,1.0,0.5,20\n1.2,1.0,1.0,90\n";
+  const BoardSpec marker = BoardSpec::parse("3x3", 0.015, true);
+  const auto p = testing::runMutations(poses, dir / "poses.csv", 1000, 51, [&](const std::string&) { loadRobotMarkerCapture(dir.string(), marker); });
+  const auto z = testing::runMutations(settings, dir / "settings.csv", 1000, 52, [&](const std::string&) { loadZoomSettings(dir.string()); });
+  const auto f = testing::runMutations(sweeps, dir / "focus_sweeps.csv", 1000, 53, [&](const std::string&) { loadFocusSweeps(dir.string()); });
+  std::printf("poses.csv mutations: %d tried, %d refused naming the file, %d accepted\n", p.tried, p.refused, p.accepted);
+  std::printf("settings.csv mutations: %d tried, %d refused naming the file, %d accepted\n", z.tried, z.refused, z.accepted);
+  std::printf("focus_sweeps.csv mutations: %d tried, %d refused naming the file, %d accepted\n", f.tried, f.refused, f.accepted);
+  EXPECT_GT(p.refused, 300);
+  EXPECT_GT(z.refused, 300);
+  EXPECT_GT(f.refused, 300);
 }
 
 }  // namespace

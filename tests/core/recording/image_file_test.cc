@@ -1,5 +1,6 @@
 #include "recording/image_file.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <vector>
@@ -8,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <unistd.h>
 
+#include "../mutations.h"
 #include "config/key_value_file.h"
 
 namespace gazelab {
@@ -61,6 +63,22 @@ TEST(ImageFile, RefusesImagesTooLargeOrTooSmallBeforeDecodingThem) {
   std::ofstream(empty, std::ios::binary).close();
   EXPECT_NE(refusal(empty).find("empty.jpg: is empty"), std::string::npos) << refusal(empty);
   for (const auto& p : {huge, tiny, good, empty}) fs::remove(p);
+}
+
+// A thousand seeded mutations each of a PNG and a JPEG (cut, garbage inside, lines moved):
+// decoded or refused naming the file, none crashes or hangs.
+TEST(ImageFile, SurvivesAThousandMutationsOfEachFormatNamingTheFile) {
+  cv::Mat image(60, 80, CV_8UC3);
+  cv::randu(image, cv::Scalar::all(0), cv::Scalar::all(255));
+  for (const char* ext : {".png", ".jpg"}) {
+    std::vector<unsigned char> bytes;
+    ASSERT_TRUE(cv::imencode(ext, image, bytes));
+    const auto c = testing::runMutations(std::string(bytes.begin(), bytes.end()), tempFile(std::string("mutant") + ext), 1000, 61,
+                                         [](const std::string& f) { readImageFile(f, cv::IMREAD_COLOR); });
+    std::printf("%s mutations: %d tried, %d refused naming the file, %d accepted\n", ext, c.tried, c.refused, c.accepted);
+    EXPECT_GT(c.refused, 200) << ext;
+    fs::remove(tempFile(std::string("mutant") + ext));
+  }
 }
 
 }  // namespace
