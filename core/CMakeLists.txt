@@ -77,7 +77,7 @@ add_library(gazelab_core STATIC
 target_include_directories(gazelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gazelab_core PUBLIC GAZELAB_RESOURCE_DIR="${GAZELAB_RESOURCE_DIR}" GAZELAB_EXPERIMENTS_DIR="${GAZELAB_EXPERIMENTS_DIR}")
 # -Wno-restrict: GCC 12 at -O3 warns falsely inside std::string (GCC bug 105329).
-target_compile_options(gazelab_core PRIVATE -Wall -Wextra -Wno-restrict)
+target_compile_options(gazelab_core PRIVATE -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 target_link_libraries(gazelab_core
   PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads
   PRIVATE opencv_calib3d Ceres::ceres PkgConfig::KDL PkgConfig::URDFDOM TIFF::TIFF JPEG::JPEG PkgConfig::ZSTD)

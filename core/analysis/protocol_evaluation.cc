@@ -164,7 +164,10 @@ ProtocolEvaluation evaluateProtocolSessions(const std::vector<std::string>& dirs
 
   std::map<std::string, std::vector<const Window*>> by_participant;
   for (const Window& w : windows) by_participant[w.participant].push_back(&w);
-  for (const auto& [participant, ws] : by_participant) {
+  for (const auto& entry : by_participant) {
+    // Named, not structured bindings: the lambda below captures them (clang 14 cannot).
+    const std::string& participant = entry.first;
+    const std::vector<const Window*>& ws = entry.second;
     auto add = [&](const std::string& test, const std::vector<std::pair<Frames, Frames>>& splits) {
       EvaluationRow r;
       r.participant = participant;

@@ -64,7 +64,7 @@ std::vector<std::pair<std::int64_t, RobotPosture>> readPostures(const std::strin
 
 TrackedSession trackRecordedSession(const std::string& dir, const SessionTrackingOptions& o) {
   const SessionReader session(dir);
-  TrackedSession t{sessionTrackingSetup(dir, o.chart_file, o.rgbd_calibration), session.kinectFrameCount(), {}, {}, {}, false, 0, 0};
+  TrackedSession t{sessionTrackingSetup(dir, o.chart_file, o.rgbd_calibration), session.kinectFrameCount(), {}, {}, {}, false, 0, 0, {}};
   t.notes = session.notes();
   // Objects the operator placed on markers (E3) are where the session's events put them.
   if (std::filesystem::exists(dir + "/streams/events.csv")) {

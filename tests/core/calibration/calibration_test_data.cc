@@ -20,8 +20,8 @@ std::vector<PlanarView> planarViews(const std::vector<BoardView>& views, const B
   return out;
 }
 
-SimBoardViews simulatedKinectBoardViews(std::uint64_t seed, int count, bool with_ir) {
-  const LabConfig lab = LabConfig::load(defaultLabFilePath());
+SimBoardViews simulatedKinectBoardViews(std::uint64_t seed, int count, bool with_ir, const std::string& lab_file) {
+  const LabConfig lab = LabConfig::load(lab_file.empty() ? defaultLabFilePath() : lab_file);
   SimLab sim(lab, seed);
   SimBoardViews out;
   out.lab = lab;

@@ -27,8 +27,10 @@ struct SimBoardViews {
   KinectTruth kinect;
   LabConfig lab;
 };
-// with_ir: also render the IR image at each pose and find the board there.
-SimBoardViews simulatedKinectBoardViews(std::uint64_t seed, int count, bool with_ir = false);
+// with_ir: also render the IR image at each pose and find the board there. lab_file: another
+// lab than the default (resources/labs/kinect-high-res.lab: 1280x1024 colour, a real
+// Kinect's correlated disparity noise and missing readings).
+SimBoardViews simulatedKinectBoardViews(std::uint64_t seed, int count, bool with_ir = false, const std::string& lab_file = {});
 
 // The same board (9x6, 40 mm) at 0.9-1.4 m in front of the simulated active head, above the
 // table, seen by both of its cameras at zoom 0.1 and the given vergence (the left camera's

@@ -4,7 +4,9 @@
 #include <cstdio>
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
 
+#include "calibration/rgbd_calibration_check.h"
 #include "calibration_test_data.h"
 #include "util/random.h"
 
@@ -44,7 +46,8 @@ TEST(RgbdCalibration, RecoversTheSimulatedKinect) {
               t.depth.cx, r.color.fx, t.color.fx, r.color_rms);
   std::printf("  colour cx %.2f (true %.2f) cy %.2f (true %.2f) k1 %.4f (true %.4f)\n", r.color.cx, t.color.cx, r.color.cy, t.color.cy, r.color.k1, t.color.k1);
   std::printf("  depth-to-colour %.4f deg %.3f mm (plane start %.3f mm)\n", deg, mm, start_mm);
-  std::printf("  disparity residual %.3f kdu before Ddelta, %.3f after; injected %.3f\n", r.disparity_rms_before, r.disparity_rms, injected);
+  std::printf("  disparity residual %.3f kdu before Ddelta, %.3f after; injected %.3f; correlation f %.2f\n", r.disparity_rms_before, r.disparity_rms,
+              injected, r.disparity_correlation);
   EXPECT_LT(std::abs(r.disparity.c0 / t.disparity.c0 - 1), 0.005);
   EXPECT_LT(std::abs(r.disparity.c1 / t.disparity.c1 - 1), 0.005);
   EXPECT_LT(deg, 0.3);
@@ -52,6 +55,35 @@ TEST(RgbdCalibration, RecoversTheSimulatedKinect) {
   EXPECT_LT(mm, start_mm);
   EXPECT_LT(r.disparity_rms, 1.1 * injected);
   EXPECT_LT(r.disparity_rms, r.disparity_rms_before);
+}
+
+// The Kinect's high-resolution colour mode (1280x1024) with a real Kinect's disparity noise,
+// correlated across and along the columns, and 3% of readings missing in clumps
+// (resources/labs/kinect-high-res.lab): the correlation is measured (f 3.94 here; the same
+// views with white noise give 1.00), the result is plausible, and c0, c1 and the pose come
+// within the figures above.
+TEST(RgbdCalibration, TheHighResolutionKinectWithARealKinectsNoise) {
+  const testing::SimBoardViews sim = testing::simulatedKinectBoardViews(5, 16, false, resourceDirectory() + "/labs/kinect-high-res.lab");
+  ASSERT_EQ(sim.size, cv::Size(1280, 1024));
+  ASSERT_GE(sim.views.size(), 14u);
+  size_t missing = 0;
+  for (const cv::Mat& d : sim.disparity) missing += static_cast<size_t>(cv::countNonZero(d == KinectDisparityModel::kInvalid));
+  std::vector<RgbdView> views;
+  for (size_t i = 0; i < sim.views.size(); ++i) views.push_back({sim.views[i], sim.disparity[i], {}});
+  const RgbdCalibration r = calibrateRgbd(views, sim.size, factoryStart(sim.lab));
+  const KinectTruth& t = sim.kinect;
+  const double deg = rad2deg(Eigen::AngleAxisd((r.depth_to_color * t.depth_to_color.inverse()).linear()).angle());
+  const double mm = 1e3 * (r.depth_to_color.translation() - t.depth_to_color.translation()).norm();
+  std::printf("high resolution, %zu views: c0 %.5f (true %.5f) c1 %.7f (true %.7f); pose %.3f deg %.3f mm; residual %.3f; correlation f %.2f;"
+              " %.1f%% of the disparity pixels without a reading\n",
+              views.size(), r.disparity.c0, t.disparity.c0, r.disparity.c1, t.disparity.c1, deg, mm, r.disparity_rms, r.disparity_correlation,
+              100.0 * static_cast<double>(missing) / static_cast<double>(sim.disparity.size() * 640 * 480));
+  EXPECT_GT(r.disparity_correlation, 2.0);
+  EXPECT_TRUE(rgbdSuspicions(r).empty());
+  EXPECT_LT(std::abs(r.disparity.c0 / t.disparity.c0 - 1), 0.005);
+  EXPECT_LT(std::abs(r.disparity.c1 / t.disparity.c1 - 1), 0.005);
+  EXPECT_LT(deg, 0.3);
+  EXPECT_LT(mm, 2.0);
 }
 
 // With the board's corners also found in the IR image (the depth camera's own view, in the
