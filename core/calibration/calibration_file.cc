@@ -1,5 +1,6 @@
 #include "calibration/calibration_file.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -193,11 +194,33 @@ namespace {
 class FieldReader {
  public:
   explicit FieldReader(const std::string& path) : path_(path) {
-    if (!std::filesystem::is_regular_file(path)) throw FileError({{path, 0, "", "cannot be opened"}});
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) throw FileError({{path, 0, "", "cannot be opened"}});
+    // Judged before OpenCV's parser sees it: a bad version line made it loop for ever (found by
+    // the fuzzer), so only text that starts as OpenCV's own YAML or XML does is handed over.
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    const std::streamoff size = in.tellg();
+    if (size < 0) throw FileError({{path, 0, "", "cannot be opened"}});
+    if (size > (64LL << 20)) throw FileError({{path, 0, "", "is larger than 64 MB: not a calibration file"}});
+    in.seekg(0);
+    std::string text(static_cast<size_t>(size), '\0');
+    in.read(text.data(), size);
+    text.resize(static_cast<size_t>(in.gcount()));
+    const bool yaml = text.rfind("%YAML:1.0\n", 0) == 0 || text.rfind("%YAML 1.0\n", 0) == 0 || text.rfind("%YAML:1.0\r\n", 0) == 0;
+    const bool xml = text.rfind("<?xml", 0) == 0;
+    if (!yaml && !xml) throw FileError({{path, 1, "", "does not start as an OpenCV YAML (%YAML:1.0) or XML file does"}});
+    const auto control = std::find_if(text.begin(), text.end(), [](char ch) {
+      const auto u = static_cast<unsigned char>(ch);
+      return u < 0x20 && u != '\n' && u != '\r' && u != '\t';
+    });
+    if (control != text.end())
+      throw FileError({{path, static_cast<int>(1 + std::count(text.begin(), control, '\n')), "", "holds a control byte: not a text file"}});
     try {
-      fs_.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_AUTO);
+      fs_.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | (xml ? cv::FileStorage::FORMAT_XML : cv::FileStorage::FORMAT_YAML));
     } catch (const cv::Exception& e) {
       throw FileError({{path, 0, "", "is not a readable OpenCV YAML/XML file: " + e.err}});
+    } catch (const std::exception& e) {  // OpenCV's parser also throws the standard library's (length_error)
+      throw FileError({{path, 0, "", std::string("is not a readable OpenCV YAML/XML file: ") + e.what()}});
     }
     if (!fs_.isOpened()) throw FileError({{path, 0, "", "is not a readable OpenCV YAML/XML file"}});
     // A top level that is not a map of keys would make every look-up throw OpenCV's assertion.
@@ -218,9 +241,23 @@ class FieldReader {
       if (required) issue(key, "missing required field");
       return m;
     }
+    // Its declared size judged before OpenCV allocates it: rows and cols whole and small enough,
+    // and as many values as they say (a cut "cols:" made OpenCV ask for 48 GB).
+    const cv::FileNode rows = n.isMap() ? n["rows"] : cv::FileNode(), cols = n.isMap() ? n["cols"] : cv::FileNode();
+    const cv::FileNode data = n.isMap() ? n["data"] : cv::FileNode();
+    if (!rows.isInt() || !cols.isInt() || !data.isSeq()) {
+      issue(key, "must be an opencv-matrix (rows, cols, dt, data)");
+      return m;
+    }
+    const long long r = static_cast<int>(rows), c = static_cast<int>(cols);
+    if (r < 1 || c < 1 || r > 16384 || c > 16384 || r * c > (1LL << 24) || static_cast<long long>(data.size()) != r * c) {
+      issue(key, "declares " + std::to_string(r) + "x" + std::to_string(c) + " values and holds " + std::to_string(data.size()) +
+                     " (an opencv-matrix of at most 2^24 values, as many as it declares)");
+      return m;
+    }
     try {
       n >> m;
-    } catch (const cv::Exception&) {
+    } catch (const std::exception&) {  // cv::Exception or the standard library's
       m.release();
     }
     if (m.empty()) {

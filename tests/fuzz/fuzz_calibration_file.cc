@@ -2,6 +2,7 @@
 // one, which reads the camera file's keys too.
 #include "calibration/calibration_file.h"
 #include "calibration/rgbd_calibration.h"
+#include "calibration/stereo_calibration.h"
 #include "fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {

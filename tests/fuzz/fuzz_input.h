@@ -2,6 +2,7 @@
 // What every fuzz target shares: the fuzzer's bytes as a file of the reader's kind (the readers
 // take paths), and the rule that a refusal is a std::exception whose message names that file.
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <string>
@@ -22,7 +23,10 @@ void readOrRefuse(const std::string& path, Read&& read) {
   try {
     read(path);
   } catch (const std::exception& e) {
-    if (std::string(e.what()).find(path.substr(path.rfind('/') + 1)) == std::string::npos) std::abort();
+    if (std::string(e.what()).find(path.substr(path.rfind('/') + 1)) == std::string::npos) {
+      std::fprintf(stderr, "refused without naming the file: %.400s\n", e.what());
+      std::abort();
+    }
   }
 }
 

@@ -95,6 +95,18 @@ TEST(CalibrationFile, RefusesBadFilesNamingTheField) {
     EXPECT_NE(m.find("distortion_coefficients: must hold 4 or 5 values"), std::string::npos) << m;
     EXPECT_NE(m.find("avg_reprojection_error: must not be negative"), std::string::npos) << m;
   }
+  // Found by the fuzzer: a cut "cols:" made OpenCV allocate 48 GB for the matrix.
+  std::ofstream(tempPath("cut_cols.yaml")) << "%YAML:1.0\nimage_width: 640\nimage_height: 480\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   cols: ;\n"
+                                              "   dt: d\n   data: [ 500., 0., 320., 0., 500., 240., 0., 0., 1. ]\n";
+  try {
+    loadCameraCalibration(tempPath("cut_cols.yaml"));
+    ADD_FAILURE() << "a matrix without its cols was read";
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("cut_cols.yaml: camera_matrix: must be an opencv-matrix"), std::string::npos) << e.what();
+  }
+  std::ofstream(tempPath("huge.yaml")) << "%YAML:1.0\nimage_width: 640\nimage_height: 480\ncamera_matrix: !!opencv-matrix\n   rows: 100000\n   cols: 100000\n"
+                                          "   dt: d\n   data: [ 500., 0., 320., 0., 500., 240., 0., 0., 1. ]\n";
+  EXPECT_THROW(loadCameraCalibration(tempPath("huge.yaml")), FileError);
   std::ofstream(tempPath("garbage.yaml")) << "%YAML:1.0\n---\ncamera_matrix: [1, 2\n";
   EXPECT_THROW(loadCameraCalibration(tempPath("garbage.yaml")), FileError);
   EXPECT_THROW(loadCameraCalibration(tempPath("absent.yaml")), FileError);
