@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <random>
 #include <regex>
 #include <string>
@@ -16,6 +17,12 @@
 #include <gtest/gtest.h>
 
 namespace gazelab::testing {
+
+// A file's bytes, as the good input to mutate.
+inline std::string fileText(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
 
 inline std::string mutate(const std::string& text, std::mt19937_64& rng) {
   std::vector<std::string> lines;

@@ -282,12 +282,6 @@ TEST(CalibrationFile, SurvivesAThousandMutationsOfEachFileNamingIt) {
   rg.depth_to_color = poseFromXyzRpy({0.025, 0.001, -0.002}, {0.002, 0.003, -0.001});
   rg.disparity.distortion = cv::Mat(24, 32, CV_32F, cv::Scalar(0.5f));
   saveRgbdCalibration(tempPath("good_rgbd.yaml"), rg, {});
-  auto text = [](const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
   saveStereoCalibration(tempPath("good_stereo.yaml"), exampleStereo(), {});
   saveZoomLensFit(tempPath("good_zoom.yaml"), exampleZoomFit(), {{0.5, 0.7, someCamera(320, 240, 800)}}, exampleFocusTable());
   saveRobotMarkerCalibration(tempPath("good_robot.yaml"), exampleRobotMarker(), {});
@@ -299,7 +293,7 @@ TEST(CalibrationFile, SurvivesAThousandMutationsOfEachFileNamingIt) {
       {"robot", [](const std::string& f) { loadRobotMarkerCalibration(f); }}};
   std::uint64_t seed = 31;
   for (const auto& [kind, load] : kinds) {
-    const std::string good = text(tempPath(std::string("good_") + kind + ".yaml"));
+    const std::string good = testing::fileText(tempPath(std::string("good_") + kind + ".yaml"));
     const auto c = testing::runMutations(good, tempPath(std::string("mutant_") + kind + ".yaml"), 1000, seed++, load);
     std::printf("%s file mutations: %d tried, %d refused naming the file, %d accepted\n", kind, c.tried, c.refused, c.accepted);
     EXPECT_GT(c.refused, 300) << kind;

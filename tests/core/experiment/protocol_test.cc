@@ -74,10 +74,7 @@ TEST(Protocol, SurvivesAThousandMutationsNamingTheFile) {
   const std::filesystem::path path = std::filesystem::temp_directory_path() / ("gazelab-mutant-" + std::to_string(::getpid()) + ".protocol");
   testing::MutationCounts all;
   for (int e = 1; e <= 5; ++e) {
-    std::ifstream in(protocolFilePath("E" + std::to_string(e)));
-    std::stringstream ss;
-    ss << in.rdbuf();
-    const auto c = testing::runMutations(ss.str(), path, 200, 100 + static_cast<std::uint64_t>(e), [](const std::string& file) { loadProtocol(file); });
+    const auto c = testing::runMutations(testing::fileText(protocolFilePath("E" + std::to_string(e))), path, 200, 100 + static_cast<std::uint64_t>(e), [](const std::string& file) { loadProtocol(file); });
     all.tried += c.tried;
     all.refused += c.refused;
     all.accepted += c.accepted;

@@ -32,10 +32,7 @@ fs::path sessionWithKinectCsv(const std::string& name, const std::string& csv) {
     }
     w.close();
   }
-  std::ifstream in(dir / "streams/kinect.csv");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
+  const std::string text = testing::fileText(dir / "streams/kinect.csv");
   const std::string body = text.substr(text.find('\n') + 1);
   std::ofstream(dir / "streams/kinect.csv", std::ios::trunc) << (csv.empty() ? text : csv + body);
   return dir;
@@ -83,18 +80,12 @@ TEST(SessionReader, ATimestampThatIsNotAnIntegerIsNamedWithItsLine) {
 // session is read (every frame) or refused naming the file, nothing crashes or hangs.
 TEST(SessionReader, SurvivesAThousandMutationsOfItsFilesNamingThem) {
   const fs::path dir = sessionWithKinectCsv("mutants", "");
-  auto text = [](const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
   auto readAll = [&](const std::string&) {
     SessionReader r(dir.string());
     for (size_t i = 0; i < r.kinectFrameCount(); ++i) r.kinectFrame(i);
   };
   for (const char* file : {"streams/kinect.csv", "session.json"}) {
-    const std::string good = text(dir / file);
+    const std::string good = testing::fileText(dir / file);
     const auto c = testing::runMutations(good, dir / file, 1000, 41, readAll, dir.string());
     std::printf("%s mutations: %d tried, %d refused naming the file, %d accepted\n", file, c.tried, c.refused, c.accepted);
     EXPECT_GT(c.refused, 200) << file;
