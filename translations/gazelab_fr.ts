@@ -1140,8 +1140,8 @@ un écart-type : fx %1, fy %2, cx %3, cy %4 px</translation>
     </message>
     <message>
         <location filename="../ui/calibration/wizard_specs.cc" line="508"/>
-        <source>Round %1 of %2, cost %3</source>
-        <translation>Tour %1 sur %2, coût %3</translation>
+        <source>Round %1 (at most %2), cost %3</source>
+        <translation>Tour %1 (au plus %2), coût %3</translation>
     </message>
     <message>
         <location filename="../ui/calibration/wizard_specs.cc" line="514"/>
