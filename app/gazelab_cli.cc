@@ -1,4 +1,4 @@
-// gazelab-cli: the headless workstation. Verbs: sim, run, demo, check-lab, calibrate, skin, face, track, evaluate, bench.
+// gazelab-cli: the headless workstation. Verbs: sim, record, run, demo, check-lab, calibrate, skin, face, track, evaluate, bench.
 #include <cstdio>
 #include <map>
 #include <string>
@@ -20,6 +20,7 @@ verbs:
   sim        record a session of the simulated lab (sim capture KIND: a calibration capture)
   run        run a protocol (E1-E5) end to end on the simulated lab and record the session
   demo       record a short simulated session into a temporary folder and summarise it
+  record     record whatever devices a lab file names (simulated, a Kinect through libfreenect, ...)
   check-lab  validate a lab file and list what it holds
   calibrate  camera, stereo, RGB-D, zoom-lens and robot-marker calibrations (calibrate --help)
   skin       the skin chroma chart (skin chart) and skin-colour face detection (skin detect)
@@ -40,12 +41,13 @@ int main(int argc, char** argv) {
   }
   const std::string verb = argv[1];
   // The verbs that stop at their next step on Ctrl-C; the others end at once, as any program.
-  if (verb == "sim" || verb == "demo" || verb == "run" || verb == "calibrate" || verb == "track" || verb == "evaluate") installInterruptHandlers();
+  if (verb == "sim" || verb == "demo" || verb == "record" || verb == "run" || verb == "calibrate" || verb == "track" || verb == "evaluate") installInterruptHandlers();
   try {
     const Args a = parseArgs(argc, argv, 2, {"no-head-cameras", "fixed-head", "kinect-only", "png", "fix-aspect", "zero-tangent", "fix-k3", "fix-intrinsics", "realtime", "glasses", "force"});
     // What each verb reads (its kinds and sub-verbs together); anything else is a typing error.
     static const std::map<std::string, std::vector<std::string>> kOptions = {
-        {"sim", {"lab", "bias-deg", "fixed-head", "no-head-cameras", "out", "participant", "png", "seconds", "seed", "focus-distance", "settings", "views"}},
+        {"sim", {"lab", "bias-deg", "fixed-head", "no-head-cameras", "out", "participant", "png", "seconds", "seed", "fakenect", "focus-distance", "settings", "views"}},
+        {"record", {"lab", "fixed-head", "no-head-cameras", "out", "participant", "png", "seconds", "seed", "fakenect"}},
         {"run", {"lab", "bias-deg", "age", "glasses", "handedness", "lab-file", "no-head-cameras", "number", "out", "participant", "png", "realtime", "seed", "sex"}},
         {"demo", {"lab", "bias-deg", "fixed-head", "no-head-cameras", "out", "participant", "png", "seconds", "seed"}},
         {"check-lab", {}},
@@ -61,6 +63,7 @@ int main(int argc, char** argv) {
     if (verb == "sim") return cmdSim(a);
     if (verb == "demo") return cmdDemo(a);
     if (verb == "check-lab") return cmdCheckLab(a);
+    if (verb == "record") return cmdRecord(a);
     if (verb == "bench") return cmdBench(a);
     if (verb == "calibrate") return cmdCalibrate(a);
     if (verb == "skin") return cmdSkin(a);

@@ -27,6 +27,9 @@ add_library(gazelab_core STATIC
   devices/baxter_kinematics.cc
   devices/active_head_kinematics.cc
   devices/speech_synth.cc
+  devices/device_clock.cc
+  devices/backends.cc
+  devices/freenect/fakenect_dump.cc
   devices/sim/sim_devices.cc
   sim/participant.cc
   sim/scene.cc
@@ -34,10 +37,13 @@ add_library(gazelab_core STATIC
   sim/sim_lab.cc
   sim/board_holder.cc
   sim/calibration_capture.cc
+  sim/sim_truth_recorder.cc
+  lab/lab.cc
+  lab/lab_calibrations.cc
   recording/session_writer.cc
   recording/session_reader.cc
   recording/image_file.cc
-  recording/sim_recorder.cc
+  recording/session_recorder.cc
   recording/tiff_image.cc
   recording/jpeg_image.cc
   experiment/fixation_acceptance.cc
@@ -45,7 +51,7 @@ add_library(gazelab_core STATIC
   experiment/protocol.cc
   experiment/protocol_plan.cc
   experiment/sequencer.cc
-  experiment/sim_protocol_run.cc
+  experiment/protocol_run.cc
   tracking/chroma_chart.cc
   tracking/skin_face_detector.cc
   tracking/participant_skin_chart.cc
@@ -86,4 +92,10 @@ if(GAZELAB_HAVE_DLIB)
   # dlib's headers are heavy: only the one file that wraps it sees them.
   set_source_files_properties(tracking/face_landmarks.cc PROPERTIES COMPILE_DEFINITIONS GAZELAB_HAVE_DLIB=1)
   target_link_libraries(gazelab_core PRIVATE dlib::dlib)
+endif()
+if(GAZELAB_HAVE_FREENECT)
+  # libfreenect's Kinect backend: only the files that name it see the define.
+  target_sources(gazelab_core PRIVATE devices/freenect/freenect_kinect.cc)
+  set_source_files_properties(devices/backends.cc lab/lab.cc PROPERTIES COMPILE_DEFINITIONS GAZELAB_HAVE_FREENECT=1)
+  target_link_libraries(gazelab_core PRIVATE PkgConfig::FREENECT)
 endif()

@@ -57,7 +57,7 @@ add_executable(gazelab_core_tests
   core/experiment/protocol_test.cc
   core/experiment/protocol_plan_test.cc
   core/experiment/sequencer_test.cc
-  core/experiment/sim_protocol_run_test.cc
+  core/experiment/protocol_run_test.cc
   core/analysis/protocol_evaluation_test.cc
   core/analysis/participants_evaluation_test.cc
 )

@@ -33,6 +33,7 @@ void applyBiasOption(const Args& a, LabConfig& lab);
 int cmdSim(const Args& a);
 int cmdDemo(const Args& a);
 int cmdCheckLab(const Args& a);
+int cmdRecord(const Args& a);
 int cmdBench(const Args& a);
 int cmdCalibrate(const Args& a);
 int cmdSkin(const Args& a);

@@ -1,4 +1,4 @@
-// gazelab-cli run: a protocol (experiments/E1..E5) end to end on the simulated lab.
+// gazelab-cli run: a protocol (experiments/E1..E5) end to end on a lab (simulated by default).
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -9,24 +9,25 @@
 #include "cli/interrupt.h"
 #include "cli/progress_line.h"
 #include "experiment/protocol.h"
-#include "experiment/sim_protocol_run.h"
+#include "experiment/protocol_run.h"
 
 namespace gazelab::cli {
 
 int cmdRun(const Args& a) {
   if (a.has("help") || a.positional.empty()) {
-    std::puts("usage: gazelab-cli run PROTOCOL --lab sim --participant ID --seed S --out DIR [--realtime] [--lab-file FILE]\n"
+    std::puts("usage: gazelab-cli run PROTOCOL --lab sim|FILE --participant ID --seed S --out DIR [--realtime]\n"
               "                      [--age N] [--sex female|male|other] [--glasses] [--handedness right|left|both] [--number N]\n"
               "                      [--no-head-cameras] [--png] [--bias-deg LO,HI]\n"
-              "  runs PROTOCOL (E1..E5 from experiments/, or a .protocol file) end to end on the simulated lab\n"
+              "  runs PROTOCOL (E1..E5 from experiments/, or a .protocol file) end to end on a lab: `sim` is the\n"
+              "  default simulated lab, FILE a lab file whose devices may be real (docs/lab-file.md), as --lab-file FILE\n"
               "  and records the session into DIR (a new folder), with every step's start and end, the\n"
               "  fixation and pursuit windows and the calibration windows as events. The participant ID is\n"
               "  a pseudonymous code (such as P07), never a name; running records their consent. --number\n"
-              "  is the counterbalancing row (default: the ID's digits). As fast as the lab steps unless\n"
-              "  --realtime. A bad protocol file is refused before anything is written.");
+              "  is the counterbalancing row (default: the ID's digits). A simulated lab runs as fast as it steps\n"
+              "  unless --realtime; a lab with a real device runs in real time. A bad protocol file is refused\n"
+              "  before anything is written.");
     return a.has("help") ? 0 : 2;
   }
-  if (a.get("lab", "sim") != "sim") throw std::runtime_error("run: only --lab sim is available here (the real devices run from the workstation)");
   if (!a.has("out")) throw std::runtime_error("run: --out DIR is required");
   if (!a.has("participant")) throw std::runtime_error("run: --participant ID is required (a pseudonymous code such as P07)");
   const Protocol protocol = loadProtocol(protocolFilePath(a.positional[0]));
@@ -46,13 +47,13 @@ int cmdRun(const Args& a) {
   o.head_cameras = !a.has("no-head-cameras");
   o.color_format = a.has("png") ? "png" : "jpg";
   Args lab_args = a;
-  lab_args.options.erase("lab");
+  if (a.get("lab", "sim") == "sim") lab_args.options.erase("lab");
   if (a.has("lab-file")) lab_args.options["lab"] = a.get("lab-file");
   LabConfig lab = loadLab(lab_args);
   applyBiasOption(a, lab);
   o.stop_reason = interruptReason;
   ProgressLine progress("running");
-  const ProtocolRunSummary s = runSimProtocol(lab, protocol, p, o, [&](double f) { progress.update(f); }, interrupted);
+  const ProtocolRunSummary s = runProtocol(lab, protocol, p, o, [&](double f) { progress.update(f); }, interrupted);
   progress.finish();
   std::printf("protocol     %s (%s), participant %s, seed %llu\n", protocol.name.c_str(), protocol.title.c_str(), p.id.c_str(),
               static_cast<unsigned long long>(o.seed));
@@ -86,7 +87,7 @@ int benchRun(const Args& a) {
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("gazelab_bench_run_" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     o.out_dir = dir.string();
-    const ProtocolRunSummary s = runSimProtocol(lab, protocol, p, o);
+    const ProtocolRunSummary s = runProtocol(lab, protocol, p, o);
     std::filesystem::remove_all(dir);
     return s;
   };

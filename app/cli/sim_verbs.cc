@@ -1,4 +1,4 @@
-// gazelab-cli sim, demo and check-lab: the simulated lab and lab files.
+// gazelab-cli sim, demo, record and check-lab: the simulated lab, any lab's devices, lab files.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -7,21 +7,58 @@
 #include "cli/cli_args.h"
 #include "cli/interrupt.h"
 #include "cli/progress_line.h"
-#include "recording/sim_recorder.h"
+#include "devices/backends.h"
+#include "lab/lab.h"
+#include "lab/lab_calibrations.h"
+#include "recording/session_recorder.h"
 #include "sim/calibration_capture.h"
+#include "sim/sim_lab.h"
 
 namespace gazelab::cli {
 
 namespace {
 
-void printSummary(const SimRecordSummary& s, const std::string& dir) {
+void printSummary(const RecordSummary& s, const std::string& dir, Lab& lab) {
   std::printf("session      %s\n", dir.c_str());
   std::printf("status       %s\n", s.status.c_str());
-  std::printf("simulated    %.2f s in %.2f s wall (%.1fx real time)\n", s.sim_seconds, s.wall_seconds,
-              s.wall_seconds > 0 ? s.sim_seconds / s.wall_seconds : 0.0);
+  std::printf("%s    %.2f s in %.2f s wall (%.1fx real time)\n", lab.realtime() ? "recorded " : "simulated", s.lab_seconds, s.wall_seconds,
+              s.wall_seconds > 0 ? s.lab_seconds / s.wall_seconds : 0.0);
   std::printf("kinect       %lld frames (RGB + 11-bit disparity)\n", static_cast<long long>(s.kinect_frames));
   std::printf("active head  %lld frames (left + right)\n", static_cast<long long>(s.head_frames));
-  std::printf("saccades     %d (mean amplitude %.1f deg)\n", s.saccades, s.mean_saccade_amplitude_deg);
+  for (const LabDevice& d : lab.devices())
+    std::printf("  %-11s %-8s %s%s\n", d.name.c_str(), d.backend.c_str(), d.status.connected ? "connected" : "not connected",
+                d.status.message.empty() ? "" : (", " + d.status.message).c_str());
+  if (s.device_events) std::printf("devices      %lld events (lost, back, dropped): see events.csv\n", static_cast<long long>(s.device_events));
+  if (const SimLab* sim = lab.sim(); sim && !lab.realtime()) {
+    double sum = 0;
+    for (const auto& sac : sim->participant().saccades()) sum += sac.amplitude_deg;
+    const auto n = sim->participant().saccades().size();
+    std::printf("saccades     %zu (mean amplitude %.1f deg)\n", n, n ? sum / static_cast<double>(n) : 0.0);
+  }
+}
+
+RecordOptions recordOptions(const Args& a) {
+  RecordOptions o;
+  o.seconds = number(a, "seconds", 10);
+  if (o.seconds <= 0 || o.seconds > 3600) throw std::runtime_error("--seconds must lie in (0, 3600]");
+  o.out_dir = a.get("out");
+  o.participant = a.get("participant", "P00");
+  o.head_cameras = !a.has("no-head-cameras");
+  o.color_format = a.has("png") ? "png" : "jpg";
+  o.follow_face = !a.has("fixed-head");
+  o.fakenect_dump = a.get("fakenect", "");
+  o.stop_reason = interruptReason;
+  return o;
+}
+
+int record(const char* verb, Lab& lab, const RecordOptions& o) {
+  ProgressLine progress("recording");
+  const RecordSummary s = recordSession(lab, o, [&](double f) { progress.update(f); }, interrupted);
+  progress.finish();
+  printSummary(s, o.out_dir, lab);
+  if (!o.fakenect_dump.empty()) std::printf("fakenect     %s (%lld frames)\n", o.fakenect_dump.c_str(), static_cast<long long>(s.kinect_frames));
+  if (interrupted()) std::fprintf(stderr, "gazelab-cli: %s: %s; %s is closed, marked aborted\n", verb, interruptReason().c_str(), o.out_dir.c_str());
+  return exitStatusAfterInterrupt(s.status == "complete" ? 0 : 1);
 }
 
 int simCapture(const Args& a) {
@@ -68,32 +105,40 @@ int cmdSim(const Args& a) {
   if (!a.positional.empty() && a.positional[0] == "capture") return simCapture(a);
   if (a.has("help")) {
     std::puts("usage: gazelab-cli sim --seconds N --seed S --out DIR [--lab FILE] [--participant ID] [--no-head-cameras] [--fixed-head]\n"
-              "                      [--bias-deg LO,HI] [--png]\n"
+              "                      [--bias-deg LO,HI] [--png] [--fakenect DUMP]\n"
               "  records N seconds of the simulated lab into DIR (a new folder): Kinect RGB + disparity,\n"
               "  robot and head states, events, and the ground truth under DIR/truth/. The active head\n"
               "  follows the face unless --fixed-head; --bias-deg draws the participant's gaze bias\n"
-              "  magnitude from LO..HI degrees instead of the lab file's range.");
+              "  magnitude from LO..HI degrees instead of the lab file's range. --fakenect also writes the\n"
+              "  Kinect's stream as a fakenect dump in DUMP, which any libfreenect program replays under\n"
+              "  `fakenect DUMP PROGRAM` (docs/session-format.md).");
     return 0;
   }
   if (!a.has("out")) throw std::runtime_error("sim: --out DIR is required");
-  SimRecordOptions o;
-  o.seconds = number(a, "seconds", 10);
-  if (o.seconds <= 0 || o.seconds > 3600) throw std::runtime_error("--seconds must lie in (0, 3600]");
-  o.seed = static_cast<std::uint64_t>(number(a, "seed", 1));
-  o.out_dir = a.get("out");
-  o.participant = a.get("participant", "P00");
-  o.head_cameras = !a.has("no-head-cameras");
-  o.color_format = a.has("png") ? "png" : "jpg";
-  o.follow_face = !a.has("fixed-head");
-  LabConfig lab = loadLab(a);
-  applyBiasOption(a, lab);
-  o.stop_reason = interruptReason;
-  ProgressLine progress("recording");
-  const SimRecordSummary s = recordSimSession(lab, o, [&](double f) { progress.update(f); }, interrupted);
-  progress.finish();
-  printSummary(s, o.out_dir);
-  if (interrupted()) std::fprintf(stderr, "gazelab-cli: sim: %s; %s is closed, marked aborted\n", interruptReason().c_str(), o.out_dir.c_str());
-  return exitStatusAfterInterrupt(s.status == "complete" ? 0 : 1);
+  const RecordOptions o = recordOptions(a);
+  LabConfig config = loadLab(a);
+  applyBiasOption(a, config);
+  // Every device simulated, whatever backends the lab file names.
+  config.kinect.backend = config.robot_backend = config.active_head.backend = DeviceBackend{};
+  Lab lab(config, static_cast<std::uint64_t>(number(a, "seed", 1)));
+  return record("sim", lab, o);
+}
+
+int cmdRecord(const Args& a) {
+  if (a.has("help") || !a.has("lab") || !a.has("out")) {
+    std::puts("usage: gazelab-cli record --lab FILE --seconds N --out DIR [--seed S] [--participant ID] [--no-head-cameras]\n"
+              "                         [--fixed-head] [--png] [--fakenect DUMP]\n"
+              "  records N seconds of whatever devices the lab file names (each with its backend: the\n"
+              "  simulated lab's, a Kinect through libfreenect, ...) into DIR, a new session folder. A lab\n"
+              "  with a real device records in real time; a device that is missing or lost is a status and\n"
+              "  an event, and the rest of the lab records on. Under `fakenect DUMP gazelab-cli record ...`\n"
+              "  a libfreenect Kinect replays DUMP.");
+    return a.has("help") ? 0 : 2;
+  }
+  const RecordOptions o = recordOptions(a);
+  LabConfig config = loadLab(a);
+  Lab lab(config, static_cast<std::uint64_t>(number(a, "seed", 1)));
+  return record("record", lab, o);
 }
 
 int cmdDemo(const Args& a) {
@@ -117,8 +162,20 @@ int cmdCheckLab(const Args& a) {
     return a.has("help") ? 0 : 2;
   }
   const LabConfig lab = LabConfig::load(a.positional[0]);
+  // Its calibration files, each loaded as the lab would load them.
+  if (std::vector<FileIssue> issues = labCalibrationProblems(lab); !issues.empty()) throw FileError(std::move(issues));
   std::printf("%s: ok\n  %s\n  %zu markers, %zu objects, %zu floor spots, participant %s\n", a.positional[0].c_str(), lab.name.c_str(),
               lab.markers.size(), lab.objects.size(), lab.floor_spots.size(), lab.participant.mode.c_str());
+  std::printf("  kinect %s, robot %s, active head %s (this build has: kinect %s)\n", lab.kinect.backend.name.c_str(), lab.robot_backend.name.c_str(),
+              lab.active_head.backend.name.c_str(), [] {
+                std::string s;
+                for (const auto& b : builtBackends("kinect")) s += (s.empty() ? "" : ", ") + b;
+                return s;
+              }().c_str());
+  const LabCalibrationFiles& c = lab.calibrations;
+  for (const auto& [key, f] : {std::pair{"rgbd", &c.rgbd}, {"robot_marker", &c.robot_marker}, {"stereo", &c.stereo}, {"zoom_left", &c.zoom_left},
+                               {"zoom_right", &c.zoom_right}})
+    if (!f->path.empty()) std::printf("  calibration %s: %s (loads)\n", key, f->path.c_str());
   return 0;
 }
 

@@ -34,7 +34,15 @@ struct SceneObject : NamedPoint {
   Rgb color;
 };
 
+// Which backend drives a device (devices/backends.h lists this build's), where its key is.
+struct DeviceBackend {
+  std::string name = "sim";  // sim, freenect, ros, serial, or none (the lab has no such device)
+  int line = 0;              // of its `backend` key in the lab file; 0 when defaulted
+};
+
 struct KinectConfig {
+  DeviceBackend backend;
+  std::string serial;                    // freenect: the device's serial number; empty: the first
   Eigen::Vector3d position{0.15, 0.0, 0.35};
   Eigen::Vector3d look_at{1.6, 0.0, 0.25};
   CameraModel color;
@@ -73,6 +81,7 @@ inline double focusForDistance(const Eigen::Vector3d& k, double zoom, double dis
 }
 
 struct ActiveHeadConfig {
+  DeviceBackend backend;
   Eigen::Vector3d position{0.45, 0.0, 0.05};
   double yaw = 0.0;       // rad, pan zero direction in the lab
   double baseline = 0.30; // m between the vergence axes
@@ -99,6 +108,16 @@ struct ParticipantConfig {
   Eigen::Vector2d alpha_pan{0.5, 0.7};  // head share of a pan gaze shift (seed 001 §1)
   Eigen::Vector2d alpha_tilt{0.3, 0.5};
   Eigen::Vector2d dwell_s{0.8, 3.0};    // time on one target in free viewing
+};
+
+// The lab's calibration files ([calibrations]), resolved against the lab file's folder, each
+// with the line of its key; empty when the lab has none of that kind.
+struct LabCalibrationFile {
+  std::string path;
+  int line = 0;
+};
+struct LabCalibrationFiles {
+  LabCalibrationFile rgbd, robot_marker, stereo, zoom_left, zoom_right;
 };
 
 struct LabConfig {
@@ -129,8 +148,10 @@ struct LabConfig {
   Eigen::Vector3d hand_marker_offset{0.0, 0.0, 0.06};  // the marker's centre in the gripper frame, m
   Eigen::Vector3d hand_marker_rpy{0.0, 0.0, 0.0};      // its orientation there (roll pitch yaw, rad); z out of its face
 
+  DeviceBackend robot_backend;
   KinectConfig kinect;
   ActiveHeadConfig active_head;
+  LabCalibrationFiles calibrations;
   ParticipantConfig participant;
 
   // Reads and validates a lab file; every problem found is thrown together as a FileError.

@@ -2,8 +2,10 @@
 // An RGB-D camera: a Kinect v1 (640x480 colour and 11-bit raw disparity at 30 Hz, a tilt motor
 // and an accelerometer), real through libfreenect or simulated.
 #include <optional>
+#include <vector>
 
 #include "camera/camera_model.h"
+#include "devices/device_clock.h"
 #include "devices/samples.h"
 
 namespace gazelab {
@@ -19,6 +21,12 @@ class RgbdCamera {
   virtual CameraModel nominalDepthModel() const = 0;
   virtual void setTilt(double degrees) = 0;  // clamped to the motor's +-27 degrees
   virtual TiltState tiltState() const = 0;
+  // What happened since the last call (lost, back, dropped frames); a device that cannot be
+  // lost has nothing to say.
+  virtual std::vector<DeviceEvent> takeEvents() { return {}; }
+  // How the device's own timestamps were mapped onto the session clock since the last call
+  // (nothing for a device stamped on the session clock already).
+  virtual std::vector<DeviceClockSample> takeClockSamples() { return {}; }
 };
 
 }  // namespace gazelab

@@ -2,6 +2,7 @@
 // A Baxter robot: two 7-DoF arms, a head pan joint, a face screen and speech. Every motion is
 // limited (joint limits, speed ratio) and stoppable: stop() holds every joint where it is.
 #include <string>
+#include <vector>
 
 #include <opencv2/core/mat.hpp>
 
@@ -34,6 +35,9 @@ class Robot {
   virtual bool moveHead(double pan, double speed_ratio) = 0;
   virtual void showFace(const cv::Mat& image) = 0;
   virtual void say(const std::string& sentence) = 0;
+  // What the robot did since the last call that the session records as events: "speech" (the
+  // sentence, stamped when the robot began to say it), and for a real robot its faults.
+  virtual std::vector<DeviceEvent> takeEvents() = 0;
   virtual void stop() = 0;
   virtual Camera* headCamera() = 0;
 };

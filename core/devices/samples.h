@@ -18,6 +18,14 @@ struct DeviceStatus {
   double frame_rate = 0;   // measured, Hz
 };
 
+// What happened to a device, for the session's events.csv: "device_lost" (the detail says
+// why), "device_back", "frames_dropped".
+struct DeviceEvent {
+  TimestampNs stamp = 0;
+  std::string kind;
+  std::string detail;
+};
+
 struct ImageFrame {
   TimestampNs stamp = 0;
   std::int64_t index = 0;

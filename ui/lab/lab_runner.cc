@@ -1,6 +1,7 @@
 #include "lab/lab_runner.h"
 
 #include <chrono>
+#include <stdexcept>
 #include <opencv2/imgproc.hpp>
 
 #include "control/face_follow_loop.h"
@@ -9,7 +10,8 @@
 #include "devices/rgbd_camera.h"
 #include "devices/robot.h"
 #include "devices/speech_synth.h"
-#include "recording/sim_recorder.h"
+#include "lab/lab.h"
+#include "recording/session_recorder.h"
 #include "sim/sim_lab.h"
 #include "sim/sim_lab_internal.h"
 
@@ -40,9 +42,13 @@ LabRunner::LabRunner(const LabConfig& lab, std::uint64_t seed, QObject* parent)
     : QObject(parent),
       lab_(lab),
       seed_(seed),
-      sim_(std::make_unique<SimLab>(lab, seed)),
+      runtime_(std::make_unique<Lab>(lab, seed)),
+      sim_(runtime_->sim()),
       follow_(std::make_unique<FaceFollowLoop>(lab)),
-      speech_(std::make_unique<SpeechSynth>()) {}
+      speech_(std::make_unique<SpeechSynth>()) {
+  if (!sim_ || runtime_->realtime() || !runtime_->kinect() || !runtime_->robot() || !runtime_->activeHead())
+    throw std::invalid_argument(lab.source_file + ": the workstation opens only the simulated lab so far (every backend sim)");
+}
 
 LabRunner::~LabRunner() { stop(); }
 
@@ -95,9 +101,10 @@ void LabRunner::beginProtocol(ProtocolRequest& r) {
   protocol_realtime_ = r.realtime;
   try {
     // The run's own lab, on its seed; its face following is the recorder's.
-    auto lab = std::make_unique<SimLab>(lab_, r.options.seed);
-    auto run = std::make_unique<SimProtocolRun>(*lab, r.protocol, std::move(r.plan), r.participant, r.options);
-    sim_ = std::move(lab);
+    auto lab = std::make_unique<Lab>(lab_, r.options.seed);
+    auto run = std::make_unique<ProtocolRun>(*lab, r.protocol, std::move(r.plan), r.participant, r.options);
+    runtime_ = std::move(lab);
+    sim_ = runtime_->sim();
     protocol_ = std::move(run);
     spoken_ = sim_->robotSim().speech.size();
     st.spoken = protocol_realtime_ && speech_->available();
@@ -175,7 +182,7 @@ void LabRunner::run() {
       // What the robot says, aloud when the run keeps to real time.
       for (const auto& said = sim_->robotSim().speech; spoken_ < said.size(); ++spoken_)
         if (protocol_status_.spoken) speech_->say(said[spoken_].second);
-      const SimFrameRecorder& rec = protocol_->recorder();
+      const FrameRecorder& rec = protocol_->recorder();
       std::optional<ActiveHeadFrames> head;
       if (rec.lastHeadImage(0) && rec.lastHeadImage(0)->stamp != shown_head_stamp) {
         shown_head_stamp = rec.lastHeadImage(0)->stamp;

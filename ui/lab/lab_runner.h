@@ -17,13 +17,14 @@
 #include "devices/active_head.h"
 #include "devices/robot.h"
 #include "devices/samples.h"
-#include "experiment/sim_protocol_run.h"
+#include "experiment/protocol_run.h"
 #include "geometry/pose.h"
 #include "sim/board_holder.h"
 
 namespace gazelab {
 
 class FaceFollowLoop;
+class Lab;
 class SimLab;
 class SpeechSynth;
 
@@ -130,7 +131,8 @@ class LabRunner : public QObject {
   void publish(LabSnapshot s);
   LabConfig lab_;
   std::uint64_t seed_;
-  std::unique_ptr<SimLab> sim_;
+  std::unique_ptr<Lab> runtime_;
+  SimLab* sim_ = nullptr;  // runtime_'s simulated world
   std::unique_ptr<FaceFollowLoop> follow_;
   std::thread thread_;
   std::atomic<bool> running_{false};
@@ -141,7 +143,7 @@ class LabRunner : public QObject {
   std::optional<ProtocolRequest> protocol_request_;
   std::vector<std::pair<OperatorKey, int>> protocol_keys_;
   std::vector<GazeSample> protocol_gaze_;
-  std::unique_ptr<SimProtocolRun> protocol_;  // the lab thread's alone
+  std::unique_ptr<ProtocolRun> protocol_;  // the lab thread's alone
   ProtocolStatus protocol_status_;            // the lab thread's; published in snapshots
   bool protocol_realtime_ = true;
   std::unique_ptr<SpeechSynth> speech_;

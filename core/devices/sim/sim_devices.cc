@@ -100,6 +100,13 @@ void SimBaxter::say(const std::string& sentence) {
   r.speech.emplace_back(lab_.now(), sentence);
 }
 
+std::vector<DeviceEvent> SimBaxter::takeEvents() {
+  std::vector<DeviceEvent> out;
+  for (const auto& said = lab_.robotSim().speech; speech_taken_ < said.size(); ++speech_taken_)
+    out.push_back({said[speech_taken_].first, "speech", said[speech_taken_].second});
+  return out;
+}
+
 void SimBaxter::stop() {
   auto& r = lab_.robotSim();
   r.stopped = true;

@@ -48,12 +48,14 @@ class SimBaxter final : public Robot {
   bool moveHead(double pan, double speed_ratio) override;
   void showFace(const cv::Mat& image) override;
   void say(const std::string& sentence) override;
+  std::vector<DeviceEvent> takeEvents() override;
   void stop() override;
   Camera* headCamera() override { return &camera_; }
 
  private:
   SimLab& lab_;
   SimCamera camera_;
+  std::size_t speech_taken_ = 0;
 };
 
 class SimActiveHead final : public ActiveHead {

@@ -8,7 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "config/lab_config.h"
-#include "experiment/sim_protocol_run.h"
+#include "experiment/protocol_run.h"
 
 namespace gazelab {
 namespace {
@@ -33,7 +33,7 @@ struct Sessions {
       ProtocolRunOptions o;
       o.seed = 2;
       o.out_dir = (root / name).string();
-      const ProtocolRunSummary s = runSimProtocol(lab, loadProtocol(protocolFilePath(name)), p, o);
+      const ProtocolRunSummary s = runProtocol(lab, loadProtocol(protocolFilePath(name)), p, o);
       EXPECT_EQ(s.status, "finished") << name;
     }
     e2 = (root / "E2").string();

@@ -12,7 +12,8 @@
 #include "devices/camera.h"
 #include "devices/rgbd_camera.h"
 #include "devices/robot.h"
-#include "recording/sim_recorder.h"
+#include "lab/lab.h"
+#include "recording/session_recorder.h"
 
 namespace gazelab {
 namespace {
@@ -36,11 +37,11 @@ TEST(SimLab, SameSeedGivesIdenticalSessions) {
   const LabConfig lab = LabConfig::load(defaultLabFilePath());
   std::vector<fs::path> dirs;
   for (const char* name : {"a", "b", "c"}) {
-    SimRecordOptions o;
+    RecordOptions o;
     o.seconds = 1.5;
-    o.seed = std::string(name) == "c" ? 8 : 7;
     o.out_dir = freshDir(name).string();
-    const SimRecordSummary s = recordSimSession(lab, o);
+    Lab simulated(lab, std::string(name) == "c" ? 8 : 7);
+    const RecordSummary s = recordSession(simulated, o);
     ASSERT_EQ(s.status, "complete");
     ASSERT_EQ(s.kinect_frames, 45);
     dirs.push_back(o.out_dir);

@@ -40,7 +40,7 @@ bool activate(QWidget& w) {
 }
 
 // How long the operator waits, on the lab's clock, before pressing Space: the simulated
-// operator's delays (sim_protocol_run.h), as a person would watch for them.
+// operator's delays (protocol_run.h), as a person would watch for them.
 double operatorDelay(KeyWait w) {
   const SimOperatorOptions o;
   switch (w) {

@@ -1,4 +1,4 @@
-#include "experiment/sim_protocol_run.h"
+#include "experiment/protocol_run.h"
 
 #include <filesystem>
 #include <fstream>
@@ -41,7 +41,7 @@ ProtocolRunSummary run(const std::string& protocol, const std::string& out, std:
   o.seed = seed;
   o.out_dir = out;
   o.head_cameras = false;  // the Kinect alone: faster, and the sequencer is what is tested
-  return runSimProtocol(LabConfig::load(defaultLabFilePath()), loadProtocol(protocolFilePath(protocol)), participant("P03"), o, {}, stop);
+  return runProtocol(LabConfig::load(defaultLabFilePath()), loadProtocol(protocolFilePath(protocol)), participant("P03"), o, {}, stop);
 }
 
 // Every file of the session, by relative path.
@@ -52,7 +52,7 @@ std::map<std::string, std::string> files(const std::string& dir) {
   return out;
 }
 
-TEST(SimProtocolRun, TheSameSeedGivesTheSameSessionBitForBit) {
+TEST(ProtocolRun, TheSameSeedGivesTheSameSessionBitForBit) {
   const std::string a = tempDir("same_a"), b = tempDir("same_b");
   ASSERT_EQ(run("E2", a, 7).status, "finished");
   ASSERT_EQ(run("E2", b, 7).status, "finished");
@@ -79,7 +79,7 @@ TEST(SimProtocolRun, TheSameSeedGivesTheSameSessionBitForBit) {
   fs::remove_all(c);
 }
 
-TEST(SimProtocolRun, AnAbortLeavesAReadableSessionUpToThatMoment) {
+TEST(ProtocolRun, AnAbortLeavesAReadableSessionUpToThatMoment) {
   const std::string dir = tempDir("abort");
   int checks = 0;
   const ProtocolRunSummary s = run("E1", dir, 4, [&] { return ++checks > 300; });  // 10 s in
@@ -100,34 +100,34 @@ TEST(SimProtocolRun, AnAbortLeavesAReadableSessionUpToThatMoment) {
   fs::remove_all(dir);
 }
 
-TEST(SimProtocolRun, ARunPastItsTimeLimitIsAbortedAndSaysWhy) {
+TEST(ProtocolRun, ARunPastItsTimeLimitIsAbortedAndSaysWhy) {
   const std::string dir = tempDir("limit");
   ProtocolRunOptions o;
   o.seed = 3;
   o.out_dir = dir;
   o.head_cameras = false;
   o.max_seconds = 5;  // E2 needs about 35 s
-  const ProtocolRunSummary s = runSimProtocol(LabConfig::load(defaultLabFilePath()), loadProtocol(protocolFilePath("E2")), participant("P03"), o);
+  const ProtocolRunSummary s = runProtocol(LabConfig::load(defaultLabFilePath()), loadProtocol(protocolFilePath("E2")), participant("P03"), o);
   EXPECT_EQ(s.status, "still running after 5 s (the run's limit)");
   EXPECT_NEAR(s.sim_seconds, 5.0, 0.05);
   EXPECT_EQ(SessionReader(dir).metadata("status"), "aborted");
   fs::remove_all(dir);
 }
 
-TEST(SimProtocolRun, ARefusedProtocolOrParticipantWritesNothing) {
+TEST(ProtocolRun, ARefusedProtocolOrParticipantWritesNothing) {
   const std::string dir = tempDir("refused"), file = tempDir("refused.protocol");
   std::ofstream(file) << "[protocol]\nname = X\n\n[step a]\naction = fixate\ntargets = marker:m1 marker:m7\n";
   ProtocolRunOptions o;
   o.out_dir = dir;
   const LabConfig lab = LabConfig::load(defaultLabFilePath());
-  EXPECT_THROW(runSimProtocol(lab, loadProtocol(file), participant("P01"), o), FileError);
+  EXPECT_THROW(runProtocol(lab, loadProtocol(file), participant("P01"), o), FileError);
   EXPECT_FALSE(fs::exists(dir));
   ParticipantRecord named = participant("P01");
   named.id = "Jane Doe";
-  EXPECT_THROW(runSimProtocol(lab, loadProtocol(protocolFilePath("E2")), named, o), std::invalid_argument);
+  EXPECT_THROW(runProtocol(lab, loadProtocol(protocolFilePath("E2")), named, o), std::invalid_argument);
   ParticipantRecord no_consent = participant("P01");
   no_consent.consent = false;
-  EXPECT_THROW(runSimProtocol(lab, loadProtocol(protocolFilePath("E2")), no_consent, o), std::invalid_argument);
+  EXPECT_THROW(runProtocol(lab, loadProtocol(protocolFilePath("E2")), no_consent, o), std::invalid_argument);
   EXPECT_FALSE(fs::exists(dir));
   fs::remove(file);
 }

@@ -1,4 +1,4 @@
-#include "experiment/sim_protocol_run.h"
+#include "experiment/protocol_run.h"
 
 #include <chrono>
 #include <cmath>
@@ -7,38 +7,48 @@
 #include <stdexcept>
 #include <thread>
 
+#include "devices/robot.h"
+#include "lab/lab.h"
+#include "recording/session_recorder.h"
 #include "recording/session_writer.h"
-#include "recording/sim_recorder.h"
 #include "sim/sim_lab.h"
 
 namespace gazelab {
 
-class SimProtocolRun::World : public ProtocolWorld {
+// The steps' instructions reach the simulated participant and operator when the lab has them;
+// a real participant hears them, and a real operator places the objects.
+class ProtocolRun::World : public ProtocolWorld {
  public:
-  explicit World(SimLab& lab) : lab_(lab) {}
-  Robot& robot() override { return lab_.robot(); }
+  World(Robot& robot, SimLab* sim) : robot_(robot), sim_(sim) {}
+  Robot& robot() override { return robot_; }
   void lookAt(const std::string& target) override {
-    lab_.setFreeViewing(target == "free");
-    if (target != "free") lab_.setGazeGoal(target);
+    if (!sim_) return;
+    sim_->setFreeViewing(target == "free");
+    if (target != "free") sim_->setGazeGoal(target);
   }
-  void walkTo(const std::string& spot) override { lab_.walkTo(spot); }
-  void placeObject(const std::string& object, const std::string& marker) override { lab_.placeObject(object, marker); }
+  void walkTo(const std::string& spot) override {
+    if (sim_) sim_->walkTo(spot);
+  }
+  void placeObject(const std::string& object, const std::string& marker) override {
+    if (sim_) sim_->placeObject(object, marker);
+  }
 
  private:
-  SimLab& lab_;
+  Robot& robot_;
+  SimLab* sim_;
 };
 
 namespace {
 
 // Presses Next as an operator watching the participant would.
-bool operatorPressesNext(const Sequencer& seq, const SimLab& lab, const SimOperatorOptions& o, TimestampNs now) {
+bool operatorPressesNext(const Sequencer& seq, const SimLab* sim, const SimOperatorOptions& o, TimestampNs now) {
   const double waited = toSeconds(now - seq.waitingSince());
   switch (seq.waitingFor()) {
     case KeyWait::None: return false;
     case KeyWait::Fixation: return waited >= o.fixation_s;
     case KeyWait::Answer: return waited >= o.answer_s;
     case KeyWait::Placement: return waited >= o.placement_s;
-    case KeyWait::Arrival: return !lab.participantState().walking && waited >= o.arrival_s;
+    case KeyWait::Arrival: return !(sim && sim->participantState().walking) && waited >= o.arrival_s;
     case KeyWait::Prompt: return waited >= o.prompt_s;
     case KeyWait::Annotation: return waited >= o.annotation_s;
   }
@@ -54,13 +64,16 @@ std::string readFile(const std::string& path) {
 
 }  // namespace
 
-SimProtocolRun::SimProtocolRun(SimLab& lab, const Protocol& protocol, ProtocolPlan plan, const ParticipantRecord& participant,
-                               const ProtocolRunOptions& o)
+ProtocolRun::ProtocolRun(Lab& lab, const Protocol& protocol, ProtocolPlan plan, const ParticipantRecord& participant,
+                         const ProtocolRunOptions& o)
     : lab_(lab), options_(o), wall0_(std::chrono::steady_clock::now()), start_(lab.now()) {
   if (const std::string problem = participant.problem(); !problem.empty()) throw std::invalid_argument(problem);
-  lab.setFreeViewing(false);
-  lab.setRobotReaching(false);
-  lab.setGazeGoal("robot_face");
+  if (!lab.robot()) throw std::invalid_argument("a protocol needs a robot; the lab's robot backend is 'none'");
+  if (SimLab* sim = lab.sim()) {
+    sim->setFreeViewing(false);
+    sim->setRobotReaching(false);
+    sim->setGazeGoal("robot_face");
+  }
   const LabConfig& config = lab.config();
   SessionMetadata meta;
   meta.session_id = plan.protocol + "-" + participant.id + "-" + std::to_string(o.seed);
@@ -69,19 +82,21 @@ SimProtocolRun::SimProtocolRun(SimLab& lab, const Protocol& protocol, ProtocolPl
   meta.participant = participant.id;
   meta.seed = o.seed;
   meta.color_format = o.color_format;
+  const bool simulated = lab.sim() && !lab.realtime();
+  meta.source = simulated ? "sim" : "devices";
   meta.extra["protocol"] = plan.protocol;
   meta.extra["protocol_file"] = protocol.file;
   writer_ = std::make_unique<SessionWriter>(o.out_dir, meta);
   writer_->writeFile("participant.txt", participant.toText());
   writer_->writeFile("protocol.txt", readFile(protocol.file));
-  SimRecordOptions ro;
-  ro.seed = o.seed;
+  RecordOptions ro;
   ro.participant = participant.id;
   ro.head_cameras = o.head_cameras;
   ro.color_format = o.color_format;
-  recorder_ = std::make_unique<SimFrameRecorder>(lab, *writer_, ro);
-  writer_->writeEvent(lab.now(), "session_start", "protocol " + plan.protocol + " on the simulated lab, seed " + std::to_string(o.seed));
-  world_ = std::make_unique<World>(lab);
+  recorder_ = std::make_unique<FrameRecorder>(lab, *writer_, ro);
+  writer_->writeEvent(lab.now(), "session_start",
+                      "protocol " + plan.protocol + (simulated ? " on the simulated lab" : " on lab " + config.name) + ", seed " + std::to_string(o.seed));
+  world_ = std::make_unique<World>(*lab.robot(), lab.sim());
   SessionWriter& writer = *writer_;
   sequencer_ = std::make_unique<Sequencer>(std::move(plan), *world_,
                                            [&writer](TimestampNs t, const std::string& kind, const std::string& detail) { writer.writeEvent(t, kind, detail); },
@@ -89,29 +104,29 @@ SimProtocolRun::SimProtocolRun(SimLab& lab, const Protocol& protocol, ProtocolPl
   sequencer_->start(lab.now());
 }
 
-SimProtocolRun::~SimProtocolRun() {
+ProtocolRun::~ProtocolRun() {
   if (!finished_) finish();
 }
 
-bool SimProtocolRun::done() const {
+bool ProtocolRun::done() const {
   return sequencer_->done() || toSeconds(lab_.now() - start_) >= options_.max_seconds;
 }
 
-void SimProtocolRun::step() {
+void ProtocolRun::step() {
   if (sequencer_->done()) return;
-  lab_.step(1.0 / lab_.config().kinect.frame_rate);
+  lab_.advance(1.0 / lab_.config().kinect.frame_rate);
   sequencer_->update(lab_.now());
-  if (options_.simulated_operator && operatorPressesNext(*sequencer_, lab_, options_.sim_operator, lab_.now()))
+  if (options_.simulated_operator && operatorPressesNext(*sequencer_, lab_.sim(), options_.sim_operator, lab_.now()))
     sequencer_->key(OperatorKey::Next, lab_.now());
   if (options_.on_frame) options_.on_frame(*sequencer_, lab_.now());
   recorder_->recordFrame();
 }
 
-void SimProtocolRun::key(OperatorKey k, int label) { sequencer_->key(k, lab_.now(), label); }
+void ProtocolRun::key(OperatorKey k, int label) { sequencer_->key(k, lab_.now(), label); }
 
-void SimProtocolRun::gazeSample(const GazeSample& sample) { sequencer_->gazeSample(sample); }
+void ProtocolRun::gazeSample(const GazeSample& sample) { sequencer_->gazeSample(sample); }
 
-ProtocolRunSummary SimProtocolRun::finish(const std::string& why) {
+ProtocolRunSummary ProtocolRun::finish(const std::string& why) {
   ProtocolRunSummary s;
   if (finished_) return s;
   finished_ = true;
@@ -134,15 +149,16 @@ ProtocolRunSummary SimProtocolRun::finish(const std::string& why) {
   return s;
 }
 
-ProtocolRunSummary runSimProtocol(const LabConfig& config, const Protocol& protocol, const ParticipantRecord& participant,
+ProtocolRunSummary runProtocol(const LabConfig& config, const Protocol& protocol, const ParticipantRecord& participant,
                                   const ProtocolRunOptions& o, const std::function<void(double)>& progress,
                                   const std::function<bool()>& should_stop) {
   if (const std::string problem = participant.problem(); !problem.empty()) throw std::invalid_argument(problem);
   const auto wall0 = std::chrono::steady_clock::now();
-  SimLab lab(config, o.seed);
+  Lab lab(config, o.seed);
   // Planned (and refused if the lab lacks a target or the robot a reach) before anything is written.
-  ProtocolPlan plan = planProtocol(protocol, config, lab.kinematics(), o.seed, participant.number);
-  SimProtocolRun run(lab, protocol, std::move(plan), participant, o);
+  const BaxterKinematics kinematics(robotUrdfPath(config));
+  ProtocolPlan plan = planProtocol(protocol, config, kinematics, o.seed, participant.number);
+  ProtocolRun run(lab, protocol, std::move(plan), participant, o);
   std::string why = "stopped";
   for (std::int64_t i = 0; !run.done(); ++i) {
     if (should_stop && should_stop()) {
@@ -152,7 +168,7 @@ ProtocolRunSummary runSimProtocol(const LabConfig& config, const Protocol& proto
     }
     run.step();
     if (progress && i % 15 == 0) progress(run.sequencer().progress());
-    if (o.realtime) std::this_thread::sleep_until(wall0 + std::chrono::nanoseconds(lab.now()));
+    if (o.realtime && !lab.realtime()) std::this_thread::sleep_until(wall0 + std::chrono::nanoseconds(lab.now()));
   }
   const ProtocolRunSummary s = run.finish(why);
   if (progress) progress(1.0);

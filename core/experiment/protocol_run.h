@@ -1,10 +1,14 @@
 #pragma once
-// Runs a protocol plan end to end on the simulated lab and records the session: the lab is
-// stepped at the Kinect's frame rate, the sequencer runs on the lab's clock (as fast as the lab
-// steps, or paced to the wall clock with `realtime`), and a simulated operator presses Next as
-// a person would (after the participant has held a fixation, answered, arrived). The session
-// folder gets participant.txt, protocol.txt (the file as run) and every event; an abort (the
-// stop check, or the sequencer's own) leaves it complete up to that moment, marked "aborted".
+// Runs a protocol plan end to end on a lab (lab/lab.h: simulated, real or mixed) and records the
+// session: the lab is advanced at the Kinect's frame rate, the sequencer runs on the lab's
+// clock (as fast as a simulated lab steps, or paced to the wall clock with `realtime`; a lab
+// with a real device is always real time), and a simulated operator presses Next as a person
+// would (after the participant has held a fixation, answered, arrived). Where the lab simulates
+// the participant, the steps' instructions (look at, walk to, the objects placed) reach the
+// simulated participant and operator; in a real lab the participant hears them and the operator
+// places the objects. The session folder gets participant.txt, protocol.txt (the file as run)
+// and every event; an abort (the stop check, or the sequencer's own) leaves it complete up to
+// that moment, marked "aborted".
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -40,7 +44,7 @@ struct ProtocolRunOptions {
   SequencerOptions sequencer;
   // Called once per frame after the sequencer's update (tests press keys here); may be empty.
   std::function<void(Sequencer&, TimestampNs)> on_frame;
-  // Why the run ended when runSimProtocol's should_stop asked it to ("interrupted by SIGINT"):
+  // Why the run ended when runProtocol's should_stop asked it to ("interrupted by SIGINT"):
   // the protocol_end event's reason. Empty: the operator's Stop key.
   std::function<std::string()> stop_reason;
 };
@@ -52,23 +56,23 @@ struct ProtocolRunSummary {
   int steps = 0, steps_done = 0;
 };
 
+class FrameRecorder;
+class Lab;
 class SessionWriter;
-class SimFrameRecorder;
-class SimLab;
 
-// One protocol run on a simulated lab, frame by frame, for whoever steps it: runSimProtocol
+// One protocol run on a lab, frame by frame, for whoever advances it: runProtocol
 // below (headless) or the workstation's lab runner (the operator's keys from its panel). The
 // constructor opens the session and starts the sequencer; finish() ends and closes it.
-class SimProtocolRun {
+class ProtocolRun {
  public:
   // `lab` is the run's and was made with the options' seed; `plan` is planProtocol's for it.
   // Throws std::invalid_argument for a refused participant, std::runtime_error for a folder that
   // cannot be made or already holds a session.
-  SimProtocolRun(SimLab& lab, const Protocol& protocol, ProtocolPlan plan, const ParticipantRecord& participant,
-                 const ProtocolRunOptions& options);
-  ~SimProtocolRun();
-  SimProtocolRun(const SimProtocolRun&) = delete;
-  SimProtocolRun& operator=(const SimProtocolRun&) = delete;
+  ProtocolRun(Lab& lab, const Protocol& protocol, ProtocolPlan plan, const ParticipantRecord& participant,
+              const ProtocolRunOptions& options);
+  ~ProtocolRun();
+  ProtocolRun(const ProtocolRun&) = delete;
+  ProtocolRun& operator=(const ProtocolRun&) = delete;
 
   // One Kinect period: the lab, the sequencer, the simulated operator (if any), the recording.
   void step();
@@ -78,15 +82,15 @@ class SimProtocolRun {
   // Ends the run (aborting it with `why` if it is still running) and closes the session.
   ProtocolRunSummary finish(const std::string& why = "stopped");
   const Sequencer& sequencer() const { return *sequencer_; }
-  const SimFrameRecorder& recorder() const { return *recorder_; }
-  SimLab& lab() { return lab_; }
+  const FrameRecorder& recorder() const { return *recorder_; }
+  Lab& lab() { return lab_; }
 
  private:
   class World;
-  SimLab& lab_;
+  Lab& lab_;
   ProtocolRunOptions options_;
   std::unique_ptr<SessionWriter> writer_;
-  std::unique_ptr<SimFrameRecorder> recorder_;
+  std::unique_ptr<FrameRecorder> recorder_;
   std::unique_ptr<World> world_;
   std::unique_ptr<Sequencer> sequencer_;
   std::chrono::steady_clock::time_point wall0_;
@@ -94,7 +98,7 @@ class SimProtocolRun {
   bool finished_ = false;
 };
 
-ProtocolRunSummary runSimProtocol(const LabConfig& lab, const Protocol& protocol, const ParticipantRecord& participant,
+ProtocolRunSummary runProtocol(const LabConfig& lab, const Protocol& protocol, const ParticipantRecord& participant,
                                   const ProtocolRunOptions& options, const std::function<void(double fraction)>& progress = {},
                                   const std::function<bool()>& should_stop = {});
 

@@ -1,0 +1,120 @@
+#include "lab/lab.h"
+
+#include <chrono>
+#include <thread>
+
+#include "devices/active_head.h"
+#include "devices/backends.h"
+#include "devices/rgbd_camera.h"
+#include "devices/robot.h"
+#include "lab/lab_calibrations.h"
+#include "sim/sim_lab.h"
+#include "sim/sim_truth_recorder.h"
+#ifdef GAZELAB_HAVE_FREENECT
+#include "devices/freenect/freenect_kinect.h"
+#endif
+
+namespace gazelab {
+
+namespace {
+
+// The steady clock from the moment the lab opened: a real-time lab's session clock.
+class ElapsedClock final : public Clock {
+ public:
+  ElapsedClock() : start_(std::chrono::steady_clock::now()) {}
+  TimestampNs now() const override {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+};
+
+// The simulator's clock, for a lab that runs as fast as it is advanced.
+class SimClock final : public Clock {
+ public:
+  explicit SimClock(const SimLab& sim) : sim_(sim) {}
+  TimestampNs now() const override { return sim_.now(); }
+
+ private:
+  const SimLab& sim_;
+};
+
+// A lab with no device at all that moves on its own: its clock is advance()'s.
+class AdvancedClock final : public Clock {
+ public:
+  explicit AdvancedClock(const TimestampNs& t) : t_(t) {}
+  TimestampNs now() const override { return t_; }
+
+ private:
+  const TimestampNs& t_;
+};
+
+}  // namespace
+
+Lab::Lab(const LabConfig& config, std::uint64_t seed) : config_(config), seed_(seed) {
+  // A backend this build lacks was refused when the lab file was read; a LabConfig made in code
+  // is checked here too.
+  std::vector<FileIssue> issues;
+  auto check = [&](const char* device, const DeviceBackend& b) {
+    if (std::string problem = backendProblem(device, b.name); !problem.empty())
+      issues.push_back({config.source_file, b.line, std::string(device) + ".backend", problem});
+  };
+  check("kinect", config.kinect.backend);
+  check("robot", config.robot_backend);
+  check("active_head", config.active_head.backend);
+  for (FileIssue& i : labCalibrationProblems(config)) issues.push_back(std::move(i));
+  if (!issues.empty()) throw FileError(std::move(issues));
+  calibrations_ = std::make_unique<LabCalibrations>(loadLabCalibrations(config));
+
+  const std::string& kb = config.kinect.backend.name;
+  const std::string& rb = config.robot_backend.name;
+  const std::string& hb = config.active_head.backend.name;
+  if (kb == "sim" || rb == "sim" || hb == "sim") sim_ = std::make_unique<SimLab>(config, seed);
+  realtime_ = (kb != "sim" && kb != "none") || (rb != "sim" && rb != "none") || (hb != "sim" && hb != "none");
+  if (realtime_) clock_ = std::make_unique<ElapsedClock>();
+  else if (sim_) clock_ = std::make_unique<SimClock>(*sim_);
+  else clock_ = std::make_unique<AdvancedClock>(target_);
+
+  if (kb == "sim") kinect_ = &sim_->kinect();
+#ifdef GAZELAB_HAVE_FREENECT
+  if (kb == "freenect") {
+    real_kinect_ = std::make_unique<FreenectKinect>(config.kinect, *clock_);
+    kinect_ = real_kinect_.get();
+  }
+#endif
+  if (rb == "sim") robot_ = &sim_->robot();
+  if (hb == "sim") head_ = &sim_->activeHead();
+}
+
+Lab::~Lab() = default;
+
+std::vector<LabDevice> Lab::devices() const {
+  std::vector<LabDevice> out;
+  if (kinect_) out.push_back({"kinect", config_.kinect.backend.name, kinect_->status()});
+  if (robot_) out.push_back({"robot", config_.robot_backend.name, robot_->status()});
+  if (head_) out.push_back({"active_head", config_.active_head.backend.name, head_->status()});
+  return out;
+}
+
+void Lab::advance(double seconds) {
+  target_ += fromSeconds(seconds);
+  if (realtime_) {
+    const TimestampNs wait = target_ - clock_->now();
+    if (wait > 0) std::this_thread::sleep_for(std::chrono::nanoseconds(wait));
+    // The simulated devices follow the real time, however late this call came.
+    if (sim_) {
+      const TimestampNs behind = clock_->now() - sim_->now();
+      if (behind >= kNsPerSecond / 1000) sim_->step(toSeconds(behind));
+    }
+  } else if (sim_) {
+    sim_->step(seconds);
+  }
+}
+
+std::unique_ptr<SessionAnnotator> Lab::truthRecorder(SessionWriter& writer) {
+  if (!sim_ || config_.kinect.backend.name != "sim") return nullptr;
+  return std::make_unique<SimTruthRecorder>(*sim_, writer);
+}
+
+}  // namespace gazelab

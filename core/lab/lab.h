@@ -1,0 +1,90 @@
+#pragma once
+// A lab: the devices its lab file names, each driven by the backend its section's `backend`
+// key says (devices/backends.h: sim, freenect, none; the simulated lab by default), on one
+// session clock, with the lab's calibration files loaded (lab/lab_calibrations.h).
+//
+// A lab whose devices are all simulated runs as fast as it is advanced, on the simulator's own
+// clock. A lab with a real device runs in real time: its clock is the steady clock from the
+// moment the lab opened, advance() waits for it, and the simulated devices (a real Kinect
+// beside the simulated robot and head is a valid lab) are stepped to keep up. What only the
+// simulator has (its world, its participant, its truth) is reached through sim(), null when
+// nothing is simulated; recording and protocol runs use the device interfaces alone.
+//
+// Refuses, as a FileError naming the lab file's line and key: a backend this build lacks, a
+// calibration file that does not load.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "config/lab_config.h"
+#include "devices/samples.h"
+#include "util/clock.h"
+
+namespace gazelab {
+
+class ActiveHead;
+class RgbdCamera;
+class Robot;
+class SessionWriter;
+class SimLab;
+struct LabCalibrations;
+
+struct LabDevice {
+  std::string name;     // kinect, robot, active_head
+  std::string backend;  // sim, freenect, ...
+  DeviceStatus status;
+};
+
+// What a backend records beside its devices' samples, once per recorded frame before them: the
+// simulator's truth under truth/ and its participant's goals.
+class SessionAnnotator {
+ public:
+  virtual ~SessionAnnotator() = default;
+  virtual void frame(SessionWriter& writer) = 0;
+};
+
+class Lab {
+ public:
+  Lab(const LabConfig& config, std::uint64_t seed);
+  ~Lab();
+  Lab(const Lab&) = delete;
+  Lab& operator=(const Lab&) = delete;
+
+  const LabConfig& config() const { return config_; }
+  std::uint64_t seed() const { return seed_; }
+  // Each null when the lab has no such device (its backend is `none`).
+  RgbdCamera* kinect() { return kinect_; }
+  Robot* robot() { return robot_; }
+  ActiveHead* activeHead() { return head_; }
+  std::vector<LabDevice> devices() const;
+  const LabCalibrations& calibrations() const { return *calibrations_; }
+
+  bool realtime() const { return realtime_; }
+  const Clock& clock() const { return *clock_; }
+  TimestampNs now() const { return clock_->now(); }
+  // Advances the lab by `seconds`: a simulated lab steps its world; a real-time lab waits until
+  // its clock has reached the new time, then steps its simulated devices to it.
+  void advance(double seconds);
+
+  SimLab* sim() { return sim_.get(); }
+  const SimLab* sim() const { return sim_.get(); }
+  // The simulator's truth recorder, when the Kinect is simulated (a real Kinect's images are
+  // not of the simulated participant, so there is no truth for them); null otherwise.
+  std::unique_ptr<SessionAnnotator> truthRecorder(SessionWriter& writer);
+
+ private:
+  LabConfig config_;
+  std::uint64_t seed_;
+  std::unique_ptr<LabCalibrations> calibrations_;
+  std::unique_ptr<SimLab> sim_;
+  std::unique_ptr<Clock> clock_;
+  std::unique_ptr<RgbdCamera> real_kinect_;
+  RgbdCamera* kinect_ = nullptr;
+  Robot* robot_ = nullptr;
+  ActiveHead* head_ = nullptr;
+  bool realtime_ = false;
+  TimestampNs target_ = 0;  // where advance() has brought the lab's time
+};
+
+}  // namespace gazelab

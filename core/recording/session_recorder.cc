@@ -1,0 +1,158 @@
+#include "recording/session_recorder.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "control/face_follow_loop.h"
+#include "devices/active_head.h"
+#include "devices/camera.h"
+#include "devices/freenect/fakenect_dump.h"
+#include "devices/rgbd_camera.h"
+#include "devices/robot.h"
+#include "lab/lab.h"
+#include "recording/session_writer.h"
+
+namespace gazelab {
+
+namespace {
+
+using F = SessionWriter;
+
+bool allSimulated(const Lab& lab) {
+  const LabConfig& c = lab.config();
+  for (const std::string* b : {&c.kinect.backend.name, &c.robot_backend.name, &c.active_head.backend.name})
+    if (*b != "sim") return false;
+  return true;
+}
+
+}  // namespace
+
+FrameRecorder::FrameRecorder(Lab& lab, SessionWriter& writer, const RecordOptions& o) : lab_(lab), writer_(writer), options_(o) {
+  if (lab.kinect()) writer.declareStream("streams/kinect_tilt.csv", {"t_ns", "tilt_deg", "accel_x", "accel_y", "accel_z"});
+  if (lab.kinect() && lab.config().kinect.backend.name != "sim") {
+    kinect_clock_ = true;
+    writer.declareStream("streams/clock_kinect.csv", {"t_ns", "device_ticks", "arrival_ns", "offset_ns", "drift_ppm", "residual_ns"});
+  }
+  if (lab.robot()) {
+    std::vector<std::string> robot_cols = {"t_ns"};
+    for (const char* side : {"left", "right"})
+      for (const char* j : {"s0", "s1", "e0", "e1", "w0", "w1", "w2"}) robot_cols.push_back(std::string(side) + "_" + j);
+    robot_cols.insert(robot_cols.end(), {"head_pan", "moving"});
+    writer.declareStream("streams/robot_state.csv", robot_cols);
+  }
+  if (lab.activeHead())
+    writer.declareStream("streams/active_head.csv", {"t_ns", "pan", "tilt", "vergence_left", "vergence_right", "zoom_left", "zoom_right", "focus_left", "focus_right"});
+  truth_ = lab.truthRecorder(writer);
+  // The live pipeline's face following, on the devices' factory calibration.
+  if (lab.activeHead() && o.head_cameras && o.follow_face) follower_ = std::make_unique<FaceFollowLoop>(lab.config());
+  if (!o.fakenect_dump.empty()) dump_ = std::make_unique<FakenectDumpWriter>(o.fakenect_dump);
+}
+
+FrameRecorder::~FrameRecorder() = default;
+
+void FrameRecorder::kinectFrame(RgbdFrame&& f) {
+  writer_.writeKinectFrame(f);
+  if (dump_) dump_->write(f, lab_.kinect()->tiltState());
+  ++summary_.kinect_frames;
+  if (follower_) follower_->kinectFrame(f);
+  last_kinect_ = std::move(f);
+}
+
+void FrameRecorder::recordFrame() {
+  SessionWriter& writer = writer_;
+  const double period = 1.0 / lab_.config().kinect.frame_rate;
+  if (truth_) truth_->frame(writer);
+  if (Robot* robot = lab_.robot())
+    for (const DeviceEvent& e : robot->takeEvents()) writer.writeEvent(e.stamp, e.kind, e.detail);
+
+  if (RgbdCamera* kinect = lab_.kinect()) {
+    // A simulated Kinect renders a frame on each grab; a real one hands over what it queued.
+    if (!lab_.realtime()) {
+      if (auto f = kinect->grab()) kinectFrame(std::move(*f));
+    } else {
+      while (auto f = kinect->grab()) kinectFrame(std::move(*f));
+    }
+    for (const DeviceEvent& e : kinect->takeEvents()) {
+      writer.writeEvent(e.stamp, e.kind, e.detail);
+      ++summary_.device_events;
+    }
+    for (const DeviceClockSample& s : kinect->takeClockSamples())
+      if (kinect_clock_)
+        writer.writeRow("streams/clock_kinect.csv", {F::format(s.mapped), std::to_string(s.ticks), F::format(s.arrival), F::format(s.offset_ns),
+                                                     F::format(s.drift_ppm), F::format(s.residual_ns)});
+    const TiltState tilt = kinect->tiltState();
+    writer.writeRow("streams/kinect_tilt.csv", {F::format(tilt.stamp), F::format(tilt.tilt_deg), F::format(tilt.accelerometer.x()),
+                                                F::format(tilt.accelerometer.y()), F::format(tilt.accelerometer.z())});
+  }
+  if (Robot* robot = lab_.robot()) {
+    const RobotState rs = robot->state();
+    std::vector<std::string> row = {F::format(rs.stamp)};
+    for (int a = 0; a < 2; ++a)
+      for (double q : rs.arm[a]) row.push_back(F::format(q));
+    row.push_back(F::format(rs.head_pan));
+    row.push_back(rs.moving ? "1" : "0");
+    writer.writeRow("streams/robot_state.csv", row);
+  }
+  if (ActiveHead* head = lab_.activeHead()) {
+    const ActiveHeadState hs = head->state();
+    writer.writeRow("streams/active_head.csv", {F::format(hs.stamp), F::format(hs.position[0]), F::format(hs.position[1]), F::format(hs.position[2]),
+                                                F::format(hs.position[3]), F::format(hs.zoom[0]), F::format(hs.zoom[1]), F::format(hs.focus[0]),
+                                                F::format(hs.focus[1])});
+    if (options_.head_cameras && frame_ % 2 == 0) {
+      std::optional<ImageFrame> images[2];
+      for (HeadCamera c : {HeadCamera::Left, HeadCamera::Right})
+        if ((images[static_cast<int>(c)] = head->camera(c)->grab())) {
+          writer.writeImage(c == HeadCamera::Left ? "head_left" : "head_right", *images[static_cast<int>(c)]);
+          ++summary_.head_frames;
+        }
+      if (follower_) follower_->headFrames(*head, images[0] ? &*images[0] : nullptr, images[1] ? &*images[1] : nullptr, 2 * period);
+      for (int c = 0; c < 2; ++c)
+        if (images[c]) last_head_[c] = std::move(images[c]);
+    }
+  }
+  ++frame_;
+}
+
+RecordSummary recordSession(Lab& lab, const RecordOptions& o, const std::function<void(double)>& progress, const std::function<bool()>& should_stop) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const LabConfig& config = lab.config();
+  const bool simulated = allSimulated(lab);
+  SessionMetadata meta;
+  meta.session_id = (simulated ? "sim-" : "lab-") + std::to_string(lab.seed());
+  meta.lab_file = config.source_file;
+  meta.lab_name = config.name;
+  meta.participant = o.participant;
+  meta.source = simulated ? "sim" : "devices";
+  meta.seed = lab.seed();
+  meta.color_format = o.color_format;
+  SessionWriter writer(o.out_dir, meta);
+  FrameRecorder recorder(lab, writer, o);
+  std::string start = simulated ? "simulated lab, seed " + std::to_string(lab.seed()) : "lab " + config.name + ":";
+  if (!simulated)
+    for (const LabDevice& d : lab.devices()) start += " " + d.name + " " + d.backend + (d.status.message.empty() ? "" : " (" + d.status.message + ")");
+  writer.writeEvent(lab.now(), "session_start", start);
+
+  const double period = 1.0 / config.kinect.frame_rate;
+  const auto frames = static_cast<std::int64_t>(std::floor(o.seconds * config.kinect.frame_rate + 1e-9));
+  std::string status, why;
+  for (std::int64_t i = 0; i < frames; ++i) {
+    if (should_stop && should_stop()) {
+      status = "aborted";
+      why = o.stop_reason ? o.stop_reason() : "stopped";
+      break;
+    }
+    lab.advance(period);
+    recorder.recordFrame();
+    if (progress && (i % 15 == 0 || i + 1 == frames)) progress(static_cast<double>(i + 1) / static_cast<double>(frames));
+  }
+  RecordSummary s = recorder.summary();
+  s.status = status.empty() ? "complete" : status;
+  writer.writeEvent(lab.now(), "session_end", why.empty() ? s.status : s.status + ": " + why);
+  writer.close(s.status, why);
+  if (!writer.lastError().empty()) s.status = "damaged: " + writer.lastError();
+  s.lab_seconds = toSeconds(lab.now());
+  s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return s;
+}
+
+}  // namespace gazelab
