@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
         {"calibrate", {"lab", "board", "square", "images", "out", "pattern", "subpix-window", "fix-aspect", "zero-tangent", "fix-k3", "ros", "camera-name",
                        "fix-intrinsics", "left", "right", "left-pattern", "right-pattern", "force", "camera"}},
         {"skin", {"out", "published", "exposures", "sigma", "chart", "mask", "step", "threshold"}},
-        {"evaluate", {"chart", "rgbd", "folds", "out", "json", "profile", "method", "calibration-share", "outliers", "smooth"}},
+        {"evaluate", {"chart", "rgbd", "truth", "kinect-only", "folds", "out", "json", "profile", "method", "calibration-share", "outliers", "smooth"}},
         {"track", {"chart", "rgbd", "from", "to", "kinect-only", "out", "overlay"}},
         {"face", {"fov", "model", "overlay", "upsample"}},
     };

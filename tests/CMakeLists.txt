@@ -31,6 +31,9 @@ add_executable(gazelab_core_tests
   core/calibration/view_coverage_test.cc
   core/devices/baxter_kinematics_test.cc
   core/devices/speech_synth_test.cc
+  core/devices/device_clock_test.cc
+  core/devices/freenect/fakenect_dump_test.cc
+  core/lab/lab_test.cc
   core/recording/image_file_test.cc
   core/recording/session_reader_test.cc
   core/recording/session_writer_test.cc
@@ -64,6 +67,9 @@ add_executable(gazelab_core_tests
 target_link_libraries(gazelab_core_tests PRIVATE gazelab_core opencv_calib3d GTest::gtest GTest::gtest_main)
 target_compile_definitions(gazelab_core_tests PRIVATE GAZELAB_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data"
   OPENCV_SAMPLES_DIR="${GAZELAB_OPENCV_SAMPLES_DIR}")
+if(GAZELAB_HAVE_FREENECT)
+  target_compile_definitions(gazelab_core_tests PRIVATE GAZELAB_HAVE_FREENECT=1)
+endif()
 gtest_discover_tests(gazelab_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 if(GAZELAB_BUILD_UI)
@@ -75,6 +81,12 @@ add_test(NAME app.cli.RefusesABadLabFileNamingLineAndField
   COMMAND gazelab-cli check-lab ${CMAKE_CURRENT_SOURCE_DIR}/app/bad.lab)
 set_tests_properties(app.cli.RefusesABadLabFileNamingLineAndField PROPERTIES
   PASS_REGULAR_EXPRESSION "bad.lab:7: \\[table\\] legs: unknown key.*bad.lab:8: \\[kinect\\] look_at: missing required field.*bad.lab:10: \\[kinect\\] noise_disparity: 'lots' is not a number")
+# A backend this build lacks, and a calibration file that does not load, each named by line and key.
+add_test(NAME app.cli.CheckLabRefusesAMissingBackendAndABadCalibration
+  COMMAND sh -c "mkdir -p \"$2\"; sed 's/^\\[robot\\]$/[robot]\\nbackend = ros/' \"$1\" > \"$2/ros.lab\"; \"$0\" check-lab \"$2/ros.lab\"; cp \"$1\" \"$2/cal.lab\"; printf '[calibrations]\\nrgbd = nowhere.yaml\\n' >> \"$2/cal.lab\"; \"$0\" check-lab \"$2/cal.lab\"; echo exit $?"
+          $<TARGET_FILE:gazelab-cli> ${CMAKE_SOURCE_DIR}/resources/labs/default.lab ${CMAKE_CURRENT_BINARY_DIR}/cli_check_lab)
+set_tests_properties(app.cli.CheckLabRefusesAMissingBackendAndABadCalibration PROPERTIES
+  PASS_REGULAR_EXPRESSION "ros.lab:82: \\[robot\\] backend: this build has no 'ros' robot backend .*; it has: sim, none.*cal.lab:[0-9]+: calibrations.rgbd: .*nowhere.yaml: .*exit 1")
 add_test(NAME app.cli.SimRecordsASession
   COMMAND sh -c "rm -rf \"$1\" && \"$0\" sim --seconds 1 --seed 3 --out \"$1\" && test -s \"$1/kinect/disparity/000029.tiff\"" $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_session)
 set_tests_properties(app.cli.SimRecordsASession PROPERTIES TIMEOUT 300 FIXTURES_SETUP sim_session)
@@ -164,6 +176,25 @@ endforeach()
 add_test(NAME app.cli.ARefusedTrackLeavesItsOutputAsItWas
   COMMAND sh -c "echo good > \"$1\"; \"$0\" track /nonexistent --out \"$1\"; cat \"$1\"" $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_gaze_kept.csv)
 set_tests_properties(app.cli.ARefusedTrackLeavesItsOutputAsItWas PROPERTIES PASS_REGULAR_EXPRESSION "nonexistent/session.json: not a GazeLab session.*good")
+
+# The libfreenect Kinect backend with no hardware: a simulated session's Kinect stream written as
+# a fakenect dump and replayed through Debian's fakenect (libfreenect-bin) into
+# resources/labs/fakenect.lab (Kinect libfreenect, robot and head simulated): frames bit for
+# bit, the dump's end a device_lost gap, track and evaluate as on the source; then E1 on that
+# lab (100 s in real time). Each replay runs under `timeout` (fakenect blocks at a dump's end).
+find_program(GAZELAB_FAKENECT fakenect)
+if(GAZELAB_HAVE_FREENECT AND GAZELAB_FAKENECT)
+  add_test(NAME app.cli.FakenectReplayIsTheSourceBitForBit
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app/fakenect_replay.sh replay $<TARGET_FILE:gazelab-cli> ${CMAKE_SOURCE_DIR}/resources/labs/fakenect.lab
+            ${CMAKE_CURRENT_BINARY_DIR}/cli_fakenect)
+  set_tests_properties(app.cli.FakenectReplayIsTheSourceBitForBit PROPERTIES TIMEOUT 300 FIXTURES_SETUP fakenect_dump
+    PASS_REGULAR_EXPRESSION "180 frames identical to the source's.*replay ok" FAIL_REGULAR_EXPRESSION "FAIL:")
+  add_test(NAME app.cli.RunE1OnAFakenectKinect
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app/fakenect_replay.sh run $<TARGET_FILE:gazelab-cli> ${CMAKE_SOURCE_DIR}/resources/labs/fakenect.lab
+            ${CMAKE_CURRENT_BINARY_DIR}/cli_fakenect)
+  set_tests_properties(app.cli.RunE1OnAFakenectKinect PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED fakenect_dump
+    PASS_REGULAR_EXPRESSION "status +finished \\(27 of 27 steps\\).*180 frames identical to the source's.*run ok" FAIL_REGULAR_EXPRESSION "FAIL:")
+endif()
 
 # Camera calibration from a folder, on OpenCV's real sample images (opencv-doc), with the
 # refinement window of OpenCV's own sample: the published calibration within 1 px.

@@ -55,6 +55,8 @@ GazeEvaluationOptions truthEvaluationOptions(const Args& a) {
   GazeEvaluationOptions o;
   o.chart_file = a.get("chart");
   o.rgbd_calibration = a.get("rgbd");
+  o.truth_session = a.get("truth");
+  o.use_head_cameras = !a.has("kinect-only");
   o.outlier_share = number(a, "outliers", 0.0);
   o.calibration_share = number(a, "calibration-share", 0.4);
   o.smooth_fixations_s = number(a, "smooth", o.smooth_fixations_s);
@@ -116,6 +118,7 @@ int cmdEvaluate(const Args& a) {
   if (a.has("help") || a.positional.size() != 1) {
     std::puts("usage: gazelab-cli evaluate SESSION [--json FILE] [--outliers SHARE] [--calibration-share SHARE]\n"
               "                           [--chart CHART.png] [--rgbd RGBD.yaml] [--profile OUT] [--method mean|median|lmeds|affine] [--smooth S]\n"
+              "                           [--truth SOURCE] [--kinect-only]\n"
               "  runs the tracking pipeline on a simulated session's Kinect frames and measures the gaze\n"
               "  against the session's truth: the first SHARE (default 0.4) of the frames calibrates the\n"
               "  participant's bias (seed 001 Eq. 55-59: mean, median, LMedS; and affine, a gain and an offset\n"
@@ -124,6 +127,9 @@ int cmdEvaluate(const Args& a) {
               "  target at tau = 5, 10, 15, 20 deg (Eq. 18). --outliers gives that share of the calibration\n"
               "  frames a wrong target; --profile saves the participant's profile of --method (default lmeds).\n"
               "  Within fixations each sample's gaze is averaged over +-S seconds (default 0.1; 0 for none).\n"
+              "  --truth: SESSION replays simulated session SOURCE (its Kinect stream written with `sim --fakenect`\n"
+              "  and recorded back through libfreenect); its frames are scored against SOURCE's truth, paired by\n"
+              "  the Kinect's device timestamps. --kinect-only reads the eyes in the Kinect's images alone.\n"
               "\n"
               "usage: gazelab-cli evaluate SESSION SESSION... [--json FILE] [--rgbd RGBD.yaml | --rgbd RGBD1.yaml,RGBD2.yaml,...] [the options above]\n"
               "  several simulated sessions (gazelab-cli sim), a participant each: every one against its own\n"

@@ -14,6 +14,7 @@
 #include "attention/lab_targets.h"
 #include "calibration/calibration_file.h"
 #include "config/lab_config.h"
+#include "devices/freenect/fakenect_dump.h"
 #include "recording/session_reader.h"
 #include "util/json_text.h"
 #include "util/random.h"
@@ -82,6 +83,33 @@ std::map<std::string, double> readParticipantTruth(const std::string& file, cons
   return out;
 }
 
+// The source's truth keyed by the replay's stamps: the replay's clock_kinect.csv gives each of
+// its frames' device ticks, which are the source frame's fakenectTicks().
+std::map<std::int64_t, TruthRow> replayedTruth(const std::string& replay, const std::string& source,
+                                               const std::map<std::int64_t, TruthRow>& source_truth) {
+  const std::string clock_file = replay + "/streams/clock_kinect.csv";
+  if (!std::filesystem::exists(clock_file))
+    throw std::runtime_error(clock_file + ": missing (only a session recorded from a real or replayed Kinect has its clock)");
+  const CsvTable frames = readCsv(source + "/streams/kinect.csv");
+  std::map<std::uint32_t, std::int64_t> source_at_ticks;
+  for (const auto& r : frames.rows) {
+    const auto t = static_cast<std::int64_t>(cell(frames, r, "t_ns"));
+    source_at_ticks[fakenectTicks(t)] = t;
+  }
+  const CsvTable clock = readCsv(clock_file);
+  std::map<std::int64_t, TruthRow> out;
+  for (size_t i = 0; i < clock.rows.size(); ++i) {
+    const auto& r = clock.rows[i];
+    const auto ticks = static_cast<std::uint32_t>(static_cast<std::uint64_t>(std::stoll(text(clock, r, "device_ticks"))) & 0xffffffffu);
+    const auto at = source_at_ticks.find(ticks);
+    if (at == source_at_ticks.end())
+      throw std::runtime_error(clock_file + ":" + std::to_string(i + 2) + ": device timestamp " + std::to_string(ticks) + " is no frame of " + source +
+                               " (is this session a replay of it?)");
+    if (const auto t = source_truth.find(at->second); t != source_truth.end()) out[static_cast<std::int64_t>(cell(clock, r, "t_ns"))] = t->second;
+  }
+  return out;
+}
+
 }  // namespace
 
 GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationOptions& o) {
@@ -90,7 +118,8 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
   ev.tau_deg = o.tau_deg;
 
   // The truth, by time stamp.
-  const std::string truth_file = dir + "/truth/ground_truth.csv";
+  const std::string truth_dir = o.truth_session.empty() ? dir : o.truth_session;
+  const std::string truth_file = truth_dir + "/truth/ground_truth.csv";
   if (!std::filesystem::exists(truth_file)) throw std::runtime_error(truth_file + ": missing (evaluation needs a simulated session's truth)");
   const CsvTable truth = readCsv(truth_file);
   std::map<std::int64_t, TruthRow> truth_at;
@@ -112,7 +141,8 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
   }
 
   const std::map<std::string, double> participant =
-      readParticipantTruth(dir + "/truth/parameters.yaml", {"bias_pan_deg", "bias_tilt_deg", "iris_radius"});
+      readParticipantTruth(truth_dir + "/truth/parameters.yaml", {"bias_pan_deg", "bias_tilt_deg", "iris_radius"});
+  if (!o.truth_session.empty()) truth_at = replayedTruth(dir, o.truth_session, truth_at);
   if (participant.count("bias_pan_deg") && participant.count("bias_tilt_deg"))
     ev.true_bias_deg = Eigen::Vector2d(participant.at("bias_pan_deg"), participant.at("bias_tilt_deg"));
   if (participant.count("iris_radius")) ev.true_iris_radius = participant.at("iris_radius");

@@ -25,6 +25,10 @@ namespace gazelab {
 struct GazeEvaluationOptions {
   std::string chart_file;           // empty: the default skin chart
   std::string rgbd_calibration;     // empty: the lab file's factory Kinect values
+  // The simulated session this one replays (its Kinect stream written as a fakenect dump and
+  // recorded back through libfreenect): the truth is that session's, each frame paired with the
+  // source's by the Kinect's device timestamp (streams/clock_kinect.csv). Empty: the session's own.
+  std::string truth_session;
   double calibration_share = 0.4;   // the first share of the session calibrates, the rest tests
   bool use_head_cameras = true;     // read the eyes in the active head's images where there are any
   double outlier_share = 0.0;       // calibration frames given a wrong target (an annotation error)

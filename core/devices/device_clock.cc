@@ -10,6 +10,7 @@ namespace {
 // A quartz clock keeps within 100 ppm of its rate; a fit beyond twice that is latency growing
 // (a host falling behind), not drift.
 constexpr double kMaxDrift = 200e-6;
+constexpr double kDriftSpanNs = 60e9;  // the stream's span before its drift is fitted
 }  // namespace
 
 DeviceClock::DeviceClock(double rate_hz, int bits, double window_s)
@@ -49,9 +50,7 @@ DeviceClockSample DeviceClock::map(std::uint64_t raw, TimestampNs arrival) {
 
   const double nominal = 1e9 / rate_hz_;  // ns per tick
   double slope = nominal;
-  // The drift is measured only over a second or more of samples: over less, latency jitter is
-  // larger than any real clock's drift.
-  if (n_ >= 3 && std::sqrt(c_tt_ / static_cast<double>(n_)) * nominal > 0.3e9) slope = c_ta_ / c_tt_;
+  if (n_ >= 3 && t * nominal >= kDriftSpanNs) slope = c_ta_ / c_tt_;
   slope = std::clamp(slope, nominal * (1 - kMaxDrift), nominal * (1 + kMaxDrift));
 
   recent_.emplace_back(t, a);
@@ -64,7 +63,7 @@ DeviceClockSample DeviceClock::map(std::uint64_t raw, TimestampNs arrival) {
   s.ticks = ticks;
   s.arrival = arrival;
   s.offset_ns = static_cast<double>(arrival0_) + offset - slope * static_cast<double>(tick0_);
-  s.drift_ppm = (slope / nominal - 1) * 1e6;
+  s.drift_ppm = (nominal / slope - 1) * 1e6;  // a fast device clock: more ticks a second, fewer ns a tick
   s.mapped = arrival0_ + static_cast<TimestampNs>(std::llround(offset + slope * t));
   if (last_mapped_ != 0 && s.mapped <= last_mapped_) s.mapped = last_mapped_ + 1;
   last_mapped_ = s.mapped;

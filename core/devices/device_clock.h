@@ -3,8 +3,10 @@
 // device's tick counter (unsigned, wrapping at 2^bits, running at a nominal rate) and the
 // session time at which the sample arrived; it gives the sample's session time. Arrival =
 // true time + a latency that is never negative, so the fit follows the lower envelope of the
-// arrivals: the drift (the device clock's rate against the session's) by least squares over
-// the whole stream, the offset as the smallest arrival minus model over the recent samples.
+// arrivals: the offset is the smallest arrival minus model over the recent samples. The drift
+// (the device clock's rate against the session's) is fitted by least squares over the whole
+// stream once it spans a minute: over less, millisecond jitter hides the tens of parts per
+// million a quartz clock drifts by, and until then the device's spacing is kept exactly.
 // Mapped times never go backwards: a stamp at or before the last one is moved just after it.
 #include <cstdint>
 #include <deque>
@@ -25,7 +27,7 @@ struct DeviceClockSample {
 class DeviceClock {
  public:
   // `rate_hz`: nominal ticks per second (a Kinect v1: 60 MHz); `bits`: where the counter wraps.
-  DeviceClock(double rate_hz, int bits = 32, double window_s = 5.0);
+  DeviceClock(double rate_hz, int bits = 32, double window_s = 30.0);
   DeviceClockSample map(std::uint64_t raw_ticks, TimestampNs arrival);
   // Forgets the fit (the device was unplugged; its counter restarted).
   void reset();

@@ -207,20 +207,27 @@ void FreenectKinect::Impl::readTilt() {
 }
 
 void FreenectKinect::Impl::run() {
+  // The search for a missing device backs off from 1 s to 8 s, and starts again at 1 s once
+  // it has delivered frames.
+  TimestampNs retry = kNsPerSecond;
   while (!quit) {
     if (!dev) {
       std::string why;
       if (!open(why)) {
         if (!streaming && !lost_once) setStatus(false, true, why);
-        sleepFor(kNsPerSecond);
+        sleepFor(retry);
+        retry = std::min(2 * retry, 8 * kNsPerSecond);
         continue;
       }
       polls = 0;
     }
     timeval timeout{0, 100'000};
     if (freenect_process_events_timeout(ctx, &timeout) < 0) {
+      const bool was_streaming = streaming;
       lose("libfreenect stopped delivering: the device was unplugged, or a fakenect replay ended");
-      sleepFor(kNsPerSecond);
+      if (was_streaming) retry = kNsPerSecond;
+      sleepFor(retry);
+      retry = std::min(2 * retry, 8 * kNsPerSecond);
       continue;
     }
     if (streaming && clock.now() - last_arrival > kStallNs) {

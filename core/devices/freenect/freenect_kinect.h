@@ -6,7 +6,8 @@
 // +-27 degrees), the LED and the accelerometer. The device is the one with the lab file's serial
 // number, or the first.
 //
-// No device: the status says "no Kinect found" and the backend keeps looking once a second.
+// No device: the status says "no Kinect found" and the backend keeps looking, every second at
+// first and every 8 s after a while.
 // A device lost mid-stream (libfreenect reports an error, or no frame for two seconds): a
 // device_lost event, and the same search until it delivers frames again (device_back). Frames
 // wait in a queue of three seconds for grab(); when the caller falls further behind, the
