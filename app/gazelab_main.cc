@@ -5,6 +5,7 @@
 #include <QTimer>
 #include <cstdio>
 #include <map>
+#include <memory>
 
 #include "config/lab_config.h"
 #include "i18n/language.h"
@@ -37,7 +38,16 @@ int main(int argc, char** argv) {
     QMessageBox::critical(nullptr, "GazeLab", gazelab::labFileRefusedMessage(e.what()));
     return 1;
   }
-  gazelab::MainWindow window(lab, parser.value(seed_opt).toULongLong());
+  // Opening the lab's devices can still refuse it: a calibration file that does not load.
+  std::unique_ptr<gazelab::MainWindow> main_window;
+  try {
+    main_window = std::make_unique<gazelab::MainWindow>(lab, parser.value(seed_opt).toULongLong());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gazelab: the lab was refused:\n%s\n", e.what());
+    QMessageBox::critical(nullptr, "GazeLab", gazelab::labFileRefusedMessage(e.what()));
+    return 1;
+  }
+  gazelab::MainWindow& window = *main_window;
   window.show();
   QWidget* shown = &window;
   if (parser.isSet(calibrate_opt)) {

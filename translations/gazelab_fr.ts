@@ -484,6 +484,11 @@ Profil (toutes les images) : biais en lacet %8°, en tangage %9° ; gain en lace
     </message>
     <message>
         <location filename="../ui/main_window.cc" line="94"/>
+        <source>Backend</source>
+        <translation>Pilote</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="94"/>
         <source>Rate (Hz)</source>
         <translation>Fréquence (Hz)</translation>
     </message>
@@ -618,6 +623,11 @@ Profil (toutes les images) : biais en lacet %8°, en tangage %9° ; gain en lace
 Running on the simulated lab.</source>
         <translation>GazeLab : un poste de travail pour les expériences de regard en interaction humain-robot.
 Fonctionne sur le laboratoire simulé.</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="183"/>
+        <source>Lab %1: Kinect %2, robot %3, active head %4</source>
+        <translation>Laboratoire %1 : Kinect %2, robot %3, tête active %4</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cc" line="179"/>

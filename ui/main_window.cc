@@ -90,8 +90,8 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
   gaze_dock->setWidget(gaze_panel_);
   addDockWidget(Qt::BottomDockWidgetArea, gaze_dock);
 
-  status_ = new QTableWidget(0, 4);
-  status_->setHorizontalHeaderLabels({tr("Device"), tr("Connected"), tr("Fault"), tr("Rate (Hz)")});
+  status_ = new QTableWidget(0, 5);
+  status_->setHorizontalHeaderLabels({tr("Device"), tr("Backend"), tr("Connected"), tr("Fault"), tr("Rate (Hz)")});
   status_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
   status_->verticalHeader()->hide();
   status_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -176,7 +176,13 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
   });
   clock_label_ = new QLabel(this);
   statusBar()->addPermanentWidget(clock_label_);
-  statusBar()->showMessage(tr("Simulated lab, seed %1").arg(seed));
+  const LabConfig& opened = runner_->lab();
+  if (opened.kinect.backend.name == "sim" && opened.robot_backend.name == "sim" && opened.active_head.backend.name == "sim")
+    statusBar()->showMessage(tr("Simulated lab, seed %1").arg(seed));
+  else
+    statusBar()->showMessage(tr("Lab %1: Kinect %2, robot %3, active head %4")
+                                 .arg(QString::fromStdString(opened.name), QString::fromStdString(opened.kinect.backend.name),
+                                      QString::fromStdString(opened.robot_backend.name), QString::fromStdString(opened.active_head.backend.name)));
 
   resize(1500, 950);
   QSettings settings;
@@ -303,11 +309,12 @@ void MainWindow::refresh() {
   scene_->showSnapshot(s);
   status_->setRowCount(static_cast<int>(s.devices.size()));
   for (int i = 0; i < static_cast<int>(s.devices.size()); ++i) {
-    const DeviceStatus& d = s.devices[static_cast<size_t>(i)];
-    const QString cells[4] = {QString::fromStdString(d.name), d.connected ? tr("yes") : tr("no"),
+    const LabDevice& device = s.devices[static_cast<size_t>(i)];
+    const DeviceStatus& d = device.status;
+    const QString cells[5] = {QString::fromStdString(device.name), QString::fromStdString(device.backend), d.connected ? tr("yes") : tr("no"),
                               d.fault ? QString::fromStdString(d.message) : (d.message.empty() ? tr("none") : QString::fromStdString(d.message)),
                               QString::number(d.frame_rate, 'f', 1)};
-    for (int c = 0; c < 4; ++c) {
+    for (int c = 0; c < 5; ++c) {
       auto* item = status_->item(i, c);
       if (!item) status_->setItem(i, c, item = new QTableWidgetItem);
       item->setText(cells[c]);

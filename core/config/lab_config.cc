@@ -212,6 +212,9 @@ LabConfig fromDocument(const KeyValueDocument& doc) {
       else k.noise_correlation_px = corr;
       k.missing_readings = r.number("missing_readings", k.missing_readings, 0.0, 0.5);
       k.intrinsics_spread = r.number("intrinsics_spread", k.intrinsics_spread, 0.0, 0.2);
+      const Eigen::VectorXd pose = r.numbers("pose_spread", 2, k.pose_spread);
+      if (!(pose(0) >= 0 && pose(0) <= 0.2 && pose(1) >= 0 && pose(1) <= 10)) r.fail("pose_spread", "metres 0-0.2 and degrees 0-10 are needed");
+      else k.pose_spread = pose;
       k.frame_rate = r.number("frame_rate", k.frame_rate, 1.0, 120.0);
       const bool color_ok = (k.color.width == 640 && k.color.height == 480) || (k.color.width == 1280 && k.color.height == 1024);
       if (!color_ok) r.fail("color_size", "a Kinect v1 gives 640x480 colour, or 1280x1024 in its high-resolution mode");

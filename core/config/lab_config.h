@@ -57,6 +57,10 @@ struct KinectConfig {
   Eigen::Vector2d noise_correlation_px{0.0, 0.0};
   double missing_readings = 0.0;         // 0..0.5
   double intrinsics_spread = 0.01;       // relative spread of the true intrinsics around nominal
+  // How far the simulated Kinect truly stands from its nominal pose (position, look_at): one
+  // sigma in metres along each axis and in degrees about each, as a real mount is off the
+  // drawing. 0 0: exactly where the lab file says.
+  Eigen::Vector2d pose_spread{0.0, 0.0};
   double frame_rate = 30.0;
 };
 

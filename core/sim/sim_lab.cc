@@ -155,6 +155,13 @@ SimLab::SimLab(const LabConfig& lab, std::uint64_t seed) : lab_(lab), seed_(seed
   kinect_truth_.disparity.distortion = drawDisparityPattern(kc.depth.width, kc.depth.height, kc.pattern_amplitude, kin_rng);
   kinect_truth_.noise_disparity = kc.noise_disparity;
   kinect_truth_.color_to_lab = cameraLookAt(kc.position, kc.look_at);
+  if (kc.pose_spread.maxCoeff() > 0) {
+    // Drawn last, so that every other draw is the same with or without a spread.
+    const Eigen::Vector3d dp(kin_rng.normal(0, kc.pose_spread(0)), kin_rng.normal(0, kc.pose_spread(0)), kin_rng.normal(0, kc.pose_spread(0)));
+    const Eigen::Vector3d dr(kin_rng.normal(0, deg2rad(kc.pose_spread(1))), kin_rng.normal(0, deg2rad(kc.pose_spread(1))),
+                             kin_rng.normal(0, deg2rad(kc.pose_spread(1))));
+    kinect_truth_.color_to_lab = poseFromXyzRpy(dp, dr) * kinect_truth_.color_to_lab;
+  }
 
   Random head_rng = root.derive("active_head");
   const ActiveHeadConfig& hc = lab.active_head;

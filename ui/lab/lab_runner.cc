@@ -6,6 +6,8 @@
 
 #include "control/face_follow_loop.h"
 #include "devices/active_head.h"
+#include "devices/active_head_kinematics.h"
+#include "devices/baxter_kinematics.h"
 #include "devices/camera.h"
 #include "devices/rgbd_camera.h"
 #include "devices/robot.h"
@@ -44,10 +46,9 @@ LabRunner::LabRunner(const LabConfig& lab, std::uint64_t seed, QObject* parent)
       seed_(seed),
       runtime_(std::make_unique<Lab>(lab, seed)),
       sim_(runtime_->sim()),
-      follow_(std::make_unique<FaceFollowLoop>(lab)),
       speech_(std::make_unique<SpeechSynth>()) {
-  if (!sim_ || runtime_->realtime() || !runtime_->kinect() || !runtime_->robot() || !runtime_->activeHead())
-    throw std::invalid_argument(lab.source_file + ": the workstation opens only the simulated lab so far (every backend sim)");
+  if (runtime_->activeHead()) follow_ = std::make_unique<FaceFollowLoop>(lab);
+  if (runtime_->robot()) kinematics_ = std::make_unique<BaxterKinematics>(robotUrdfPath(lab));
 }
 
 LabRunner::~LabRunner() { stop(); }
@@ -100,13 +101,18 @@ void LabRunner::beginProtocol(ProtocolRequest& r) {
   r.options.simulated_operator = false;
   protocol_realtime_ = r.realtime;
   try {
-    // The run's own lab, on its seed; its face following is the recorder's.
-    auto lab = std::make_unique<Lab>(lab_, r.options.seed);
-    auto run = std::make_unique<ProtocolRun>(*lab, r.protocol, std::move(r.plan), r.participant, r.options);
-    runtime_ = std::move(lab);
-    sim_ = runtime_->sim();
-    protocol_ = std::move(run);
-    spoken_ = sim_->robotSim().speech.size();
+    // A simulated lab: the run's own, on its seed. Real devices: the lab as it is. Its face
+    // following is the recorder's.
+    if (runtime_->realtime()) {
+      protocol_ = std::make_unique<ProtocolRun>(*runtime_, r.protocol, std::move(r.plan), r.participant, r.options);
+    } else {
+      auto lab = std::make_unique<Lab>(lab_, r.options.seed);
+      auto run = std::make_unique<ProtocolRun>(*lab, r.protocol, std::move(r.plan), r.participant, r.options);
+      runtime_ = std::move(lab);
+      sim_ = runtime_->sim();
+      protocol_ = std::move(run);
+    }
+    spoken_ = sim_ ? sim_->robotSim().speech.size() : 0;
     st.spoken = protocol_realtime_ && speech_->available();
     st.running = true;
     st.state = SequencerState::Running;
@@ -127,8 +133,8 @@ void LabRunner::endProtocol(const std::string& why) {
   protocol_status_.kinect_frames = summary.kinect_frames;
   protocol_.reset();
   // Back to free viewing on the run's lab, from where the protocol left it.
-  sim_->setRobotReaching(true);
-  follow_ = std::make_unique<FaceFollowLoop>(lab_);
+  if (sim_) sim_->setRobotReaching(true);
+  if (runtime_->activeHead()) follow_ = std::make_unique<FaceFollowLoop>(lab_);
 }
 
 void LabRunner::run() {
@@ -159,11 +165,11 @@ void LabRunner::run() {
       if (assistant_changed_) {
         assistant_changed_ = false;
         holder.reset();
-        sim_->setBoard(std::nullopt);
-        if (assistant_) {
+        if (sim_) sim_->setBoard(std::nullopt);
+        if (assistant_ && sim_) {
           holder.emplace(assistant_->holder, assistant_->seed);
           facing = assistant_->facing;
-          holder_start = toSeconds(sim_->now());
+          holder_start = toSeconds(runtime_->now());
         }
       }
     }
@@ -171,23 +177,25 @@ void LabRunner::run() {
       holder.reset();
       beginProtocol(*request);
       protocol_wall0 = clock::now();
-      protocol_lab0 = sim_->now();
+      protocol_lab0 = runtime_->now();
     }
     if (protocol_) {
       // The protocol's lab steps one Kinect period at a time, as `gazelab-cli run` steps it.
       for (const GazeSample& g : gaze) protocol_->gazeSample(g);
       for (const auto& [key, label] : keys) protocol_->key(key, label);
-      for (auto& c : commands) c(sim_->robot(), sim_->activeHead());
+      if (runtime_->robot() && runtime_->activeHead())
+        for (auto& c : commands) c(*runtime_->robot(), *runtime_->activeHead());
       protocol_->step();
-      // What the robot says, aloud when the run keeps to real time.
-      for (const auto& said = sim_->robotSim().speech; spoken_ < said.size(); ++spoken_)
-        if (protocol_status_.spoken) speech_->say(said[spoken_].second);
+      // What the simulated robot says, aloud when the run keeps to real time.
+      if (sim_)
+        for (const auto& said = sim_->robotSim().speech; spoken_ < said.size(); ++spoken_)
+          if (protocol_status_.spoken) speech_->say(said[spoken_].second);
       const FrameRecorder& rec = protocol_->recorder();
       std::optional<ActiveHeadFrames> head;
       if (rec.lastHeadImage(0) && rec.lastHeadImage(0)->stamp != shown_head_stamp) {
         shown_head_stamp = rec.lastHeadImage(0)->stamp;
         head.emplace();
-        head->state = sim_->activeHead().state();
+        head->state = runtime_->activeHead()->state();
         head->left = *rec.lastHeadImage(0);
         if (rec.lastHeadImage(1)) head->right = *rec.lastHeadImage(1);
       }
@@ -196,27 +204,34 @@ void LabRunner::run() {
       st.step = seq.currentStep();
       st.state = seq.state();
       st.waiting = seq.waitingFor();
-      st.elapsed_s = toSeconds(sim_->now() - protocol_lab0);
-      st.step_s = toSeconds(sim_->now() - seq.stepStarted());
-      st.waited_s = st.waiting == KeyWait::None ? 0.0 : toSeconds(sim_->now() - seq.waitingSince());
+      const TimestampNs now = runtime_->now();
+      st.elapsed_s = toSeconds(now - protocol_lab0);
+      st.step_s = toSeconds(now - seq.stepStarted());
+      st.waited_s = st.waiting == KeyWait::None ? 0.0 : toSeconds(now - seq.waitingSince());
       st.progress = seq.progress();
       st.asked_target = seq.askedTarget();
-      st.asked_point = st.asked_target.empty() || st.asked_target == "free" ? std::nullopt : sim_->targetPoint(st.asked_target);
+      st.asked_point = !sim_ || st.asked_target.empty() || st.asked_target == "free" ? std::nullopt : sim_->targetPoint(st.asked_target);
       st.kinect_frames = rec.summary().kinect_frames;
       std::optional<LabSnapshot> shown;
-      if (rec.lastKinectFrame()) shown = describe(*rec.lastKinectFrame(), std::move(head));
+      if (rec.lastKinectFrame() || runtime_->realtime()) shown = describe(rec.lastKinectFrame() ? &*rec.lastKinectFrame() : nullptr, std::move(head));
       if (protocol_->done()) endProtocol("stopped");
       if (shown) {
         shown->protocol = protocol_status_;
         publish(std::move(*shown));
       }
-      if (protocol_realtime_) std::this_thread::sleep_until(protocol_wall0 + std::chrono::nanoseconds(sim_->now() - protocol_lab0));
+      // A lab with real devices keeps to real time in its own advance().
+      if (protocol_realtime_ && protocol_ && !runtime_->realtime())
+        std::this_thread::sleep_until(protocol_wall0 + std::chrono::nanoseconds(runtime_->now() - protocol_lab0));
       continue;
     }
-    sim_->setFreeViewing(free_viewing_);
-    for (auto& c : commands) c(sim_->robot(), sim_->activeHead());
-    sim_->step(std::max(period, std::min(elapsed, 0.2)));
-    if (holder) {
+    Robot* robot = runtime_->robot();
+    ActiveHead* head_device = runtime_->activeHead();
+    RgbdCamera* kinect = runtime_->kinect();
+    if (sim_) sim_->setFreeViewing(free_viewing_);
+    if (robot && head_device)
+      for (auto& c : commands) c(*robot, *head_device);
+    runtime_->advance(runtime_->realtime() ? period : std::max(period, std::min(elapsed, 0.2)));
+    if (holder && sim_) {
       Pose camera = sim_->kinectColorPose();
       if (facing == AssistantRequest::Facing::HeadLeft || facing == AssistantRequest::Facing::HeadRight) {
         camera = sim_->activeHeadCameraPose(facing == AssistantRequest::Facing::HeadLeft ? 0 : 1);
@@ -227,71 +242,91 @@ void LabRunner::run() {
       }
       sim_->setBoard(holder->placement(camera, toSeconds(sim_->now()) - holder_start));
     }
-    auto f = sim_->kinect().grab();
-    if (free_viewing_) follow_->kinectFrame(*f);
+    // A simulated Kinect renders a frame on each grab; a real one hands over its queue, of which
+    // the newest is shown.
+    std::optional<RgbdFrame> f;
+    if (kinect && !runtime_->realtime()) f = kinect->grab();
+    else if (kinect)
+      while (auto g = kinect->grab()) f = std::move(g);
+    if (f && free_viewing_ && follow_) follow_->kinectFrame(*f);
     std::optional<ActiveHeadFrames> head;
-    if (head_every_frame_ || frame_ % 3 == 0) {
+    if (head_device && (head_every_frame_ || frame_ % 3 == 0)) {
       ActiveHeadFrames& h = head.emplace();
-      h.state = sim_->activeHead().state();
-      if (auto l = sim_->activeHead().camera(HeadCamera::Left)->grab()) h.left = *l;
-      if (auto r = sim_->activeHead().camera(HeadCamera::Right)->grab()) h.right = *r;
-      const double head_now = toSeconds(sim_->now());
-      if (free_viewing_) follow_->headFrames(sim_->activeHead(), &h.left, &h.right, last_head_frames < 0 ? 3 * period : head_now - last_head_frames);
+      h.state = head_device->state();
+      if (auto l = head_device->camera(HeadCamera::Left)->grab()) h.left = *l;
+      if (auto r = head_device->camera(HeadCamera::Right)->grab()) h.right = *r;
+      const double head_now = toSeconds(runtime_->now());
+      if (free_viewing_) follow_->headFrames(*head_device, &h.left, &h.right, last_head_frames < 0 ? 3 * period : head_now - last_head_frames);
       last_head_frames = head_now;
     }
-    LabSnapshot s = describe(*f, std::move(head));
-    if (s.head_frames)
-      if (auto c = sim_->robot().headCamera()->grab()) s.robot_camera = toQImage(c->image);
-    if (ir_wanted_) s.ir_raw = sim_->renderKinectIr();
+    LabSnapshot s = describe(f ? &*f : nullptr, std::move(head));
+    if (s.head_frames && robot)
+      if (auto c = robot->headCamera()->grab()) s.robot_camera = toQImage(c->image);
+    if (ir_wanted_ && sim_) s.ir_raw = sim_->renderKinectIr();
     publish(std::move(s));
-    const double spent = std::chrono::duration<double>(clock::now() - now).count();
-    if (spent < period) std::this_thread::sleep_for(std::chrono::duration<double>(period - spent));
+    if (!runtime_->realtime()) {
+      const double spent = std::chrono::duration<double>(clock::now() - now).count();
+      if (spent < period) std::this_thread::sleep_for(std::chrono::duration<double>(period - spent));
+    }
   }
   if (protocol_) endProtocol("the workstation was closed");
 }
 
-LabSnapshot LabRunner::describe(const RgbdFrame& f, std::optional<ActiveHeadFrames> head) {
+LabSnapshot LabRunner::describe(const RgbdFrame* f, std::optional<ActiveHeadFrames> head) {
   const double period = 1.0 / lab_.kinect.frame_rate;
   LabSnapshot s;
-  s.kinect_color = toQImage(f.color);
-  s.kinect_depth = disparityToColorMap(f.disparity);
-  s.color_raw = f.color;
-  s.disparity_raw = f.disparity;
-  s.color_stamp = f.stamp;
+  if (f) {
+    s.kinect_color = toQImage(f->color);
+    s.kinect_depth = disparityToColorMap(f->disparity);
+    s.color_raw = f->color;
+    s.disparity_raw = f->disparity;
+    s.color_stamp = f->stamp;
+  }
   if (head) {
     s.head_left = toQImage(head->left.image);
     s.head_right = toQImage(head->right.image);
     s.head_frames = std::move(head);
   }
-  s.robot = sim_->robot().state();
-  s.endpoint[0] = sim_->robot().endpointPose(Arm::Left);
-  s.endpoint[1] = sim_->robot().endpointPose(Arm::Right);
-  s.head = sim_->activeHead().state();
+  Robot* robot = runtime_->robot();
+  ActiveHead* head_device = runtime_->activeHead();
+  if (robot) {
+    s.robot = robot->state();
+    s.endpoint[0] = robot->endpointPose(Arm::Left);
+    s.endpoint[1] = robot->endpointPose(Arm::Right);
+  }
+  if (head_device) s.head = head_device->state();
   const auto now = std::chrono::steady_clock::now();
   const double dt = frame_ == 0 ? period : std::chrono::duration<double>(now - last_publish_).count();
   last_publish_ = now;
   frame_dt_ = frame_ == 0 ? dt : 0.9 * frame_dt_ + 0.1 * dt;
   fps_ = 1.0 / std::max(frame_dt_, 1e-3);
   s.frame = frame_++;
-  s.sim_time = toSeconds(sim_->now());
-  s.kinect_fps = fps_;
-  s.devices = {sim_->kinect().status(), sim_->robot().status(), sim_->activeHead().status(),
-               sim_->activeHead().camera(HeadCamera::Left)->status(), sim_->activeHead().camera(HeadCamera::Right)->status(),
-               sim_->robot().headCamera()->status()};
-  s.devices[0].frame_rate = fps_;
-  // The 3D view shows the lab as it is: for the simulated lab that is its ground truth.
-  const GroundTruth gt = sim_->groundTruth();
-  s.head_pose = gt.head_pose;
-  s.gaze = gt.gaze;
-  s.target = gt.target;
-  for (Arm a : {Arm::Left, Arm::Right}) {
-    const auto pts = sim_->kinematics().jointPositions(a, sim_->robot().state().arm[static_cast<int>(a)]);
-    s.arm_points[static_cast<int>(a)].assign(pts.begin(), pts.end());
+  s.sim_time = toSeconds(runtime_->now());
+  s.devices = runtime_->devices();
+  for (LabDevice& d : s.devices)
+    if (d.name == "kinect" && d.backend == "sim") d.status.frame_rate = fps_;  // rendered as often as shown
+  s.kinect_fps = runtime_->kinect() ? (runtime_->realtime() ? runtime_->kinect()->status().frame_rate : fps_) : 0.0;
+  if (head_device)
+    for (HeadCamera c : {HeadCamera::Left, HeadCamera::Right})
+      s.devices.push_back({c == HeadCamera::Left ? "head camera left" : "head camera right", lab_.active_head.backend.name, head_device->camera(c)->status()});
+  if (robot) s.devices.push_back({"robot head camera", lab_.robot_backend.name, robot->headCamera()->status()});
+  // The 3D view shows the participant as they are: in the simulated lab that is its truth.
+  s.truth = sim_ && runtime_->kinect() == &sim_->kinect();
+  if (s.truth) {
+    const GroundTruth gt = sim_->groundTruth();
+    s.head_pose = gt.head_pose;
+    s.gaze = gt.gaze;
+    s.target = gt.target;
   }
-  for (const auto& o : sim_->config().objects) s.object_positions.push_back(o.position);
-  s.kinect_pose = sim_->kinectColorPose();
-  s.head_camera_pose[0] = sim_->activeHeadCameraPose(0);
-  s.head_camera_pose[1] = sim_->activeHeadCameraPose(1);
+  if (robot && kinematics_)
+    for (Arm a : {Arm::Left, Arm::Right}) {
+      const auto pts = kinematics_->jointPositions(a, s.robot.arm[static_cast<int>(a)]);
+      s.arm_points[static_cast<int>(a)].assign(pts.begin(), pts.end());
+    }
+  for (const auto& o : (sim_ ? sim_->config() : lab_).objects) s.object_positions.push_back(o.position);
+  s.kinect_pose = sim_ ? sim_->kinectColorPose() : cameraLookAt(lab_.kinect.position, lab_.kinect.look_at);
+  for (int c = 0; c < 2; ++c)
+    s.head_camera_pose[c] = sim_ ? sim_->activeHeadCameraPose(c) : activeHeadCameraPose(lab_.active_head, s.head.position, c);
   s.protocol = protocol_status_;
   return s;
 }
@@ -305,6 +340,14 @@ void LabRunner::publish(LabSnapshot s) {
     s.head_frames = latest_.head_frames;
   }
   if (s.robot_camera.isNull()) s.robot_camera = latest_.robot_camera;
+  // And the Kinect's last frame while a real one has none new.
+  if (s.kinect_color.isNull()) {
+    s.kinect_color = latest_.kinect_color;
+    s.kinect_depth = latest_.kinect_depth;
+    s.color_raw = latest_.color_raw;
+    s.disparity_raw = latest_.disparity_raw;
+    s.color_stamp = latest_.color_stamp;
+  }
   latest_ = std::move(s);
 }
 

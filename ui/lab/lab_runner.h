@@ -1,6 +1,8 @@
 #pragma once
-// Runs the simulated lab on its own thread in real time and publishes the latest frames and
-// state; the UI takes a snapshot at display rate and never blocks the pipeline.
+// Runs a lab (lab/lab.h: simulated, real or mixed) on its own thread in real time and publishes
+// the latest frames and state; the UI takes a snapshot at display rate and never blocks the
+// pipeline. What only the simulator has (its truth in the 3D view, the assistant holding a
+// board, the IR image) is there when the lab simulates it.
 #include <QImage>
 #include <QObject>
 #include <atomic>
@@ -19,17 +21,19 @@
 #include "devices/samples.h"
 #include "experiment/protocol_run.h"
 #include "geometry/pose.h"
+#include "lab/lab.h"
 #include "sim/board_holder.h"
 
 namespace gazelab {
 
+class BaxterKinematics;
 class FaceFollowLoop;
-class Lab;
 class SimLab;
 class SpeechSynth;
 
-// A protocol for the lab's thread to run. The simulated lab starts afresh on the run's seed, so
-// a run's lab is the one `gazelab-cli run` makes with that seed.
+// A protocol for the lab's thread to run. A simulated lab starts afresh on the run's seed, so a
+// run's lab is the one `gazelab-cli run` makes with that seed; a lab with real devices runs it
+// on the devices as they are.
 struct ProtocolRequest {
   Protocol protocol;
   ProtocolPlan plan;
@@ -59,8 +63,10 @@ struct LabSnapshot {
   double sim_time = 0;
   double kinect_fps = 0;
   QImage kinect_color, kinect_depth, head_left, head_right, robot_camera;
-  std::vector<DeviceStatus> devices;
-  // 3D scene state
+  std::vector<LabDevice> devices;  // each with its backend and status (the cameras under their device's)
+  // 3D scene state: the participant's head, gaze and target are the simulator's truth, shown
+  // only when `truth` (a simulated Kinect's lab).
+  bool truth = false;
   Pose head_pose = Pose::Identity();
   Ray gaze;
   std::string target;
@@ -93,6 +99,8 @@ struct AssistantRequest {
 class LabRunner : public QObject {
   Q_OBJECT
  public:
+  // Opens the lab's devices; throws FileError for a backend this build lacks or a calibration
+  // file that does not load.
   LabRunner(const LabConfig& lab, std::uint64_t seed, QObject* parent = nullptr);
   ~LabRunner() override;
 
@@ -127,12 +135,13 @@ class LabRunner : public QObject {
   void beginProtocol(ProtocolRequest& request);
   void endProtocol(const std::string& why);
   // The state published with the frames of one step (the head's only when they are new).
-  LabSnapshot describe(const RgbdFrame& kinect, std::optional<ActiveHeadFrames> head);
+  LabSnapshot describe(const RgbdFrame* kinect, std::optional<ActiveHeadFrames> head);
   void publish(LabSnapshot s);
   LabConfig lab_;
   std::uint64_t seed_;
   std::unique_ptr<Lab> runtime_;
-  SimLab* sim_ = nullptr;  // runtime_'s simulated world
+  SimLab* sim_ = nullptr;  // runtime_'s simulated world, if any
+  std::unique_ptr<BaxterKinematics> kinematics_;  // to draw the arms
   std::unique_ptr<FaceFollowLoop> follow_;
   std::thread thread_;
   std::atomic<bool> running_{false};

@@ -159,6 +159,9 @@ void SceneView::showSnapshot(const LabSnapshot& s) {
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) m->SetElement(r, c, T(r, c));
   head_->SetUserMatrix(m);
+  // Where the participant is and looks is known only in the simulated lab (its truth).
+  head_->SetVisibility(s.truth);
+  gaze_actor_->SetVisibility(s.truth);
   const Eigen::Vector3d a = s.gaze.origin, b = s.gaze.origin + 2.0 * s.gaze.direction;
   gaze_->SetPoint1(a.x(), a.y(), a.z());
   gaze_->SetPoint2(b.x(), b.y(), b.z());
