@@ -34,6 +34,7 @@ add_executable(gazelab_core_tests
   core/devices/device_clock_test.cc
   core/devices/freenect/fakenect_dump_test.cc
   core/lab/lab_test.cc
+  core/lab/lab_calibrations_test.cc
   core/recording/image_file_test.cc
   core/recording/session_reader_test.cc
   core/recording/session_writer_test.cc

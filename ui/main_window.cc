@@ -25,6 +25,7 @@
 #include "config/lab_config.h"
 #include "experiment/sequencer_panel.h"
 #include "i18n/language.h"
+#include "lab/lab_calibrations.h"
 #include "lab/lab_runner.h"
 #include "tracking/gaze_calibration_page.h"
 #include "tracking/gaze_overlay.h"
@@ -67,11 +68,18 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
       addImageDock(tr("Active head right"), "dock_head_right", head_right_, Qt::RightDockWidgetArea),
       addImageDock(tr("Baxter head camera"), "dock_robot_camera", robot_cam_, Qt::RightDockWidgetArea),
   };
-  // The live gaze, on the newest saved RGB-D calibration, else the Kinect's factory values.
+  // The live gaze, on the lab's RGB-D calibration ([calibrations] in its lab file), else the
+  // newest one the wizard saved, else the Kinect's factory values; the Kinect's pose and the
+  // head's lenses are the lab's calibrations' where it has them.
   QString rgbd_note = tr("Kinect factory calibration");
   RgbdCalibration rgbd = nominalRgbdCalibration(lab.kinect);
   bool factory = true;
-  if (const QString f = QSettings().value("calibration/kinect_rgbd.yaml").toString(); !f.isEmpty() && QFileInfo::exists(f)) {
+  const LabCalibrations& calibrations = runner_->calibrations();
+  if (calibrations.rgbd) {
+    rgbd = *calibrations.rgbd;
+    rgbd_note = tr("RGB-D calibration %1 (the lab file's)").arg(QString::fromStdString(lab.calibrations.rgbd.path));
+    factory = false;
+  } else if (const QString f = QSettings().value("calibration/kinect_rgbd.yaml").toString(); !f.isEmpty() && QFileInfo::exists(f)) {
     try {
       rgbd = loadRgbdCalibration(f.toStdString());
       rgbd_note = tr("RGB-D calibration %1").arg(f);
@@ -81,8 +89,9 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
     }
   }
   color_camera_ = rgbd.color;
-  color_to_lab_ = cameraLookAt(lab.kinect.position, lab.kinect.look_at);
-  gaze_ = std::make_unique<LiveGazeTracker>(lab, rgbd, color_to_lab_);
+  color_to_lab_ = calibrations.kinectPose(lab.kinect);
+  const std::array<ZoomLens, 2> lenses = {calibrations.headLens(0, lab.active_head), calibrations.headLens(1, lab.active_head)};
+  gaze_ = std::make_unique<LiveGazeTracker>(lab, rgbd, color_to_lab_, 10.0, &lenses);
   gaze_panel_ = new GazePanel(this);
   gaze_panel_->setCalibrationNote(rgbd_note, factory);
   auto* gaze_dock = new QDockWidget(tr("Gaze"), this);

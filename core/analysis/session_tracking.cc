@@ -7,6 +7,7 @@
 
 #include "attention/gaze_target.h"
 #include "calibration/calibration_file.h"
+#include "lab/lab_calibrations.h"
 #include "recording/session_reader.h"
 #include "tracking/gaze_tracker.h"
 
@@ -16,9 +17,17 @@ SessionTrackingSetup sessionTrackingSetup(const std::string& dir, const std::str
   const SessionReader session(dir);
   std::string lab_file = session.metadata("lab_file");
   if (lab_file.empty() || !std::filesystem::exists(lab_file)) lab_file = defaultLabFilePath();
-  SessionTrackingSetup s{LabConfig::load(lab_file), chart_file.empty() ? ChromaChart::defaultChart() : ChromaChart::load(chart_file), {}, {}};
-  s.kinect = rgbd_calibration.empty() ? nominalRgbdCalibration(s.lab.kinect) : loadRgbdCalibration(rgbd_calibration);
-  s.camera_to_lab = cameraLookAt(s.lab.kinect.position, s.lab.kinect.look_at);
+  SessionTrackingSetup s{LabConfig::load(lab_file), chart_file.empty() ? ChromaChart::defaultChart() : ChromaChart::load(chart_file), {}, {}, {}, {}};
+  const LabCalibrationFiles files = sessionCalibrationFiles(dir);
+  const LabCalibrations kept = loadCalibrationFiles(files, dir);
+  s.kinect = rgbd_calibration.empty() ? kept.kinectModels(s.lab.kinect) : loadRgbdCalibration(rgbd_calibration);
+  s.camera_to_lab = kept.kinectPose(s.lab.kinect);
+  for (int c = 0; c < 2; ++c) s.head_lens[c] = kept.headLens(c, s.lab.active_head);
+  if (!rgbd_calibration.empty()) s.calibrations.push_back("rgbd " + rgbd_calibration);
+  else if (kept.rgbd) s.calibrations.push_back("rgbd " + files.rgbd.path);
+  if (kept.robot_marker) s.calibrations.push_back("robot_marker " + files.robot_marker.path);
+  if (kept.zoom[0]) s.calibrations.push_back("zoom_left " + files.zoom_left.path);
+  if (kept.zoom[1]) s.calibrations.push_back("zoom_right " + files.zoom_right.path);
   return s;
 }
 
@@ -66,6 +75,7 @@ TrackedSession trackRecordedSession(const std::string& dir, const SessionTrackin
   const SessionReader session(dir);
   TrackedSession t{sessionTrackingSetup(dir, o.chart_file, o.rgbd_calibration), session.kinectFrameCount(), {}, {}, {}, false, 0, 0, {}};
   t.notes = session.notes();
+  for (const std::string& c : t.setup.calibrations) t.notes.push_back("calibration " + c);
   // Objects the operator placed on markers (E3) are where the session's events put them.
   if (std::filesystem::exists(dir + "/streams/events.csv")) {
     const CsvTable ev = readCsv(dir + "/streams/events.csv");
@@ -79,6 +89,7 @@ TrackedSession trackRecordedSession(const std::string& dir, const SessionTrackin
   }
   const LabConfig& lab = t.setup.lab;
   GazeTracker tracker(t.setup.chart, t.setup.kinect, t.setup.camera_to_lab, {}, o.use_head_cameras ? &lab.active_head : nullptr);
+  tracker.setHeadLenses(t.setup.head_lens[0], t.setup.head_lens[1]);
   const size_t to = std::min(o.to, session.kinectFrameCount());
   for (size_t i = o.from; i < to; ++i) {
     if (o.should_stop && o.should_stop()) {

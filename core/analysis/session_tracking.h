@@ -23,11 +23,16 @@ namespace gazelab {
 // What tracking a recorded session needs: its lab file (session.json's lab_file, or the default
 // lab), the skin chart, the Kinect's calibration (a calibration file, or the lab's factory
 // values) and the colour camera's placement in the lab (the lab file's).
+// What tracking a session takes: its lab file, the skin chart, and the calibrations it was
+// recorded with (its calibration/ copies) where it has them, else the lab file's values; an
+// RGB-D file given for the tracking replaces the session's.
 struct SessionTrackingSetup {
   LabConfig lab;
   ChromaChart chart;
   RgbdCalibration kinect;
   Pose camera_to_lab = Pose::Identity();
+  ZoomLens head_lens[2];
+  std::vector<std::string> calibrations;  // which files were used ("rgbd FILE", ...); empty: all nominal
 };
 SessionTrackingSetup sessionTrackingSetup(const std::string& session_dir, const std::string& chart_file,
                                           const std::string& rgbd_calibration);
@@ -55,7 +60,7 @@ struct TrackedSession {
   bool stopped = false;
   double iris_radius = 0;                // m, the participant's iris as the tracker measured it at the end
   int iris_readings = 0;                 // how many readings (none: the human average)
-  std::vector<std::string> notes;        // SessionReader::notes(): not closed, damaged, read in part
+  std::vector<std::string> notes;        // SessionReader::notes() (not closed, damaged, read in part), and the calibrations used
   std::optional<Eigen::Vector3d> targetPoint(std::size_t sample, const std::string& name) const;
 };
 

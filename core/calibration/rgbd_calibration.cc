@@ -1,4 +1,5 @@
 #include "calibration/rgbd_calibration.h"
+#include "config/lab_config.h"
 
 #include <algorithm>
 #include <cmath>
@@ -571,6 +572,17 @@ RgbdCalibration calibrateRgbd(const std::vector<RgbdView>& views, cv::Size color
     out.ir_rms = std::sqrt(s2 / static_cast<double>(k));
   }
   return out;
+}
+
+RgbdCalibration nominalRgbdCalibration(const KinectConfig& k) {
+  RgbdCalibration c;
+  c.color = k.color;
+  c.depth = k.depth;
+  c.depth_to_color = Pose::Identity();
+  c.depth_to_color.translation() = k.depth_to_color_translation;
+  c.disparity = k.disparity;
+  c.disparity.distortion.release();  // the pattern is what calibration measures; nominal is none
+  return c;
 }
 
 }  // namespace gazelab

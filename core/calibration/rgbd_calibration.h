@@ -28,6 +28,8 @@
 
 namespace gazelab {
 
+struct KinectConfig;
+
 struct RgbdView {
   PlanarView color;    // the board's corners in the colour image
   cv::Mat disparity;   // CV_16UC1 raw 11-bit disparity as the Kinect (or fakenect) writes it; 2047 = none
@@ -87,5 +89,8 @@ struct RgbdCalibration {
 };
 
 RgbdCalibration calibrateRgbd(const std::vector<RgbdView>& views, cv::Size color_size, const RgbdCalibrationOptions& options);
+
+// The factory values of a lab file's [kinect] section, for when no RGB-D calibration is loaded.
+RgbdCalibration nominalRgbdCalibration(const KinectConfig& kinect);
 
 }  // namespace gazelab

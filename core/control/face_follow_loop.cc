@@ -6,9 +6,11 @@
 
 namespace gazelab {
 
-FaceFollowLoop::FaceFollowLoop(const LabConfig& lab, const FaceFollowerOptions& options)
+FaceFollowLoop::FaceFollowLoop(const LabConfig& lab, const LabCalibrations& calibrations, const FaceFollowerOptions& options)
     : head_position_(lab.active_head.position),
-      locator_(ChromaChart::defaultChart(), nominalRgbdCalibration(lab.kinect), cameraLookAt(lab.kinect.position, lab.kinect.look_at)),
+      head_config_(lab.active_head),
+      lens_{calibrations.headLens(0, lab.active_head), calibrations.headLens(1, lab.active_head)},
+      locator_(ChromaChart::defaultChart(), calibrations.kinectModels(lab.kinect), calibrations.kinectPose(lab.kinect)),
       head_faces_(ChromaChart::defaultChart()),
       follower_(lab.active_head, options) {}
 
@@ -18,6 +20,7 @@ void FaceFollowLoop::kinectFrame(const RgbdFrame& frame) { kinect_face_ = locato
 
 void FaceFollowLoop::headFrames(ActiveHead& head, const ImageFrame* left, const ImageFrame* right, double dt) {
   std::optional<HeadFaceFollower::FaceInImage> seen[2];
+  const ActiveHeadState state = head.state();
   const ImageFrame* frames[2] = {left, right};
   for (HeadCamera c : {HeadCamera::Left, HeadCamera::Right}) {
     const ImageFrame* f = frames[static_cast<int>(c)];
@@ -28,9 +31,8 @@ void FaceFollowLoop::headFrames(ActiveHead& head, const ImageFrame* left, const 
     const SkinFaceDetector* own = locator_.headImageDetector(f->stamp);
     if (const auto face = (own ? *own : head_faces_).detect(f->image))
       seen[static_cast<int>(c)] = HeadFaceFollower::FaceInImage{{face->centre.x, face->box.y + 0.35 * face->box.width}, double(face->box.width),
-                                                                head.camera(c)->nominalModel()};
+                                                                lens_[static_cast<int>(c)].at(state.zoom[static_cast<size_t>(c)], state.focus[static_cast<size_t>(c)], head_config_.width, head_config_.height)};
   }
-  const ActiveHeadState state = head.state();
   std::optional<double> distance;
   if (kinect_face_) distance = (*kinect_face_ - head_position_).norm();
   const HeadCommand cmd = seen[0] && seen[1] ? follower_.updateFromImages(state, *seen[0], *seen[1], distance, dt)

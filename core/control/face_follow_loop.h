@@ -3,7 +3,8 @@
 // each Kinect frame places the face in the lab by skin colour and depth; each pair of head
 // images looks for the face in both. With a camera on the face the visual servo moves the
 // head; otherwise the Kinect's face points it; without either it holds still. Used by the
-// recorder and by the workstation's live lab, on the devices' factory calibration.
+// recorder and by the workstation's live lab, on the lab's calibrations where it has them (the
+// Kinect's models and pose, each head camera's zoom lens) and the lab file's values elsewhere.
 #include <memory>
 #include <optional>
 
@@ -11,13 +12,14 @@
 #include "control/head_face_follower.h"
 #include "devices/active_head.h"
 #include "devices/samples.h"
+#include "lab/lab_calibrations.h"
 #include "tracking/face_locator.h"
 
 namespace gazelab {
 
 class FaceFollowLoop {
  public:
-  explicit FaceFollowLoop(const LabConfig& lab, const FaceFollowerOptions& options = {});
+  FaceFollowLoop(const LabConfig& lab, const LabCalibrations& calibrations, const FaceFollowerOptions& options = {});
   ~FaceFollowLoop();
 
   // A new Kinect frame: where the face is now.
@@ -27,6 +29,8 @@ class FaceFollowLoop {
 
  private:
   Eigen::Vector3d head_position_;
+  ActiveHeadConfig head_config_;
+  ZoomLens lens_[2];  // each head camera's
   FaceLocator locator_;
   SkinFaceDetector head_faces_;
   HeadFaceFollower follower_;

@@ -1,9 +1,14 @@
 #pragma once
 // The calibration files a lab file names in [calibrations] (RGB-D, robot-marker, stereo with its
 // vergence reference, each head camera's zoom lens with its focus table), loaded with the
-// loaders of calibration/calibration_file.h. A file that does not load is refused as a
-// FileError naming the lab file, the key's line and the key, with the loader's own message.
+// loaders of calibration/calibration_file.h, and what the estimators take of them: the
+// calibrated value where the lab has one, else the lab file's nominal value. A file that does
+// not load is refused as a FileError naming the lab file, the key's line and the key, with the
+// loader's own message. A session keeps copies of the files it was recorded with, under
+// calibration/ (docs/session-format.md), which tracking and evaluation read.
+#include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "calibration/calibration_file.h"
@@ -20,11 +25,28 @@ struct LabCalibrations {
   std::optional<RobotMarkerCalibration> robot_marker;
   std::optional<StereoCalibration> stereo;
   std::optional<ZoomLensFile> zoom[2];  // left, right
+
+  // The Kinect's colour, depth and disparity models: the RGB-D calibration's, or nominal.
+  RgbdCalibration kinectModels(const KinectConfig& nominal) const;
+  // The Kinect colour camera's pose in the lab (the robot's base frame): the robot-marker
+  // calibration's, or the lab file's position and look_at.
+  Pose kinectPose(const KinectConfig& nominal) const;
+  // A head camera's lens at a zoom and focus: its zoom fit's (Eq. 1), or the lab file's lens.
+  CameraModel headCamera(int which, double zoom, double focus, const ActiveHeadConfig& nominal) const;
+  ZoomLens headLens(int which, const ActiveHeadConfig& nominal) const;
 };
 
 // Every problem found, one per file (empty when all load).
 std::vector<FileIssue> labCalibrationProblems(const LabConfig& lab);
 // Throws FileError with every problem found.
 LabCalibrations loadLabCalibrations(const LabConfig& lab);
+
+// A session's copies: SESSION/calibration/{rgbd,robot_marker,stereo,zoom_left,zoom_right}.yaml,
+// those present. Writing copies every file the lab names there, through the session's writer
+// (`write(relative path, text)`).
+LabCalibrationFiles sessionCalibrationFiles(const std::string& session_dir);
+void copyLabCalibrations(const LabConfig& lab, const std::function<void(const std::string&, const std::string&)>& write);
+// Loads `files` (a session's), each refusal naming `owner` (the session folder) and the file.
+LabCalibrations loadCalibrationFiles(const LabCalibrationFiles& files, const std::string& owner);
 
 }  // namespace gazelab

@@ -10,6 +10,7 @@
 #include "devices/rgbd_camera.h"
 #include "devices/robot.h"
 #include "lab/lab.h"
+#include "lab/lab_calibrations.h"
 #include "recording/session_writer.h"
 
 namespace gazelab {
@@ -43,8 +44,10 @@ FrameRecorder::FrameRecorder(Lab& lab, SessionWriter& writer, const RecordOption
   if (lab.activeHead())
     writer.declareStream("streams/active_head.csv", {"t_ns", "pan", "tilt", "vergence_left", "vergence_right", "zoom_left", "zoom_right", "focus_left", "focus_right"});
   truth_ = lab.truthRecorder(writer);
+  // The calibrations the session was recorded with stay with it (calibration/), for its tracking.
+  copyLabCalibrations(lab.config(), [&writer](const std::string& path, const std::string& text) { writer.writeFile(path, text); });
   // The live pipeline's face following, on the devices' factory calibration.
-  if (lab.activeHead() && o.head_cameras && o.follow_face) follower_ = std::make_unique<FaceFollowLoop>(lab.config());
+  if (lab.activeHead() && o.head_cameras && o.follow_face) follower_ = std::make_unique<FaceFollowLoop>(lab.config(), lab.calibrations());
   if (!o.fakenect_dump.empty()) dump_ = std::make_unique<FakenectDumpWriter>(o.fakenect_dump);
 }
 

@@ -130,10 +130,18 @@ GazeTracker::GazeTracker(const ChromaChart& chart, const RgbdCalibration& kinect
                          const GazeTrackerOptions& options, const ActiveHeadConfig* head)
     : options_(options), skin_chart_(chart, options.skin, options.own_chart), iris_(options.eye_model.iris_radius, options.iris), followed_face_(options.skin.follow_s), depth_(kinect),
       camera_to_lab_(camera_to_lab) {
-  if (head) head_config_ = std::make_unique<ActiveHeadConfig>(*head);
+  if (head) {
+    head_config_ = std::make_unique<ActiveHeadConfig>(*head);
+    head_lens_[0] = head_lens_[1] = head->lens;
+  }
 }
 
 GazeTracker::~GazeTracker() = default;
+
+void GazeTracker::setHeadLenses(const ZoomLens& left, const ZoomLens& right) {
+  head_lens_[0] = left;
+  head_lens_[1] = right;
+}
 
 GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* head) {
   GazeSample s;
@@ -299,7 +307,7 @@ GazeTracker::HeadView GazeTracker::headView(const ActiveHeadFrames& head, int k,
   HeadView v;
   const ImageFrame& img = k == 0 ? head.left : head.right;
   if (img.image.empty() || img.image.type() != CV_8UC3) return v;
-  v.camera = head_config_->lens.at(head.state.zoom[static_cast<size_t>(k)], head.state.focus[static_cast<size_t>(k)], head_config_->width, head_config_->height);
+  v.camera = head_lens_[k].at(head.state.zoom[static_cast<size_t>(k)], head.state.focus[static_cast<size_t>(k)], head_config_->width, head_config_->height);
   v.pose = activeHeadCameraPose(*head_config_, head.state.position, k);
   // Where the face is in this camera: the head pose projected.
   const cv::Rect hbox = projectedFaceRegion(v.camera, v.pose, head_pose) & cv::Rect(0, 0, img.image.cols, img.image.rows);

@@ -6,17 +6,6 @@
 
 namespace gazelab {
 
-RgbdCalibration nominalRgbdCalibration(const KinectConfig& k) {
-  RgbdCalibration c;
-  c.color = k.color;
-  c.depth = k.depth;
-  c.depth_to_color = Pose::Identity();
-  c.depth_to_color.translation() = k.depth_to_color_translation;
-  c.disparity = k.disparity;
-  c.disparity.distortion.release();  // the pattern is what calibration measures; nominal is none
-  return c;
-}
-
 namespace {
 
 cv::Mat normalisedRays(const CameraModel& camera) {

@@ -14,9 +14,6 @@
 
 namespace gazelab {
 
-// The factory values of a lab file's [kinect] section, for when no RGB-D calibration is loaded.
-RgbdCalibration nominalRgbdCalibration(const KinectConfig& kinect);
-
 class RegisteredDepth {
  public:
   explicit RegisteredDepth(const RgbdCalibration& calibration);

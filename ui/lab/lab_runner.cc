@@ -47,7 +47,7 @@ LabRunner::LabRunner(const LabConfig& lab, std::uint64_t seed, QObject* parent)
       runtime_(std::make_unique<Lab>(lab, seed)),
       sim_(runtime_->sim()),
       speech_(std::make_unique<SpeechSynth>()) {
-  if (runtime_->activeHead()) follow_ = std::make_unique<FaceFollowLoop>(lab);
+  if (runtime_->activeHead()) follow_ = std::make_unique<FaceFollowLoop>(lab, runtime_->calibrations());
   if (runtime_->robot()) kinematics_ = std::make_unique<BaxterKinematics>(robotUrdfPath(lab));
 }
 
@@ -134,7 +134,7 @@ void LabRunner::endProtocol(const std::string& why) {
   protocol_.reset();
   // Back to free viewing on the run's lab, from where the protocol left it.
   if (sim_) sim_->setRobotReaching(true);
-  if (runtime_->activeHead()) follow_ = std::make_unique<FaceFollowLoop>(lab_);
+  if (runtime_->activeHead()) follow_ = std::make_unique<FaceFollowLoop>(lab_, runtime_->calibrations());
 }
 
 void LabRunner::run() {

@@ -108,6 +108,8 @@ class LabRunner : public QObject {
   void stop();
   LabSnapshot snapshot() const;
   const LabConfig& lab() const { return lab_; }
+  // The lab's calibration files, loaded (lab/lab_calibrations.h).
+  const LabCalibrations& calibrations() const { return runtime_->calibrations(); }
 
   // Commands to the devices, run on the lab's thread before its next step (motion commands
   // keep the devices' own limits; Robot::stop and ActiveHead::stop always work).

@@ -23,13 +23,18 @@ GazeTrackerOptions liveOptions() {
 
 }  // namespace
 
-LiveGazeTracker::LiveGazeTracker(const LabConfig& lab, const RgbdCalibration& kinect, const Pose& camera_to_lab, double tau_deg)
+LiveGazeTracker::LiveGazeTracker(const LabConfig& lab, const RgbdCalibration& kinect, const Pose& camera_to_lab, double tau_deg,
+                                 const std::array<ZoomLens, 2>* head_lenses)
     : lab_(lab),
       configured_(lab),
       placed_(lab),
       tau_deg_(tau_deg),
       kinematics_(std::make_unique<BaxterKinematics>(robotUrdfPath(lab))),
-      tracker_(std::make_unique<GazeTracker>(ChromaChart::defaultChart(), kinect, camera_to_lab, liveOptions(), &lab_.active_head)),
+      tracker_([&] {
+        auto t = std::make_unique<GazeTracker>(ChromaChart::defaultChart(), kinect, camera_to_lab, liveOptions(), &lab_.active_head);
+        if (head_lenses) t->setHeadLenses((*head_lenses)[0], (*head_lenses)[1]);
+        return t;
+      }()),
       thread_([this] { run(); }) {}
 
 LiveGazeTracker::~LiveGazeTracker() {

@@ -3,6 +3,7 @@
 // on it; frames that arrive while it is busy are dropped. Each sample also gets its looked-at
 // target (seed 001 Eq. 18) and, when the lab says which target the participant is on, the
 // angle between the gaze and that target: the live gaze error of seed 000 Fig. 8.
+#include <array>
 #include <condition_variable>
 #include <deque>
 #include <memory>
@@ -36,8 +37,10 @@ struct LiveGaze {
 
 class LiveGazeTracker {
  public:
-  // `kinect`: the RGB-D calibration in use; `camera_to_lab`: the colour camera's pose.
-  LiveGazeTracker(const LabConfig& lab, const RgbdCalibration& kinect, const Pose& camera_to_lab, double tau_deg = 10.0);
+  // `kinect`: the RGB-D calibration in use; `camera_to_lab`: the colour camera's pose;
+  // `head_lenses`: each head camera's zoom lens (null: the lab file's).
+  LiveGazeTracker(const LabConfig& lab, const RgbdCalibration& kinect, const Pose& camera_to_lab, double tau_deg = 10.0,
+                  const std::array<ZoomLens, 2>* head_lenses = nullptr);
   ~LiveGazeTracker();
   LiveGazeTracker(const LiveGazeTracker&) = delete;
   LiveGazeTracker& operator=(const LiveGazeTracker&) = delete;
