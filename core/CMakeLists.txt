@@ -40,6 +40,7 @@ add_library(gazelab_core STATIC
   sim/sim_truth_recorder.cc
   lab/lab.cc
   lab/lab_calibrations.cc
+  lab/lab_targets.cc
   recording/session_writer.cc
   recording/session_reader.cc
   recording/image_file.cc
@@ -71,7 +72,6 @@ add_library(gazelab_core STATIC
   tracking/iris_radius_estimate.cc
   control/head_face_follower.cc
   control/face_follow_loop.cc
-  attention/lab_targets.cc
   attention/bias_correction.cc
   attention/gaze_events.cc
   attention/gaze_target.cc

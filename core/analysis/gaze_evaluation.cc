@@ -11,7 +11,7 @@
 
 #include "attention/gaze_events.h"
 #include "attention/gaze_target.h"
-#include "attention/lab_targets.h"
+#include "lab/lab_targets.h"
 #include "calibration/calibration_file.h"
 #include "config/lab_config.h"
 #include "devices/freenect/fakenect_dump.h"

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "attention/gaze_events.h"
-#include "attention/lab_targets.h"
+#include "lab/lab_targets.h"
 #include "calibration/rgbd_calibration.h"
 #include "config/lab_config.h"
 #include "devices/samples.h"

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "attention/lab_targets.h"
+#include "lab/lab_targets.h"
 #include "config/lab_config.h"
 #include "geometry/pose.h"
 #include "tracking/gaze_sample.h"

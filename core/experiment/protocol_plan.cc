@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
-#include "attention/lab_targets.h"
+#include "lab/lab_targets.h"
 #include "config/key_value_file.h"
 #include "util/random.h"
 

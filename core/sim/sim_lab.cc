@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/core/hal/intrin.hpp>
 
-#include "attention/lab_targets.h"
+#include "lab/lab_targets.h"
 #include "devices/active_head_kinematics.h"
 #include "devices/sim/sim_devices.h"
 #include "sim/sim_lab_internal.h"

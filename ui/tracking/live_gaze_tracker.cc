@@ -3,7 +3,7 @@
 #include <chrono>
 
 #include "attention/gaze_target.h"
-#include "attention/lab_targets.h"
+#include "lab/lab_targets.h"
 #include "devices/baxter_kinematics.h"
 #include "tracking/chroma_chart.h"
 #include "tracking/gaze_tracker.h"

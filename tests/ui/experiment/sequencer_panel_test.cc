@@ -18,7 +18,7 @@
 
 #include "analysis/protocol_evaluation.h"
 #include "attention/bias_correction.h"
-#include "attention/lab_targets.h"
+#include "lab/lab_targets.h"
 #include "devices/baxter_kinematics.h"
 #include "config/lab_config.h"
 #include "experiment/sequencer_panel.h"

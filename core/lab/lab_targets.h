@@ -1,8 +1,9 @@
 #pragma once
-// The things a participant may look at, by name, and where they are: the robot's face (Baxter's
-// screen, which turns with the head pan), its hands (the hand markers, from the joint angles),
-// the lab's screen, the table markers and the objects. Names: "robot_face", "left_hand",
-// "right_hand", "screen", "marker:NAME", "object:NAME".
+// The lab's targets, what a participant may look at, by name, and where each is: the robot's
+// face (Baxter's screen, which turns with the head pan), its hands (the hand markers, from the
+// joint angles), the lab's screen, the table markers and the objects. Names: "robot_face",
+// "left_hand", "right_hand", "screen", "marker:NAME", "object:NAME". Shared by the simulator
+// (where its participant looks) and the estimators (what a gaze ray is on).
 #include <optional>
 #include <string>
 #include <vector>

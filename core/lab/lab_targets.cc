@@ -1,4 +1,4 @@
-#include "attention/lab_targets.h"
+#include "lab/lab_targets.h"
 
 #include <algorithm>
 
