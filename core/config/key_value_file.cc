@@ -147,12 +147,14 @@ bool SectionReader::has(const std::string& key) const {
   return std::any_of(section_.entries.begin(), section_.entries.end(), [&](const KeyValue& e) { return e.key == key; });
 }
 
-void SectionReader::fail(const std::string& key, const std::string& message) {
-  int line = section_.line;
+int SectionReader::line(const std::string& key) const {
+  int at = section_.line;
   for (const auto& e : section_.entries)
-    if (e.key == key) line = e.line;
-  issues_.push_back({doc_.fileName(), line, fieldName(key), message});
+    if (e.key == key) at = e.line;
+  return at;
 }
+
+void SectionReader::fail(const std::string& key, const std::string& message) { issues_.push_back({doc_.fileName(), line(key), fieldName(key), message}); }
 
 bool SectionReader::parseNumbers(const KeyValue& kv, int count, Eigen::VectorXd& out) {
   std::istringstream in(kv.value);

@@ -92,6 +92,8 @@ class SectionReader {
   // Free text of at most max_length characters (a robot's sentence, a step's instruction).
   std::string text(const std::string& key, std::optional<std::string> fallback = std::nullopt, size_t max_length = 2000);
   bool has(const std::string& key) const;
+  // The line of `key` (its last occurrence), or the section's own line when it is absent.
+  int line(const std::string& key) const;
 
   void finish();
   void fail(const std::string& key, const std::string& message);

@@ -16,23 +16,21 @@ namespace gazelab {
 namespace {
 
 // A device's `backend` key: known to GazeLab and built into this binary.
-DeviceBackend readBackend(SectionReader& r, const Section& s, const std::string& device) {
+DeviceBackend readBackend(SectionReader& r, const std::string& device) {
   DeviceBackend b;
   if (!r.has("backend")) return b;
   b.name = r.text("backend");
-  for (const auto& e : s.entries)
-    if (e.key == "backend") b.line = e.line;
+  b.line = r.line("backend");
   if (const std::string problem = backendProblem(device, b.name); !problem.empty()) r.fail("backend", problem);
   return b;
 }
 
 // A calibration file's path, relative to the lab file's folder unless absolute.
-LabCalibrationFile readCalibrationPath(SectionReader& r, const Section& s, const std::string& key, const std::string& lab_path) {
+LabCalibrationFile readCalibrationPath(SectionReader& r, const std::string& key, const std::string& lab_path) {
   LabCalibrationFile f;
   if (!r.has(key)) return f;
   f.path = r.text(key);
-  for (const auto& e : s.entries)
-    if (e.key == key) f.line = e.line;
+  f.line = r.line(key);
   const std::filesystem::path p(f.path);
   if (p.is_relative()) f.path = (std::filesystem::path(lab_path).parent_path() / p).lexically_normal().string();
   return f;
@@ -185,13 +183,13 @@ LabConfig fromDocument(const KeyValueDocument& doc) {
       lab.distractor_size = r.vec2("size");
       lab.distractor_color = readColor(r, "color", lab.distractor_color);
     } else if (s.type == "robot") {
-      lab.robot_backend = readBackend(r, s, "robot");
+      lab.robot_backend = readBackend(r, "robot");
       lab.robot_urdf = r.text("urdf", lab.robot_urdf);
       lab.hand_marker_offset = r.vec3("hand_marker_offset", lab.hand_marker_offset);
       lab.hand_marker_rpy = r.vec3("hand_marker_rpy", lab.hand_marker_rpy);
     } else if (s.type == "kinect") {
       KinectConfig& k = lab.kinect;
-      k.backend = readBackend(r, s, "kinect");
+      k.backend = readBackend(r, "kinect");
       k.serial = r.text("serial", "", 64);
       k.position = r.position("position");
       k.look_at = r.position("look_at");
@@ -221,7 +219,7 @@ LabConfig fromDocument(const KeyValueDocument& doc) {
       if (k.depth.width != 640 || k.depth.height != 480) r.fail("depth_size", "a Kinect v1 gives 640x480 depth");
     } else if (s.type == "active_head") {
       ActiveHeadConfig& h = lab.active_head;
-      h.backend = readBackend(r, s, "active_head");
+      h.backend = readBackend(r, "active_head");
       h.position = r.position("position");
       h.yaw = r.number("yaw", h.yaw, -7.0, 7.0);
       h.baseline = r.number("baseline", h.baseline, 0.02, 1.0);
@@ -256,11 +254,11 @@ LabConfig fromDocument(const KeyValueDocument& doc) {
       h.focus_spread = r.number("focus_spread", h.focus_spread, 0.0, 0.3);
     } else if (s.type == "calibrations") {
       LabCalibrationFiles& c = lab.calibrations;
-      c.rgbd = readCalibrationPath(r, s, "rgbd", path);
-      c.robot_marker = readCalibrationPath(r, s, "robot_marker", path);
-      c.stereo = readCalibrationPath(r, s, "stereo", path);
-      c.zoom_left = readCalibrationPath(r, s, "zoom_left", path);
-      c.zoom_right = readCalibrationPath(r, s, "zoom_right", path);
+      c.rgbd = readCalibrationPath(r, "rgbd", path);
+      c.robot_marker = readCalibrationPath(r, "robot_marker", path);
+      c.stereo = readCalibrationPath(r, "stereo", path);
+      c.zoom_left = readCalibrationPath(r, "zoom_left", path);
+      c.zoom_right = readCalibrationPath(r, "zoom_right", path);
     } else if (s.type == "participant") {
       ParticipantConfig& p = lab.participant;
       p.mode = r.word("mode", {"seated", "walking"}, p.mode);

@@ -82,7 +82,7 @@ ProtocolRun::ProtocolRun(Lab& lab, const Protocol& protocol, ProtocolPlan plan, 
   meta.participant = participant.id;
   meta.seed = o.seed;
   meta.color_format = o.color_format;
-  const bool simulated = lab.sim() && !lab.realtime();
+  const bool simulated = !lab.realtime();  // no real device (a protocol needs the robot, so one is simulated)
   meta.source = simulated ? "sim" : "devices";
   meta.extra["protocol"] = plan.protocol;
   meta.extra["protocol_file"] = protocol.file;

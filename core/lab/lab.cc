@@ -112,8 +112,10 @@ void Lab::advance(double seconds) {
   }
 }
 
+bool Lab::kinectSimulated() const { return sim_ && kinect_ == &sim_->kinect(); }
+
 std::unique_ptr<SessionAnnotator> Lab::truthRecorder(SessionWriter& writer) {
-  if (!sim_ || config_.kinect.backend.name != "sim") return nullptr;
+  if (!kinectSimulated()) return nullptr;
   return std::make_unique<SimTruthRecorder>(*sim_, writer);
 }
 

@@ -69,8 +69,10 @@ class Lab {
 
   SimLab* sim() { return sim_.get(); }
   const SimLab* sim() const { return sim_.get(); }
-  // The simulator's truth recorder, when the Kinect is simulated (a real Kinect's images are
-  // not of the simulated participant, so there is no truth for them); null otherwise.
+  // Whether the Kinect is the simulator's: only then is the simulator's truth the truth of the
+  // Kinect's images (a real Kinect's are not of the simulated participant).
+  bool kinectSimulated() const;
+  // The simulator's truth recorder, when the Kinect is simulated; null otherwise.
   std::unique_ptr<SessionAnnotator> truthRecorder(SessionWriter& writer);
 
  private:

@@ -19,13 +19,6 @@ namespace {
 
 using F = SessionWriter;
 
-bool allSimulated(const Lab& lab) {
-  const LabConfig& c = lab.config();
-  for (const std::string* b : {&c.kinect.backend.name, &c.robot_backend.name, &c.active_head.backend.name})
-    if (*b != "sim") return false;
-  return true;
-}
-
 }  // namespace
 
 FrameRecorder::FrameRecorder(Lab& lab, SessionWriter& writer, const RecordOptions& o) : lab_(lab), writer_(writer), options_(o) {
@@ -119,7 +112,7 @@ void FrameRecorder::recordFrame() {
 RecordSummary recordSession(Lab& lab, const RecordOptions& o, const std::function<void(double)>& progress, const std::function<bool()>& should_stop) {
   const auto wall0 = std::chrono::steady_clock::now();
   const LabConfig& config = lab.config();
-  const bool simulated = allSimulated(lab);
+  const bool simulated = !lab.realtime();  // no real device
   SessionMetadata meta;
   meta.session_id = (simulated ? "sim-" : "lab-") + std::to_string(lab.seed());
   meta.lab_file = config.source_file;

@@ -76,7 +76,7 @@ class FrameRecorder {
 };
 
 // Records `options.seconds` of the lab into a new session folder. The session's source is "sim"
-// when every device is simulated, else "devices".
+// when no device is real, else "devices".
 RecordSummary recordSession(Lab& lab, const RecordOptions& options, const std::function<void(double fraction)>& progress = {},
                             const std::function<bool()>& should_stop = {});
 

@@ -311,7 +311,7 @@ LabSnapshot LabRunner::describe(const RgbdFrame* f, std::optional<ActiveHeadFram
       s.devices.push_back({c == HeadCamera::Left ? "head camera left" : "head camera right", lab_.active_head.backend.name, head_device->camera(c)->status()});
   if (robot) s.devices.push_back({"robot head camera", lab_.robot_backend.name, robot->headCamera()->status()});
   // The 3D view shows the participant as they are: in the simulated lab that is its truth.
-  s.truth = sim_ && runtime_->kinect() == &sim_->kinect();
+  s.truth = runtime_->kinectSimulated();
   if (s.truth) {
     const GroundTruth gt = sim_->groundTruth();
     s.head_pose = gt.head_pose;
