@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
         {"check-lab", {}},
         {"bench", {"lab", "frames", "repeats", "seed", "images", "no-head-cameras"}},
         {"calibrate", {"lab", "board", "square", "images", "out", "pattern", "subpix-window", "fix-aspect", "zero-tangent", "fix-k3", "ros", "camera-name",
-                       "fix-intrinsics", "left", "right", "left-pattern", "right-pattern", "force", "camera"}},
+                       "fix-intrinsics", "left", "right", "left-pattern", "right-pattern", "force", "camera", "vergence-deg"}},
         {"skin", {"out", "published", "exposures", "sigma", "chart", "mask", "step", "threshold"}},
         {"evaluate", {"chart", "rgbd", "truth", "kinect-only", "folds", "out", "json", "profile", "method", "calibration-share", "outliers", "smooth"}},
         {"track", {"chart", "rgbd", "from", "to", "kinect-only", "out", "overlay"}},

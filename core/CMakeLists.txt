@@ -14,6 +14,7 @@ add_library(gazelab_core STATIC
   calibration/pose_params.cc
   calibration/stereo_calibration.cc
   calibration/vergence.cc
+  calibration/active_head_calibration.cc
   calibration/robot_marker.cc
   calibration/zoom_lens_fit.cc
   calibration/focus_table.cc

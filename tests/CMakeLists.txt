@@ -20,6 +20,7 @@ add_executable(gazelab_core_tests
   core/calibration/calibration_file_test.cc
   core/calibration/stereo_calibration_test.cc
   core/calibration/vergence_test.cc
+  core/calibration/active_head_calibration_test.cc
   core/calibration/robot_marker_test.cc
   core/calibration/zoom_lens_fit_test.cc
   core/calibration/focus_table_test.cc
@@ -212,10 +213,9 @@ set_tests_properties(app.cli.CalibrateRefusesTooFewViewsAndWritesNothing PROPERT
 
 # Each calibration headless, from a capture the simulated lab records as an operator would.
 add_test(NAME app.cli.SimCaptureThenCalibrateStereo
-  COMMAND sh -c "rm -rf \"$1\" && \"$0\" sim capture stereo --views 12 --seed 3 --out \"$1\" && \"$0\" calibrate stereo --images \"$1\" --board 9x6 --square 0.04 --out \"$1/stereo.yaml\" && grep -q '^T:' \"$1/stereo.yaml\""
-          $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_capture_stereo)
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/capture_then_calibrate_stereo.sh $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_capture_stereo)
 set_tests_properties(app.cli.SimCaptureThenCalibrateStereo PROPERTIES TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "views +12 kept.*pairs .*12 with the 9x6 board in both images.*baseline +29[0-9]\\.[0-9]+ mm.*wrote")
+  PASS_REGULAR_EXPRESSION "views +12 kept.*pairs .*12 with the 9x6 board in both images.*vergence +-6\\.875 6\\.875 deg.*baseline +29[0-9]\\.[0-9]+ mm.*wrote.*keeps its vergence reference")
 add_test(NAME app.cli.SimCaptureThenCalibrateRgbd
   COMMAND sh -c "rm -rf \"$1\" && \"$0\" sim capture rgbd --views 16 --seed 3 --out \"$1\" && \"$0\" calibrate rgbd --images \"$1\" --board 9x6 --square 0.04 --out \"$1/rgbd.yaml\" && grep -q disparity_distortion \"$1/rgbd.yaml\""
           $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_capture_rgbd)

@@ -90,8 +90,8 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
   }
   color_camera_ = rgbd.color;
   color_to_lab_ = calibrations.kinectPose(lab.kinect);
-  const std::array<ZoomLens, 2> lenses = {calibrations.headLens(0, lab.active_head), calibrations.headLens(1, lab.active_head)};
-  gaze_ = std::make_unique<LiveGazeTracker>(lab, rgbd, color_to_lab_, 10.0, &lenses);
+  const ActiveHeadCalibration head = calibrations.activeHead(lab.active_head);
+  gaze_ = std::make_unique<LiveGazeTracker>(lab, rgbd, color_to_lab_, 10.0, &head);
   gaze_panel_ = new GazePanel(this);
   gaze_panel_->setCalibrationNote(rgbd_note, factory);
   auto* gaze_dock = new QDockWidget(tr("Gaze"), this);

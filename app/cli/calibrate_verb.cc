@@ -150,12 +150,16 @@ int calibrateStereoVerb(const Args& a) {
         "usage: gazelab-cli calibrate stereo --images DIR --board COLSxROWS --square METRES --out FILE.yaml\n"
         "                                    [--left-pattern GLOB --right-pattern GLOB]\n"
         "                                    [--left CAMERA.yaml --right CAMERA.yaml] [--fix-intrinsics]\n"
+        "                                    [--vergence-deg LEFT,RIGHT]\n"
         "  DIR/left and DIR/right hold the two cameras' images of the board at the same instants,\n"
         "  paired by the number in their names; with the patterns, DIR holds both (OpenCV's samples:\n"
         "  --left-pattern 'left*.jpg' --right-pattern 'right*.jpg'). Each camera starts from its file (--left, --right, as `calibrate camera`\n"
         "  writes them) or, without them, from its own calibration on these images; the left-to-right\n"
         "  pose, every instant's board pose and (unless --fix-intrinsics) both cameras' intrinsics are\n"
-        "  then refined together. Writes OpenCV stereo_calib's keys: M1 D1 M2 D2 R T (x_right = R x_left + T).");
+        "  then refined together. Writes OpenCV stereo_calib's keys: M1 D1 M2 D2 R T (x_right = R x_left + T).\n"
+        "  --vergence-deg: the active head's vergence joint angles while the images were taken (what\n"
+        "  `sim capture stereo` prints); the file keeps them, and a lab that names the file needs them to\n"
+        "  move the pair's extrinsics with the vergence joints (Atienza & Zelinsky Eq. 3-5).");
     return 0;
   }
   require(a, "stereo", {"images", "out"});
@@ -163,6 +167,15 @@ int calibrateStereoVerb(const Args& a) {
   const BoardSpec board = boardOption(a, "stereo", "9x6", 0.025);
   if (a.has("left-pattern") != a.has("right-pattern"))
     throw std::runtime_error("calibrate stereo: give both --left-pattern and --right-pattern, or neither");
+  std::optional<std::array<double, 2>> vergence;
+  if (a.has("vergence-deg")) {
+    double l = 0, r = 0;
+    char end = 0;
+    if (std::sscanf(a.get("vergence-deg").c_str(), "%lf,%lf%c", &l, &r, &end) != 2 || !std::isfinite(l) || !std::isfinite(r) ||
+        std::abs(l) > 90 || std::abs(r) > 90)
+      throw std::runtime_error("--vergence-deg: LEFT,RIGHT joint angles in degrees within +-90 are needed, not '" + a.get("vergence-deg") + "'");
+    vergence = std::array<double, 2>{deg2rad(l), deg2rad(r)};
+  }
   const std::string dir = a.get("images");
   const bool one_folder = a.has("left-pattern");
   const StereoFolderViews pairs =
@@ -182,11 +195,13 @@ int calibrateStereoVerb(const Args& a) {
     }
     StereoCalibrationOptions options;
     options.refine_intrinsics = !a.has("fix-intrinsics");
-    const StereoCalibration s = calibrateStereo(pairs.left, pairs.right, left, right, options);
+    StereoCalibration s = calibrateStereo(pairs.left, pairs.right, left, right, options);
+    s.vergence_reference = vergence;
     std::printf("RMS          %.4f px over %zu pairs (both images)\n", s.rms, pairs.left.size());
     printCamera("left", s.left_camera);
     printCamera("right", s.right_camera);
     printPose("right<-left", s.right_from_left);
+    if (vergence) std::printf("vergence     %.3f %.3f deg (the reference of Eq. 3-5)\n", rad2deg((*vergence)[0]), rad2deg((*vergence)[1]));
     std::printf("baseline     %.2f mm; one sigma %.4f deg, %.3f mm\n", 1e3 * s.right_from_left.translation().norm(), s.rotation_sd_deg,
                 1e3 * s.translation_sd_m);
     saveStereoCalibration(a.get("out"), s, notesFor(board, pairs.names, a.has("fix-intrinsics") ? "fix-intrinsics" : ""));

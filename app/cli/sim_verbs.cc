@@ -96,6 +96,7 @@ int simCapture(const Args& a) {
   std::printf("capture      %s (%s)\n", o.out_dir.c_str(), a.positional[1].c_str());
   std::printf("views        %d kept of %d tried\n", s.views, s.attempts);
   std::printf("board        %s (pass as --board and --square)\n", s.board.c_str());
+  if (s.vergence) std::printf("vergence     %.4f,%.4f (pass as --vergence-deg)\n", rad2deg((*s.vergence)[0]), rad2deg((*s.vergence)[1]));
   return s.views > 0 ? 0 : 1;
 }
 

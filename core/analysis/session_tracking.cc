@@ -22,10 +22,11 @@ SessionTrackingSetup sessionTrackingSetup(const std::string& dir, const std::str
   const LabCalibrations kept = loadCalibrationFiles(files, dir);
   s.kinect = rgbd_calibration.empty() ? kept.kinectModels(s.lab.kinect) : loadRgbdCalibration(rgbd_calibration);
   s.camera_to_lab = kept.kinectPose(s.lab.kinect);
-  for (int c = 0; c < 2; ++c) s.head_lens[c] = kept.headLens(c, s.lab.active_head);
+  s.head = kept.activeHead(s.lab.active_head);
   if (!rgbd_calibration.empty()) s.calibrations.push_back("rgbd " + rgbd_calibration);
   else if (kept.rgbd) s.calibrations.push_back("rgbd " + files.rgbd.path);
   if (kept.robot_marker) s.calibrations.push_back("robot_marker " + files.robot_marker.path);
+  if (kept.stereo) s.calibrations.push_back("stereo " + files.stereo.path);
   if (kept.zoom[0]) s.calibrations.push_back("zoom_left " + files.zoom_left.path);
   if (kept.zoom[1]) s.calibrations.push_back("zoom_right " + files.zoom_right.path);
   return s;
@@ -89,7 +90,7 @@ TrackedSession trackRecordedSession(const std::string& dir, const SessionTrackin
   }
   const LabConfig& lab = t.setup.lab;
   GazeTracker tracker(t.setup.chart, t.setup.kinect, t.setup.camera_to_lab, {}, o.use_head_cameras ? &lab.active_head : nullptr);
-  tracker.setHeadLenses(t.setup.head_lens[0], t.setup.head_lens[1]);
+  tracker.setHeadCalibration(t.setup.head);
   const size_t to = std::min(o.to, session.kinectFrameCount());
   for (size_t i = o.from; i < to; ++i) {
     if (o.should_stop && o.should_stop()) {

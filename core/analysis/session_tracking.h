@@ -11,8 +11,9 @@
 #include <vector>
 
 #include "attention/gaze_events.h"
-#include "lab/lab_targets.h"
+#include "calibration/active_head_calibration.h"
 #include "calibration/rgbd_calibration.h"
+#include "lab/lab_targets.h"
 #include "config/lab_config.h"
 #include "devices/samples.h"
 #include "tracking/chroma_chart.h"
@@ -20,10 +21,7 @@
 
 namespace gazelab {
 
-// What tracking a recorded session needs: its lab file (session.json's lab_file, or the default
-// lab), the skin chart, the Kinect's calibration (a calibration file, or the lab's factory
-// values) and the colour camera's placement in the lab (the lab file's).
-// What tracking a session takes: its lab file, the skin chart, and the calibrations it was
+// What tracking a session takes: its lab file (session.json's lab_file, or the default lab), the skin chart, and the calibrations it was
 // recorded with (its calibration/ copies) where it has them, else the lab file's values; an
 // RGB-D file given for the tracking replaces the session's.
 struct SessionTrackingSetup {
@@ -31,7 +29,7 @@ struct SessionTrackingSetup {
   ChromaChart chart;
   RgbdCalibration kinect;
   Pose camera_to_lab = Pose::Identity();
-  ZoomLens head_lens[2];
+  ActiveHeadCalibration head;
   std::vector<std::string> calibrations;  // which files were used ("rgbd FILE", ...); empty: all nominal
 };
 SessionTrackingSetup sessionTrackingSetup(const std::string& session_dir, const std::string& chart_file,

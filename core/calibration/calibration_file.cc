@@ -112,6 +112,7 @@ void saveStereoCalibration(const std::string& path, const StereoCalibration& s, 
     fs << "avg_reprojection_error" << s.rms;
     fs << "per_view_reprojection_errors" << cv::Mat(s.per_view_rms, true);
     fs << "rotation_sd_deg" << s.rotation_sd_deg << "translation_sd_m" << s.translation_sd_m;
+    if (s.vergence_reference) fs << "vergence_reference_rad" << cv::Mat(std::vector<double>{(*s.vergence_reference)[0], (*s.vergence_reference)[1]}, true);
     writeNotes(fs, notes);
   });
 }
@@ -400,6 +401,10 @@ StereoCalibration loadStereoCalibration(const std::string& path) {
   out.per_view_rms = in.errors("per_view_reprojection_errors");
   out.rotation_sd_deg = in.error("rotation_sd_deg");
   out.translation_sd_m = in.error("translation_sd_m");
+  if (const auto v = in.values("vergence_reference_rad", 2, false)) {
+    if (std::abs((*v)[0]) > kPi / 2 || std::abs((*v)[1]) > kPi / 2) in.issue("vergence_reference_rad", "must be two joint angles within +-pi/2 rad");
+    else out.vergence_reference = std::array<double, 2>{(*v)[0], (*v)[1]};
+  }
   in.finish();
   return out;
 }

@@ -45,7 +45,8 @@ void writeCalibrationYaml(const std::string& path, const std::function<void(cv::
 // A camera under the camera file's keys, each prefixed (e.g. "depth_"): image_width,
 // image_height, camera_matrix, distortion_coefficients (k1 k2 p1 p2 k3).
 void writeCameraFields(cv::FileStorage& fs, const std::string& prefix, const CameraModel& camera);
-// A stereo pair under the keys of OpenCV's stereo_calib sample (M1 D1 M2 D2 R T).
+// A stereo pair under the keys of OpenCV's stereo_calib sample (M1 D1 M2 D2 R T), and the head's
+// vergence_reference_rad (left, right) when known.
 void saveStereoCalibration(const std::string& path, const StereoCalibration& calibration, const CalibrationFileNotes& notes);
 // Herrera's RGB-D calibration: the colour camera under the camera file's keys (so that
 // loadCameraCalibration reads it), depth_camera_matrix, R T (depth to colour), the disparity

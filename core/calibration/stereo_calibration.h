@@ -5,7 +5,9 @@
 // instant, the left-to-right pose and (unless held, as OpenCV's CALIB_FIX_INTRINSIC) both
 // cameras' intrinsics are refined together in Ceres: the pair constrains each camera's
 // principal point better than its own views do.
+#include <array>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "calibration/camera_calibration.h"
@@ -25,6 +27,10 @@ struct StereoCalibration {
   std::vector<double> per_view_rms;         // per instant, both images
   double rotation_sd_deg = 0;               // largest one-sigma of the rotation's three angles
   double translation_sd_m = 0;              // largest one-sigma of the translation's components
+  // The active head's vergence joint angles (left, right; rad) while the pair was captured: the
+  // reference of Atienza & Zelinsky's Eq. 3-5 (calibration/vergence.h). Unknown for two fixed
+  // cameras, and for a file that does not say.
+  std::optional<std::array<double, 2>> vergence_reference;
 };
 
 // left[i] and right[i] are the same board at the same instant, corners in the same order.

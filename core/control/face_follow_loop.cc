@@ -9,7 +9,7 @@ namespace gazelab {
 FaceFollowLoop::FaceFollowLoop(const LabConfig& lab, const LabCalibrations& calibrations, const FaceFollowerOptions& options)
     : head_position_(lab.active_head.position),
       head_config_(lab.active_head),
-      lens_{calibrations.headLens(0, lab.active_head), calibrations.headLens(1, lab.active_head)},
+      head_(calibrations.activeHead(lab.active_head)),
       locator_(ChromaChart::defaultChart(), calibrations.kinectModels(lab.kinect), calibrations.kinectPose(lab.kinect)),
       head_faces_(ChromaChart::defaultChart()),
       follower_(lab.active_head, options) {}
@@ -31,7 +31,7 @@ void FaceFollowLoop::headFrames(ActiveHead& head, const ImageFrame* left, const 
     const SkinFaceDetector* own = locator_.headImageDetector(f->stamp);
     if (const auto face = (own ? *own : head_faces_).detect(f->image))
       seen[static_cast<int>(c)] = HeadFaceFollower::FaceInImage{{face->centre.x, face->box.y + 0.35 * face->box.width}, double(face->box.width),
-                                                                lens_[static_cast<int>(c)].at(state.zoom[static_cast<size_t>(c)], state.focus[static_cast<size_t>(c)], head_config_.width, head_config_.height)};
+                                                                head_.camera(static_cast<int>(c), state.zoom[static_cast<size_t>(c)], state.focus[static_cast<size_t>(c)], head_config_)};
   }
   std::optional<double> distance;
   if (kinect_face_) distance = (*kinect_face_ - head_position_).norm();

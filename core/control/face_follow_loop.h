@@ -30,7 +30,7 @@ class FaceFollowLoop {
  private:
   Eigen::Vector3d head_position_;
   ActiveHeadConfig head_config_;
-  ZoomLens lens_[2];  // each head camera's
+  ActiveHeadCalibration head_;
   FaceLocator locator_;
   SkinFaceDetector head_faces_;
   HeadFaceFollower follower_;

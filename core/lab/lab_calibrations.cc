@@ -24,7 +24,13 @@ std::vector<FileIssue> loadAll(const LabCalibrationFiles& files, const std::stri
   LabCalibrations c;
   attempt(files.rgbd, "rgbd", [&] { c.rgbd = loadRgbdCalibration(files.rgbd.path); });
   attempt(files.robot_marker, "robot_marker", [&] { c.robot_marker = loadRobotMarkerCalibration(files.robot_marker.path); });
-  attempt(files.stereo, "stereo", [&] { c.stereo = loadStereoCalibration(files.stereo.path); });
+  attempt(files.stereo, "stereo", [&] {
+    c.stereo = loadStereoCalibration(files.stereo.path);
+    // Without its reference the pair's extrinsics hold at one vergence only, which the head leaves.
+    if (!c.stereo->vergence_reference)
+      throw std::runtime_error("has no vergence_reference_rad (the head's vergence joints while the pair was captured): "
+                               "calibrate it again with --vergence-deg LEFT,RIGHT");
+  });
   attempt(files.zoom_left, "zoom_left", [&] { c.zoom[0] = loadZoomLensFit(files.zoom_left.path); });
   attempt(files.zoom_right, "zoom_right", [&] { c.zoom[1] = loadZoomLensFit(files.zoom_right.path); });
   if (out) *out = std::move(c);
@@ -78,12 +84,18 @@ Pose LabCalibrations::kinectPose(const KinectConfig& nominal) const {
   return robot_marker ? Pose(robot_marker->camera_from_base.inverse()) : cameraLookAt(nominal.position, nominal.look_at);
 }
 
-ZoomLens LabCalibrations::headLens(int which, const ActiveHeadConfig& nominal) const {
-  return zoom[which] ? zoom[which]->lens : nominal.lens;
-}
-
-CameraModel LabCalibrations::headCamera(int which, double z, double f, const ActiveHeadConfig& nominal) const {
-  return headLens(which, nominal).at(z, f, nominal.width, nominal.height);
+ActiveHeadCalibration LabCalibrations::activeHead(const ActiveHeadConfig& nominal) const {
+  ActiveHeadCalibration c = ActiveHeadCalibration::nominal(nominal);
+  for (int k = 0; k < 2; ++k)
+    if (zoom[k]) c.lens[k] = zoom[k]->lens;
+  if (stereo && stereo->vergence_reference) {
+    VergenceModel pair;  // each camera turning about its own "up" axis through its centre (Eq. 3-5)
+    pair.reference_angle[0] = (*stereo->vergence_reference)[0];
+    pair.reference_angle[1] = (*stereo->vergence_reference)[1];
+    pair.right_from_left_reference = stereo->right_from_left;
+    c.pair = pair;
+  }
+  return c;
 }
 
 }  // namespace gazelab

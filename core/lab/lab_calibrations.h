@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "calibration/active_head_calibration.h"
 #include "calibration/calibration_file.h"
 #include "calibration/rgbd_calibration.h"
 #include "calibration/robot_marker.h"
@@ -31,9 +32,10 @@ struct LabCalibrations {
   // The Kinect colour camera's pose in the lab (the robot's base frame): the robot-marker
   // calibration's, or the lab file's position and look_at.
   Pose kinectPose(const KinectConfig& nominal) const;
-  // A head camera's lens at a zoom and focus: its zoom fit's (Eq. 1), or the lab file's lens.
-  CameraModel headCamera(int which, double zoom, double focus, const ActiveHeadConfig& nominal) const;
-  ZoomLens headLens(int which, const ActiveHeadConfig& nominal) const;
+  // Each head camera's lens (its zoom fit's, or the lab file's) and the stereo pair's extrinsics
+  // at any vergence (the stereo file's, moved by Eq. 3-5; the intrinsics the stereo file holds are
+  // those of one zoom setting, and are not used).
+  ActiveHeadCalibration activeHead(const ActiveHeadConfig& nominal) const;
 };
 
 // Every problem found, one per file (empty when all load).

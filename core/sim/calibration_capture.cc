@@ -149,6 +149,7 @@ class Capture {
     makeDir(root_ / "right");
     const double vergence = -0.12;  // converging on the board's span, 1.2 m ahead
     sim_.headSim().q = {0, 0, vergence, -vergence};
+    summary_.vergence = std::array<double, 2>{vergence, -vergence};
     sim_.headSim().zoom = {0.1, 0.1};  // wide: the board clears the table's objects
     const double focus = lab_.active_head.focusFor(0.1, 1.2);  // focused on the boards' span
     sim_.headSim().focus = {focus, focus};

@@ -4,8 +4,10 @@
 // kept when the board is found in it; for the robot–marker capture Baxter's arms are driven
 // through a planned pose set. Written as the capture folders of calibration/capture_folder.h,
 // with the simulator's true values beside them in truth.yaml, for evaluation only.
+#include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "calibration/focus_table.h"
@@ -31,6 +33,7 @@ struct SimCaptureSummary {
   int views = 0;              // images with the board kept
   int attempts = 0;           // places (or poses) tried
   std::string board;          // what to pass as --board and --square, e.g. "9x6 0.04"
+  std::optional<std::array<double, 2>> vergence;  // stereo: the head's vergence joints, left and right (rad), as --vergence-deg
 };
 
 // Throws std::runtime_error naming the folder when it cannot be created or written.

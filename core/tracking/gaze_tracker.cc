@@ -132,16 +132,13 @@ GazeTracker::GazeTracker(const ChromaChart& chart, const RgbdCalibration& kinect
       camera_to_lab_(camera_to_lab) {
   if (head) {
     head_config_ = std::make_unique<ActiveHeadConfig>(*head);
-    head_lens_[0] = head_lens_[1] = head->lens;
+    head_calibration_ = ActiveHeadCalibration::nominal(*head);
   }
 }
 
 GazeTracker::~GazeTracker() = default;
 
-void GazeTracker::setHeadLenses(const ZoomLens& left, const ZoomLens& right) {
-  head_lens_[0] = left;
-  head_lens_[1] = right;
-}
+void GazeTracker::setHeadCalibration(const ActiveHeadCalibration& calibration) { head_calibration_ = calibration; }
 
 GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* head) {
   GazeSample s;
@@ -307,8 +304,8 @@ GazeTracker::HeadView GazeTracker::headView(const ActiveHeadFrames& head, int k,
   HeadView v;
   const ImageFrame& img = k == 0 ? head.left : head.right;
   if (img.image.empty() || img.image.type() != CV_8UC3) return v;
-  v.camera = head_lens_[k].at(head.state.zoom[static_cast<size_t>(k)], head.state.focus[static_cast<size_t>(k)], head_config_->width, head_config_->height);
-  v.pose = activeHeadCameraPose(*head_config_, head.state.position, k);
+  v.camera = head_calibration_.camera(k, head.state.zoom[static_cast<size_t>(k)], head.state.focus[static_cast<size_t>(k)], *head_config_);
+  v.pose = head_calibration_.cameraPose(*head_config_, head.state.position, k);
   // Where the face is in this camera: the head pose projected.
   const cv::Rect hbox = projectedFaceRegion(v.camera, v.pose, head_pose) & cv::Rect(0, 0, img.image.cols, img.image.rows);
   if (hbox.width < 40 || hbox.height < 40) return v;  // behind the camera, or mostly outside the image

@@ -8,6 +8,7 @@
 #include <array>
 #include <memory>
 
+#include "calibration/active_head_calibration.h"
 #include "config/lab_config.h"
 #include "devices/active_head.h"
 #include "devices/samples.h"
@@ -91,8 +92,9 @@ class GazeTracker {
               const GazeTrackerOptions& options = {}, const ActiveHeadConfig* head = nullptr);
   ~GazeTracker();
 
-  // Each head camera's zoom lens (Eq. 1; its zoom calibration), in place of the lab file's.
-  void setHeadLenses(const ZoomLens& left, const ZoomLens& right);
+  // The head's calibrations (each camera's zoom lens, the stereo pair at any vergence), in place
+  // of the lab file's lens and kinematics.
+  void setHeadCalibration(const ActiveHeadCalibration& calibration);
   // `head`: the active head's frames of the same moment, when there are any.
   GazeSample process(const RgbdFrame& frame, const ActiveHeadFrames* head = nullptr);
   // The participant's iris radius the eyes are fitted at (the average until it is measured).
@@ -134,7 +136,7 @@ class GazeTracker {
   RegisteredDepth depth_;
   Pose camera_to_lab_;
   std::unique_ptr<ActiveHeadConfig> head_config_;
-  ZoomLens head_lens_[2];
+  ActiveHeadCalibration head_calibration_;
   Pose filtered_head_ = Pose::Identity();
   TimestampNs filtered_head_stamp_ = 0;
   struct StereoTie {

@@ -29,6 +29,7 @@ struct WizardView {
   cv::Mat disparity;
   Pose base_from_hand = Pose::Identity();
   double zoom = 0, focus = 0;
+  double vergence[2] = {0, 0};  // the head's vergence joints (left, right; rad) when it was taken
   bool held_out = false;   // kept out of the fit, for the held-out check
 };
 

@@ -396,7 +396,10 @@ class StereoDriver : public WizardDriver {
     places_.push_back(place);
     return Step::Capture;
   }
-  void annotate(WizardView&, const LabSnapshot&) const override {}
+  void annotate(WizardView& v, const LabSnapshot& s) const override {
+    v.vergence[0] = s.head.position[2];
+    v.vergence[1] = s.head.position[3];
+  }
   QString status() const override {
     if (!ready_) return WizardTexts::tr("Setting the head up: straight ahead, verging, wide zoom.");
     return WizardTexts::tr("%1 of %2 views: a view is taken when the board is held still at a new place in both cameras.")
@@ -680,7 +683,12 @@ WizardSpec stereoWizard(const LabConfig& lab, int views) {
     o.progress = [&](int iteration, double cost) {
       return progress(-1, WizardTexts::tr("Iteration %1, cost %2").arg(iteration).arg(cost, 0, 'g', 5));
     };
-    const StereoCalibration st = calibrateStereo(left, right, l, r, o);
+    StereoCalibration st = calibrateStereo(left, right, l, r, o);
+    // The joints held still through the capture: their mean is the reference of Eq. 3-5.
+    std::array<double, 2> vergence = {0, 0};
+    for (const WizardView& v : fit)
+      for (int k = 0; k < 2; ++k) vergence[static_cast<size_t>(k)] += v.vergence[k] / static_cast<double>(fit.size());
+    st.vergence_reference = vergence;
     WizardSolution s;
     s.errors = st.per_view_rms;
     const auto hl = planar(held, board, 0), hr = planar(held, board, 1);
@@ -693,7 +701,10 @@ WizardSpec stereoWizard(const LabConfig& lab, int views) {
                 WizardTexts::tr("\nbaseline %1 mm; one sigma %2 deg, %3 mm")
                     .arg(1e3 * st.right_from_left.translation().norm(), 0, 'f', 2)
                     .arg(st.rotation_sd_deg, 0, 'f', 4)
-                    .arg(1e3 * st.translation_sd_m, 0, 'f', 3);
+                    .arg(1e3 * st.translation_sd_m, 0, 'f', 3) +
+                WizardTexts::tr("\nvergence joints %1, %2 deg (the reference of Atienza & Zelinsky Eq. 3-5)")
+                    .arg(rad2deg(vergence[0]), 0, 'f', 3)
+                    .arg(rad2deg(vergence[1]), 0, 'f', 3);
     const CalibrationFileNotes n = notes(board, fit);
     s.save = [st, n](const std::string& path) { saveStereoCalibration(path, st, n); };
     return s;

@@ -6,7 +6,6 @@
 
 #include "control/face_follow_loop.h"
 #include "devices/active_head.h"
-#include "devices/active_head_kinematics.h"
 #include "devices/baxter_kinematics.h"
 #include "devices/camera.h"
 #include "devices/rgbd_camera.h"
@@ -324,9 +323,11 @@ LabSnapshot LabRunner::describe(const RgbdFrame* f, std::optional<ActiveHeadFram
       s.arm_points[static_cast<int>(a)].assign(pts.begin(), pts.end());
     }
   for (const auto& o : (sim_ ? sim_->config() : lab_).objects) s.object_positions.push_back(o.position);
-  s.kinect_pose = sim_ ? sim_->kinectColorPose() : cameraLookAt(lab_.kinect.position, lab_.kinect.look_at);
-  for (int c = 0; c < 2; ++c)
-    s.head_camera_pose[c] = sim_ ? sim_->activeHeadCameraPose(c) : activeHeadCameraPose(lab_.active_head, s.head.position, c);
+  // A real lab's cameras where its calibrations place them; the simulated lab's where they are.
+  const LabCalibrations& calibrations = runtime_->calibrations();
+  s.kinect_pose = sim_ ? sim_->kinectColorPose() : calibrations.kinectPose(lab_.kinect);
+  const ActiveHeadCalibration head_calibration = calibrations.activeHead(lab_.active_head);
+  for (int c = 0; c < 2; ++c) s.head_camera_pose[c] = sim_ ? sim_->activeHeadCameraPose(c) : head_calibration.cameraPose(lab_.active_head, s.head.position, c);
   s.protocol = protocol_status_;
   return s;
 }

@@ -24,7 +24,7 @@ GazeTrackerOptions liveOptions() {
 }  // namespace
 
 LiveGazeTracker::LiveGazeTracker(const LabConfig& lab, const RgbdCalibration& kinect, const Pose& camera_to_lab, double tau_deg,
-                                 const std::array<ZoomLens, 2>* head_lenses)
+                                 const ActiveHeadCalibration* head)
     : lab_(lab),
       configured_(lab),
       placed_(lab),
@@ -32,7 +32,7 @@ LiveGazeTracker::LiveGazeTracker(const LabConfig& lab, const RgbdCalibration& ki
       kinematics_(std::make_unique<BaxterKinematics>(robotUrdfPath(lab))),
       tracker_([&] {
         auto t = std::make_unique<GazeTracker>(ChromaChart::defaultChart(), kinect, camera_to_lab, liveOptions(), &lab_.active_head);
-        if (head_lenses) t->setHeadLenses((*head_lenses)[0], (*head_lenses)[1]);
+        if (head) t->setHeadCalibration(*head);
         return t;
       }()),
       thread_([this] { run(); }) {}

@@ -18,6 +18,8 @@
 
 namespace gazelab {
 
+struct ActiveHeadCalibration;
+
 class BaxterKinematics;
 class GazeTracker;
 struct RgbdCalibration;
@@ -38,9 +40,9 @@ struct LiveGaze {
 class LiveGazeTracker {
  public:
   // `kinect`: the RGB-D calibration in use; `camera_to_lab`: the colour camera's pose;
-  // `head_lenses`: each head camera's zoom lens (null: the lab file's).
+  // `head`: the active head's calibrations (null: the lab file's lens and kinematics).
   LiveGazeTracker(const LabConfig& lab, const RgbdCalibration& kinect, const Pose& camera_to_lab, double tau_deg = 10.0,
-                  const std::array<ZoomLens, 2>* head_lenses = nullptr);
+                  const ActiveHeadCalibration* head = nullptr);
   ~LiveGazeTracker();
   LiveGazeTracker(const LiveGazeTracker&) = delete;
   LiveGazeTracker& operator=(const LiveGazeTracker&) = delete;

@@ -22,7 +22,7 @@ TEST(LabCalibrations, WithoutFilesEveryValueIsTheLabFiles) {
   const LabCalibrations none;
   EXPECT_TRUE(none.kinectPose(lab.kinect).isApprox(cameraLookAt(lab.kinect.position, lab.kinect.look_at)));
   EXPECT_DOUBLE_EQ(none.kinectModels(lab.kinect).color.fx, lab.kinect.color.fx);
-  const CameraModel c = none.headCamera(1, 0.4, 0.6, lab.active_head);
+  const CameraModel c = none.activeHead(lab.active_head).camera(1, 0.4, 0.6, lab.active_head);
   EXPECT_DOUBLE_EQ(c.fx, lab.active_head.lens.fx(0.4, 0.6));
   EXPECT_EQ(c.width, lab.active_head.width);
 }
@@ -52,8 +52,10 @@ TEST(LabCalibrations, TheLabsFilesReplaceItsNominalValuesAndStayWithTheSession) 
   const LabConfig config = LabConfig::load((dir / "lab.lab").string());
   Lab lab(config, 5);
   EXPECT_TRUE(lab.calibrations().kinectPose(config.kinect).isApprox(kinect_in_lab, 1e-9));
-  EXPECT_DOUBLE_EQ(lab.calibrations().headCamera(0, 0.3, 0.5, config.active_head).fx, zoom.lens.fx(0.3, 0.5));
-  EXPECT_DOUBLE_EQ(lab.calibrations().headCamera(1, 0.3, 0.5, config.active_head).fx, config.active_head.lens.fx(0.3, 0.5));
+  const ActiveHeadCalibration head = lab.calibrations().activeHead(config.active_head);
+  EXPECT_DOUBLE_EQ(head.camera(0, 0.3, 0.5, config.active_head).fx, zoom.lens.fx(0.3, 0.5));
+  EXPECT_DOUBLE_EQ(head.camera(1, 0.3, 0.5, config.active_head).fx, config.active_head.lens.fx(0.3, 0.5));
+  EXPECT_FALSE(head.pair);  // no stereo file
 
   RecordOptions o;
   o.seconds = 0.2;
@@ -65,8 +67,8 @@ TEST(LabCalibrations, TheLabsFilesReplaceItsNominalValuesAndStayWithTheSession) 
 
   const SessionTrackingSetup setup = sessionTrackingSetup(o.out_dir, "", "");
   EXPECT_TRUE(setup.camera_to_lab.isApprox(kinect_in_lab, 1e-9));
-  EXPECT_DOUBLE_EQ(setup.head_lens[0].fx(0.2, 0.8), zoom.lens.fx(0.2, 0.8));
-  EXPECT_DOUBLE_EQ(setup.head_lens[1].fx(0.2, 0.8), config.active_head.lens.fx(0.2, 0.8));
+  EXPECT_DOUBLE_EQ(setup.head.lens[0].fx(0.2, 0.8), zoom.lens.fx(0.2, 0.8));
+  EXPECT_DOUBLE_EQ(setup.head.lens[1].fx(0.2, 0.8), config.active_head.lens.fx(0.2, 0.8));
   EXPECT_DOUBLE_EQ(setup.kinect.color.fx, config.kinect.color.fx);  // no RGB-D file: the lab file's
   ASSERT_EQ(setup.calibrations.size(), 2u);
   EXPECT_EQ(setup.calibrations[0].rfind("robot_marker ", 0), 0u) << setup.calibrations[0];
