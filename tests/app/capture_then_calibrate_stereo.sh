@@ -12,5 +12,5 @@ vergence=$(echo "$capture" | sed -n 's/^vergence *\([^ ]*\) .*/\1/p')
 test -n "$vergence" || { echo "sim capture stereo printed no vergence"; exit 1; }
 "$cli" calibrate stereo --images "$out" --board 9x6 --square 0.04 --vergence-deg "$vergence" --out "$out/stereo.yaml"
 grep -q '^T:' "$out/stereo.yaml"
-grep -A3 '^vergence_reference_rad:' "$out/stereo.yaml" | grep -q 'data: \[ -1\.2'
+grep -A4 '^vergence_reference_rad:' "$out/stereo.yaml" | grep -q 'data: \[ -1\.2'
 echo "the stereo file keeps its vergence reference"
