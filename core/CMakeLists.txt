@@ -5,6 +5,7 @@ add_library(gazelab_core STATIC
   util/helper_thread.cc
   util/json_text.cc
   util/atomic_file.cc
+  util/text_file.cc
   geometry/pose.cc
   camera/camera_model.cc
   camera/kinect_disparity_model.cc

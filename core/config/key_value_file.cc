@@ -4,8 +4,9 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
+
+#include "util/text_file.h"
 
 namespace gazelab {
 
@@ -45,14 +46,7 @@ std::string FileIssue::toString() const {
 FileError::FileError(std::vector<FileIssue> issues) : std::runtime_error(joinIssues(issues)), issues_(std::move(issues)) {}
 
 KeyValueDocument KeyValueDocument::load(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError({{path, 0, "", "cannot open file"}});
-  constexpr std::streamsize kMaxBytes = 4 << 20;
-  std::string text(static_cast<size_t>(kMaxBytes) + 1, '\0');
-  in.read(text.data(), kMaxBytes + 1);
-  if (in.gcount() > kMaxBytes) throw FileError({{path, 0, "", "is larger than 4 MB: not a lab or protocol file"}});
-  text.resize(static_cast<size_t>(in.gcount()));
-  return parse(text, path);
+  return parse(readTextFile(path, 4 << 20, "a lab or protocol file"), path);
 }
 
 KeyValueDocument KeyValueDocument::parse(const std::string& text, const std::string& file_name) {

@@ -1,10 +1,13 @@
 #include "lab/lab_calibrations.h"
 
+#include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <sstream>
 #include <stdexcept>
+
+#include "util/atomic_file.h"
+#include "util/text_file.h"
 
 namespace gazelab {
 
@@ -70,12 +73,70 @@ void copyLabCalibrations(const LabConfig& lab, const std::function<void(const st
   for (const auto& [kind, member] : kKinds) {
     const LabCalibrationFile& f = lab.calibrations.*member;
     if (f.path.empty()) continue;
-    std::ifstream in(f.path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (!in) throw std::runtime_error(f.path + ": cannot be read (to keep with the session)");
-    write("calibration/" + std::string(kind) + ".yaml", text.str());
+    write("calibration/" + std::string(kind) + ".yaml", readTextFile(f.path, 64 << 20, "a calibration file"));
   }
+}
+
+void putLabCalibration(const std::string& lab_file, const std::string& key, const std::string& calibration_file, const std::string& into) {
+  namespace fs = std::filesystem;
+  if (std::none_of(std::begin(kKinds), std::end(kKinds), [&](const auto& k) { return key == k.first; }))
+    throw FileError({{lab_file, 0, "calibrations." + key, "is not a calibration a lab file names (rgbd, robot_marker, stereo, zoom_left, zoom_right)"}});
+  const std::string text = readTextFile(lab_file, 4 << 20, "a lab file");
+  const KeyValueDocument doc = KeyValueDocument::parse(text, lab_file);
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+
+  const fs::path folder = fs::absolute(into).parent_path();
+  const fs::path calibration = fs::absolute(calibration_file).lexically_normal();
+  const fs::path relative = calibration.lexically_relative(folder);
+  const bool beneath = !relative.empty() && *relative.begin() != "..";
+  const std::string entry = key + " = " + (beneath ? relative : calibration).string();
+
+  // Every earlier value of the key goes (the last one read would count); the new one ends the
+  // last [calibrations] section, or a new section ends the file.
+  std::vector<bool> drop(lines.size(), false);
+  int insert_after = -1;  // 1-based line
+  for (const Section* sec : doc.sectionsOfType("calibrations")) {
+    insert_after = sec->line;
+    for (const KeyValue& kv : sec->entries) {
+      if (kv.key == key) drop[static_cast<size_t>(kv.line - 1)] = true;
+      else insert_after = std::max(insert_after, kv.line);
+    }
+  }
+  std::string edited;
+  if (insert_after < 0) {
+    for (const std::string& l : lines) edited += l + "\n";
+    edited += "\n[calibrations]\n" + entry + "\n";
+  } else {
+    for (size_t i = 0; i < lines.size(); ++i) {
+      if (!drop[i]) edited += lines[i] + "\n";
+      if (static_cast<int>(i + 1) == insert_after) edited += entry + "\n";
+    }
+  }
+  // Judged where it will be read from (relative paths), before the lab file is replaced.
+  const std::string check = (folder / (".gazelab-check-" + fs::path(into).filename().string())).string();
+  struct RemovedAtExit {
+    std::string path;
+    ~RemovedAtExit() {
+      std::error_code ec;
+      fs::remove(path, ec);
+    }
+  } removed{check};
+  writeTextFile(check, edited);
+  auto named = [&](std::vector<FileIssue> issues) {
+    for (FileIssue& p : issues)
+      if (p.file == check) p.file = into;
+    return FileError(std::move(issues));
+  };
+  LabConfig edited_lab;
+  try {
+    edited_lab = LabConfig::load(check);
+  } catch (const FileError& e) {
+    throw named(e.issues());
+  }
+  if (std::vector<FileIssue> problems = labCalibrationProblems(edited_lab); !problems.empty()) throw named(std::move(problems));
+  writeTextFile(into, edited);
 }
 
 RgbdCalibration LabCalibrations::kinectModels(const KinectConfig& nominal) const { return rgbd ? *rgbd : nominalRgbdCalibration(nominal); }

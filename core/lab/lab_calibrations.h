@@ -51,4 +51,12 @@ void copyLabCalibrations(const LabConfig& lab, const std::function<void(const st
 // Loads `files` (a session's), each refusal naming `owner` (the session folder) and the file.
 LabCalibrations loadCalibrationFiles(const LabCalibrationFiles& files, const std::string& owner);
 
+// A wizard's result put into a lab file: `lab_file` with [calibrations] `key` (rgbd, robot_marker,
+// stereo, zoom_left, zoom_right) set to `calibration_file`, every other line kept as it was,
+// written to `into` (the lab file itself, or a new lab file: a copy of a lab the program ships).
+// The path is written relative to the written file's folder when the calibration lies beneath
+// it. Written atomically, and only once the edited lab loads with every calibration it names;
+// otherwise refused as a FileError naming the problem, with nothing written.
+void putLabCalibration(const std::string& lab_file, const std::string& key, const std::string& calibration_file, const std::string& into);
+
 }  // namespace gazelab

@@ -99,7 +99,7 @@ TEST(LabConfig, MissingFileIsNamed) {
     LabConfig::load("/nonexistent/lab.lab");
     FAIL() << "accepted a missing file";
   } catch (const FileError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/lab.lab: cannot open file"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/lab.lab: cannot be opened"), std::string::npos);
   }
 }
 

@@ -84,5 +84,54 @@ TEST(LabCalibrations, TheLabsFilesReplaceItsNominalValuesAndStayWithTheSession) 
   fs::remove_all(dir);
 }
 
+// A wizard's Save into the lab file: the key set (again, replacing itself), every other line as it
+// was, a file that does not load refused with the lab file untouched, a shipped lab copied.
+TEST(LabCalibrations, PuttingACalibrationIntoALabFileKeepsTheRestAndRefusesABadFile) {
+  const fs::path dir = fs::temp_directory_path() / ("gazelab-lab-calibrations-put-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "files");
+  const LabConfig nominal = LabConfig::load(defaultLabFilePath());
+  RobotMarkerCalibration rm;
+  rm.camera_from_base = poseFromXyzRpy({0.1, 0.2, 1.5}, {0.1, -0.2, 0.3});
+  rm.per_sample_rms = {0.2};
+  saveRobotMarkerCalibration((dir / "files/robot.yaml").string(), rm, {});
+  rm.camera_from_base = poseFromXyzRpy({0.2, 0.2, 1.5}, {0.1, -0.2, 0.3});
+  saveRobotMarkerCalibration((dir / "files/robot2.yaml").string(), rm, {});
+  std::ofstream(dir / "files/bad.yaml") << "%YAML:1.0\n---\nR: 3\n";
+
+  // The shipped lab is copied, not written.
+  const std::string shipped = testing::fileText(defaultLabFilePath());
+  const std::string lab_file = (dir / "lab.lab").string();
+  putLabCalibration(defaultLabFilePath(), "robot_marker", (dir / "files/robot.yaml").string(), lab_file);
+  EXPECT_EQ(testing::fileText(defaultLabFilePath()), shipped);
+  std::string text = testing::fileText(lab_file);
+  EXPECT_EQ(text.rfind(shipped, 0), 0u) << "the lab's own lines come first, unchanged";
+  EXPECT_NE(text.find("\n[calibrations]\nrobot_marker = files/robot.yaml\n"), std::string::npos) << text;
+  EXPECT_TRUE(loadLabCalibrations(LabConfig::load(lab_file)).kinectPose(nominal.kinect).isApprox(poseFromXyzRpy({0.1, 0.2, 1.5}, {0.1, -0.2, 0.3}).inverse()));
+
+  // Again, with another file: one robot_marker line, the new one.
+  putLabCalibration(lab_file, "robot_marker", (dir / "files/robot2.yaml").string(), lab_file);
+  text = testing::fileText(lab_file);
+  EXPECT_EQ(text.find("robot_marker"), text.rfind("robot_marker"));
+  EXPECT_NE(text.find("robot_marker = files/robot2.yaml"), std::string::npos);
+
+  // A file that does not load: refused with its key and the loader's words; the lab file as it was.
+  try {
+    putLabCalibration(lab_file, "robot_marker", (dir / "files/bad.yaml").string(), lab_file);
+    ADD_FAILURE() << "a bad calibration was put into the lab file";
+  } catch (const FileError& e) {
+    ASSERT_EQ(e.issues().size(), 1u);
+    EXPECT_EQ(e.issues()[0].file, lab_file);
+    EXPECT_EQ(e.issues()[0].field, "calibrations.robot_marker");
+    EXPECT_NE(e.issues()[0].message.find("bad.yaml"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(testing::fileText(lab_file), text);
+  EXPECT_THROW(putLabCalibration(lab_file, "kinect", (dir / "files/robot.yaml").string(), lab_file), FileError);
+  size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) files += entry.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(files, 1u) << "only the lab file: no check or part file is left behind";
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace gazelab
