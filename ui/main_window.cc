@@ -58,6 +58,8 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
   head_right_ = new ImageView(tr("Active head, right camera"));
   robot_cam_ = new ImageView(tr("Baxter's head camera"));
   QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* reload = file->addAction(tr("&Reload lab"), this, [this] { reloadLab(QString::fromStdString(runner_->lab().source_file)); });
+  reload->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
   QMenu* view_menu = menuBar()->addMenu(tr("&View"));
@@ -251,8 +253,18 @@ CalibrationWizard* MainWindow::openCalibration(Calibration which) {
   }
   auto* w = new CalibrationWizard(std::move(spec), *runner_, this);
   w->setAttribute(Qt::WA_DeleteOnClose);
+  connect(w, &CalibrationWizard::labFileChanged, this, &MainWindow::reloadLab);
   w->show();
   return w;
+}
+
+bool MainWindow::reloadLab(const QString& lab_file) {
+  if (sequencer_->running()) {
+    statusBar()->showMessage(tr("The lab reloads from %1 when asked again (File ▸ Reload lab) once the protocol has ended.").arg(lab_file), 15000);
+    return false;
+  }
+  emit labReloadRequested(lab_file);
+  return true;
 }
 
 GazeCalibrationPage* MainWindow::openGazeCalibration() {

@@ -49,6 +49,14 @@ class MainWindow : public QMainWindow {
   CalibrationWizard* openCalibration(Calibration which);
   // Participant ▸ Gaze calibration: the page (one at a time), fed with the live gaze.
   GazeCalibrationPage* openGazeCalibration();
+  // File ▸ Reload lab, and a wizard's result put into a lab file: asks for the lab to be
+  // reopened from `lab_file` (labReloadRequested), unless a protocol is running, which it says.
+  // False when it was not asked.
+  bool reloadLab(const QString& lab_file);
+
+ signals:
+  // The window's owner reopens the lab from this file in a new window, and closes this one.
+  void labReloadRequested(const QString& lab_file);
 
  protected:
   void closeEvent(QCloseEvent* e) override;

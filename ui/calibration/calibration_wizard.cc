@@ -1,5 +1,6 @@
 #include "calibration_wizard.h"
 
+#include <QCheckBox>
 #include <QCloseEvent>
 #include <QDir>
 #include <QFileDialog>
@@ -21,6 +22,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "calibration/view_coverage.h"
+#include "config/lab_config.h"
+#include "lab/lab_calibrations.h"
 #include "coverage_view.h"
 #include "live_board_detector.h"
 #include "views/image_view.h"
@@ -111,8 +114,13 @@ CalibrationWizard::CalibrationWizard(WizardSpec spec, LabRunner& lab, QWidget* p
   auto* browse = button(tr("Browse…"), result_page);
   file_row->addWidget(browse);
   rl->addLayout(file_row);
+  use_in_lab_ = new QCheckBox(result_page);
+  use_in_lab_->setObjectName("use_in_lab");
+  use_in_lab_->setVisible(!spec_.lab_key.empty());
+  rl->addWidget(use_in_lab_);
   save_status_ = new QLabel(result_page);
   save_status_->setObjectName("save_status");
+  save_status_->setWordWrap(true);
   rl->addWidget(save_status_);
   auto* result_buttons = new QHBoxLayout;
   auto* back = button(tr("Back to capture"), result_page);
@@ -143,6 +151,15 @@ CalibrationWizard::CalibrationWizard(WizardSpec spec, LabRunner& lab, QWidget* p
   connect(back, &QPushButton::clicked, this, &CalibrationWizard::backToCapture);
   connect(save_button, &QPushButton::clicked, this, &CalibrationWizard::save);
   connect(drop, &QPushButton::clicked, this, &CalibrationWizard::dropSelected);
+  auto say_lab_target = [this] {
+    const bool shipped = labFileTarget() != QString::fromStdString(lab_.lab().source_file);
+    use_in_lab_->setText(shipped ? tr("Use it in a new lab file, %1 (this lab as GazeLab ships it, with [calibrations] %2), and reload the lab")
+                                       .arg(labFileTarget(), QString::fromStdString(spec_.lab_key))
+                                 : tr("Use it in the lab file %1 ([calibrations] %2) and reload the lab")
+                                       .arg(labFileTarget(), QString::fromStdString(spec_.lab_key)));
+  };
+  say_lab_target();
+  connect(file_, &QLineEdit::textChanged, this, say_lab_target);
   connect(browse, &QPushButton::clicked, this, [this] {
     const QString f = QFileDialog::getSaveFileName(this, tr("Save the calibration"), file_->text(), tr("OpenCV YAML (*.yaml *.yml)"));
     if (!f.isEmpty()) file_->setText(f);
@@ -410,7 +427,26 @@ bool CalibrationWizard::save() {
   settings.setValue(QString("calibration/") + QString::fromStdString(spec_.default_file), path);
   save_status_->setText(tr("Saved to %1.").arg(path));
   emit saved(path);
+  if (!spec_.lab_key.empty() && use_in_lab_->isChecked()) {
+    const QString lab_file = labFileTarget();
+    try {
+      putLabCalibration(lab_.lab().source_file, spec_.lab_key, path.toStdString(), lab_file.toStdString());
+    } catch (const std::exception& e) {
+      save_status_->setText(tr("Saved to %1, but not put into the lab file: %2").arg(path, QString::fromStdString(e.what())));
+      return true;
+    }
+    save_status_->setText(tr("Saved to %1 and put into the lab file %2; the lab reloads with it.").arg(path, lab_file));
+    emit labFileChanged(lab_file);
+  }
   return true;
+}
+
+QString CalibrationWizard::labFileTarget() const {
+  const QString lab_file = QString::fromStdString(lab_.lab().source_file);
+  const QString shipped = QDir(QString::fromStdString(resourceDirectory())).canonicalPath();
+  const QString canonical = QFileInfo(lab_file).canonicalFilePath();
+  if (shipped.isEmpty() || !canonical.startsWith(shipped + "/")) return lab_file;
+  return QFileInfo(file_->text()).absoluteDir().filePath(QFileInfo(lab_file).fileName());
 }
 
 void CalibrationWizard::backToCapture() {

@@ -18,6 +18,7 @@ class QPushButton;
 class QStackedWidget;
 class QTableWidget;
 class QTimer;
+class QCheckBox;
 
 namespace gazelab {
 
@@ -40,6 +41,11 @@ class CalibrationWizard : public QDialog {
   QString savedPath() const { return saved_path_; }
   const CoverageView* coverageView() const { return coverage_; }
   QLineEdit* fileEdit() const { return file_; }
+  // "Use it in the lab file": shown for the calibrations a lab file names; off until ticked.
+  QCheckBox* useInLabBox() const { return use_in_lab_; }
+  // Where Save with the box ticked puts the result: the current lab file, or (for a lab that
+  // GazeLab ships) a copy of it beside the calibration file.
+  QString labFileTarget() const;
 
  public slots:
   bool capture();      // the space bar: the latest detection becomes a view; false when no board is in it
@@ -51,6 +57,9 @@ class CalibrationWizard : public QDialog {
 
  signals:
   void saved(const QString& path);
+  // The result was put into this lab file (the current one, or a copy of a lab GazeLab ships):
+  // the lab is to be reloaded from it.
+  void labFileChanged(const QString& lab_file);
 
  protected:
   void closeEvent(QCloseEvent* e) override;
@@ -66,6 +75,7 @@ class CalibrationWizard : public QDialog {
 
   WizardSpec spec_;
   LabRunner& lab_;
+  QCheckBox* use_in_lab_ = nullptr;
   std::unique_ptr<LiveBoardDetector> detector_;
   std::unique_ptr<WizardDriver> driver_;
   std::vector<WizardView> views_;

@@ -82,6 +82,7 @@ struct WizardSpec {
   std::optional<AssistantRequest> assistant;
   bool ir = false;
   std::string default_file;             // file name the result is saved under
+  std::string lab_key;                  // its key in a lab file's [calibrations] (rgbd, ...); empty: not one
   std::function<std::unique_ptr<WizardDriver>()> driver;  // empty: the operator captures with the space bar
   std::function<WizardSolution(const std::vector<WizardView>& fit, const std::vector<WizardView>& held_out, const SolveProgress& progress)> solve;
 };

@@ -492,6 +492,7 @@ WizardSpec rgbdWizard(const LabConfig& lab) {
   spec.ir = true;
   spec.assistant = assistantFor(spec.board, AssistantRequest::Facing::Kinect);
   spec.default_file = "kinect_rgbd.yaml";
+  spec.lab_key = "rgbd";
   const BoardSpec board = spec.board;
   RgbdCalibrationOptions factory;
   factory.depth_start = lab.kinect.depth;
@@ -545,6 +546,7 @@ WizardSpec robotMarkerWizard(const LabConfig& lab, const CameraModel& camera) {
   spec.min_views = 12;
   spec.show_coverage = false;
   spec.default_file = "robot_marker.yaml";
+  spec.lab_key = "robot_marker";
   const Pose camera_nominal = cameraLookAt(lab.kinect.position, lab.kinect.look_at);
   const Pose mount = poseFromXyzRpy(lab.hand_marker_offset, lab.hand_marker_rpy);
   const std::string urdf = robotUrdfPath(lab);
@@ -604,6 +606,7 @@ WizardSpec zoomWizard(const LabConfig& lab, int settings, int views_per_setting)
   spec.hold_out_every = 0;
   spec.show_coverage = false;
   spec.default_file = "head_left_zoom.yaml";
+  spec.lab_key = "zoom_left";
   auto measured_table = std::make_shared<std::optional<FocusTable>>();  // the driver's sweeps, saved by the solve
   spec.driver = [lab, settings, views_per_setting, measured_table] {
     return std::unique_ptr<WizardDriver>(new ZoomDriver(lab, settings, views_per_setting, measured_table));
@@ -661,6 +664,7 @@ WizardSpec stereoWizard(const LabConfig& lab, int views) {
   spec.board = board9x6(0.04);
   spec.min_views = 12;
   spec.default_file = "head_stereo.yaml";
+  spec.lab_key = "stereo";
   AssistantRequest a = assistantFor(spec.board, AssistantRequest::Facing::HeadPair);
   a.holder.near = 0.7;
   a.holder.far = 2.0;

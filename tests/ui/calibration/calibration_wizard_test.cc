@@ -2,6 +2,7 @@
 // space bar to capture, Calibrate, Cancel, Drop, Save; the robot–camera and zoom wizards move
 // the devices themselves. Results are checked against the simulator's ground truth.
 #include <QApplication>
+#include <QCheckBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
@@ -19,6 +20,7 @@
 #include "calibration/coverage_view.h"
 #include "calibration/wizard_specs.h"
 #include "config/lab_config.h"
+#include "lab/lab_calibrations.h"
 #include "lab/lab_runner.h"
 #include "main_window.h"
 #include "sim/sim_lab.h"
@@ -285,6 +287,29 @@ class CalibrationWizardTest : public QObject {
     QVERIFY(mm < 3 * std::sqrt(3.0) * sd_mm);
     QVERIFY(deg < 0.5);
     QVERIFY(mm < 3.0);
+    // The file keeps the joints it was taken at: the reference for the vergence at run time.
+    cv::Mat reference;
+    fs["vergence_reference_rad"] >> reference;
+    QCOMPARE(reference.total(), size_t(2));
+    QVERIFY(std::abs(reference.at<double>(0) - truth.headSim().q[2]) < 1e-3 && std::abs(reference.at<double>(1) - truth.headSim().q[3]) < 1e-3);
+
+    // Saved again with "use it in the lab file": the default lab is one GazeLab ships, so a copy
+    // beside the calibration takes it, and the lab is asked to reload from that copy.
+    QCheckBox* use = w.useInLabBox();
+    QVERIFY(use && use->isVisible() && !use->isChecked());
+    const QString copy = dir_.filePath("default.lab");
+    QCOMPARE(w.labFileTarget(), copy);
+    QVERIFY(use->text().contains(copy));
+    use->setChecked(true);
+    QSignalSpy reload(&w, &CalibrationWizard::labFileChanged);
+    const std::string shipped = QFileInfo(QString::fromStdString(defaultLabFilePath())).lastModified().toString().toStdString();
+    QTest::mouseClick(buttonLabelled(&w, "Save"), Qt::LeftButton);
+    QVERIFY2(reload.count() == 1, qPrintable(w.findChild<QLabel*>("save_status")->text()));
+    QCOMPARE(reload.at(0).at(0).toString(), copy);
+    const LabConfig reloaded = LabConfig::load(copy.toStdString());
+    QCOMPARE(QString::fromStdString(reloaded.calibrations.stereo.path), QFileInfo(w.savedPath()).absoluteFilePath());
+    QVERIFY(loadLabCalibrations(reloaded).activeHead(reloaded.active_head).pair);
+    QCOMPARE(QFileInfo(QString::fromStdString(defaultLabFilePath())).lastModified().toString().toStdString(), shipped);
   }
 
  private:
