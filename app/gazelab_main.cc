@@ -5,15 +5,14 @@
 #include <QPointer>
 #include <QTimer>
 #include <cstdio>
-#include <functional>
 #include <map>
 #include <memory>
 
 #include "config/lab_config.h"
-#include "lab/lab_calibrations.h"
 #include "i18n/language.h"
 #include "calibration/calibration_wizard.h"
 #include "main_window.h"
+#include "workstation.h"
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
@@ -42,49 +41,22 @@ int main(int argc, char** argv) {
     return 1;
   }
   // Opening the lab's devices can still refuse it: a calibration file that does not load.
-  const std::uint64_t seed = parser.value(seed_opt).toULongLong();
-  std::unique_ptr<gazelab::MainWindow> main_window;
+  std::unique_ptr<gazelab::Workstation> workstation;
   try {
-    main_window = std::make_unique<gazelab::MainWindow>(lab, seed);
+    workstation = std::make_unique<gazelab::Workstation>(lab, parser.value(seed_opt).toULongLong());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gazelab: the lab was refused:\n%s\n", e.what());
     QMessageBox::critical(nullptr, "GazeLab", gazelab::labFileRefusedMessage(e.what()));
     return 1;
   }
-  // Reopening the lab (File > Reload lab, a wizard's result put into the lab file): the new lab
-  // file is judged first and the running window kept if it is refused; then the old lab closes
-  // before the new one opens its devices (a real Kinect opens once).
-  std::function<void(gazelab::MainWindow&)> wire = [&](gazelab::MainWindow& w) {
-    QObject::connect(&w, &gazelab::MainWindow::labReloadRequested, &app, [&](const QString& file) {
-      QTimer::singleShot(0, &app, [&, file] {
-        gazelab::LabConfig next;
-        try {
-          next = gazelab::LabConfig::load(file.toStdString());
-          if (const auto problems = gazelab::labCalibrationProblems(next); !problems.empty()) throw gazelab::FileError(problems);
-        } catch (const std::exception& e) {
-          QMessageBox::warning(main_window.get(), "GazeLab", gazelab::labFileRefusedMessage(e.what()));
-          return;
-        }
-        app.setQuitOnLastWindowClosed(false);
-        main_window->close();
-        main_window.reset();
-        try {
-          main_window = std::make_unique<gazelab::MainWindow>(next, seed);
-        } catch (const std::exception& e) {
-          std::fprintf(stderr, "gazelab: the lab was refused:\n%s\n", e.what());
-          QMessageBox::critical(nullptr, "GazeLab", gazelab::labFileRefusedMessage(e.what()));
-          app.exit(1);
-          return;
-        }
-        wire(*main_window);
-        main_window->show();
-        app.setQuitOnLastWindowClosed(true);
-        std::fprintf(stderr, "gazelab: the lab reopened from %s\n", qPrintable(file));
-      });
-    });
-  };
-  wire(*main_window);
-  gazelab::MainWindow& window = *main_window;
+  QObject::connect(workstation.get(), &gazelab::Workstation::reopened, &app,
+                   [](const QString& file) { std::fprintf(stderr, "gazelab: the lab reopened from %s\n", qPrintable(file)); });
+  QObject::connect(workstation.get(), &gazelab::Workstation::failed, &app, [&app](const QString& message) {
+    std::fprintf(stderr, "gazelab: the lab was refused:\n%s\n", qPrintable(message));
+    QMessageBox::critical(nullptr, "GazeLab", message);
+    app.exit(1);
+  });
+  gazelab::MainWindow& window = workstation->window();
   window.show();
   QWidget* shown = &window;
   if (parser.isSet(calibrate_opt)) {
@@ -102,9 +74,9 @@ int main(int argc, char** argv) {
   }
   if (parser.isSet(shot_opt)) {
     const QString file = parser.value(shot_opt);
-    QTimer::singleShot(parser.value(after_opt).toInt(), &app, [&main_window, shown = QPointer<QWidget>(shown), file] {
-      (shown ? shown.data() : main_window.get())->grab().save(file);  // the wizard, unless a reload closed it
-      main_window->close();
+    QTimer::singleShot(parser.value(after_opt).toInt(), &app, [&workstation, shown = QPointer<QWidget>(shown), file] {
+      (shown ? shown.data() : &workstation->window())->grab().save(file);  // the wizard, unless a reload closed it
+      workstation->window().close();
     });
   }
   return app.exec();

@@ -11,6 +11,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecut
 set(CMAKE_AUTOMOC ON)
 add_library(gazelab_ui STATIC
   main_window.cc
+  workstation.cc
   lab/lab_runner.cc
   views/image_view.cc
   views/scene_view.cc

@@ -4,10 +4,17 @@
 #include <QApplication>
 #include <QDockWidget>
 #include <QLabel>
+#include <QTemporaryDir>
+#include <fstream>
 #include <QtTest/QtTest>
 
 #include "config/lab_config.h"
+#include "calibration/calibration_file.h"
+#include "calibration/robot_marker.h"
+#include "lab/lab_calibrations.h"
+#include "lab/lab_runner.h"
 #include "main_window.h"
+#include "workstation.h"
 #include "tracking/gaze_panel.h"
 #include "tracking/live_gaze_tracker.h"
 #include "views/image_view.h"
@@ -146,6 +153,43 @@ class MainWindowTest : public QObject {
     QVERIFY(again.findChild<QDockWidget*>("dock_kinect_color")->isVisible());
     QCOMPARE(again.size(), QSize(1234, 876));
     again.close();
+  }
+
+  // File > Reload lab and a wizard's Save reopen the lab from a lab file: one that is refused
+  // leaves the running window as it was; one that loads replaces it, its calibrations in use.
+  void reopensTheLabFromItsLabFile() {
+    QSettings().clear();
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    RobotMarkerCalibration rm;
+    rm.camera_from_base = poseFromXyzRpy({0.1, 0.2, 1.5}, {0.1, -0.2, 0.3});
+    rm.per_sample_rms = {0.2};
+    saveRobotMarkerCalibration(dir.filePath("robot.yaml").toStdString(), rm, {});
+    const std::string good = dir.filePath("lab.lab").toStdString(), bad = dir.filePath("bad.lab").toStdString();
+    putLabCalibration(defaultLabFilePath(), "robot_marker", dir.filePath("robot.yaml").toStdString(), good);
+    {
+      std::ifstream shipped(defaultLabFilePath());
+      std::ofstream(bad) << shipped.rdbuf() << "\n[calibrations]\nrgbd = missing.yaml\n";
+    }
+
+    Workstation ws(LabConfig::load(defaultLabFilePath()), 1);
+    QString refusal;
+    ws.setRefusalHandler([&](const QString& text) { refusal = text; });
+    ws.window().show();
+    QVERIFY(QTest::qWaitForWindowExposed(&ws.window()));
+    QVERIFY(!ws.reopen(QString::fromStdString(bad)));
+    QVERIFY2(refusal.contains("bad.lab") && refusal.contains("calibrations.rgbd"), qPrintable(refusal));
+    QCOMPARE(ws.window().lab().lab().source_file, defaultLabFilePath());
+    QVERIFY(ws.window().isVisible());
+
+    QSignalSpy reopened(&ws, &Workstation::reopened);
+    QVERIFY(ws.window().reloadLab(QString::fromStdString(good)));
+    QTRY_COMPARE_WITH_TIMEOUT(reopened.count(), 1, 20000);
+    QCOMPARE(ws.window().lab().lab().source_file, good);
+    QVERIFY(ws.window().lab().calibrations().robot_marker);
+    QVERIFY(ws.window().isVisible());
+    QTRY_VERIFY_WITH_TIMEOUT(ws.window().framesShown() > 3, 20000);
+    ws.window().close();
   }
 };
 
