@@ -14,164 +14,184 @@
 <context>
     <name>gazelab::CalibrationWizard</name>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="72"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="75"/>
         <source>Capture (Space)</source>
         <translation>Saisir (Espace)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="74"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="77"/>
         <source>Calibrate</source>
         <translation>Calibrer</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="85"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="88"/>
         <source>Calibrating…</source>
         <translation>Calibrage…</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="89"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="92"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="107"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="110"/>
         <source>File:</source>
         <translation>Fichier :</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="111"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="114"/>
         <source>Browse…</source>
         <translation>Parcourir…</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="118"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="126"/>
         <source>Back to capture</source>
         <translation>Retour à la saisie</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="119"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="127"/>
         <source>Save</source>
         <translation>Enregistrer</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="129"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="137"/>
         <source>View</source>
         <translation>Vue</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="129"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="137"/>
         <source>Error (px)</source>
         <translation>Erreur (px)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="129"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="137"/>
         <source>Use</source>
         <translation>Usage</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="136"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="144"/>
         <source>Drop selected views</source>
         <translation>Retirer les vues choisies</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="147"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="156"/>
+        <source>Use it in a new lab file, %1 (this lab as GazeLab ships it, with [calibrations] %2), and reload the lab</source>
+        <translation>L’utiliser dans un nouveau fichier de laboratoire, %1 (ce laboratoire tel que GazeLab le fournit, avec [calibrations] %2), et recharger le laboratoire</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="158"/>
+        <source>Use it in the lab file %1 ([calibrations] %2) and reload the lab</source>
+        <translation>L’utiliser dans le fichier de laboratoire %1 ([calibrations] %2) et recharger le laboratoire</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="164"/>
         <source>Save the calibration</source>
         <translation>Enregistrer le calibrage</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="147"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="164"/>
         <source>OpenCV YAML (*.yaml *.yml)</source>
         <translation>YAML OpenCV (*.yaml *.yml)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="223"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="240"/>
         <source>Board found: press Space to capture this view.</source>
         <translation>Mire trouvée : appuyez sur Espace pour saisir cette vue.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="224"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="241"/>
         <source>No board in view: hold the whole board in front of the camera.</source>
         <translation>Aucune mire en vue : tenez la mire entière devant la caméra.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="249"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="266"/>
         <source>view %1</source>
         <translation>vue %1</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="267"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="284"/>
         <source>No board in view: nothing captured.</source>
         <translation>Aucune mire en vue : rien n&apos;a été saisi.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="273"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="290"/>
         <source>The board is moving: hold it still, then press Space.</source>
         <translation>La mire bouge : tenez-la immobile, puis appuyez sur Espace.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="280"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="297"/>
         <source>The board is where %1 was: move or tilt it, then press Space.</source>
         <translation>La mire est là où était %1 : déplacez-la ou inclinez-la, puis appuyez sur Espace.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="284"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="301"/>
         <source>Captured %1.</source>
         <translation>%1 saisie.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="302"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="319"/>
         <source>Needs at least %1 views in the fit</source>
         <translation>Il faut au moins %1 vues dans l&apos;ajustement</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="313"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="330"/>
         <source>held out</source>
         <translation>hors ajustement</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="313"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="330"/>
         <source>fit</source>
         <translation>ajustement</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="350"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="367"/>
         <source>Capture at least %1 views for the fit first (%2 so far).</source>
         <translation>Saisissez d&apos;abord au moins %1 vues pour l&apos;ajustement (%2 jusqu&apos;ici).</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="357"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="374"/>
         <source>Calibrating from %1 views…</source>
         <translation>Calibrage à partir de %1 vues…</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="370"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="387"/>
         <source>Cancelled.</source>
         <translation>Annulé.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="383"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="400"/>
         <source>The calibration did not finish: %1</source>
         <translation>Le calibrage n&apos;a pas abouti : %1</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="389"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="406"/>
         <source>Held-out check: no views were held out.</source>
         <translation>Contrôle hors ajustement : aucune vue n&apos;a été tenue à part.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="390"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="407"/>
         <source>Held-out check: %1 px over the views kept out of the fit.</source>
         <translation>Contrôle hors ajustement : %1 px sur les vues tenues hors de l&apos;ajustement.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="404"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="421"/>
         <source>Not saved: %1</source>
         <translation>Non enregistré : %1</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/calibration_wizard.cc" line="411"/>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="428"/>
         <source>Saved to %1.</source>
         <translation>Enregistré dans %1.</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="435"/>
+        <source>Saved to %1, but not put into the lab file: %2</source>
+        <translation>Enregistré dans %1, mais pas ajouté au fichier de laboratoire : %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/calibration_wizard.cc" line="438"/>
+        <source>Saved to %1 and put into the lab file %2; the lab reloads with it.</source>
+        <translation>Enregistré dans %1 et ajouté au fichier de laboratoire %2 ; le laboratoire se recharge avec.</translation>
     </message>
 </context>
 <context>
@@ -292,17 +312,17 @@ Profil (toutes les images) : biais en lacet %8°, en tangage %9° ; gain en lace
         <translation>Pas de modèle tête-regard (trop peu d’images) : là où la pose de la tête remplace les yeux, son axe est le regard.</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="153"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="162"/>
         <source>Not saved: the participant ID is letters, digits, &apos;-&apos; and &apos;_&apos; (a pseudonym, never a name).</source>
         <translation>Non enregistré : l’identifiant du participant est fait de lettres, de chiffres, de « - » et de « _ » (un pseudonyme, jamais un nom).</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="162"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="171"/>
         <source>Not saved: %1</source>
         <translation>Non enregistré : %1</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="168"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="177"/>
         <source>Saved to %1 and applied to the live gaze.</source>
         <translation>Enregistré dans %1 et appliqué au regard en direct.</translation>
     </message>
@@ -360,17 +380,17 @@ Profil (toutes les images) : biais en lacet %8°, en tangage %9° ; gain en lace
         <translation>Pose de la tête : la Kinect a perdu les yeux ; déplacée par la paire stéréo de la tête active</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_panel.cc" line="82"/>
+        <location filename="../ui/tracking/gaze_panel.cc" line="83"/>
         <source>Target: %1 · mean error over %2 s: %3 · tracker %4 ms per frame</source>
         <translation>Cible : %1 · erreur moyenne sur %2 s : %3 · suivi %4 ms par image</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_panel.cc" line="83"/>
+        <location filename="../ui/tracking/gaze_panel.cc" line="84"/>
         <source>(in flight)</source>
         <translation>(en mouvement)</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_panel.cc" line="90"/>
+        <location filename="../ui/tracking/gaze_panel.cc" line="91"/>
         <source>%1: calibrate the Kinect (Calibrate ▸ 2) for an accurate gaze.</source>
         <translation>%1 : étalonnez la Kinect (Calibrage ▸ 2) pour un regard précis.</translation>
     </message>
@@ -378,316 +398,331 @@ Profil (toutes les images) : biais en lacet %8°, en tangage %9° ; gain en lace
 <context>
     <name>gazelab::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cc" line="47"/>
+        <location filename="../ui/main_window.cc" line="48"/>
         <source>GazeLab — %1</source>
         <translation>GazeLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="54"/>
+        <location filename="../ui/main_window.cc" line="55"/>
         <source>Kinect colour: waiting for frames</source>
         <translation>Kinect couleur : en attente d&apos;images</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="55"/>
+        <location filename="../ui/main_window.cc" line="56"/>
         <source>Kinect depth: waiting for frames</source>
         <translation>Kinect profondeur : en attente d&apos;images</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="56"/>
+        <location filename="../ui/main_window.cc" line="57"/>
         <source>Active head, left camera</source>
         <translation>Tête active, caméra gauche</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="57"/>
+        <location filename="../ui/main_window.cc" line="58"/>
         <source>Active head, right camera</source>
         <translation>Tête active, caméra droite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="58"/>
+        <location filename="../ui/main_window.cc" line="59"/>
         <source>Baxter&apos;s head camera</source>
         <translation>Caméra de tête de Baxter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="59"/>
+        <location filename="../ui/main_window.cc" line="60"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="60"/>
+        <location filename="../ui/main_window.cc" line="61"/>
+        <source>&amp;Reload lab</source>
+        <translation>&amp;Recharger le laboratoire</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="63"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="62"/>
+        <location filename="../ui/main_window.cc" line="65"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="64"/>
+        <location filename="../ui/main_window.cc" line="67"/>
         <source>Kinect colour</source>
         <translation>Kinect couleur</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="65"/>
+        <location filename="../ui/main_window.cc" line="68"/>
         <source>Kinect depth</source>
         <translation>Kinect profondeur</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="66"/>
+        <location filename="../ui/main_window.cc" line="69"/>
         <source>Active head left</source>
         <translation>Tête active, gauche</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="67"/>
+        <location filename="../ui/main_window.cc" line="70"/>
         <source>Active head right</source>
         <translation>Tête active, droite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="68"/>
+        <location filename="../ui/main_window.cc" line="71"/>
         <source>Baxter head camera</source>
         <translation>Caméra de tête de Baxter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="71"/>
+        <location filename="../ui/main_window.cc" line="76"/>
         <source>Kinect factory calibration</source>
         <translation>Étalonnage d’usine de la Kinect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="77"/>
+        <location filename="../ui/main_window.cc" line="82"/>
+        <source>RGB-D calibration %1 (the lab file&apos;s)</source>
+        <translation>Calibration RGB-D %1 (celle du fichier de laboratoire)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="87"/>
         <source>RGB-D calibration %1</source>
         <translation>Étalonnage RGB-D %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="80"/>
+        <location filename="../ui/main_window.cc" line="90"/>
         <source>Kinect factory calibration (%1 cannot be read: %2)</source>
         <translation>Étalonnage d’usine de la Kinect (%1 illisible : %2)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="88"/>
+        <location filename="../ui/main_window.cc" line="99"/>
         <source>Gaze</source>
         <translation>Regard</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="94"/>
+        <location filename="../ui/main_window.cc" line="105"/>
         <source>Device</source>
         <translation>Appareil</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="94"/>
+        <location filename="../ui/main_window.cc" line="105"/>
         <source>Connected</source>
         <translation>Connecté</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="94"/>
+        <location filename="../ui/main_window.cc" line="105"/>
         <source>Fault</source>
         <translation>Défaut</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="94"/>
+        <location filename="../ui/main_window.cc" line="105"/>
         <source>Backend</source>
         <translation>Pilote</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="94"/>
+        <location filename="../ui/main_window.cc" line="105"/>
         <source>Rate (Hz)</source>
         <translation>Fréquence (Hz)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="98"/>
+        <location filename="../ui/main_window.cc" line="109"/>
         <source>Devices</source>
         <translation>Appareils</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="104"/>
+        <location filename="../ui/main_window.cc" line="115"/>
         <source>Experiment</source>
         <translation>Expérience</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="119"/>
+        <location filename="../ui/main_window.cc" line="130"/>
         <source>No gaze profile for %1: the live gaze is not corrected.</source>
         <translation>Aucun profil de regard pour %1 : le regard en direct n&apos;est pas corrigé.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="123"/>
+        <location filename="../ui/main_window.cc" line="134"/>
         <source>Gaze profile %1 applied to the live gaze.</source>
         <translation>Profil de regard %1 appliqué au regard en direct.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="125"/>
+        <location filename="../ui/main_window.cc" line="136"/>
         <source>The gaze profile %1 cannot be read (%2): the live gaze is not corrected.</source>
         <translation>Le profil de regard %1 est illisible (%2) : le regard en direct n&apos;est pas corrigé.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="137"/>
+        <location filename="../ui/main_window.cc" line="148"/>
         <source>&amp;Experiment</source>
         <translation>&amp;Expérience</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="138"/>
+        <location filename="../ui/main_window.cc" line="149"/>
         <source>&amp;Run a protocol…</source>
         <translation>&amp;Lancer un protocole…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="143"/>
+        <location filename="../ui/main_window.cc" line="154"/>
         <source>&amp;Calibrate</source>
         <translation>&amp;Calibrage</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="145"/>
+        <location filename="../ui/main_window.cc" line="156"/>
         <source>1. Camera intrinsics: Kinect colour…</source>
         <translation>1. Paramètres intrinsèques : Kinect couleur…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="146"/>
+        <location filename="../ui/main_window.cc" line="157"/>
         <source>2. Kinect colour and depth (RGB-D)…</source>
         <translation>2. Kinect couleur et profondeur (RGB-D)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="147"/>
+        <location filename="../ui/main_window.cc" line="158"/>
         <source>3. Robot–camera (marker on Baxter&apos;s hand)…</source>
         <translation>3. Robot–caméra (marqueur sur la main de Baxter)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="148"/>
+        <location filename="../ui/main_window.cc" line="159"/>
         <source>Camera intrinsics: active head left…</source>
         <translation>Paramètres intrinsèques : tête active, gauche…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="149"/>
+        <location filename="../ui/main_window.cc" line="160"/>
         <source>Camera intrinsics: active head right…</source>
         <translation>Paramètres intrinsèques : tête active, droite…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="150"/>
+        <location filename="../ui/main_window.cc" line="161"/>
         <source>Active head stereo pair…</source>
         <translation>Paire stéréo de la tête active…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="151"/>
+        <location filename="../ui/main_window.cc" line="162"/>
         <source>Active head zoom-lens tables…</source>
         <translation>Tables de zoom de la tête active…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="154"/>
+        <location filename="../ui/main_window.cc" line="165"/>
         <source>&amp;Participant</source>
         <translation>&amp;Participant</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="155"/>
+        <location filename="../ui/main_window.cc" line="166"/>
         <source>&amp;Gaze calibration…</source>
         <translation>Étalonnage du &amp;regard…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="156"/>
+        <location filename="../ui/main_window.cc" line="167"/>
         <source>&amp;Settings</source>
         <translation>&amp;Réglages</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="157"/>
+        <location filename="../ui/main_window.cc" line="168"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="159"/>
+        <location filename="../ui/main_window.cc" line="170"/>
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="169"/>
+        <location filename="../ui/main_window.cc" line="180"/>
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="169"/>
+        <location filename="../ui/main_window.cc" line="180"/>
         <source>The new language takes effect the next time GazeLab starts.</source>
         <translation>La nouvelle langue prendra effet au prochain démarrage de GazeLab.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="171"/>
+        <location filename="../ui/main_window.cc" line="182"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="172"/>
+        <location filename="../ui/main_window.cc" line="183"/>
         <source>&amp;About GazeLab</source>
         <translation>À &amp;propos de GazeLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="173"/>
+        <location filename="../ui/main_window.cc" line="184"/>
         <source>About GazeLab</source>
         <translation>À propos de GazeLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="174"/>
+        <location filename="../ui/main_window.cc" line="185"/>
         <source>GazeLab: a workstation for gaze experiments in human-robot interaction.
 Running on the simulated lab.</source>
         <translation>GazeLab : un poste de travail pour les expériences de regard en interaction humain-robot.
 Fonctionne sur le laboratoire simulé.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="183"/>
+        <location filename="../ui/main_window.cc" line="194"/>
         <source>Lab %1: Kinect %2, robot %3, active head %4</source>
         <translation>Laboratoire %1 : Kinect %2, robot %3, tête active %4</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="179"/>
+        <location filename="../ui/main_window.cc" line="192"/>
         <source>Simulated lab, seed %1</source>
         <translation>Laboratoire simulé, graine %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="217"/>
+        <location filename="../ui/main_window.cc" line="234"/>
         <source>Robot–camera</source>
         <translation>Robot–caméra</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="224"/>
+        <location filename="../ui/main_window.cc" line="241"/>
         <source>Calibrate the Kinect&apos;s colour camera first (Calibrate ▸ 1 or 2).</source>
         <translation>Calibrez d&apos;abord la caméra couleur de la Kinect (Calibrage ▸ 1 ou 2).</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="230"/>
+        <location filename="../ui/main_window.cc" line="247"/>
         <source>The colour camera&apos;s calibration cannot be read:
 %1</source>
         <translation>Le calibrage de la caméra couleur ne peut pas être lu :
 %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="233"/>
+        <location filename="../ui/main_window.cc" line="250"/>
         <source>Colour camera: %1</source>
         <translation>Caméra couleur : %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="264"/>
+        <location filename="../ui/main_window.cc" line="263"/>
+        <source>The lab reloads from %1 when asked again (File ▸ Reload lab) once the protocol has ended.</source>
+        <translation>Le laboratoire se rechargera depuis %1 si on le redemande (Fichier ▸ Recharger le laboratoire) une fois le protocole terminé.</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="291"/>
         <source>Quit</source>
         <translation>Quitter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="264"/>
+        <location filename="../ui/main_window.cc" line="291"/>
         <source>A protocol is running. Stop it (its session is kept up to now) and quit?</source>
         <translation>Un protocole est en cours. L&apos;arrêter (sa session est conservée jusqu&apos;ici) et quitter ?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="307"/>
+        <location filename="../ui/main_window.cc" line="335"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="307"/>
+        <location filename="../ui/main_window.cc" line="335"/>
         <source>no</source>
         <translation>non</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="308"/>
+        <location filename="../ui/main_window.cc" line="336"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="316"/>
+        <location filename="../ui/main_window.cc" line="344"/>
         <source>lab time %1 s · frame %2 · looking at: %3</source>
         <translation>temps du labo %1 s · image %2 · regarde : %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="319"/>
+        <location filename="../ui/main_window.cc" line="347"/>
         <source>(in flight)</source>
         <translation>(en mouvement)</translation>
     </message>
@@ -1072,53 +1107,53 @@ Fonctionne sur le laboratoire simulé.</translation>
         <translation>Réglage d&apos;objectif %1 sur %2 (zoom %3) : %4 vues sur %5</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="401"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="404"/>
         <source>Setting the head up: straight ahead, verging, wide zoom.</source>
         <translation>Mise en place de la tête : droit devant, convergence, zoom large.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="402"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="405"/>
         <source>%1 of %2 views: a view is taken when the board is held still at a new place in both cameras.</source>
         <translation>%1 vues sur %2 : une vue est prise quand la mire est tenue immobile à un nouvel endroit dans les deux caméras.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="433"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="436"/>
         <source>Kinect colour</source>
         <translation>Kinect couleur</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="434"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="437"/>
         <source>Kinect IR</source>
         <translation>Kinect IR</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="435"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="438"/>
         <source>Active head, left camera</source>
         <translation>Tête active, caméra gauche</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="436"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="439"/>
         <source>Active head, right camera</source>
         <translation>Tête active, caméra droite</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="444"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="447"/>
         <source>Camera intrinsics: %1</source>
         <translation>Paramètres intrinsèques : %1</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="445"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="448"/>
         <source>Hold the 9x6 board (40 mm squares) in front of the camera: near and far, in every part of the image, tilted left, right, up and down. Press Space to capture a view when the corners are drawn. Every fifth view is held out of the fit to check it.</source>
         <translation>Tenez la mire 9x6 (carrés de 40 mm) devant la caméra : près et loin, dans chaque partie de l&apos;image, inclinée à gauche, à droite, vers le haut et vers le bas. Appuyez sur Espace pour saisir une vue quand les coins sont dessinés. Une vue sur cinq est tenue hors de l&apos;ajustement pour le vérifier.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="459"/>
-        <location filename="../ui/calibration/wizard_specs.cc" line="681"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="462"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="688"/>
         <source>Iteration %1, cost %2</source>
         <translation>Itération %1, coût %2</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="466"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="469"/>
         <source>RMS %1 px over %2 views
 
 </source>
@@ -1127,34 +1162,34 @@ Fonctionne sur le laboratoire simulé.</translation>
 </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="466"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="469"/>
         <source>camera</source>
         <translation>caméra</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="467"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="470"/>
         <source>
 one sigma: fx %1, fy %2, cx %3, cy %4 px</source>
         <translation>
 un écart-type : fx %1, fy %2, cx %3, cy %4 px</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="481"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="484"/>
         <source>Kinect colour and depth (RGB-D)</source>
         <translation>Kinect couleur et profondeur (RGB-D)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="482"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="485"/>
         <source>Hold the board in front of the Kinect at 0.5-1 m, tilted in every direction, so that the depth camera sees its plane. Press Space to capture: the colour image, the raw disparity and the IR image (projector covered) are taken together.</source>
         <translation>Tenez la mire devant la Kinect à 0,5-1 m, inclinée dans toutes les directions, pour que la caméra de profondeur voie son plan. Appuyez sur Espace pour saisir : l&apos;image couleur, la disparité brute et l&apos;image IR (projecteur couvert) sont prises ensemble.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="508"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="512"/>
         <source>Round %1 (at most %2), cost %3</source>
         <translation>Tour %1 (au plus %2), coût %3</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="514"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="518"/>
         <source>colour RMS %1 px, IR RMS %2 px over %3 views
 
 </source>
@@ -1163,22 +1198,22 @@ un écart-type : fx %1, fy %2, cx %3, cy %4 px</translation>
 </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="515"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="519"/>
         <source>colour</source>
         <translation>couleur</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="515"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="519"/>
         <source>depth</source>
         <translation>profondeur</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="515"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="519"/>
         <source>c&lt;-d</source>
         <translation>c&lt;-p</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="516"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="520"/>
         <source>
 disparity: c0 %1  c1 %2  alpha1 %3
 residual %4 with Ddelta, %5 without (disparity units)</source>
@@ -1187,27 +1222,27 @@ disparité : c0 %1  c1 %2  alpha1 %3
 résidu %4 avec Ddelta, %5 sans (unités de disparité)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="533"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="537"/>
         <source>Robot–camera (marker on Baxter&apos;s hand)</source>
         <translation>Robot–caméra (marqueur sur la main de Baxter)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="534"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="538"/>
         <source>Baxter moves its hands through a pose set planned in front of the Kinect; at each pose the marker (3x3 corners, 15 mm squares) is found and the hand&apos;s pose read. Keep clear of the arms. Every fifth pose is held out of the fit.</source>
         <translation>Baxter mène ses mains par une série de poses planifiées devant la Kinect ; à chaque pose le marqueur (3x3 coins, carrés de 15 mm) est trouvé et la pose de la main lue. Tenez-vous à l&apos;écart des bras. Une pose sur cinq est tenue hors de l&apos;ajustement.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="556"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="561"/>
         <source>Fitting the robot&apos;s base and the marker&apos;s mount…</source>
         <translation>Ajustement de la base du robot et de la fixation du marqueur…</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="576"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="581"/>
         <source>Held-out check: the marker&apos;s centre lands %1 px from where it was seen, over %2 poses kept out of the fit.</source>
         <translation>Contrôle hors ajustement : le centre du marqueur tombe à %1 px de là où il a été vu, sur %2 poses tenues hors de l&apos;ajustement.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="580"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="585"/>
         <source>RMS %1 px over %2 poses (closed form on the centres: %3 mm)
 
 </source>
@@ -1216,66 +1251,66 @@ résidu %4 avec Ddelta, %5 sans (unités de disparité)</translation>
 </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="581"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="586"/>
         <source>cam&lt;-base</source>
         <translation>cam&lt;-base</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="581"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="586"/>
         <source>hand&lt;-mk</source>
         <translation>main&lt;-mq</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="591"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="596"/>
         <source>Active head zoom-lens tables</source>
         <translation>Tables de zoom de la tête active</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="592"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="597"/>
         <source>The head turns to the open side of the lab and steps its left camera&apos;s zoom through %1 settings twice. First the focus table: at each zoom, hold the board (9x6, 20 mm squares) square-on and still, 1.2 m from the camera, while the focus is swept. Then, at each zoom with the table&apos;s focus, hold the board still at %2 places. Each setting is calibrated, then every intrinsic is fitted to Eq. 1.</source>
         <translation>La tête se tourne vers le côté ouvert du laboratoire et passe deux fois le zoom de sa caméra gauche par %1 réglages. D&apos;abord la table de mise au point : à chaque zoom, tenez la mire (9x6, carrés de 20 mm) de face et immobile, à 1,2 m de la caméra, pendant le balayage de la mise au point. Puis, à chaque zoom avec la mise au point de la table, tenez la mire immobile à %2 endroits. Chaque réglage est calibré, puis chaque paramètre intrinsèque est ajusté à l&apos;éq. 1.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="617"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="623"/>
         <source>Calibrating zoom %1</source>
         <translation>Calibrage du zoom %1</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="637"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="643"/>
         <source>
 Eq. 1 fit: rank %1, residual fx %2 px, ox %3 px, oy %4 px</source>
         <translation>
 Ajustement de l&apos;éq. 1 : rang %1, résidu fx %2 px, ox %3 px, oy %4 px</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="639"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="645"/>
         <source>Held-out check: leaving each setting out, fx is predicted within %1% (worst).</source>
         <translation>Contrôle hors ajustement : en laissant de côté chaque réglage, fx est prédit à %1 % près (au pire).</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="643"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="649"/>
         <source>Focus table for %1 m: focus = %2 %3 zoom, %4 RMS about the line.
 </source>
         <translation>Table de mise au point pour %1 m : mise au point = %2 %3 zoom, RMS %4 autour de la droite.
 </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="653"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="659"/>
         <source>Active head stereo pair</source>
         <translation>Paire stéréo de la tête active</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="654"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="660"/>
         <source>The head looks straight ahead with its cameras verging and zoomed out. Hold the board (9x6, 40 mm squares) 0.7-2 m in front of it, above the table, still at one place after another: a view is taken when both cameras see it. Every fifth view is held out of the fit.</source>
         <translation>La tête regarde droit devant, caméras convergentes et zoom au plus large. Tenez la mire (9x6, carrés de 40 mm) à 0,7-2 m devant elle, au-dessus de la table, immobile à un endroit après l&apos;autre : une vue est prise quand les deux caméras la voient. Une vue sur cinq est tenue hors de l&apos;ajustement.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="675"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="682"/>
         <source>Calibrating each camera, then the pair…</source>
         <translation>Calibrage de chaque caméra, puis de la paire…</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="691"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="703"/>
         <source>RMS %1 px over %2 pairs
 
 </source>
@@ -1284,26 +1319,33 @@ Ajustement de l&apos;éq. 1 : rang %1, résidu fx %2 px, ox %3 px, oy %4 px</tra
 </translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="691"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="703"/>
         <source>left</source>
         <translation>gauche</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="692"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="704"/>
         <source>right</source>
         <translation>droite</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="692"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="704"/>
         <source>r&lt;-l</source>
         <translation>d&lt;-g</translation>
     </message>
     <message>
-        <location filename="../ui/calibration/wizard_specs.cc" line="693"/>
+        <location filename="../ui/calibration/wizard_specs.cc" line="705"/>
         <source>
 baseline %1 mm; one sigma %2 deg, %3 mm</source>
         <translation>
 base %1 mm ; un écart-type %2 deg, %3 mm</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration/wizard_specs.cc" line="709"/>
+        <source>
+vergence joints %1, %2 deg (the reference of Atienza &amp; Zelinsky Eq. 3-5)</source>
+        <translation>
+articulations de vergence %1, %2 deg (la référence d’Atienza &amp; Zelinsky, éq. 3-5)</translation>
     </message>
 </context>
 </TS>
