@@ -38,17 +38,18 @@ add_library(gazelab_core STATIC
   sim/renderer.cc
   sim/sim_lab.cc
   sim/board_holder.cc
-  sim/calibration_capture.cc
   sim/sim_truth_recorder.cc
   lab/lab.cc
   lab/lab_calibrations.cc
   lab/lab_targets.cc
+  lab/gaze_event.cc
   recording/session_writer.cc
   recording/session_reader.cc
   recording/image_file.cc
   recording/session_recorder.cc
   recording/tiff_image.cc
   recording/jpeg_image.cc
+  experiment/calibration_capture.cc
   experiment/fixation_acceptance.cc
   experiment/participant_record.cc
   experiment/protocol.cc

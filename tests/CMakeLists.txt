@@ -11,7 +11,6 @@ add_executable(gazelab_core_tests
   core/sim/renderer_test.cc
   core/sim/sim_lab_test.cc
   core/sim/board_holder_test.cc
-  core/sim/calibration_capture_test.cc
   core/camera/camera_model_test.cc
   core/camera/kinect_disparity_model_test.cc
   core/calibration/calibration_test_data.cc
@@ -58,6 +57,7 @@ add_executable(gazelab_core_tests
   core/attention/bias_correction_test.cc
   core/attention/gaze_events_test.cc
   core/attention/gaze_target_test.cc
+  core/experiment/calibration_capture_test.cc
   core/experiment/fixation_acceptance_test.cc
   core/experiment/protocol_test.cc
   core/experiment/protocol_plan_test.cc

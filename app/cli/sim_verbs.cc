@@ -11,7 +11,7 @@
 #include "lab/lab.h"
 #include "lab/lab_calibrations.h"
 #include "recording/session_recorder.h"
-#include "sim/calibration_capture.h"
+#include "experiment/calibration_capture.h"
 #include "sim/sim_lab.h"
 
 namespace gazelab::cli {

@@ -26,6 +26,7 @@ namespace gazelab {
 class ActiveHead;
 class RgbdCamera;
 class Robot;
+class SessionAnnotator;
 class SessionWriter;
 class SimLab;
 struct LabCalibrations;
@@ -34,14 +35,6 @@ struct LabDevice {
   std::string name;     // kinect, robot, active_head
   std::string backend;  // sim, freenect, ...
   DeviceStatus status;
-};
-
-// What a backend records beside its devices' samples, once per recorded frame before them: the
-// simulator's truth under truth/ and its participant's goals.
-class SessionAnnotator {
- public:
-  virtual ~SessionAnnotator() = default;
-  virtual void frame(SessionWriter& writer) = 0;
 };
 
 class Lab {

@@ -81,4 +81,12 @@ class SessionWriter {
   std::thread thread_;
 };
 
+// What a lab's backend records beside its devices' samples, once per recorded frame before
+// them: the simulator's truth under truth/ and its participant's goals (sim/sim_truth_recorder.h).
+class SessionAnnotator {
+ public:
+  virtual ~SessionAnnotator() = default;
+  virtual void frame(SessionWriter& writer) = 0;
+};
+
 }  // namespace gazelab

@@ -13,7 +13,7 @@
 
 #include "config/lab_config.h"
 #include "geometry/pose.h"
-#include "tracking/gaze_sample.h"
+#include "lab/gaze_event.h"
 #include "util/clock.h"
 #include "util/random.h"
 

@@ -5,9 +5,11 @@
 // estimator reads truth/.
 #include <string>
 
-#include "lab/lab.h"
+#include "recording/session_writer.h"
 
 namespace gazelab {
+
+class SimLab;
 
 class SimTruthRecorder final : public SessionAnnotator {
  public:

@@ -2,16 +2,6 @@
 
 namespace gazelab {
 
-const char* gazeEventName(GazeEvent e) {
-  switch (e) {
-    case GazeEvent::Fixation: return "fixation";
-    case GazeEvent::Saccade: return "saccade";
-    case GazeEvent::Pursuit: return "pursuit";
-    case GazeEvent::Blink: return "blink";
-  }
-  return "?";
-}
-
 const char* gazeSourceName(GazeSource s) {
   switch (s) {
     case GazeSource::None: return "none";

@@ -8,12 +8,10 @@
 #include <opencv2/core/types.hpp>
 
 #include "geometry/pose.h"
+#include "lab/gaze_event.h"
 #include "util/clock.h"
 
 namespace gazelab {
-
-enum class GazeEvent { Fixation = 0, Saccade = 1, Pursuit = 2, Blink = 3 };
-const char* gazeEventName(GazeEvent e);
 
 // Where a sample's gaze direction came from: the eyes, or the head pose standing in for them
 // when the eyes' confidence is below the threshold (seed 000 §6).

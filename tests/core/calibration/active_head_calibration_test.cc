@@ -10,7 +10,7 @@
 #include "calibration/capture_folder.h"
 #include "calibration/stereo_calibration.h"
 #include "lab/lab_calibrations.h"
-#include "sim/calibration_capture.h"
+#include "experiment/calibration_capture.h"
 #include "sim/sim_lab.h"
 #include "sim/sim_lab_internal.h"
 #include "../mutations.h"

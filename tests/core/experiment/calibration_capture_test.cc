@@ -1,4 +1,4 @@
-#include "sim/calibration_capture.h"
+#include "experiment/calibration_capture.h"
 
 #include <cmath>
 #include <cstdio>
