@@ -19,6 +19,7 @@
 #include "calibration/stereo_calibration.h"
 #include "calibration/zoom_lens_fit.h"
 #include "config/key_value_file.h"
+#include "util/text_file.h"
 
 namespace gazelab {
 
@@ -199,14 +200,7 @@ class FieldReader {
     if (!std::filesystem::is_regular_file(path, ec)) throw FileError({{path, 0, "", "cannot be opened"}});
     // Judged before OpenCV's parser sees it: a bad version line made it loop for ever (found by
     // the fuzzer), so only text that starts as OpenCV's own YAML or XML does is handed over.
-    std::ifstream in(path, std::ios::binary | std::ios::ate);
-    const std::streamoff size = in.tellg();
-    if (size < 0) throw FileError({{path, 0, "", "cannot be opened"}});
-    if (size > (64LL << 20)) throw FileError({{path, 0, "", "is larger than 64 MB: not a calibration file"}});
-    in.seekg(0);
-    std::string text(static_cast<size_t>(size), '\0');
-    in.read(text.data(), size);
-    text.resize(static_cast<size_t>(in.gcount()));
+    const std::string text = readTextFile(path, 64 << 20, "a calibration file");
     const bool yaml = text.rfind("%YAML:1.0\n", 0) == 0 || text.rfind("%YAML 1.0\n", 0) == 0 || text.rfind("%YAML:1.0\r\n", 0) == 0;
     const bool xml = text.rfind("<?xml", 0) == 0;
     if (!yaml && !xml) throw FileError({{path, 1, "", "does not start as an OpenCV YAML (%YAML:1.0) or XML file does"}});

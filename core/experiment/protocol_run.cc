@@ -2,8 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -12,6 +10,7 @@
 #include "recording/session_recorder.h"
 #include "recording/session_writer.h"
 #include "sim/sim_lab.h"
+#include "util/text_file.h"
 
 namespace gazelab {
 
@@ -55,13 +54,6 @@ bool operatorPressesNext(const Sequencer& seq, const SimLab* sim, const SimOpera
   return false;
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 }  // namespace
 
 ProtocolRun::ProtocolRun(Lab& lab, const Protocol& protocol, ProtocolPlan plan, const ParticipantRecord& participant,
@@ -88,7 +80,7 @@ ProtocolRun::ProtocolRun(Lab& lab, const Protocol& protocol, ProtocolPlan plan, 
   meta.extra["protocol_file"] = protocol.file;
   writer_ = std::make_unique<SessionWriter>(o.out_dir, meta);
   writer_->writeFile("participant.txt", participant.toText());
-  writer_->writeFile("protocol.txt", readFile(protocol.file));
+  writer_->writeFile("protocol.txt", readTextFile(protocol.file, 4 << 20, "a protocol file"));
   RecordOptions ro;
   ro.participant = participant.id;
   ro.head_cameras = o.head_cameras;

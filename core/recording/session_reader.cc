@@ -2,12 +2,11 @@
 
 #include "recording/image_file.h"
 #include "util/json_text.h"
+#include "util/text_file.h"
 
 #include <filesystem>
-#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <regex>
-#include <sstream>
 #include <stdexcept>
 
 namespace gazelab {
@@ -39,11 +38,7 @@ int CsvTable::column(const std::string& name) const {
 }
 
 CsvTable readCsv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  const std::string text = readTextFile(path, std::uintmax_t(1) << 30, "a GazeLab stream");
   CsvTable table;
   std::vector<std::string> row;
   std::string field;
@@ -98,11 +93,9 @@ CsvTable readCsv(const std::string& path) {
 
 SessionReader::SessionReader(const std::string& directory) : dir_(directory) {
   const fs::path meta = fs::path(directory) / "session.json";
-  std::ifstream in(meta);
-  if (!in) throw std::runtime_error(meta.string() + ": not a GazeLab session (no session.json)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  std::error_code ec;
+  if (!fs::is_regular_file(meta, ec)) throw std::runtime_error(meta.string() + ": not a GazeLab session (no session.json)");
+  const std::string text = readTextFile(meta.string(), 16 << 20, "a session's session.json");
   if (const auto error = jsonSyntaxError(text)) throw std::runtime_error(meta.string() + ": not JSON: " + *error);
   static const std::regex kv("\"([a-z_]+)\"\\s*:\\s*(\"((?:[^\"\\\\]|\\\\.)*)\"|(-?[0-9.eE+-]+))");
   for (auto it = std::sregex_iterator(text.begin(), text.end(), kv); it != std::sregex_iterator(); ++it)
