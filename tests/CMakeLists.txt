@@ -186,6 +186,14 @@ set_tests_properties(app.cli.ARefusedTrackLeavesItsOutputAsItWas PROPERTIES PASS
 # lab (100 s in real time). Each replay runs under `timeout` (fakenect blocks at a dump's end).
 find_program(GAZELAB_FAKENECT fakenect)
 if(GAZELAB_HAVE_FREENECT AND GAZELAB_FAKENECT)
+  # The backend itself in a binary of its own, run under fakenect (its libfreenect first on the
+  # library path); each test writes the dump it replays.
+  add_executable(gazelab_freenect_tests core/devices/freenect/freenect_kinect_test.cc)
+  target_link_libraries(gazelab_freenect_tests PRIVATE gazelab_core GTest::gtest GTest::gtest_main)
+  target_compile_definitions(gazelab_freenect_tests PRIVATE GAZELAB_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
+  add_test(NAME FreenectKinect.GivesARealKinectsDisparityBitForBit
+    COMMAND ${GAZELAB_FAKENECT} ${CMAKE_CURRENT_BINARY_DIR}/no_dump $<TARGET_FILE:gazelab_freenect_tests> --gtest_filter=FreenectKinect.GivesARealKinectsDisparityBitForBit)
+  set_tests_properties(FreenectKinect.GivesARealKinectsDisparityBitForBit PROPERTIES TIMEOUT 120 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
   add_test(NAME app.cli.FakenectReplayIsTheSourceBitForBit
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app/fakenect_replay.sh replay $<TARGET_FILE:gazelab-cli> ${CMAKE_SOURCE_DIR}/resources/labs/fakenect.lab
             ${CMAKE_CURRENT_BINARY_DIR}/cli_fakenect)
