@@ -75,6 +75,8 @@ add_library(gazelab_core STATIC
   tracking/iris_radius_estimate.cc
   control/head_face_follower.cc
   control/face_follow_loop.cc
+  vfoa/view_angles.cc
+  vfoa/vfoa_model.cc
   attention/bias_correction.cc
   attention/gaze_events.cc
   attention/gaze_target.cc
