@@ -1,4 +1,4 @@
-// gazelab-cli: the headless workstation. Verbs: sim, record, run, demo, check-lab, calibrate, skin, face, track, evaluate, bench.
+// gazelab-cli: the headless workstation. Verbs: sim, record, run, demo, check-lab, calibrate, skin, face, track, evaluate, vfoa, bench.
 #include <cstdio>
 #include <map>
 #include <string>
@@ -27,6 +27,7 @@ verbs:
   face       face landmarks (dlib), head pose, eyes and gaze in real photographs
   track      run face, head-pose and gaze tracking on a session's Kinect frames
   evaluate   gaze accuracy of a simulated session before and after bias correction
+  vfoa       each person's visual focus of attention in head-pose tracks from any tracker
   bench      time the simulated lab (bench sim), the camera calibration (bench calibration),
              skin-colour face detection (bench skin), the gaze pipeline (bench gaze) or the
              real-image pipeline with dlib's landmarks (bench face PHOTO), or a protocol run (bench run E1)
@@ -43,7 +44,7 @@ int main(int argc, char** argv) {
   // The verbs that stop at their next step on Ctrl-C; the others end at once, as any program.
   if (verb == "sim" || verb == "demo" || verb == "record" || verb == "run" || verb == "calibrate" || verb == "track" || verb == "evaluate") installInterruptHandlers();
   try {
-    const Args a = parseArgs(argc, argv, 2, {"no-head-cameras", "fixed-head", "kinect-only", "png", "fix-aspect", "zero-tangent", "fix-k3", "fix-intrinsics", "realtime", "glasses", "force"});
+    const Args a = parseArgs(argc, argv, 2, {"no-head-cameras", "fixed-head", "kinect-only", "png", "fix-aspect", "zero-tangent", "fix-k3", "fix-intrinsics", "realtime", "glasses", "force", "eyes", "online"});
     // What each verb reads (its kinds and sub-verbs together); anything else is a typing error.
     static const std::map<std::string, std::vector<std::string>> kOptions = {
         {"sim", {"lab", "bias-deg", "fixed-head", "no-head-cameras", "out", "participant", "png", "seconds", "seed", "fakenect", "focus-distance", "settings", "views"}},
@@ -58,6 +59,8 @@ int main(int argc, char** argv) {
         {"evaluate", {"chart", "rgbd", "truth", "kinect-only", "folds", "out", "json", "profile", "method", "calibration-share", "outliers", "smooth"}},
         {"track", {"chart", "rgbd", "from", "to", "kinect-only", "out", "overlay"}},
         {"face", {"fov", "model", "overlay", "upsample"}},
+        {"vfoa", {"tracks", "targets", "model", "eyes", "online", "lag", "up", "out", "alpha-pan", "alpha-tilt", "reference-window", "prior-window",
+                  "prior-shift", "alpha-h", "alpha-1", "alpha-2", "sigma-pan", "sigma-tilt", "sigma-eyes", "dwell", "eyes-confidence"}},
     };
     if (const auto known = kOptions.find(verb); known != kOptions.end()) refuseUnknownOptions(a, verb, known->second);
     if (verb == "sim") return cmdSim(a);
@@ -71,6 +74,7 @@ int main(int argc, char** argv) {
     if (verb == "track") return cmdTrack(a);
     if (verb == "face") return cmdFace(a);
     if (verb == "run") return cmdRun(a);
+    if (verb == "vfoa") return cmdVfoa(a);
     std::fprintf(stderr, "gazelab-cli: unknown verb '%s'\n\n%s", verb.c_str(), kUsage);
     return 2;
   } catch (const gazelab::FileError& e) {

@@ -77,6 +77,7 @@ add_library(gazelab_core STATIC
   control/face_follow_loop.cc
   vfoa/view_angles.cc
   vfoa/vfoa_model.cc
+  vfoa/vfoa_tracks.cc
   attention/bias_correction.cc
   attention/gaze_events.cc
   attention/gaze_target.cc

@@ -56,6 +56,7 @@ add_executable(gazelab_core_tests
   core/tracking/landmark_gaze_tracker_test.cc
   core/attention/bias_correction_test.cc
   core/vfoa/vfoa_model_test.cc
+  core/vfoa/vfoa_tracks_test.cc
   core/attention/gaze_events_test.cc
   core/attention/gaze_target_test.cc
   core/experiment/calibration_capture_test.cc

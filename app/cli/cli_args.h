@@ -41,6 +41,7 @@ int cmdEvaluate(const Args& a);
 int cmdTrack(const Args& a);
 int cmdFace(const Args& a);
 int cmdRun(const Args& a);
+int cmdVfoa(const Args& a);
 int benchRun(const Args& a);  // bench run
 
 }  // namespace gazelab::cli

@@ -1,5 +1,6 @@
 #include "recording/session_reader.h"
 
+#include "config/key_value_file.h"
 #include "recording/image_file.h"
 #include "util/json_text.h"
 #include "util/text_file.h"
@@ -37,13 +38,13 @@ int CsvTable::column(const std::string& name) const {
   return -1;
 }
 
-CsvTable readCsv(const std::string& path) {
+CsvTable readCsv(const std::string& path, bool last_line_may_be_unterminated) {
   const std::string text = readTextFile(path, std::uintmax_t(1) << 30, "a GazeLab stream");
   CsvTable table;
   std::vector<std::string> row;
   std::string field;
   bool quoted = false, any = false;
-  int line = 1, quote_line = 0;
+  int line = 1, quote_line = 0, row_line = 1;
   size_t i = 0;
   for (; i < text.size(); ++i) {
     const char c = text[i];
@@ -69,14 +70,22 @@ CsvTable readCsv(const std::string& path) {
       row.push_back(field);
       field.clear();
     } else if (c == '\n') {
+      if (row.empty() && field.empty() && !any) {  // an empty line
+        row_line = ++line;
+        continue;
+      }
       row.push_back(field);
       field.clear();
       if (table.columns.empty()) table.columns = row;
       else if (row.size() != table.columns.size())
-        throw std::runtime_error(path + ":" + std::to_string(line) + ": " + std::to_string(row.size()) + " fields for " + std::to_string(table.columns.size()) + " columns");
-      else table.rows.push_back(row);
+        throw FileError({{path, line, "", std::to_string(row.size()) + " fields for " + std::to_string(table.columns.size()) + " columns"}});
+      else {
+        table.rows.push_back(row);
+        table.lines.push_back(row_line);
+      }
       row.clear();
       ++line;
+      row_line = line;
       any = false;
     } else if (c != '\r') {
       field += c;
@@ -85,9 +94,19 @@ CsvTable readCsv(const std::string& path) {
   }
   // A quote never closed would swallow every later row: refused, where a crash's cut line is
   // not (its quote can only be open on the last line).
-  if (quoted && quote_line < line) throw std::runtime_error(path + ":" + std::to_string(quote_line) + ": a quote opened here is never closed");
-  if (any || !field.empty() || !row.empty()) table.truncated = true;  // a line cut short by a crash
-  if (table.columns.empty()) throw std::runtime_error(path + ": no header line");
+  if (quoted && quote_line < line) throw FileError({{path, quote_line, "", "a quote opened here is never closed"}});
+  if (any || !field.empty() || !row.empty()) {
+    if (last_line_may_be_unterminated && !quoted && !table.columns.empty()) {
+      row.push_back(field);
+      if (row.size() != table.columns.size())
+        throw FileError({{path, line, "", std::to_string(row.size()) + " fields for " + std::to_string(table.columns.size()) + " columns"}});
+      table.rows.push_back(row);
+      table.lines.push_back(row_line);
+    } else {
+      table.truncated = true;  // a line cut short by a crash
+    }
+  }
+  if (table.columns.empty()) throw FileError({{path, 0, "", "no header line"}});
   return table;
 }
 

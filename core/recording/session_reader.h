@@ -17,12 +17,15 @@ namespace gazelab {
 struct CsvTable {
   std::vector<std::string> columns;
   std::vector<std::vector<std::string>> rows;
+  std::vector<int> lines;  // the line each row starts on (1 is the header)
   int column(const std::string& name) const;  // -1 when absent
   bool truncated = false;  // the last line was incomplete and was dropped
 };
 
 // Parses CSV as SessionWriter writes it (RFC 4180 quoting); throws naming the file and line.
-CsvTable readCsv(const std::string& path);
+// Empty lines are skipped. A last line without its newline is a row cut by a crash and dropped
+// (`truncated`), unless `last_line_may_be_unterminated` (a file another program wrote).
+CsvTable readCsv(const std::string& path, bool last_line_may_be_unterminated = false);
 
 class SessionReader {
  public:

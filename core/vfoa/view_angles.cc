@@ -9,11 +9,6 @@
 
 namespace gazelab {
 
-double wrapAngle(double a) {
-  a = std::remainder(a, 2 * kPi);  // [-pi, pi]
-  return a <= -kPi ? a + 2 * kPi : a;
-}
-
 AngleFrame::AngleFrame(const Eigen::Vector3d& up) : up_(up.normalized()) {
   const Eigen::Vector3d x = std::abs(up_.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
   ahead_ = (x - x.dot(up_) * up_).normalized();

@@ -1,17 +1,16 @@
 #pragma once
 // Directions as pan and tilt, the angles the attention models work in (Sheikhi & Odobez Eq. 1-8,
 // Masse et al. Eq. 11-16): pan about a frame's up axis (positive to the left, counter-clockwise
-// seen from above), tilt above the horizontal plane. Pan differences are wrapped to (-pi, pi].
+// seen from above), tilt above the horizontal plane. Pan differences are wrapped by geometry/pose.h's wrapAngle.
 #include <Eigen/Core>
+
+#include "geometry/pose.h"  // wrapAngle
 
 namespace gazelab {
 
 struct ViewAngles {
   double pan = 0, tilt = 0;  // rad
 };
-
-// (-pi, pi]
-double wrapAngle(double a);
 
 // A fixed right-handed frame given by its up direction: pan is measured from the horizontal axis
 // nearest the frame's +x (or +z when up is along x), about up.
