@@ -30,7 +30,8 @@ verbs:
   vfoa       each person's visual focus of attention in head-pose tracks from any tracker
   bench      time the simulated lab (bench sim), the camera calibration (bench calibration),
              skin-colour face detection (bench skin), the gaze pipeline (bench gaze) or the
-             real-image pipeline with dlib's landmarks (bench face PHOTO), or a protocol run (bench run E1)
+             real-image pipeline with dlib's landmarks (bench face PHOTO), a protocol run (bench run E1)
+             or the attention models (bench vfoa)
 )";
 
 }  // namespace
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
         {"run", {"lab", "bias-deg", "age", "glasses", "handedness", "lab-file", "no-head-cameras", "number", "out", "participant", "png", "realtime", "seed", "sex"}},
         {"demo", {"lab", "bias-deg", "fixed-head", "no-head-cameras", "out", "participant", "png", "seconds", "seed"}},
         {"check-lab", {}},
-        {"bench", {"lab", "frames", "repeats", "seed", "images", "no-head-cameras"}},
+        {"bench", {"lab", "frames", "repeats", "seed", "images", "no-head-cameras", "minutes"}},
         {"calibrate", {"lab", "board", "square", "images", "out", "pattern", "subpix-window", "fix-aspect", "zero-tangent", "fix-k3", "ros", "camera-name",
                        "fix-intrinsics", "left", "right", "left-pattern", "right-pattern", "force", "camera", "vergence-deg"}},
         {"skin", {"out", "published", "exposures", "sigma", "chart", "mask", "step", "threshold"}},

@@ -181,6 +181,16 @@ add_test(NAME app.cli.ARefusedTrackLeavesItsOutputAsItWas
   COMMAND sh -c "echo good > \"$1\"; \"$0\" track /nonexistent --out \"$1\"; cat \"$1\"" $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_gaze_kept.csv)
 set_tests_properties(app.cli.ARefusedTrackLeavesItsOutputAsItWas PROPERTIES PASS_REGULAR_EXPRESSION "nonexistent/session.json: not a GazeLab session.*good")
 
+# The attention models from the command line on two people's head-pose tracks, and the benchmark
+# (its figures printed, nothing timed).
+add_test(NAME app.cli.VfoaOnTwoPeoplesTracks
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app/vfoa_cli.sh $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_SOURCE_DIR}/app/vfoa ${CMAKE_CURRENT_BINARY_DIR}/cli_vfoa)
+set_tests_properties(app.cli.VfoaOnTwoPeoplesTracks PROPERTIES TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "FRR +overall +[89][0-9]\\.[0-9]%.*FRR +overall.*FRR +overall.*FRR +overall.*wrote.*FRR +ann.*confusion.*bad_tracks.csv:8: x: '1.6O00' is not a decimal number.*vfoa cli ok"
+  FAIL_REGULAR_EXPRESSION "FAIL:")
+add_test(NAME app.cli.BenchVfoa COMMAND gazelab-cli bench vfoa --minutes 1)
+set_tests_properties(app.cli.BenchVfoa PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "g3 +offline Viterbi: .* ms")
+
 # The libfreenect Kinect backend with no hardware: a simulated session's Kinect stream written as
 # a fakenect dump and replayed through Debian's fakenect (libfreenect-bin) into
 # resources/labs/fakenect.lab (Kinect libfreenect, robot and head simulated): frames bit for

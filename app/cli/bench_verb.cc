@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <random>
 #include <stdexcept>
 
 #include <opencv2/calib3d.hpp>
@@ -20,6 +21,7 @@
 #include "tracking/gaze_tracker.h"
 #include "tracking/landmark_gaze_tracker.h"
 #include "tracking/skin_face_detector.h"
+#include "vfoa/vfoa_model.h"
 
 namespace gazelab::cli {
 
@@ -263,6 +265,58 @@ int benchGaze(const Args& a) {
 
 }  // namespace
 
+int benchVfoa(const Args& a) {
+  if (a.has("help")) {
+    std::puts("usage: gazelab-cli bench vfoa [--minutes M] [--seed S]\n"
+              "  times the attention models on one core: 3 people, each with 10 targets (8 fixed, the 2 others)\n"
+              "  and unfocused, M minutes at 30 Hz (default 10) of head poses drawn around the targets. Online:\n"
+              "  the forward filter (lag 0 and 15 frames), in frames of all 3 people per second, against the\n"
+              "  100,000 floor; offline: Viterbi over the whole session, against the 100 ms floor.");
+    return 0;
+  }
+  const double minutes = number(a, "minutes", 10);
+  if (!(minutes > 0 && minutes <= 120)) throw std::runtime_error("bench vfoa: --minutes must lie in 0..120");
+  const int frames = static_cast<int>(minutes * 60 * 30), people = 3, targets = 10;
+  std::mt19937 rng(static_cast<std::uint32_t>(number(a, "seed", 1)));
+  std::uniform_real_distribution<double> pan(-1.2, 1.2), tilt(-0.4, 0.3);
+  std::normal_distribution<double> noise(0, 0.05);
+  std::vector<std::vector<VfoaObservation>> tracks(people);
+  for (int p = 0; p < people; ++p) {
+    std::vector<ViewAngles> where(targets);
+    for (auto& w : where) w = {pan(rng), tilt(rng)};
+    int focus = 0;
+    for (int k = 0; k < frames; ++k) {
+      if (k % 45 == 0) focus = static_cast<int>(rng() % targets);
+      VfoaObservation o;
+      o.t = k / 30.0;
+      o.head = ViewAngles{0.6 * where[static_cast<size_t>(focus)].pan + noise(rng), 0.4 * where[static_cast<size_t>(focus)].tilt + noise(rng)};
+      o.targets.assign(where.begin(), where.end());
+      tracks[static_cast<size_t>(p)].push_back(std::move(o));
+    }
+  }
+  std::vector<std::string> names;
+  for (int k = 0; k < targets; ++k) names.push_back("t" + std::to_string(k));
+  std::printf("attention models benchmark: %d people, %d targets and unfocused each, %.0f min at 30 Hz (%d frames), one thread\n", people,
+              targets, minutes, frames);
+  for (VfoaMapping m : {VfoaMapping::Baseline, VfoaMapping::G1, VfoaMapping::G2, VfoaMapping::G3}) {
+    const VfoaModel model(names, paperVfoaOptions(m));
+    for (int lag : {0, 15}) {
+      const auto t0 = Clock::now();
+      long decided = 0;
+      for (const auto& track : tracks) decided += static_cast<long>(model.filterTrack(track, lag).size());
+      const double s = seconds(t0, Clock::now());
+      std::printf("  %-8s online, lag %2d:  %9.0f frames/s (3 people each)  ratio to the 100,000 floor: %.2f\n", vfoaMappingName(m), lag,
+                  frames / s, frames / s / 1e5);
+      if (decided != static_cast<long>(people) * frames) throw std::runtime_error("bench vfoa: the filter decided " + std::to_string(decided) + " frames");
+    }
+    const auto t0 = Clock::now();
+    for (const auto& track : tracks) model.decode(track);
+    const double s = seconds(t0, Clock::now());
+    std::printf("  %-8s offline Viterbi: %7.1f ms for the session (3 people)  ratio to the 100 ms floor: %.2f\n", vfoaMappingName(m), 1e3 * s, 1e3 * s / 100);
+  }
+  return 0;
+}
+
 int cmdBench(const Args& a) {
   const std::string what = a.positional.empty() ? "sim" : a.positional[0];
   if (what == "sim") return benchSim(a);
@@ -271,7 +325,8 @@ int cmdBench(const Args& a) {
   if (what == "face") return benchFace(a);
   if (what == "gaze") return benchGaze(a);
   if (what == "run") return benchRun(a);
-  throw std::runtime_error("bench: unknown subject '" + what + "' (sim, calibration, skin, gaze, face or run)");
+  if (what == "vfoa") return benchVfoa(a);
+  throw std::runtime_error("bench: unknown subject '" + what + "' (sim, calibration, skin, gaze, face, run or vfoa)");
 }
 
 }  // namespace gazelab::cli

@@ -149,24 +149,28 @@ VfoaModel::VfoaModel(std::vector<std::string> targets, const VfoaOptions& option
 
 void VfoaModel::stepLog(const VfoaObservation& frame, double dt, const Reference& ref, std::vector<double>& out) const {
   const int n = static_cast<int>(states_.size()), u = n - 1;
-  out.assign(static_cast<size_t>(n * n), 0.0);
-  // Transitions: stay with exp(-dt / dwell), the rest spread evenly; times the context's prior.
+  const auto N = static_cast<size_t>(n);
+  out.resize(N * N);
+  // Transitions: stay with exp(-dt / dwell), the rest spread evenly; times the context's prior,
+  // each row normalised: log a(p, f) = log(stay or other) + log b_f - log norm_p.
   const double stay = n == 1 ? 1.0 : std::clamp(std::exp(-std::max(dt, 0.0) / options_.mean_dwell_s), 1e-9, 1.0);
   const double other = n == 1 ? 0.0 : (1 - stay) / (n - 1);
+  const double log_stay = std::log(stay), log_other = other > 0 ? std::log(other) : kNegInf;
   const std::vector<double>* b = nullptr;
   if (context_ && frame.context >= 0 && frame.context < static_cast<int>(context_->b.size())) b = &context_->b[static_cast<size_t>(frame.context)];
-  for (int p = 0; p < n; ++p) {
-    double norm = 1;
-    if (b) {
-      double sum = 0;
-      for (int f = 0; f < n; ++f) sum += (f == p ? stay : other) * (*b)[static_cast<size_t>(f)];
-      norm = sum;
-    }
-    for (int f = 0; f < n; ++f) {
-      const double a = (f == p ? stay : other) * (b ? (*b)[static_cast<size_t>(f)] / norm : 1.0);
-      out[static_cast<size_t>(p * n + f)] = a > 0 ? std::log(a) : kNegInf;
+  thread_local std::vector<double> log_b, log_norm_row, emission, pan_rel, tilt_term, eyes_term;
+  log_b.assign(N, 0.0);
+  log_norm_row.assign(N, 0.0);
+  if (b) {
+    double sum = 0;
+    for (double v : *b) sum += v;
+    for (size_t f = 0; f < N; ++f) {
+      log_b[f] = (*b)[f] > 0 ? std::log((*b)[f]) : kNegInf;
+      log_norm_row[f] = std::log(stay * (*b)[f] + other * (sum - (*b)[f]));
     }
   }
+  for (size_t p = 0; p < N; ++p)
+    for (size_t f = 0; f < N; ++f) out[p * N + f] = (f == p ? log_stay : log_other) + log_b[f] - log_norm_row[p];
   if (!finite(frame.head)) return;  // a gap: no observation
 
   const double sp = deg2rad(options_.sigma_pan_deg), st = deg2rad(options_.sigma_tilt_deg);
@@ -174,55 +178,57 @@ void VfoaModel::stepLog(const VfoaObservation& frame, double dt, const Reference
   const double log_uniform = -std::log(deg2rad(options_.unfocused_pan_range_deg) * deg2rad(options_.unfocused_tilt_range_deg));
   const ViewAngles h = *frame.head;
   const ViewAngles r = ref.valid ? ref.r : h;
-  auto logGauss = [&](const ViewAngles& mean) {
-    const double dp = wrapAngle(h.pan - mean.pan) / sp, dtl = (h.tilt - mean.tilt) / st;
-    return log_norm - 0.5 * (dp * dp + dtl * dtl);
-  };
-  // Eq. 2/4: the head part of the way from the reference to the target.
-  auto mapped = [&](const ViewAngles& mu) {
-    return ViewAngles{r.pan + options_.alpha_pan * wrapAngle(mu.pan - r.pan), r.tilt + options_.alpha_tilt * (mu.tilt - r.tilt)};
-  };
+  // Pans about the reference: differences of two of them (and their shares) stay within two
+  // turns, so one step wraps them.
+  auto wrapNear = [](double x) { return x > kPi ? x - 2 * kPi : x <= -kPi ? x + 2 * kPi : x; };
+  const double h_rel = wrapAngle(h.pan - r.pan), prior_rel = wrapAngle(ref.prior.pan - r.pan);
   const bool eyes = options_.use_eyes && finite(frame.eyes) && frame.eyes_confidence >= options_.eyes_min_confidence;
-  const double se = deg2rad(options_.sigma_eyes_deg);
-  auto logEyes = [&](const ViewAngles& mu) {
-    const double dp = wrapAngle(frame.eyes->pan - mu.pan) / se, dtl = (frame.eyes->tilt - mu.tilt) / se;
-    return -std::log(2 * kPi * se * se) - 0.5 * (dp * dp + dtl * dtl);
-  };
+  const double se = deg2rad(options_.sigma_eyes_deg), log_eyes_norm = -std::log(2 * kPi * se * se);
 
-  std::vector<double> emission(static_cast<size_t>(n), kNegInf);  // as after no shift (f' = f)
+  emission.assign(N, kNegInf);  // as after no shift (f' = f)
+  pan_rel.assign(N, 0.0);
+  tilt_term.assign(N, 0.0);
+  eyes_term.assign(N, 0.0);
   for (int f = 0; f < u; ++f) {
-    if (f >= static_cast<int>(frame.targets.size()) || !finite(frame.targets[static_cast<size_t>(f)])) continue;
-    const ViewAngles mu = *frame.targets[static_cast<size_t>(f)];
-    ViewAngles m = mapped(mu);
+    const auto F = static_cast<size_t>(f);
+    if (F >= frame.targets.size() || !finite(frame.targets[F])) continue;
+    const ViewAngles mu = *frame.targets[F];
+    const double target = wrapAngle(mu.pan - r.pan);
+    pan_rel[F] = target;
+    // Eq. 2/4: the head part of the way from the reference to the target.
+    double m = options_.alpha_pan * target;
     if (options_.mapping == VfoaMapping::G2) {
       // Eq. 6, on the pan about the reference (the midline): a shift towards the midline from
       // beyond the geometric head pose leaves the head near where it was, up to the target.
-      const double target = wrapAngle(mu.pan - r.pan), g1 = wrapAngle(m.pan - r.pan), prior = wrapAngle(ref.prior.pan - r.pan);
       const double sign = target >= 0 ? 1.0 : -1.0;
-      if (sign * prior >= sign * g1) {
-        const double moved = options_.alpha_h * prior + (1 - options_.alpha_h) * g1;
-        m.pan = r.pan + (sign > 0 ? std::min(target, moved) : std::max(target, moved));
+      if (sign * prior_rel >= sign * m) {
+        const double moved = options_.alpha_h * prior_rel + (1 - options_.alpha_h) * m;
+        m = sign > 0 ? std::min(target, moved) : std::max(target, moved);
       }
     }
-    emission[static_cast<size_t>(f)] = logGauss(m) + (eyes ? logEyes(mu) : 0.0);
+    const double dp = wrapNear(h_rel - m) / sp, dtl = (h.tilt - (r.tilt + options_.alpha_tilt * (mu.tilt - r.tilt))) / st;
+    tilt_term[F] = dtl * dtl;
+    if (eyes) {
+      const double ep = wrapAngle(frame.eyes->pan - mu.pan) / se, et = (frame.eyes->tilt - mu.tilt) / se;
+      eyes_term[F] = log_eyes_norm - 0.5 * (ep * ep + et * et);
+    }
+    emission[F] = log_norm - 0.5 * (dp * dp + tilt_term[F]) + eyes_term[F];
   }
   emission[static_cast<size_t>(u)] = log_uniform + (eyes ? log_uniform : 0.0);
 
-  for (int p = 0; p < n; ++p)
-    for (int f = 0; f < n; ++f) out[static_cast<size_t>(p * n + f)] += emission[static_cast<size_t>(f)];
+  for (size_t p = 0; p < N; ++p)
+    for (size_t f = 0; f < N; ++f) out[p * N + f] += emission[f];
   if (options_.mapping != VfoaMapping::G3) return;
   // Eq. 7 on a shift between two targets (the pan; the tilt as G1): the head between the new
   // focus, the previous one and the reference.
   for (int p = 0; p < u; ++p) {
-    if (p >= static_cast<int>(frame.targets.size()) || !finite(frame.targets[static_cast<size_t>(p)])) continue;
-    const ViewAngles prev = *frame.targets[static_cast<size_t>(p)];
+    const auto P = static_cast<size_t>(p);
+    if (P >= frame.targets.size() || !finite(frame.targets[P])) continue;
     for (int f = 0; f < u; ++f) {
-      if (f == p || emission[static_cast<size_t>(f)] == kNegInf) continue;
-      const ViewAngles mu = *frame.targets[static_cast<size_t>(f)];
-      ViewAngles m = mapped(mu);
-      m.pan = r.pan + options_.alpha_1 * wrapAngle(mu.pan - r.pan) + options_.alpha_2 * wrapAngle(prev.pan - r.pan);
-      const double e = logGauss(m) + (eyes ? logEyes(mu) : 0.0);
-      out[static_cast<size_t>(p * n + f)] += e - emission[static_cast<size_t>(f)];
+      const auto F = static_cast<size_t>(f);
+      if (f == p || emission[F] == kNegInf) continue;
+      const double dp = wrapNear(h_rel - options_.alpha_1 * pan_rel[F] - options_.alpha_2 * pan_rel[P]) / sp;
+      out[P * N + F] += log_norm - 0.5 * (dp * dp + tilt_term[F]) + eyes_term[F] - emission[F];
     }
   }
 }
