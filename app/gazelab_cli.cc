@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   // The verbs that stop at their next step on Ctrl-C; the others end at once, as any program.
   if (verb == "sim" || verb == "demo" || verb == "record" || verb == "run" || verb == "calibrate" || verb == "track" || verb == "evaluate") installInterruptHandlers();
   try {
-    const Args a = parseArgs(argc, argv, 2, {"no-head-cameras", "fixed-head", "kinect-only", "png", "fix-aspect", "zero-tangent", "fix-k3", "fix-intrinsics", "realtime", "glasses", "force", "eyes", "online"});
+    const Args a = parseArgs(argc, argv, 2, {"no-head-cameras", "fixed-head", "kinect-only", "png", "fix-aspect", "zero-tangent", "fix-k3", "fix-intrinsics", "realtime", "glasses", "force", "eyes", "online", "vfoa"});
     // What each verb reads (its kinds and sub-verbs together); anything else is a typing error.
     static const std::map<std::string, std::vector<std::string>> kOptions = {
         {"sim", {"lab", "bias-deg", "fixed-head", "no-head-cameras", "out", "participant", "png", "seconds", "seed", "fakenect", "focus-distance", "settings", "views"}},
@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
         {"calibrate", {"lab", "board", "square", "images", "out", "pattern", "subpix-window", "fix-aspect", "zero-tangent", "fix-k3", "ros", "camera-name",
                        "fix-intrinsics", "left", "right", "left-pattern", "right-pattern", "force", "camera", "vergence-deg"}},
         {"skin", {"out", "published", "exposures", "sigma", "chart", "mask", "step", "threshold"}},
-        {"evaluate", {"chart", "rgbd", "truth", "kinect-only", "folds", "out", "json", "profile", "method", "calibration-share", "outliers", "smooth"}},
+        {"evaluate", {"chart", "rgbd", "truth", "kinect-only", "folds", "out", "json", "profile", "method", "calibration-share", "outliers", "smooth", "vfoa", "vfoa-lag"}},
         {"track", {"chart", "rgbd", "from", "to", "kinect-only", "out", "overlay"}},
         {"face", {"fov", "model", "overlay", "upsample"}},
         {"vfoa", {"tracks", "targets", "model", "eyes", "online", "lag", "up", "out", "alpha-pan", "alpha-tilt", "reference-window", "prior-window",

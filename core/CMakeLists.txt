@@ -83,6 +83,7 @@ add_library(gazelab_core STATIC
   attention/gaze_target.cc
   analysis/session_tracking.cc
   analysis/gaze_evaluation.cc
+  analysis/vfoa_evaluation.cc
   analysis/protocol_evaluation.cc
   analysis/participants_evaluation.cc
 )

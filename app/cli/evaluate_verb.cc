@@ -61,6 +61,12 @@ GazeEvaluationOptions truthEvaluationOptions(const Args& a) {
   o.calibration_share = number(a, "calibration-share", 0.4);
   o.smooth_fixations_s = number(a, "smooth", o.smooth_fixations_s);
   o.should_stop = interrupted;
+  if (a.has("vfoa")) {
+    VfoaEvaluationOptions v;
+    v.online_lag_frames = static_cast<int>(number(a, "vfoa-lag", 0));
+    if (v.online_lag_frames < 0 || v.online_lag_frames > 1000) throw std::runtime_error("--vfoa-lag: 0..1000 frames");
+    o.vfoa = v;
+  }
   if (o.outlier_share < 0 || o.outlier_share >= 1) throw std::runtime_error("--outliers: a share in [0, 1) is needed");
   if (o.calibration_share <= 0 || o.calibration_share >= 1) throw std::runtime_error("--calibration-share: a share in (0, 1) is needed");
   return o;
@@ -118,7 +124,7 @@ int cmdEvaluate(const Args& a) {
   if (a.has("help") || a.positional.size() != 1) {
     std::puts("usage: gazelab-cli evaluate SESSION [--json FILE] [--outliers SHARE] [--calibration-share SHARE]\n"
               "                           [--chart CHART.png] [--rgbd RGBD.yaml] [--profile OUT] [--method mean|median|lmeds|affine] [--smooth S]\n"
-              "                           [--truth SOURCE] [--kinect-only]\n"
+              "                           [--truth SOURCE] [--kinect-only] [--vfoa [--vfoa-lag FRAMES]]\n"
               "  runs the tracking pipeline on a simulated session's Kinect frames and measures the gaze\n"
               "  against the session's truth: the first SHARE (default 0.4) of the frames calibrates the\n"
               "  participant's bias (seed 001 Eq. 55-59: mean, median, LMedS; and affine, a gain and an offset\n"
@@ -130,6 +136,9 @@ int cmdEvaluate(const Args& a) {
               "  --truth: SESSION replays simulated session SOURCE (its Kinect stream written with `sim --fakenect`\n"
               "  and recorded back through libfreenect); its frames are scored against SOURCE's truth, paired by\n"
               "  the Kinect's device timestamps. --kinect-only reads the eyes in the Kinect's images alone.\n"
+              "  --vfoa: also the attention models (baseline, G1, G2, G3; head only and head plus eyes; offline and\n"
+              "  online, each frame decided FRAMES later) against the true focus, and the gaze ray's own target as\n"
+              "  the floor: the frame recognition rate of each (docs/vfoa.md).\n"
               "\n"
               "usage: gazelab-cli evaluate SESSION SESSION... [--json FILE] [--rgbd RGBD.yaml | --rgbd RGBD1.yaml,RGBD2.yaml,...] [the options above]\n"
               "  several simulated sessions (gazelab-cli sim), a participant each: every one against its own\n"

@@ -268,6 +268,12 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
     r.test = stats(errors, correct, with_target);
     ev.methods.push_back(r);
   }
+  if (o.vfoa) {
+    std::vector<std::optional<std::string>> focus(n);
+    for (size_t i = 0; i < n; ++i)
+      if (truth_of[i]) focus[i] = truth_of[i]->target;
+    ev.vfoa = evaluateVfoa(ev.samples, tracked.targets, focus, names, *o.vfoa);
+  }
   return ev;
 }
 
@@ -358,6 +364,7 @@ std::string gazeEvaluationTable(const GazeEvaluation& e) {
                     rad2deg(m.bias.pan) + e.true_bias_deg->x(), rad2deg(m.bias.tilt) + e.true_bias_deg->y());
       out += buf;
     }
+  if (e.vfoa) out += vfoaEvaluationTable(*e.vfoa);
   return out;
 }
 

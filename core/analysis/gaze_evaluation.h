@@ -14,6 +14,7 @@
 
 #include "attention/bias_correction.h"
 #include "analysis/session_tracking.h"
+#include "analysis/vfoa_evaluation.h"
 #include "attention/gaze_events.h"
 #include "calibration/rgbd_calibration.h"
 #include "config/lab_config.h"
@@ -36,6 +37,7 @@ struct GazeEvaluationOptions {
   std::vector<double> tau_deg = {5, 10, 15, 20};
   GazeEventOptions events;
   double smooth_fixations_s = 0.1;  // the fixation filter's half window (0: each sample as tracked)
+  std::optional<VfoaEvaluationOptions> vfoa;  // also the attention models against the true focus
   std::function<void(double)> progress;
   std::function<bool()> should_stop;
 };
@@ -76,6 +78,7 @@ struct GazeEvaluation {
   std::vector<GazeMethodResult> methods;   // "none" first
   std::vector<double> tau_deg;
   std::vector<GazeSample> samples;         // every frame's sample, in order
+  std::optional<VfoaEvaluation> vfoa;      // when asked for
   bool stopped = false;
   std::vector<std::string> notes;  // the session reader's: not closed, damaged, read in part
 };

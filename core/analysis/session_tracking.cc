@@ -119,9 +119,9 @@ TrackedSession trackRecordedSession(const std::string& dir, const SessionTrackin
   const double tau = deg2rad(o.tau_deg);
   for (size_t i = 0; i < t.samples.size(); ++i) {
     GazeSample& s = t.samples[i];
-    if (!s.hasGaze()) continue;
+    if (!s.hasGaze() && !s.has_head_pose) continue;
     t.targets[i] = labTargets(lab, kinematics, postureAt(s.stamp), names);
-    reaimFromBetweenTheEyes(s, t.targets[i], lab, tau);
+    if (s.hasGaze()) reaimFromBetweenTheEyes(s, t.targets[i], lab, tau);
   }
   // Events need the whole sequence (a blink is a gap bounded by eye samples).
   t.events = classifyGazeEvents(t.samples, o.events);

@@ -54,7 +54,7 @@ struct TrackedSession {
   std::size_t kinect_frames = 0;         // the session's, tracked or not
   std::vector<GazeSample> samples;       // one per tracked frame, in order
   std::vector<GazeEvent> events;         // as classified, before the fixation filter
-  std::vector<std::vector<NamedTarget>> targets;  // where each lab target was at each sample (empty without gaze)
+  std::vector<std::vector<NamedTarget>> targets;  // where each lab target was at each sample (empty without gaze or head pose)
   bool stopped = false;
   double iris_radius = 0;                // m, the participant's iris as the tracker measured it at the end
   int iris_readings = 0;                 // how many readings (none: the human average)

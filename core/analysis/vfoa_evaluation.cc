@@ -1,0 +1,98 @@
+#include "analysis/vfoa_evaluation.h"
+
+#include <cstdio>
+#include <map>
+
+namespace gazelab {
+
+VfoaEvaluation evaluateVfoa(const std::vector<GazeSample>& samples, const std::vector<std::vector<NamedTarget>>& targets,
+                            const std::vector<std::optional<std::string>>& truth, const std::vector<std::string>& names,
+                            const VfoaEvaluationOptions& options) {
+  VfoaEvaluation ev;
+  const AngleFrame frame;  // the lab frame: z up
+  std::map<std::string, int> index;
+  for (size_t k = 0; k < names.size(); ++k) index[names[k]] = static_cast<int>(k);
+  const int unfocused = static_cast<int>(names.size());
+  // The observations: the head's forward axis from between the eyes, each target's direction
+  // from there, the eyes' direction where the tracker read them.
+  std::vector<VfoaObservation> track;
+  std::vector<int> true_state(samples.size(), -1);
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const GazeSample& s = samples[i];
+    VfoaObservation o;
+    o.t = 1e-9 * static_cast<double>(s.stamp);
+    o.targets.assign(names.size(), std::nullopt);
+    ViewAngles a;
+    if (s.has_head_pose && frame.angles(s.head_pose.linear().col(0), a)) {
+      o.head = a;
+      const Eigen::Vector3d at = s.head_pose.translation();
+      if (i < targets.size())
+        for (const NamedTarget& t : targets[i])
+          if (const auto it = index.find(t.name); it != index.end() && frame.angles(t.point - at, a)) o.targets[static_cast<size_t>(it->second)] = a;
+      if (s.source == GazeSource::Eyes && frame.angles(s.gaze.direction, a)) {
+        o.eyes = a;
+        o.eyes_confidence = s.confidence;
+      }
+    }
+    track.push_back(std::move(o));
+    if (i < truth.size() && truth[i]) {
+      const auto it = index.find(*truth[i]);
+      true_state[i] = truth[i]->empty() || it == index.end() ? unfocused : it->second;
+      ++ev.frames;
+      ev.unfocused_truth += true_state[i] == unfocused;
+      ev.without_head += !track.back().head;
+    }
+  }
+  auto score = [&](VfoaModelResult r, const std::vector<int>& labels) {
+    for (size_t i = 0; i < samples.size(); ++i)
+      if (true_state[i] >= 0) {
+        ++r.frames;
+        r.right += labels[i] == true_state[i];
+      }
+    ev.results.push_back(r);
+  };
+  // The floor: the gaze ray's own target (below tau, as tracked), else unfocused.
+  std::vector<int> nearest(samples.size(), unfocused);
+  for (size_t i = 0; i < samples.size(); ++i)
+    if (const auto it = index.find(samples[i].target); !samples[i].target.empty() && it != index.end()) nearest[i] = it->second;
+  score({"nearest", false, false}, nearest);
+  for (VfoaMapping m : {VfoaMapping::Baseline, VfoaMapping::G1, VfoaMapping::G2, VfoaMapping::G3})
+    for (bool eyes : {false, true}) {
+      VfoaOptions o = paperVfoaOptions(m);
+      o.use_eyes = eyes;
+      if (options.alpha_pan) o.alpha_pan = *options.alpha_pan;
+      if (options.alpha_tilt) o.alpha_tilt = *options.alpha_tilt;
+      if (options.sigma_deg) o.sigma_pan_deg = o.sigma_tilt_deg = *options.sigma_deg;
+      if (options.dwell_s) o.mean_dwell_s = *options.dwell_s;
+      const VfoaModel model(names, o);
+      score({vfoaMappingName(m), eyes, false}, model.decode(track));
+      score({vfoaMappingName(m), eyes, true}, model.filterTrack(track, options.online_lag_frames));
+    }
+  return ev;
+}
+
+std::string vfoaEvaluationTable(const VfoaEvaluation& e) {
+  std::string out;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "vfoa         %d frames with a true focus (%d of them on no target), %d without a tracked head pose\n", e.frames,
+                e.unfocused_truth, e.without_head);
+  out += buf;
+  out += "vfoa model   head offline  head online  head+eyes offline  head+eyes online   (frame recognition rate, %)\n";
+  for (size_t k = 0; k < e.results.size(); ++k) {
+    const VfoaModelResult& r = e.results[k];
+    if (r.model == "nearest") {
+      std::snprintf(buf, sizeof buf, "  %-9s  %12s  %11s  %17.1f  %16s   (the gaze ray's target below tau: the floor)\n", "nearest", "-", "-", 100 * r.rate(), "-");
+      out += buf;
+      continue;
+    }
+    if (r.eyes || r.online) continue;
+    // This mapping's four results follow one another: head offline, online, eyes offline, online.
+    if (k + 3 >= e.results.size()) break;
+    std::snprintf(buf, sizeof buf, "  %-9s  %12.1f  %11.1f  %17.1f  %16.1f\n", r.model.c_str(), 100 * r.rate(), 100 * e.results[k + 1].rate(),
+                  100 * e.results[k + 2].rate(), 100 * e.results[k + 3].rate());
+    out += buf;
+  }
+  return out;
+}
+
+}  // namespace gazelab
