@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
     const Args a = parseArgs(argc, argv, 2, {"no-head-cameras", "fixed-head", "kinect-only", "png", "fix-aspect", "zero-tangent", "fix-k3", "fix-intrinsics", "realtime", "glasses", "force", "eyes", "online", "vfoa"});
     // What each verb reads (its kinds and sub-verbs together); anything else is a typing error.
     static const std::map<std::string, std::vector<std::string>> kOptions = {
-        {"sim", {"lab", "bias-deg", "fixed-head", "no-head-cameras", "out", "participant", "png", "seconds", "seed", "fakenect", "focus-distance", "settings", "views"}},
+        {"sim", {"lab", "bias-deg", "remarks-every", "fixed-head", "no-head-cameras", "out", "participant", "png", "seconds", "seed", "fakenect", "focus-distance", "settings", "views"}},
         {"record", {"lab", "fixed-head", "no-head-cameras", "out", "participant", "png", "seconds", "seed", "fakenect"}},
         {"run", {"lab", "bias-deg", "age", "glasses", "handedness", "lab-file", "no-head-cameras", "number", "out", "participant", "png", "realtime", "seed", "sex"}},
         {"demo", {"lab", "bias-deg", "fixed-head", "no-head-cameras", "out", "participant", "png", "seconds", "seed"}},

@@ -68,6 +68,7 @@ add_executable(gazelab_core_tests
   core/analysis/protocol_evaluation_test.cc
   core/analysis/participants_evaluation_test.cc
   core/analysis/vfoa_evaluation_test.cc
+  core/analysis/gaze_evaluation_test.cc
 )
 target_link_libraries(gazelab_core_tests PRIVATE gazelab_core opencv_calib3d GTest::gtest GTest::gtest_main)
 target_compile_definitions(gazelab_core_tests PRIVATE GAZELAB_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data"

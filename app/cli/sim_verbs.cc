@@ -106,11 +106,13 @@ int cmdSim(const Args& a) {
   if (!a.positional.empty() && a.positional[0] == "capture") return simCapture(a);
   if (a.has("help")) {
     std::puts("usage: gazelab-cli sim --seconds N --seed S --out DIR [--lab FILE] [--participant ID] [--no-head-cameras] [--fixed-head]\n"
-              "                      [--bias-deg LO,HI] [--png] [--fakenect DUMP]\n"
+              "                      [--bias-deg LO,HI] [--remarks-every LO,HI] [--png] [--fakenect DUMP]\n"
               "  records N seconds of the simulated lab into DIR (a new folder): Kinect RGB + disparity,\n"
               "  robot and head states, events, and the ground truth under DIR/truth/. The active head\n"
               "  follows the face unless --fixed-head; --bias-deg draws the participant's gaze bias\n"
-              "  magnitude from LO..HI degrees instead of the lab file's range. --fakenect also writes the\n"
+              "  magnitude from LO..HI degrees instead of the lab file's range. --remarks-every: the robot says\n"
+              "  something every LO..HI seconds, and the participant may turn to it (the lab file's [robot]\n"
+              "  remarks_every_s; the speaker-based calibration of `evaluate` needs them). --fakenect also writes the\n"
               "  Kinect's stream as a fakenect dump in DUMP, which any libfreenect program replays under\n"
               "  `fakenect DUMP PROGRAM` (docs/session-format.md).");
     return 0;
@@ -119,6 +121,13 @@ int cmdSim(const Args& a) {
   const RecordOptions o = recordOptions(a);
   LabConfig config = loadLab(a);
   applyBiasOption(a, config);
+  if (a.has("remarks-every")) {
+    double lo = 0, hi = 0;
+    char end = 0;
+    if (std::sscanf(a.get("remarks-every").c_str(), "%lf,%lf%c", &lo, &hi, &end) != 2 || !(lo > 0) || hi < lo || hi > 600)
+      throw std::runtime_error("--remarks-every: LO,HI seconds with 0 < LO <= HI <= 600 is needed, not '" + a.get("remarks-every") + "'");
+    config.robot_remarks_every_s = Eigen::Vector2d(lo, hi);
+  }
   // Every device simulated, whatever backends the lab file names.
   config.kinect.backend = config.robot_backend = config.active_head.backend = DeviceBackend{};
   Lab lab(config, static_cast<std::uint64_t>(number(a, "seed", 1)));

@@ -236,11 +236,43 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
   }
   ev.calibration_frames = static_cast<int>(calibration.size());
 
+  // Speaker-based frames, with no annotation: the robot's speech onsets (events.csv) in the
+  // calibration part, the eyes' samples classified as fixations in the windows after them, on the
+  // robot's face (the speaker).
+  std::vector<BiasFrame> speaker;
+  {
+    const CsvTable events = readCsv(dir + "/streams/events.csv");
+    const int kind = events.column("kind"), t_ns = events.column("t_ns");
+    std::vector<std::int64_t> onsets;
+    const std::int64_t split_stamp = split < n ? ev.samples[split].stamp : std::numeric_limits<std::int64_t>::max();
+    if (kind >= 0 && t_ns >= 0)
+      for (const auto& row : events.rows)
+        if (row[static_cast<size_t>(kind)] == "speech") {
+          const std::int64_t t = std::stoll(row[static_cast<size_t>(t_ns)]);
+          if (t < split_stamp) onsets.push_back(t);
+        }
+    ev.speech_onsets = static_cast<int>(onsets.size());
+    const auto windows = speakerWindows(onsets);
+    for (size_t i = 0; i < split; ++i) {
+      const GazeSample& s = ev.samples[i];
+      if (s.source != GazeSource::Eyes || tracked.events[i] != GazeEvent::Fixation) continue;
+      const bool inside = std::any_of(windows.begin(), windows.end(), [&](const auto& w) { return s.stamp >= w.first && s.stamp <= w.second; });
+      if (!inside) continue;
+      const auto face = pointOf(i, "robot_face");
+      if (face) speaker.push_back(biasFrame(s.head_pose, s.gaze, *face, face));
+    }
+    ev.speaker_frames = static_cast<int>(speaker.size());
+  }
+
   // Each method on the test frames (fixations and pursuit, where the gaze is on something).
   std::vector<std::pair<std::string, std::optional<GazeBias>>> methods = {{"none", std::nullopt}};
   if (!calibration.empty())
     for (BiasMethod m : kBiasMethods)
       methods.emplace_back(biasMethodName(m), estimateGazeBias(calibration, m));
+  if (!speaker.empty()) {
+    methods.emplace_back("spk-mean", estimateGazeBias(speaker, BiasMethod::Mean));
+    methods.emplace_back("spk-median", estimateGazeBias(speaker, BiasMethod::Median));
+  }
   for (const auto& [name, bias] : methods) {
     std::vector<double> errors;
     std::vector<double> correct(o.tau_deg.size(), 0.0);
@@ -324,6 +356,9 @@ std::string gazeEvaluationTable(const GazeEvaluation& e) {
   }
   std::snprintf(buf, sizeof buf, "calibration  %d frames (fixations on known targets in the first part)%s\n", e.calibration_frames,
                 e.outlier_frames ? (", " + std::to_string(e.outlier_frames) + " of them given a wrong target").c_str() : "");
+  out += buf;
+  std::snprintf(buf, sizeof buf, "speaker      %d frames after %d of the robot's speech onsets in the first part (the robot's face as their target; spk-mean, spk-median)\n",
+                e.speaker_frames, e.speech_onsets);
   out += buf;
   out += "method   bias_pan  bias_tilt  gain_pan  gain_tilt  inliers  test_frames  mean_err  median_err  std_err  removed";
   for (double t : e.tau_deg) {

@@ -75,6 +75,9 @@ struct GazeEvaluation {
   int iris_readings = 0;
   std::optional<double> true_iris_radius;  // m, the truth's, when the session has it
   int calibration_frames = 0, outlier_frames = 0;
+  // Speaker-based calibration (Siegfried, Yu & Odobez): the robot's speech onsets in the first
+  // part, and the frames picked in the windows after them, the robot's face taken as the target.
+  int speech_onsets = 0, speaker_frames = 0;
   std::vector<GazeMethodResult> methods;   // "none" first
   std::vector<double> tau_deg;
   std::vector<GazeSample> samples;         // every frame's sample, in order

@@ -185,6 +185,9 @@ LabConfig fromDocument(const KeyValueDocument& doc) {
     } else if (s.type == "robot") {
       lab.robot_backend = readBackend(r, "robot");
       lab.robot_urdf = r.text("urdf", lab.robot_urdf);
+      lab.robot_remarks_every_s = r.range("remarks_every_s", lab.robot_remarks_every_s, 0.0, 600.0);
+      if (lab.robot_remarks_every_s.x() == 0 && lab.robot_remarks_every_s.y() > 0)
+        r.fail("remarks_every_s", "0 0 for no remarks, or a range of seconds above 0");
       lab.hand_marker_offset = r.vec3("hand_marker_offset", lab.hand_marker_offset);
       lab.hand_marker_rpy = r.vec3("hand_marker_rpy", lab.hand_marker_rpy);
     } else if (s.type == "kinect") {
@@ -267,6 +270,9 @@ LabConfig fromDocument(const KeyValueDocument& doc) {
       p.bias_deg = r.range("bias_deg", p.bias_deg, 0.0, 30.0);
       p.alpha_pan = r.range("alpha_pan", p.alpha_pan, 0.0, 1.0);
       p.alpha_tilt = r.range("alpha_tilt", p.alpha_tilt, 0.0, 1.0);
+      p.speaker_look = r.range("speaker_look", p.speaker_look, 0.0, 1.0);
+      p.speaker_latency_s = r.range("speaker_latency_s", p.speaker_latency_s, 0.0, 5.0);
+      p.speaker_hold_s = r.range("speaker_hold_s", p.speaker_hold_s, 0.1, 30.0);
       p.dwell_s = r.range("dwell_s", p.dwell_s, 0.1, 60.0);
     }
     r.finish();

@@ -112,6 +112,11 @@ struct ParticipantConfig {
   Eigen::Vector2d alpha_pan{0.5, 0.7};  // head share of a pan gaze shift (seed 001 §1)
   Eigen::Vector2d alpha_tilt{0.3, 0.5};
   Eigen::Vector2d dwell_s{0.8, 3.0};    // time on one target in free viewing
+  // When the robot speaks: the chance that a participant looks at it (each participant's own,
+  // drawn from this range), after a latency from its first word, for a while.
+  Eigen::Vector2d speaker_look{0.6, 0.95};
+  Eigen::Vector2d speaker_latency_s{0.3, 0.9};
+  Eigen::Vector2d speaker_hold_s{1.8, 3.0};
 };
 
 // The lab's calibration files ([calibrations]), resolved against the lab file's folder, each
@@ -149,6 +154,8 @@ struct LabConfig {
 
   Eigen::Vector3d robot_base{0, 0, 0};  // the lab frame is the robot's base frame
   std::string robot_urdf = "baxter/baxter_arms.urdf";
+  // The simulated robot's remarks in free viewing, one every LO..HI seconds; 0 0: none.
+  Eigen::Vector2d robot_remarks_every_s{0.0, 0.0};
   Eigen::Vector3d hand_marker_offset{0.0, 0.0, 0.06};  // the marker's centre in the gripper frame, m
   Eigen::Vector3d hand_marker_rpy{0.0, 0.0, 0.0};      // its orientation there (roll pitch yaw, rad); z out of its face
 

@@ -77,6 +77,10 @@ ParticipantTraits ParticipantTraits::draw(const ParticipantConfig& c, Random& rn
   t.lips = jitter(Rgb{t.skin.r * 0.82, t.skin.g * 0.55, t.skin.b * 0.6}, rng, 0.03);
   static const std::vector<Rgb> kShirt = {{40, 60, 120}, {60, 60, 65}, {30, 110, 70}, {20, 20, 25}, {220, 220, 225}, {120, 30, 40}};
   t.shirt = jitter(pick(kShirt, rng), rng, 0.1);
+  // A stream of its own, so that the traits drawn before keep their values.
+  Random social = rng.derive("speaker");
+  t.speaker_look = social.uniform(c.speaker_look.x(), c.speaker_look.y());
+  t.speaker_latency = social.uniform(c.speaker_latency_s.x(), c.speaker_latency_s.y());
   return t;
 }
 

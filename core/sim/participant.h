@@ -38,6 +38,8 @@ struct ParticipantTraits {
   double blink_duration = 0.15;      // s
   double pursuit_gain = 0.92;
   double head_time_constant = 0.25;  // s
+  double speaker_look = 0.8;         // the chance of looking at the robot when it speaks
+  double speaker_latency = 0.6;      // s after its first word
   Rgb skin, iris, hair, lips, shirt;
 
   static ParticipantTraits draw(const ParticipantConfig& config, Random& rng);

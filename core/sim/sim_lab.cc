@@ -122,7 +122,9 @@ void SimLab::HeadSim::step(const ActiveHeadConfig& cfg, double dt) {
   }
 }
 
-SimLab::SimLab(const LabConfig& lab, std::uint64_t seed) : lab_(lab), seed_(seed), rng_(Random(seed).derive("lab")), noise_rng_(Random(seed).derive("render.noise")) {
+SimLab::SimLab(const LabConfig& lab, std::uint64_t seed)
+    : lab_(lab), seed_(seed), rng_(Random(seed).derive("lab")), noise_rng_(Random(seed).derive("render.noise")), remarks_rng_(Random(seed).derive("robot.remarks")) {
+  if (lab.robot_remarks_every_s.y() > 0) next_remark_ = remarks_rng_.uniform(lab.robot_remarks_every_s.x(), lab.robot_remarks_every_s.y());
   kinematics_ = std::make_unique<BaxterKinematics>(robotUrdfPath(lab));
   static_scene_ = buildStaticScene(lab);
 
@@ -273,6 +275,21 @@ void SimLab::setKinectTiltTarget(double deg) { tilt_target_deg_ = std::clamp(deg
 
 void SimLab::freeViewingStep() {
   const double t = toSeconds(now_);
+  // The robot remarks now and then; the participant may turn to it (the speaker) a moment after
+  // its first word, as listeners do, and stays on it a while.
+  if (next_remark_ >= 0 && t >= next_remark_) {
+    static const char* kRemarks[] = {"Hello, I am Baxter.", "Look at what I am holding.", "Thank you for taking part.", "The next part starts soon.",
+                                     "Please stay where you are.", "That was very good."};
+    robot().say(kRemarks[remarks_rng_.uniformInt(0, 5)]);
+    next_remark_ = t + remarks_rng_.uniform(lab_.robot_remarks_every_s.x(), lab_.robot_remarks_every_s.y());
+    if (remarks_rng_.bernoulli(participant_->traits().speaker_look)) look_at_speaker_ = t + participant_->traits().speaker_latency;
+  }
+  if (look_at_speaker_ >= 0 && t >= look_at_speaker_) {
+    look_at_speaker_ = -1;
+    goal_ = "robot_face";
+    const ParticipantConfig& pc = lab_.participant;
+    next_goal_change_ = t + remarks_rng_.uniform(pc.speaker_hold_s.x(), pc.speaker_hold_s.y());
+  }
   if (t >= next_goal_change_) {
     const ParticipantConfig& pc = lab_.participant;
     next_goal_change_ = t + rng_.uniform(pc.dwell_s.x(), pc.dwell_s.y());

@@ -169,6 +169,10 @@ class SimLab {
   std::string goal_ = "robot_face";
   double next_goal_change_ = 1.0;
   double next_reach_ = 2.0;
+  // The robot's remarks in free viewing, and the participant's look at it after each.
+  Random remarks_rng_;
+  double next_remark_ = -1;  // s; below 0: no remarks
+  double look_at_speaker_ = -1;  // s: when the participant turns to the robot; below 0: not asked
   double tilt_deg_ = 0, tilt_target_deg_ = 0;
 
   std::unique_ptr<ViewRenderer> kinect_color_view_, kinect_depth_view_, robot_view_;

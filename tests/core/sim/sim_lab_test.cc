@@ -1,4 +1,5 @@
 #include "sim/sim_lab.h"
+#include "sim/sim_lab_internal.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -246,6 +247,40 @@ TEST(SimLab, PosedCheckerboardIsFoundWhereTheTrueCameraProjectsIt) {
   // What is left is the sensor noise's share (measured here: mean 0.10 px, worst 0.23 px, no bias).
   EXPECT_LT(sum / corners.size(), 0.15) << "pixels, mean";
   EXPECT_LT(worst, 0.3) << "pixels, worst";
+}
+
+}  // namespace
+}  // namespace gazelab
+
+namespace gazelab {
+namespace {
+
+// The robot's remarks in free viewing: one every 4-6 s, and each participant turns to the robot
+// (the speaker) after most of them, a moment after its first word, as their own traits say.
+TEST(SimLab, AParticipantTurnsToTheRobotWhenItSpeaks) {
+  LabConfig lab = LabConfig::load(defaultLabFilePath());
+  lab.robot_remarks_every_s = Eigen::Vector2d(4, 6);
+  SimLab sim(lab, 8);
+  std::vector<GroundTruth> truth;
+  for (int k = 0; k < 60 * 30; ++k) {
+    sim.step(1.0 / 30);
+    truth.push_back(sim.groundTruth());
+  }
+  const auto& speech = sim.robotSim().speech;
+  ASSERT_GE(speech.size(), 9u);
+  ASSERT_LE(speech.size(), 16u);
+  // After each onset, whether the goal became the robot's face within the latency and a half second.
+  const double latency = sim.participantTraits().speaker_latency;
+  int turned = 0;
+  for (const auto& [onset, sentence] : speech) {
+    bool on_robot = false;
+    for (const GroundTruth& g : truth)
+      if (g.stamp >= onset + fromSeconds(latency) && g.stamp <= onset + fromSeconds(latency + 0.5)) on_robot = on_robot || g.goal == "robot_face";
+    turned += on_robot;
+  }
+  std::printf("%zu remarks; turned to the robot after %d (the participant's chance %.2f, latency %.2f s)\n", speech.size(), turned,
+              sim.participantTraits().speaker_look, latency);
+  EXPECT_GE(turned, static_cast<int>(0.5 * static_cast<double>(speech.size())));
 }
 
 }  // namespace
