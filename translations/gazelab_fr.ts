@@ -398,331 +398,361 @@ Profil (toutes les images) : biais en lacet %8°, en tangage %9° ; gain en lace
 <context>
     <name>gazelab::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cc" line="48"/>
+        <location filename="../ui/main_window.cc" line="50"/>
         <source>GazeLab — %1</source>
         <translation>GazeLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="55"/>
+        <location filename="../ui/main_window.cc" line="65"/>
         <source>Kinect colour: waiting for frames</source>
         <translation>Kinect couleur : en attente d&apos;images</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="56"/>
+        <location filename="../ui/main_window.cc" line="66"/>
         <source>Kinect depth: waiting for frames</source>
         <translation>Kinect profondeur : en attente d&apos;images</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="57"/>
+        <location filename="../ui/main_window.cc" line="67"/>
         <source>Active head, left camera</source>
         <translation>Tête active, caméra gauche</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="58"/>
+        <location filename="../ui/main_window.cc" line="68"/>
         <source>Active head, right camera</source>
         <translation>Tête active, caméra droite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="59"/>
+        <location filename="../ui/main_window.cc" line="69"/>
         <source>Baxter&apos;s head camera</source>
         <translation>Caméra de tête de Baxter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="60"/>
+        <location filename="../ui/main_window.cc" line="70"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="61"/>
+        <location filename="../ui/main_window.cc" line="71"/>
         <source>&amp;Reload lab</source>
         <translation>&amp;Recharger le laboratoire</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="63"/>
+        <location filename="../ui/main_window.cc" line="73"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="65"/>
+        <location filename="../ui/main_window.cc" line="75"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="67"/>
+        <location filename="../ui/main_window.cc" line="77"/>
         <source>Kinect colour</source>
         <translation>Kinect couleur</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="68"/>
+        <location filename="../ui/main_window.cc" line="78"/>
         <source>Kinect depth</source>
         <translation>Kinect profondeur</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="69"/>
+        <location filename="../ui/main_window.cc" line="79"/>
         <source>Active head left</source>
         <translation>Tête active, gauche</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="70"/>
+        <location filename="../ui/main_window.cc" line="80"/>
         <source>Active head right</source>
         <translation>Tête active, droite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="71"/>
+        <location filename="../ui/main_window.cc" line="81"/>
         <source>Baxter head camera</source>
         <translation>Caméra de tête de Baxter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="76"/>
+        <location filename="../ui/main_window.cc" line="86"/>
         <source>Kinect factory calibration</source>
         <translation>Étalonnage d’usine de la Kinect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="82"/>
+        <location filename="../ui/main_window.cc" line="92"/>
         <source>RGB-D calibration %1 (the lab file&apos;s)</source>
         <translation>Calibration RGB-D %1 (celle du fichier de laboratoire)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="87"/>
+        <location filename="../ui/main_window.cc" line="97"/>
         <source>RGB-D calibration %1</source>
         <translation>Étalonnage RGB-D %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="90"/>
+        <location filename="../ui/main_window.cc" line="100"/>
         <source>Kinect factory calibration (%1 cannot be read: %2)</source>
         <translation>Étalonnage d’usine de la Kinect (%1 illisible : %2)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="99"/>
+        <location filename="../ui/main_window.cc" line="109"/>
         <source>Gaze</source>
         <translation>Regard</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="105"/>
+        <location filename="../ui/main_window.cc" line="115"/>
         <source>Device</source>
         <translation>Appareil</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="105"/>
+        <location filename="../ui/main_window.cc" line="115"/>
         <source>Connected</source>
         <translation>Connecté</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="105"/>
+        <location filename="../ui/main_window.cc" line="115"/>
         <source>Fault</source>
         <translation>Défaut</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="105"/>
+        <location filename="../ui/main_window.cc" line="115"/>
         <source>Backend</source>
         <translation>Pilote</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="105"/>
+        <location filename="../ui/main_window.cc" line="115"/>
         <source>Rate (Hz)</source>
         <translation>Fréquence (Hz)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="109"/>
+        <location filename="../ui/main_window.cc" line="119"/>
         <source>Devices</source>
         <translation>Appareils</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="115"/>
+        <location filename="../ui/main_window.cc" line="125"/>
         <source>Experiment</source>
         <translation>Expérience</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="130"/>
+        <location filename="../ui/main_window.cc" line="140"/>
         <source>No gaze profile for %1: the live gaze is not corrected.</source>
         <translation>Aucun profil de regard pour %1 : le regard en direct n&apos;est pas corrigé.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="134"/>
+        <location filename="../ui/main_window.cc" line="144"/>
         <source>Gaze profile %1 applied to the live gaze.</source>
         <translation>Profil de regard %1 appliqué au regard en direct.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="136"/>
+        <location filename="../ui/main_window.cc" line="146"/>
         <source>The gaze profile %1 cannot be read (%2): the live gaze is not corrected.</source>
         <translation>Le profil de regard %1 est illisible (%2) : le regard en direct n&apos;est pas corrigé.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="148"/>
+        <location filename="../ui/main_window.cc" line="158"/>
         <source>&amp;Experiment</source>
         <translation>&amp;Expérience</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="149"/>
+        <location filename="../ui/main_window.cc" line="159"/>
         <source>&amp;Run a protocol…</source>
         <translation>&amp;Lancer un protocole…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="154"/>
+        <location filename="../ui/main_window.cc" line="164"/>
         <source>&amp;Calibrate</source>
         <translation>&amp;Calibrage</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="156"/>
+        <location filename="../ui/main_window.cc" line="166"/>
         <source>1. Camera intrinsics: Kinect colour…</source>
         <translation>1. Paramètres intrinsèques : Kinect couleur…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="157"/>
+        <location filename="../ui/main_window.cc" line="167"/>
         <source>2. Kinect colour and depth (RGB-D)…</source>
         <translation>2. Kinect couleur et profondeur (RGB-D)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="158"/>
+        <location filename="../ui/main_window.cc" line="168"/>
         <source>3. Robot–camera (marker on Baxter&apos;s hand)…</source>
         <translation>3. Robot–caméra (marqueur sur la main de Baxter)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="159"/>
+        <location filename="../ui/main_window.cc" line="169"/>
         <source>Camera intrinsics: active head left…</source>
         <translation>Paramètres intrinsèques : tête active, gauche…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="160"/>
+        <location filename="../ui/main_window.cc" line="170"/>
         <source>Camera intrinsics: active head right…</source>
         <translation>Paramètres intrinsèques : tête active, droite…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="161"/>
+        <location filename="../ui/main_window.cc" line="171"/>
         <source>Active head stereo pair…</source>
         <translation>Paire stéréo de la tête active…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="162"/>
+        <location filename="../ui/main_window.cc" line="172"/>
         <source>Active head zoom-lens tables…</source>
         <translation>Tables de zoom de la tête active…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="165"/>
+        <location filename="../ui/main_window.cc" line="175"/>
         <source>&amp;Participant</source>
         <translation>&amp;Participant</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="166"/>
+        <location filename="../ui/main_window.cc" line="176"/>
         <source>&amp;Gaze calibration…</source>
         <translation>Étalonnage du &amp;regard…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="167"/>
+        <location filename="../ui/main_window.cc" line="177"/>
         <source>&amp;Settings</source>
         <translation>&amp;Réglages</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="168"/>
+        <location filename="../ui/main_window.cc" line="178"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="170"/>
+        <location filename="../ui/main_window.cc" line="180"/>
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="180"/>
+        <location filename="../ui/main_window.cc" line="190"/>
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="180"/>
+        <location filename="../ui/main_window.cc" line="190"/>
         <source>The new language takes effect the next time GazeLab starts.</source>
         <translation>La nouvelle langue prendra effet au prochain démarrage de GazeLab.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="182"/>
+        <location filename="../ui/main_window.cc" line="193"/>
+        <source>&amp;Attention model</source>
+        <translation>Modèle d’&amp;attention</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="202"/>
+        <source>Baseline (fixed reference)</source>
+        <translation>Référence (direction fixe)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="203"/>
+        <source>G1 (the reference follows the body)</source>
+        <translation>G1 (la référence suit le corps)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="204"/>
+        <source>G2 (G1 with the midline effect)</source>
+        <translation>G2 (G1 avec l’effet de ligne médiane)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="205"/>
+        <source>G3 (G1 with gaze shifts)</source>
+        <translation>G3 (G1 avec les changements de regard)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="214"/>
+        <source>Use the eyes where they are read</source>
+        <translation>Utiliser les yeux quand ils sont lus</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="227"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="183"/>
+        <location filename="../ui/main_window.cc" line="228"/>
         <source>&amp;About GazeLab</source>
         <translation>À &amp;propos de GazeLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="184"/>
+        <location filename="../ui/main_window.cc" line="229"/>
         <source>About GazeLab</source>
         <translation>À propos de GazeLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="185"/>
+        <location filename="../ui/main_window.cc" line="230"/>
         <source>GazeLab: a workstation for gaze experiments in human-robot interaction.
 Running on the simulated lab.</source>
         <translation>GazeLab : un poste de travail pour les expériences de regard en interaction humain-robot.
 Fonctionne sur le laboratoire simulé.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="194"/>
+        <location filename="../ui/main_window.cc" line="239"/>
         <source>Lab %1: Kinect %2, robot %3, active head %4</source>
         <translation>Laboratoire %1 : Kinect %2, robot %3, tête active %4</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="192"/>
+        <location filename="../ui/main_window.cc" line="237"/>
         <source>Simulated lab, seed %1</source>
         <translation>Laboratoire simulé, graine %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="234"/>
+        <location filename="../ui/main_window.cc" line="279"/>
         <source>Robot–camera</source>
         <translation>Robot–caméra</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="241"/>
+        <location filename="../ui/main_window.cc" line="286"/>
         <source>Calibrate the Kinect&apos;s colour camera first (Calibrate ▸ 1 or 2).</source>
         <translation>Calibrez d&apos;abord la caméra couleur de la Kinect (Calibrage ▸ 1 ou 2).</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="247"/>
+        <location filename="../ui/main_window.cc" line="292"/>
         <source>The colour camera&apos;s calibration cannot be read:
 %1</source>
         <translation>Le calibrage de la caméra couleur ne peut pas être lu :
 %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="250"/>
+        <location filename="../ui/main_window.cc" line="295"/>
         <source>Colour camera: %1</source>
         <translation>Caméra couleur : %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="263"/>
+        <location filename="../ui/main_window.cc" line="308"/>
         <source>The lab reloads from %1 when asked again (File ▸ Reload lab) once the protocol has ended.</source>
         <translation>Le laboratoire se rechargera depuis %1 si on le redemande (Fichier ▸ Recharger le laboratoire) une fois le protocole terminé.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="291"/>
+        <location filename="../ui/main_window.cc" line="336"/>
         <source>Quit</source>
         <translation>Quitter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="291"/>
+        <location filename="../ui/main_window.cc" line="336"/>
         <source>A protocol is running. Stop it (its session is kept up to now) and quit?</source>
         <translation>Un protocole est en cours. L&apos;arrêter (sa session est conservée jusqu&apos;ici) et quitter ?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="335"/>
+        <location filename="../ui/main_window.cc" line="384"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="335"/>
+        <location filename="../ui/main_window.cc" line="384"/>
         <source>no</source>
         <translation>non</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="336"/>
+        <location filename="../ui/main_window.cc" line="385"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="344"/>
+        <location filename="../ui/main_window.cc" line="393"/>
         <source>lab time %1 s · frame %2 · looking at: %3</source>
         <translation>temps du labo %1 s · image %2 · regarde : %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="347"/>
+        <location filename="../ui/main_window.cc" line="396"/>
         <source>(in flight)</source>
         <translation>(en mouvement)</translation>
     </message>
@@ -1047,6 +1077,39 @@ Fonctionne sur le laboratoire simulé.</translation>
         <location filename="../ui/experiment/sequencer_panel.cc" line="443"/>
         <source> · holding %1 for %2 s</source>
         <translation> · tient %1 depuis %2 s</translation>
+    </message>
+</context>
+<context>
+    <name>gazelab::VfoaTimeline</name>
+    <message>
+        <location filename="../ui/tracking/vfoa_timeline.cc" line="24"/>
+        <source>Attention: waiting for the tracker</source>
+        <translation>Attention : en attente du suivi</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/vfoa_timeline.cc" line="35"/>
+        <source>Attention: %1 (%2%)</source>
+        <translation>Attention : %1 (%2 %)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/vfoa_timeline.cc" line="37"/>
+        <source>, the asked target</source>
+        <translation>, la cible demandée</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/vfoa_timeline.cc" line="37"/>
+        <source>, not the asked target %1</source>
+        <translation>, pas la cible demandée %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/vfoa_timeline.cc" line="62"/>
+        <source>recognised</source>
+        <translation>reconnue</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/vfoa_timeline.cc" line="63"/>
+        <source>true (simulated lab)</source>
+        <translation>vraie (laboratoire simulé)</translation>
     </message>
 </context>
 <context>

@@ -23,6 +23,7 @@ add_library(gazelab_ui STATIC
   experiment/sequencer_panel.cc
   tracking/gaze_calibration_page.cc
   tracking/gaze_panel.cc
+  tracking/vfoa_timeline.cc
   tracking/live_gaze_tracker.cc
 )
 target_include_directories(gazelab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

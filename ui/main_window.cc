@@ -14,6 +14,7 @@
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QVBoxLayout>
 #include <QTableWidget>
 #include <QTimer>
 
@@ -31,6 +32,7 @@
 #include "tracking/gaze_overlay.h"
 #include "tracking/gaze_panel.h"
 #include "tracking/live_gaze_tracker.h"
+#include "tracking/vfoa_timeline.h"
 #include "tracking/registered_depth.h"
 #include "views/image_view.h"
 #include "views/scene_view.h"
@@ -49,8 +51,16 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
   setObjectName("MainWindow");
   runner_ = std::make_unique<LabRunner>(lab, seed);
 
-  scene_ = new SceneView(lab, this);
-  setCentralWidget(scene_);
+  // The 3D view with the attention strip under it.
+  auto* centre = new QWidget(this);
+  auto* centre_layout = new QVBoxLayout(centre);
+  centre_layout->setContentsMargins(0, 0, 0, 0);
+  centre_layout->setSpacing(0);
+  scene_ = new SceneView(lab, centre);
+  vfoa_ = new VfoaTimeline(centre);
+  centre_layout->addWidget(scene_, 1);
+  centre_layout->addWidget(vfoa_);
+  setCentralWidget(centre);
 
   kinect_ = new ImageView(tr("Kinect colour: waiting for frames"));
   depth_ = new ImageView(tr("Kinect depth: waiting for frames"));
@@ -179,6 +189,41 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
     setChosenLanguage(a->data().toString());
     QMessageBox::information(this, tr("Language"), tr("The new language takes effect the next time GazeLab starts."));
   });
+  // The live attention model (Sheikhi & Odobez's mappings), kept between runs.
+  QMenu* vfoa_menu = settings_menu->addMenu(tr("&Attention model"));
+  auto* mappings = new QActionGroup(this);
+  VfoaMapping saved = VfoaMapping::G1;
+  try {
+    saved = parseVfoaMapping(QSettings().value("vfoa/model", "g1").toString().toStdString());
+  } catch (const std::invalid_argument&) {  // a settings file edited by hand: the default
+  }
+  VfoaOptions vfoa = paperVfoaOptions(saved);
+  vfoa.use_eyes = QSettings().value("vfoa/eyes", true).toBool();
+  const std::pair<VfoaMapping, QString> kinds[] = {{VfoaMapping::Baseline, tr("Baseline (fixed reference)")},
+                                                   {VfoaMapping::G1, tr("G1 (the reference follows the body)")},
+                                                   {VfoaMapping::G2, tr("G2 (G1 with the midline effect)")},
+                                                   {VfoaMapping::G3, tr("G3 (G1 with gaze shifts)")}};
+  for (const auto& [kind, label] : kinds) {
+    QAction* a = vfoa_menu->addAction(label);
+    a->setCheckable(true);
+    a->setChecked(kind == vfoa.mapping);
+    a->setData(QString(vfoaMappingName(kind)));
+    mappings->addAction(a);
+  }
+  vfoa_menu->addSeparator();
+  QAction* eyes = vfoa_menu->addAction(tr("Use the eyes where they are read"));
+  eyes->setCheckable(true);
+  eyes->setChecked(vfoa.use_eyes);
+  auto apply_vfoa = [this, mappings, eyes] {
+    VfoaOptions o = paperVfoaOptions(parseVfoaMapping(mappings->checkedAction()->data().toString().toStdString()));
+    o.use_eyes = eyes->isChecked();
+    QSettings().setValue("vfoa/model", QString(vfoaMappingName(o.mapping)));
+    QSettings().setValue("vfoa/eyes", o.use_eyes);
+    gaze_->setVfoaOptions(o);
+  };
+  connect(mappings, &QActionGroup::triggered, this, apply_vfoa);
+  connect(eyes, &QAction::toggled, this, apply_vfoa);
+  gaze_->setVfoaOptions(vfoa);
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About GazeLab"), this, [this] {
     QMessageBox::about(this, tr("About GazeLab"),
@@ -307,6 +352,9 @@ void MainWindow::refresh() {
   gaze_->submit(s);
   const std::vector<LiveGaze> fresh = gaze_->takeHistory();
   gaze_panel_->addSamples(fresh);
+  vfoa_->setTruthKnown(s.truth);
+  vfoa_->setAskedTarget(s.protocol.running ? s.protocol.asked_target : "");
+  vfoa_->addSamples(fresh);
   sequencer_->showSnapshot(s);
   sequencer_->addSamples(fresh);
   scene_->showAskedTarget(s.protocol.running ? s.protocol.asked_point : std::nullopt);
@@ -321,8 +369,9 @@ void MainWindow::refresh() {
   } else {
     kinect_->setImage(s.kinect_color);
   }
+  // The gaze ray, and the focus the attention model recognises highlighted.
   scene_->showTrackedGaze(recent && g->sample.hasGaze() ? std::optional<Ray>(g->sample.gaze) : std::nullopt,
-                          recent ? g->target_point : std::nullopt);
+                          recent ? g->focus_point : std::nullopt);
   depth_->setImage(s.kinect_depth);
   head_left_->setImage(s.head_left);
   head_right_->setImage(s.head_right);

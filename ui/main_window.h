@@ -22,6 +22,7 @@ class LiveGazeTracker;
 class LabRunner;
 class SceneView;
 class SequencerPanel;
+class VfoaTimeline;
 struct LabConfig;
 
 class MainWindow : public QMainWindow {
@@ -36,6 +37,7 @@ class MainWindow : public QMainWindow {
   ImageView* headRightView() const { return head_right_; }
   ImageView* robotCameraView() const { return robot_cam_; }
   SceneView* sceneView() const { return scene_; }
+  VfoaTimeline* vfoaTimeline() const { return vfoa_; }
   GazePanel* gazePanel() const { return gaze_panel_; }
   SequencerPanel* sequencerPanel() const { return sequencer_; }
   LiveGazeTracker& gazeTracker() const { return *gaze_; }
@@ -73,6 +75,7 @@ class MainWindow : public QMainWindow {
   CameraModel color_camera_;          // the tracker's colour camera, for its overlay
   Pose color_to_lab_ = Pose::Identity();
   SceneView* scene_ = nullptr;
+  VfoaTimeline* vfoa_ = nullptr;
   ImageView *kinect_, *depth_, *head_left_, *head_right_, *robot_cam_;
   QTableWidget* status_ = nullptr;
   QLabel* clock_label_ = nullptr;

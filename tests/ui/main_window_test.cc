@@ -17,6 +17,7 @@
 #include "workstation.h"
 #include "tracking/gaze_panel.h"
 #include "tracking/live_gaze_tracker.h"
+#include "tracking/vfoa_timeline.h"
 #include "views/image_view.h"
 #include "views/scene_view.h"
 
@@ -101,6 +102,18 @@ class MainWindowTest : public QObject {
     QVERIFY(head_camera > 0.2 * seen.size());
     QVERIFY(median < 15.0);
     QVERIFY(w.gazePanel()->plottedPoints() > 20);
+    // The live focus (G1 with the eyes): the simulated participant's own target in most samples
+    // that have one, and the strip under the 3D view says it.
+    int with_target = 0, focus_right = 0;
+    for (const LiveGaze& g : seen)
+      if (!g.known_target.empty()) {
+        ++with_target;
+        focus_right += g.focus == g.known_target;
+      }
+    std::printf("live focus: the participant's target in %d of %d samples that have one\n", focus_right, with_target);
+    QVERIFY(with_target > 50);
+    QVERIFY(focus_right > 0.6 * with_target);
+    QVERIFY2(w.vfoaTimeline()->stateText().startsWith("Attention: "), qPrintable(w.vfoaTimeline()->stateText()));
     // No RGB-D file saved here: the dock says the tracker runs on the factory calibration.
     QVERIFY(w.gazePanel()->findChild<QLabel*>("gaze_calibration_note")->text().startsWith("Kinect factory calibration"));
     QVERIFY(w.gazePanel()->stateText().startsWith("Gaze from") || w.gazePanel()->stateText().startsWith("No gaze"));

@@ -1,5 +1,6 @@
 #include "tracking/live_gaze_tracker.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "attention/gaze_target.h"
@@ -23,6 +24,12 @@ GazeTrackerOptions liveOptions() {
 
 }  // namespace
 
+VfoaOptions liveVfoaOptions() {
+  VfoaOptions o = paperVfoaOptions(VfoaMapping::G1);
+  o.use_eyes = true;
+  return o;
+}
+
 LiveGazeTracker::LiveGazeTracker(const LabConfig& lab, const RgbdCalibration& kinect, const Pose& camera_to_lab, double tau_deg,
                                  const ActiveHeadCalibration* head)
     : lab_(lab),
@@ -35,6 +42,7 @@ LiveGazeTracker::LiveGazeTracker(const LabConfig& lab, const RgbdCalibration& ki
         if (head) t->setHeadCalibration(*head);
         return t;
       }()),
+      vfoa_options_(liveVfoaOptions()),
       thread_([this] { run(); }) {}
 
 LiveGazeTracker::~LiveGazeTracker() {
@@ -94,8 +102,20 @@ void LiveGazeTracker::resetObjects() {
   placed_changed_ = true;
 }
 
+void LiveGazeTracker::setVfoaOptions(const VfoaOptions& options) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  vfoa_options_ = options;
+  vfoa_changed_ = true;
+}
+
+VfoaOptions LiveGazeTracker::vfoaOptions() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return vfoa_options_;
+}
+
 void LiveGazeTracker::run() {
   std::vector<std::string> names = labTargetNames(lab_);
+  const AngleFrame angles;  // the lab frame, z up
   for (;;) {
     LabSnapshot s;
     {
@@ -108,6 +128,12 @@ void LiveGazeTracker::run() {
         placed_changed_ = false;
         lab_ = placed_;
         names = labTargetNames(lab_);
+        vfoa_changed_ = true;
+      }
+      if (vfoa_changed_) {
+        vfoa_changed_ = false;
+        vfoa_ = std::make_unique<VfoaModel>(names, vfoa_options_);
+        vfoa_filter_.emplace(vfoa_->filter(0));
       }
     }
     const auto t0 = std::chrono::steady_clock::now();
@@ -126,9 +152,12 @@ void LiveGazeTracker::run() {
     g.known_target = s.target;
     g.bias = bias();
     g.measured = g.sample.gaze.direction;
-    if (g.sample.hasGaze()) {
+    std::vector<NamedTarget> targets;
+    if (g.sample.hasGaze() || g.sample.has_head_pose) {
       const RobotPosture posture{s.robot.arm[static_cast<int>(Arm::Left)], s.robot.arm[static_cast<int>(Arm::Right)], s.robot.head_pan};
-      const std::vector<NamedTarget> targets = labTargets(lab_, *kinematics_, posture, names);
+      targets = labTargets(lab_, *kinematics_, posture, names);
+    }
+    if (g.sample.hasGaze()) {
       for (const NamedTarget& t : targets)
         if (t.name == "robot_face") g.robot_face_point = t.point;
       // A lone eye's ray re-aimed from between the eyes first: what a profile was fitted on.
@@ -145,6 +174,29 @@ void LiveGazeTracker::run() {
         }
         if (t.name == g.sample.target) g.target_point = t.point;
       }
+    }
+    // The focus: the head's direction, the eyes' where they were read, each target from the head.
+    VfoaObservation o;
+    o.t = s.sim_time;
+    o.targets.assign(names.size(), std::nullopt);
+    ViewAngles a;
+    if (g.sample.has_head_pose && angles.angles(g.sample.head_pose.linear().col(0), a)) {
+      o.head = a;
+      for (const NamedTarget& t : targets)
+        if (const auto it = std::find(names.begin(), names.end(), t.name); it != names.end() && angles.angles(t.point - g.sample.head_pose.translation(), a))
+          o.targets[static_cast<size_t>(it - names.begin())] = a;
+      if (g.sample.source == GazeSource::Eyes && angles.angles(g.sample.gaze.direction, a)) {
+        o.eyes = a;
+        o.eyes_confidence = g.sample.confidence;
+      }
+    }
+    const std::vector<double>& posterior = vfoa_filter_->push(o);
+    if (!posterior.empty()) {
+      const auto best = static_cast<size_t>(std::max_element(posterior.begin(), posterior.end()) - posterior.begin());
+      g.focus = vfoa_->states()[best];
+      g.focus_probability = posterior[best];
+      for (const NamedTarget& t : targets)
+        if (t.name == g.focus) g.focus_point = t.point;
     }
     g.process_ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::lock_guard<std::mutex> lock(mutex_);

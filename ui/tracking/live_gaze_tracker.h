@@ -15,6 +15,7 @@
 #include "attention/bias_correction.h"
 #include "lab/lab_runner.h"
 #include "tracking/gaze_sample.h"
+#include "vfoa/vfoa_model.h"
 
 namespace gazelab {
 
@@ -34,8 +35,17 @@ struct LiveGaze {
   std::optional<Eigen::Vector3d> robot_face_point;    // the head-to-gaze model's reference (a seated participant faces the robot)
   std::optional<GazeBias> bias;          // the participant's correction applied to the eyes' gaze, and its head model to the head pose's
   Eigen::Vector3d measured = Eigen::Vector3d::UnitX();  // the gaze's direction before it (lab frame)
+  // The visual focus of attention, online (the forward filter of vfoa/vfoa_model.h on the head
+  // pose and the eyes): a lab target's name or "unfocused", its posterior, and where it is.
+  std::string focus = "unfocused";
+  double focus_probability = 0;
+  std::optional<Eigen::Vector3d> focus_point;
   double process_ms = 0;                 // the tracker's time for this frame
 };
+
+// The live focus's model by default: G1 (its reference follows a participant who turns), with the
+// eyes where they are read.
+VfoaOptions liveVfoaOptions();
 
 class LiveGazeTracker {
  public:
@@ -61,6 +71,9 @@ class LiveGazeTracker {
   // marker (hiding the marker), and a new protocol puts them back where the lab file has them.
   void placeObject(const std::string& object, const std::string& marker);
   void resetObjects();
+  // The attention model of the live focus (from the next frame on, starting afresh).
+  void setVfoaOptions(const VfoaOptions& options);
+  VfoaOptions vfoaOptions() const;
 
  private:
   void run();
@@ -80,6 +93,10 @@ class LiveGazeTracker {
   std::deque<LiveGaze> history_;
   std::int64_t processed_ = 0;
   std::optional<GazeBias> bias_;
+  VfoaOptions vfoa_options_;  // under mutex_
+  bool vfoa_changed_ = true;
+  std::unique_ptr<VfoaModel> vfoa_;  // the tracker thread's
+  std::optional<VfoaModel::Filter> vfoa_filter_;
   bool quit_ = false;
   std::thread thread_;
 };
