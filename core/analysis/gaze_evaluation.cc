@@ -240,16 +240,18 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
   // calibration part, the eyes' samples classified as fixations in the windows after them, on the
   // robot's face (the speaker).
   std::vector<BiasFrame> speaker;
+  std::vector<std::pair<std::int64_t, std::int64_t>> speaking;  // when the robot speaks, for the attention models' context
   {
     const CsvTable events = readCsv(dir + "/streams/events.csv");
-    const int kind = events.column("kind"), t_ns = events.column("t_ns");
+    const int kind = events.column("kind"), t_ns = events.column("t_ns"), detail = events.column("detail");
     std::vector<std::int64_t> onsets;
     const std::int64_t split_stamp = split < n ? ev.samples[split].stamp : std::numeric_limits<std::int64_t>::max();
-    if (kind >= 0 && t_ns >= 0)
+    if (kind >= 0 && t_ns >= 0 && detail >= 0)
       for (const auto& row : events.rows)
         if (row[static_cast<size_t>(kind)] == "speech") {
           const std::int64_t t = std::stoll(row[static_cast<size_t>(t_ns)]);
           if (t < split_stamp) onsets.push_back(t);
+          speaking.emplace_back(t, t + fromSeconds(speakingSeconds(row[static_cast<size_t>(detail)])));
         }
     ev.speech_onsets = static_cast<int>(onsets.size());
     const auto windows = speakerWindows(onsets);
@@ -304,7 +306,9 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
     std::vector<std::optional<std::string>> focus(n);
     for (size_t i = 0; i < n; ++i)
       if (truth_of[i]) focus[i] = truth_of[i]->target;
-    ev.vfoa = evaluateVfoa(ev.samples, tracked.targets, focus, names, *o.vfoa);
+    ev.vfoa_data = vfoaSessionData(ev.samples, tracked.targets, focus, names, speaking);
+    ev.vfoa = evaluateVfoa(*ev.vfoa_data, *o.vfoa);
+    ev.vfoa_options = *o.vfoa;
   }
   return ev;
 }

@@ -82,6 +82,8 @@ struct GazeEvaluation {
   std::vector<double> tau_deg;
   std::vector<GazeSample> samples;         // every frame's sample, in order
   std::optional<VfoaEvaluation> vfoa;      // when asked for
+  std::optional<VfoaSessionData> vfoa_data;  // what it decoded: for contexts learned on other sessions
+  std::optional<VfoaEvaluationOptions> vfoa_options;
   bool stopped = false;
   std::vector<std::string> notes;  // the session reader's: not closed, damaged, read in part
 };

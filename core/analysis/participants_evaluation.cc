@@ -32,6 +32,13 @@ std::pair<double, double> meanAndStd(const std::vector<double>& v) {
 
 ParticipantsEvaluation summariseParticipants(std::vector<GazeEvaluation> sessions) {
   if (sessions.empty()) throw std::invalid_argument("no session to summarise");
+  // The speaker-based rows need the robot's speech: kept only when every session has them.
+  auto speakerRow = [](const GazeMethodResult& m) { return m.method.rfind("spk-", 0) == 0; };
+  const bool all_speak = std::all_of(sessions.begin(), sessions.end(), [&](const GazeEvaluation& s) {
+    return std::any_of(s.methods.begin(), s.methods.end(), speakerRow);
+  });
+  if (!all_speak)
+    for (GazeEvaluation& s : sessions) s.methods.erase(std::remove_if(s.methods.begin(), s.methods.end(), speakerRow), s.methods.end());
   ParticipantsEvaluation e;
   const GazeEvaluation& first = sessions.front();
   e.tau_deg = first.tau_deg;
@@ -69,6 +76,17 @@ ParticipantsEvaluation summariseParticipants(std::vector<GazeEvaluation> session
   const double before = e.methods.front().mean_deg;
   for (ParticipantsMethodSummary& s : e.methods)
     if (s.method != "none" && before > 0) s.removed = 1.0 - s.mean_deg / before;
+  // The attention models' context (the robot speaking), learned on the other participants and
+  // applied to each (Sheikhi & Odobez's Eq. 8; never tested on its own training data).
+  const bool all_vfoa = sessions.size() > 1 && std::all_of(sessions.begin(), sessions.end(), [](const GazeEvaluation& s) { return s.vfoa_data.has_value(); });
+  if (all_vfoa)
+    for (size_t i = 0; i < sessions.size(); ++i) {
+      std::vector<const VfoaSessionData*> others;
+      for (size_t j = 0; j < sessions.size(); ++j)
+        if (j != i) others.push_back(&*sessions[j].vfoa_data);
+      const VfoaContextTable table = learnSpeakingContext(others);
+      e.vfoa_speaking.push_back(evaluateVfoa(*sessions[i].vfoa_data, sessions[i].vfoa_options.value_or(VfoaEvaluationOptions{}), &table));
+    }
   e.sessions = std::move(sessions);
   return e;
 }
@@ -169,6 +187,31 @@ std::string participantsEvaluationTable(const ParticipantsEvaluation& e) {
                 100 * e.event_agreement_mean, e.events_at_90, of.c_str());
   out += buf;
   out += "(removed: the share of the uncorrected mean error that the corrected mean removes; halved: the participants whose own correction removes at least half)\n";
+  if (!e.vfoa_speaking.empty()) {
+    // Sheikhi & Odobez's Fig. 7, shaped: each model without a context and with the robot's
+    // speaking, learned on the other participants; the mean frame recognition rate over them.
+    out += "vfoa         the mean frame recognition rate (%) over the participants; context learned on the others\n";
+    out += "vfoa model   context   head offline  head online  head+eyes offline  head+eyes online\n";
+    const std::vector<VfoaModelResult>& shape = e.vfoa_speaking.front().results;
+    auto meanOf = [&](size_t k, bool with_context) {
+      double sum = 0;
+      for (size_t i = 0; i < e.sessions.size(); ++i) sum += (with_context ? e.vfoa_speaking[i] : *e.sessions[i].vfoa).results[k].rate();
+      return 100 * sum / static_cast<double>(e.sessions.size());
+    };
+    for (size_t k = 0; k < shape.size(); ++k) {
+      if (shape[k].model == "nearest") {
+        std::snprintf(buf, sizeof buf, "  %-9s  %-8s  %12s  %11s  %17.1f  %16s\n", "nearest", "-", "-", "-", meanOf(k, false), "-");
+        out += buf;
+        continue;
+      }
+      if (shape[k].eyes || shape[k].online || k + 3 >= shape.size()) continue;
+      for (bool with_context : {false, true}) {
+        std::snprintf(buf, sizeof buf, "  %-9s  %-8s  %12.1f  %11.1f  %17.1f  %16.1f\n", shape[k].model.c_str(), with_context ? "speaking" : "none",
+                      meanOf(k, with_context), meanOf(k + 1, with_context), meanOf(k + 2, with_context), meanOf(k + 3, with_context));
+        out += buf;
+      }
+    }
+  }
   // The columns' padding, not the lines' ends.
   std::string trimmed;
   for (size_t start = 0; start < out.size();) {

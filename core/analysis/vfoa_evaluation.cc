@@ -1,27 +1,32 @@
 #include "analysis/vfoa_evaluation.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
 namespace gazelab {
 
-VfoaEvaluation evaluateVfoa(const std::vector<GazeSample>& samples, const std::vector<std::vector<NamedTarget>>& targets,
-                            const std::vector<std::optional<std::string>>& truth, const std::vector<std::string>& names,
-                            const VfoaEvaluationOptions& options) {
-  VfoaEvaluation ev;
+double speakingSeconds(const std::string& sentence) { return std::max(0.5, 0.08 * static_cast<double>(sentence.size())); }
+
+VfoaSessionData vfoaSessionData(const std::vector<GazeSample>& samples, const std::vector<std::vector<NamedTarget>>& targets,
+                                const std::vector<std::optional<std::string>>& truth, const std::vector<std::string>& names,
+                                const std::vector<std::pair<std::int64_t, std::int64_t>>& speaking) {
+  VfoaSessionData d;
+  d.names = names;
   const AngleFrame frame;  // the lab frame: z up
   std::map<std::string, int> index;
   for (size_t k = 0; k < names.size(); ++k) index[names[k]] = static_cast<int>(k);
   const int unfocused = static_cast<int>(names.size());
+  d.truth.assign(samples.size(), -1);
+  d.nearest.assign(samples.size(), unfocused);
   // The observations: the head's forward axis from between the eyes, each target's direction
   // from there, the eyes' direction where the tracker read them.
-  std::vector<VfoaObservation> track;
-  std::vector<int> true_state(samples.size(), -1);
   for (size_t i = 0; i < samples.size(); ++i) {
     const GazeSample& s = samples[i];
     VfoaObservation o;
     o.t = 1e-9 * static_cast<double>(s.stamp);
     o.targets.assign(names.size(), std::nullopt);
+    o.context = std::any_of(speaking.begin(), speaking.end(), [&](const auto& w) { return s.stamp >= w.first && s.stamp <= w.second; }) ? 1 : 0;
     ViewAngles a;
     if (s.has_head_pose && frame.angles(s.head_pose.linear().col(0), a)) {
       o.head = a;
@@ -34,28 +39,47 @@ VfoaEvaluation evaluateVfoa(const std::vector<GazeSample>& samples, const std::v
         o.eyes_confidence = s.confidence;
       }
     }
-    track.push_back(std::move(o));
+    d.track.push_back(std::move(o));
     if (i < truth.size() && truth[i]) {
       const auto it = index.find(*truth[i]);
-      true_state[i] = truth[i]->empty() || it == index.end() ? unfocused : it->second;
-      ++ev.frames;
-      ev.unfocused_truth += true_state[i] == unfocused;
-      ev.without_head += !track.back().head;
+      d.truth[i] = truth[i]->empty() || it == index.end() ? unfocused : it->second;
     }
+    if (const auto it = index.find(s.target); !s.target.empty() && it != index.end()) d.nearest[i] = it->second;
   }
+  return d;
+}
+
+VfoaContextTable learnSpeakingContext(const std::vector<const VfoaSessionData*>& training) {
+  std::vector<std::pair<int, int>> pairs;
+  int states = 1;
+  for (const VfoaSessionData* d : training) {
+    states = static_cast<int>(d->names.size()) + 1;
+    for (size_t i = 0; i < d->track.size(); ++i)
+      if (d->truth[i] >= 0) pairs.emplace_back(d->track[i].context, d->truth[i]);
+  }
+  return VfoaContextTable::learn(pairs, 2, states);
+}
+
+VfoaEvaluation evaluateVfoa(const VfoaSessionData& d, const VfoaEvaluationOptions& options, const VfoaContextTable* context) {
+  VfoaEvaluation ev;
+  const int unfocused = static_cast<int>(d.names.size());
+  for (size_t i = 0; i < d.track.size(); ++i)
+    if (d.truth[i] >= 0) {
+      ++ev.frames;
+      ev.unfocused_truth += d.truth[i] == unfocused;
+      ev.without_head += !d.track[i].head;
+    }
   auto score = [&](VfoaModelResult r, const std::vector<int>& labels) {
-    for (size_t i = 0; i < samples.size(); ++i)
-      if (true_state[i] >= 0) {
+    for (size_t i = 0; i < d.track.size(); ++i)
+      if (d.truth[i] >= 0) {
         ++r.frames;
-        r.right += labels[i] == true_state[i];
+        r.right += labels[i] == d.truth[i];
       }
     ev.results.push_back(r);
   };
-  // The floor: the gaze ray's own target (below tau, as tracked), else unfocused.
-  std::vector<int> nearest(samples.size(), unfocused);
-  for (size_t i = 0; i < samples.size(); ++i)
-    if (const auto it = index.find(samples[i].target); !samples[i].target.empty() && it != index.end()) nearest[i] = it->second;
-  score({"nearest", false, false}, nearest);
+  score({"nearest", false, false}, d.nearest);
+  std::optional<VfoaContextTable> table;
+  if (context) table = *context;
   for (VfoaMapping m : {VfoaMapping::Baseline, VfoaMapping::G1, VfoaMapping::G2, VfoaMapping::G3})
     for (bool eyes : {false, true}) {
       VfoaOptions o = paperVfoaOptions(m);
@@ -64,9 +88,9 @@ VfoaEvaluation evaluateVfoa(const std::vector<GazeSample>& samples, const std::v
       if (options.alpha_tilt) o.alpha_tilt = *options.alpha_tilt;
       if (options.sigma_deg) o.sigma_pan_deg = o.sigma_tilt_deg = *options.sigma_deg;
       if (options.dwell_s) o.mean_dwell_s = *options.dwell_s;
-      const VfoaModel model(names, o);
-      score({vfoaMappingName(m), eyes, false}, model.decode(track));
-      score({vfoaMappingName(m), eyes, true}, model.filterTrack(track, options.online_lag_frames));
+      const VfoaModel model(d.names, o, table);
+      score({vfoaMappingName(m), eyes, false}, model.decode(d.track));
+      score({vfoaMappingName(m), eyes, true}, model.filterTrack(d.track, options.online_lag_frames));
     }
   return ev;
 }

@@ -6,8 +6,10 @@
 // (Eq. 18 below tau, attention/gaze_target.h) as the floor the models must beat. The frame
 // recognition rate is the share of frames with a truth whose focus is the true one (a target,
 // or `unfocused` when the truth names none).
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lab/lab_targets.h"
@@ -15,6 +17,25 @@
 #include "vfoa/vfoa_model.h"
 
 namespace gazelab {
+
+// A session's frames as the models see them: each frame's observation (its context: 1 while the
+// robot speaks, else 0), and its true state (-1: no truth there).
+struct VfoaSessionData {
+  std::vector<std::string> names;  // the targets; the states are these and `unfocused`
+  std::vector<VfoaObservation> track;
+  std::vector<int> truth;
+  std::vector<int> nearest;        // the gaze ray's own target below tau (the floor)
+};
+
+// `truth[i]`: the true focus at sample i ("" for none), or nothing where there is no truth;
+// `speaking`: the intervals (ns) in which the robot speaks.
+VfoaSessionData vfoaSessionData(const std::vector<GazeSample>& samples, const std::vector<std::vector<NamedTarget>>& targets,
+                                const std::vector<std::optional<std::string>>& truth, const std::vector<std::string>& target_names,
+                                const std::vector<std::pair<std::int64_t, std::int64_t>>& speaking = {});
+
+// How long the robot speaks a sentence: 0.08 s a character (about 150 words a minute), at
+// least half a second.
+double speakingSeconds(const std::string& sentence);
 
 struct VfoaEvaluationOptions {
   int online_lag_frames = 0;
@@ -38,10 +59,12 @@ struct VfoaEvaluation {
   std::vector<VfoaModelResult> results;  // nearest first, then each mapping: head, head + eyes; offline, online
 };
 
-// `truth[i]`: the true focus at sample i ("" for none), or nothing where there is no truth.
-VfoaEvaluation evaluateVfoa(const std::vector<GazeSample>& samples, const std::vector<std::vector<NamedTarget>>& targets,
-                            const std::vector<std::optional<std::string>>& truth, const std::vector<std::string>& target_names,
-                            const VfoaEvaluationOptions& options = {});
+// With `context`, each model's transitions carry its prior B_cf (Eq. 8) for the frames' contexts.
+VfoaEvaluation evaluateVfoa(const VfoaSessionData& data, const VfoaEvaluationOptions& options = {}, const VfoaContextTable* context = nullptr);
+
+// The context table of Eq. 8 (speaking or not), learned by Dirichlet MAP on these sessions' true
+// focus: what a session is decoded with when it is not among them.
+VfoaContextTable learnSpeakingContext(const std::vector<const VfoaSessionData*>& training);
 
 std::string vfoaEvaluationTable(const VfoaEvaluation& e);
 

@@ -81,3 +81,47 @@ TEST(ParticipantsEvaluation, NamesTheMissingTruthOfASession) {
 
 }  // namespace
 }  // namespace gazelab
+
+namespace gazelab {
+namespace {
+
+// Three participants whose head, while the robot speaks, sits between the robot and an object
+// (a little nearer the object) while they look at the robot: the speaking context, learned on the
+// other two participants each time, tips those frames to the robot; without it they go to the
+// object.
+TEST(ParticipantsEvaluation, TheSpeakingContextIsLearnedOnTheOthers) {
+  std::vector<GazeEvaluation> sessions;
+  for (int p = 0; p < 3; ++p) {
+    GazeEvaluation e = session("p" + std::to_string(p), 5, 2, 0.9, 0.8);
+    VfoaSessionData d;
+    d.names = {"robot_face", "object"};
+    for (int k = 0; k < 300; ++k) {
+      VfoaObservation o;
+      o.t = k / 30.0;
+      const bool speaking = (k / 60) % 2 == 1;
+      o.context = speaking ? 1 : 0;
+      o.head = ViewAngles{deg2rad(speaking ? 11.0 : 20.0), 0};  // speaking: ambiguous; else on the object
+      o.targets = {ViewAngles{0, 0}, ViewAngles{deg2rad(20), 0}};
+      d.track.push_back(o);
+      d.truth.push_back(speaking ? 0 : 1);
+      d.nearest.push_back(2);
+    }
+    e.vfoa_data = d;
+    VfoaEvaluationOptions options;
+    options.alpha_pan = options.alpha_tilt = 1.0;
+    e.vfoa_options = options;
+    e.vfoa = evaluateVfoa(d, options);
+    sessions.push_back(e);
+  }
+  const ParticipantsEvaluation e = summariseParticipants(sessions);
+  ASSERT_EQ(e.vfoa_speaking.size(), 3u);
+  // results[1]: the baseline, head only, offline.
+  const double without = e.sessions[0].vfoa->results[1].rate(), with = e.vfoa_speaking[0].results[1].rate();
+  std::printf("baseline, head only: %.1f%% without the context, %.1f%% with it\n", 100 * without, 100 * with);
+  EXPECT_NEAR(without, 0.6, 0.05);
+  EXPECT_GT(with, 0.95);
+  EXPECT_NE(participantsEvaluationTable(e).find("speaking"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gazelab

@@ -62,7 +62,7 @@ TEST(VfoaEvaluation, ScoresOnlyFramesWithATruth) {
     s.target = k < 3 ? "robot_face" : "";
   }
   const std::vector<std::optional<std::string>> truth = {std::string("robot_face"), std::nullopt, std::string(""), std::string("robot_face")};
-  const VfoaEvaluation e = evaluateVfoa(samples, targets, truth, {"robot_face", "screen"});
+  const VfoaEvaluation e = evaluateVfoa(vfoaSessionData(samples, targets, truth, {"robot_face", "screen"}));
   EXPECT_EQ(e.frames, 3);
   EXPECT_EQ(e.unfocused_truth, 1);
   EXPECT_EQ(e.results[0].model, "nearest");
