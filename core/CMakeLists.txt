@@ -78,6 +78,7 @@ add_library(gazelab_core STATIC
   vfoa/view_angles.cc
   vfoa/vfoa_model.cc
   vfoa/vfoa_tracks.cc
+  vfoa/gaze_observation.cc
   attention/bias_correction.cc
   attention/gaze_events.cc
   attention/gaze_target.cc

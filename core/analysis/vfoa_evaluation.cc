@@ -1,5 +1,7 @@
 #include "analysis/vfoa_evaluation.h"
 
+#include "vfoa/gaze_observation.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <map>
@@ -13,32 +15,15 @@ VfoaSessionData vfoaSessionData(const std::vector<GazeSample>& samples, const st
                                 const std::vector<std::pair<std::int64_t, std::int64_t>>& speaking) {
   VfoaSessionData d;
   d.names = names;
-  const AngleFrame frame;  // the lab frame: z up
   std::map<std::string, int> index;
   for (size_t k = 0; k < names.size(); ++k) index[names[k]] = static_cast<int>(k);
   const int unfocused = static_cast<int>(names.size());
   d.truth.assign(samples.size(), -1);
   d.nearest.assign(samples.size(), unfocused);
-  // The observations: the head's forward axis from between the eyes, each target's direction
-  // from there, the eyes' direction where the tracker read them.
   for (size_t i = 0; i < samples.size(); ++i) {
     const GazeSample& s = samples[i];
-    VfoaObservation o;
-    o.t = 1e-9 * static_cast<double>(s.stamp);
-    o.targets.assign(names.size(), std::nullopt);
+    VfoaObservation o = vfoaObservation(s, i < targets.size() ? targets[i] : std::vector<NamedTarget>{}, names);
     o.context = std::any_of(speaking.begin(), speaking.end(), [&](const auto& w) { return s.stamp >= w.first && s.stamp <= w.second; }) ? 1 : 0;
-    ViewAngles a;
-    if (s.has_head_pose && frame.angles(s.head_pose.linear().col(0), a)) {
-      o.head = a;
-      const Eigen::Vector3d at = s.head_pose.translation();
-      if (i < targets.size())
-        for (const NamedTarget& t : targets[i])
-          if (const auto it = index.find(t.name); it != index.end() && frame.angles(t.point - at, a)) o.targets[static_cast<size_t>(it->second)] = a;
-      if (s.source == GazeSource::Eyes && frame.angles(s.gaze.direction, a)) {
-        o.eyes = a;
-        o.eyes_confidence = s.confidence;
-      }
-    }
     d.track.push_back(std::move(o));
     if (i < truth.size() && truth[i]) {
       const auto it = index.find(*truth[i]);

@@ -45,6 +45,12 @@ CsvTable readCsv(const std::string& path, bool last_line_may_be_unterminated) {
   std::string field;
   bool quoted = false, any = false;
   int line = 1, quote_line = 0, row_line = 1;
+  auto addRow = [&] {
+    if (row.size() != table.columns.size())
+      throw FileError({{path, line, "", std::to_string(row.size()) + " fields for " + std::to_string(table.columns.size()) + " columns"}});
+    table.rows.push_back(row);
+    table.lines.push_back(row_line);
+  };
   size_t i = 0;
   for (; i < text.size(); ++i) {
     const char c = text[i];
@@ -77,12 +83,7 @@ CsvTable readCsv(const std::string& path, bool last_line_may_be_unterminated) {
       row.push_back(field);
       field.clear();
       if (table.columns.empty()) table.columns = row;
-      else if (row.size() != table.columns.size())
-        throw FileError({{path, line, "", std::to_string(row.size()) + " fields for " + std::to_string(table.columns.size()) + " columns"}});
-      else {
-        table.rows.push_back(row);
-        table.lines.push_back(row_line);
-      }
+      else addRow();
       row.clear();
       ++line;
       row_line = line;
@@ -98,10 +99,7 @@ CsvTable readCsv(const std::string& path, bool last_line_may_be_unterminated) {
   if (any || !field.empty() || !row.empty()) {
     if (last_line_may_be_unterminated && !quoted && !table.columns.empty()) {
       row.push_back(field);
-      if (row.size() != table.columns.size())
-        throw FileError({{path, line, "", std::to_string(row.size()) + " fields for " + std::to_string(table.columns.size()) + " columns"}});
-      table.rows.push_back(row);
-      table.lines.push_back(row_line);
+      addRow();
     } else {
       table.truncated = true;  // a line cut short by a crash
     }

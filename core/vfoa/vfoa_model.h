@@ -102,17 +102,18 @@ class VfoaModel {
   // The online labels of a whole track: each frame's most probable state `lag` frames after it.
   std::vector<int> filterTrack(const std::vector<VfoaObservation>& track, int lag_frames = 0) const;
 
-  // The log of p(F_t = f | F_{t-1} = f') p(H_t, G_t | F_t = f, F_{t-1} = f') for every (f', f),
-  // row-major in `out` (states x states), given the reference of this frame. Exposed for tests.
+ private:
+  friend class Filter;
+  // The head's references at a frame: R_t (or R_0) and H_pr.
   struct Reference {
     ViewAngles r{}, prior{};
     bool valid = false;
   };
-  void stepLog(const VfoaObservation& frame, double dt, const Reference& reference, std::vector<double>& out) const;
-
- private:
-  friend class Filter;
   class ReferenceTracker;
+  // The log of p(F_t = f | F_{t-1} = f') p(H_t, G_t | F_t = f, F_{t-1} = f') for every (f', f),
+  // row-major in `out` (states x states), given the reference of this frame: the one step that
+  // Viterbi and the forward filter share.
+  void stepLog(const VfoaObservation& frame, double dt, const Reference& reference, std::vector<double>& out) const;
   std::vector<std::string> states_;
   VfoaOptions options_;
   std::optional<VfoaContextTable> context_;

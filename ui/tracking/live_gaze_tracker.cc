@@ -9,6 +9,7 @@
 #include "tracking/chroma_chart.h"
 #include "tracking/gaze_tracker.h"
 #include "tracking/registered_depth.h"
+#include "vfoa/gaze_observation.h"
 
 namespace gazelab {
 
@@ -108,14 +109,8 @@ void LiveGazeTracker::setVfoaOptions(const VfoaOptions& options) {
   vfoa_changed_ = true;
 }
 
-VfoaOptions LiveGazeTracker::vfoaOptions() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return vfoa_options_;
-}
-
 void LiveGazeTracker::run() {
   std::vector<std::string> names = labTargetNames(lab_);
-  const AngleFrame angles;  // the lab frame, z up
   for (;;) {
     LabSnapshot s;
     {
@@ -176,20 +171,8 @@ void LiveGazeTracker::run() {
       }
     }
     // The focus: the head's direction, the eyes' where they were read, each target from the head.
-    VfoaObservation o;
+    VfoaObservation o = vfoaObservation(g.sample, targets, names);
     o.t = s.sim_time;
-    o.targets.assign(names.size(), std::nullopt);
-    ViewAngles a;
-    if (g.sample.has_head_pose && angles.angles(g.sample.head_pose.linear().col(0), a)) {
-      o.head = a;
-      for (const NamedTarget& t : targets)
-        if (const auto it = std::find(names.begin(), names.end(), t.name); it != names.end() && angles.angles(t.point - g.sample.head_pose.translation(), a))
-          o.targets[static_cast<size_t>(it - names.begin())] = a;
-      if (g.sample.source == GazeSource::Eyes && angles.angles(g.sample.gaze.direction, a)) {
-        o.eyes = a;
-        o.eyes_confidence = g.sample.confidence;
-      }
-    }
     const std::vector<double>& posterior = vfoa_filter_->push(o);
     if (!posterior.empty()) {
       const auto best = static_cast<size_t>(std::max_element(posterior.begin(), posterior.end()) - posterior.begin());

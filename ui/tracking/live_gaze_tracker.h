@@ -73,7 +73,6 @@ class LiveGazeTracker {
   void resetObjects();
   // The attention model of the live focus (from the next frame on, starting afresh).
   void setVfoaOptions(const VfoaOptions& options);
-  VfoaOptions vfoaOptions() const;
 
  private:
   void run();
