@@ -17,7 +17,8 @@ const char* kUsage = R"(gazelab-cli: GazeLab's headless workstation
 usage: gazelab-cli VERB [options]     gazelab-cli VERB --help for a verb's options
 
 verbs:
-  sim        record a session of the simulated lab (sim capture KIND: a calibration capture)
+  sim        record a session of the simulated lab (sim capture KIND: a calibration capture;
+             sim group: head-pose tracks of several people)
   run        run a protocol (E1-E5) end to end on the simulated lab and record the session
   demo       record a short simulated session into a temporary folder and summarise it
   record     record whatever devices a lab file names (simulated, a Kinect through libfreenect, ...)
@@ -45,10 +46,11 @@ int main(int argc, char** argv) {
   // The verbs that stop at their next step on Ctrl-C; the others end at once, as any program.
   if (verb == "sim" || verb == "demo" || verb == "record" || verb == "run" || verb == "calibrate" || verb == "track" || verb == "evaluate") installInterruptHandlers();
   try {
-    const Args a = parseArgs(argc, argv, 2, {"no-head-cameras", "fixed-head", "kinect-only", "png", "fix-aspect", "zero-tangent", "fix-k3", "fix-intrinsics", "realtime", "glasses", "force", "eyes", "online", "vfoa"});
+    const Args a = parseArgs(argc, argv, 2, {"no-head-cameras", "fixed-head", "kinect-only", "png", "fix-aspect", "zero-tangent", "fix-k3", "fix-intrinsics", "realtime", "glasses", "force", "eyes", "online", "vfoa", "alone", "compare", "moving", "walker"});
     // What each verb reads (its kinds and sub-verbs together); anything else is a typing error.
     static const std::map<std::string, std::vector<std::string>> kOptions = {
-        {"sim", {"lab", "bias-deg", "remarks-every", "fixed-head", "no-head-cameras", "out", "participant", "png", "seconds", "seed", "fakenect", "focus-distance", "settings", "views"}},
+        {"sim", {"lab", "bias-deg", "remarks-every", "fixed-head", "no-head-cameras", "out", "participant", "png", "seconds", "seed", "fakenect", "focus-distance", "settings", "views",
+                 "people", "objects", "moving", "walker", "rate"}},
         {"record", {"lab", "fixed-head", "no-head-cameras", "out", "participant", "png", "seconds", "seed", "fakenect"}},
         {"run", {"lab", "bias-deg", "age", "glasses", "handedness", "lab-file", "no-head-cameras", "number", "out", "participant", "png", "realtime", "seed", "sex"}},
         {"demo", {"lab", "bias-deg", "fixed-head", "no-head-cameras", "out", "participant", "png", "seconds", "seed"}},
@@ -61,7 +63,7 @@ int main(int argc, char** argv) {
         {"track", {"chart", "rgbd", "from", "to", "kinect-only", "out", "overlay"}},
         {"face", {"fov", "model", "overlay", "upsample"}},
         {"vfoa", {"tracks", "targets", "model", "eyes", "online", "lag", "up", "out", "alpha-pan", "alpha-tilt", "reference-window", "prior-window",
-                  "prior-shift", "alpha-h", "alpha-1", "alpha-2", "sigma-pan", "sigma-tilt", "sigma-eyes", "dwell", "eyes-confidence"}},
+                  "prior-shift", "alpha-h", "alpha-1", "alpha-2", "sigma-pan", "sigma-tilt", "sigma-eyes", "dwell", "eyes-confidence", "alone", "truth", "compare", "train"}},
     };
     if (const auto known = kOptions.find(verb); known != kOptions.end()) refuseUnknownOptions(a, verb, known->second);
     if (verb == "sim") return cmdSim(a);

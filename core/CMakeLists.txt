@@ -39,6 +39,7 @@ add_library(gazelab_core STATIC
   sim/sim_lab.cc
   sim/board_holder.cc
   sim/sim_truth_recorder.cc
+  sim/group_session.cc
   lab/lab.cc
   lab/lab_calibrations.cc
   lab/lab_targets.cc
@@ -76,7 +77,10 @@ add_library(gazelab_core STATIC
   control/head_face_follower.cc
   control/face_follow_loop.cc
   vfoa/view_angles.cc
+  vfoa/hmm.cc
+  vfoa/head_reference.cc
   vfoa/vfoa_model.cc
+  vfoa/vfoa_group.cc
   vfoa/vfoa_tracks.cc
   vfoa/gaze_observation.cc
   attention/bias_correction.cc

@@ -9,6 +9,7 @@
 #include "cli/progress_line.h"
 #include "devices/backends.h"
 #include "lab/lab.h"
+#include "sim/group_session.h"
 #include "lab/lab_calibrations.h"
 #include "recording/session_recorder.h"
 #include "experiment/calibration_capture.h"
@@ -102,8 +103,33 @@ int simCapture(const Args& a) {
 
 }  // namespace
 
+int simGroup(const Args& a) {
+  if (a.has("help") || !a.has("out")) {
+    std::puts("usage: gazelab-cli sim group --out DIR [--people N] [--seconds S] [--seed S] [--objects N] [--moving] [--walker] [--rate HZ]\n"
+              "  N people (default 3) with a robot, as a head-pose tracker on the robot's camera reports them\n"
+              "  (x right, y down, z forward; the robot at the origin): DIR/tracks.csv and DIR/targets.csv for\n"
+              "  `gazelab-cli vfoa --up 0,-1,0`, and the truth, DIR/truth/focus.csv (`vfoa --truth`) and\n"
+              "  DIR/truth/people.yaml. --moving: bodies turn and step; --walker: someone walks past.");
+    return a.has("help") ? 0 : 2;
+  }
+  GroupSessionOptions o;
+  o.people = static_cast<int>(number(a, "people", o.people));
+  o.seconds = number(a, "seconds", o.seconds);
+  o.objects = static_cast<int>(number(a, "objects", o.objects));
+  o.rate_hz = number(a, "rate", o.rate_hz);
+  o.seed = static_cast<std::uint64_t>(number(a, "seed", 1));
+  o.moving = a.has("moving");
+  o.walker = a.has("walker");
+  const GroupSession s = simulateGroupSession(o);
+  writeGroupSession(s, a.get("out"));
+  std::printf("group        %s: %zu people%s, %zu targets, %zu rows over %.0f s, %d speaking turns\n", a.get("out").c_str(), s.people.size(),
+              o.walker ? " (one walks past)" : "", s.targets.size(), s.rows.size(), o.seconds, s.speaker_turns);
+  return 0;
+}
+
 int cmdSim(const Args& a) {
   if (!a.positional.empty() && a.positional[0] == "capture") return simCapture(a);
+  if (!a.positional.empty() && a.positional[0] == "group") return simGroup(a);
   if (a.has("help")) {
     std::puts("usage: gazelab-cli sim --seconds N --seed S --out DIR [--lab FILE] [--participant ID] [--no-head-cameras] [--fixed-head]\n"
               "                      [--bias-deg LO,HI] [--remarks-every LO,HI] [--png] [--fakenect DUMP]\n"

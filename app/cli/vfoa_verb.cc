@@ -8,14 +8,16 @@
 #include "cli/cli_args.h"
 #include "geometry/pose.h"
 #include "util/atomic_file.h"
+#include "vfoa/vfoa_group.h"
 #include "vfoa/vfoa_tracks.h"
 
 namespace gazelab::cli {
 
 namespace {
 
-const char* kVfoaUsage = R"(usage: gazelab-cli vfoa --tracks TRACKS.csv --targets TARGETS.csv [--model baseline|g1|g2|g3] [--eyes]
-                       [--online [--lag FRAMES]] [--up X,Y,Z] [--out LABELS.csv] [model settings]
+const char* kVfoaUsage = R"(usage: gazelab-cli vfoa --tracks TRACKS.csv --targets TARGETS.csv [--model baseline|g1|g2|g3] [--eyes] [--alone]
+                       [--online [--lag FRAMES]] [--up X,Y,Z] [--truth LABELS.csv] [--compare] [--out LABELS.csv]
+                       [model settings]
   Each person's visual focus of attention from their head pose (Sheikhi & Odobez's HMMs): the
   targets of TARGETS.csv (name,x,y,z), the other people, or unfocused.
   TRACKS.csv: t_s,person,x,y,z,fx,fy,fz (head centre, m; head forward), optional gx,gy,gz,gaze_conf
@@ -24,15 +26,23 @@ const char* kVfoaUsage = R"(usage: gazelab-cli vfoa --tracks TRACKS.csv --target
   --model     the head-gaze mapping (default g1): baseline (fixed reference), g1 (the mean head
               pose of the last W_R s), g2 (g1 with the midline effect), g3 (g1 with gaze shifts)
   --eyes      the eyes' direction as a second observation where gaze_conf >= --eyes-confidence (0.3)
+  --alone     each person decoded alone; by default several people are decoded together, each
+              one's next focus depending on whom they look at and where that person looks
+              (Masse, Ba & Horaud's coupled transitions, Fig. 9)
   --online    the forward filter, each frame decided --lag frames later (default 0), as a live
               display would; without it Viterbi over the whole track
   --up        the frame's up direction (default 0,0,1; a camera frame with y down: 0,-1,0)
   --out       LABELS.csv: t_s,person,focus, one row per row of TRACKS.csv in its order
+  --truth     the true focus as such a LABELS.csv, instead of a focus column
+  --train     LABELS.csv of another recording (t_s,person,focus) to learn the coupled
+              transitions from, instead of their defaults
+  --compare   with the true focus: the recognition rate of every model, alone and together,
+              head only and with the eyes, offline and online, as one table
   settings    --alpha-pan, --alpha-tilt, --reference-window S (W_R), --prior-window S (W_p),
               --prior-shift S (Delta_p), --alpha-h, --alpha-1, --alpha-2, --sigma-pan DEG,
               --sigma-tilt DEG, --sigma-eyes DEG, --dwell S (mean time on one focus); each
               mapping starts from Sheikhi & Odobez's Fig. 5 values
-  With a focus column it prints the frame recognition rate per person and overall, and the
+  With the true focus it prints the frame recognition rate per person and overall, and the
   confusion matrix (rows: the true focus; columns: the recognised one).)";
 
 Eigen::Vector3d upOption(const Args& a) {
@@ -68,6 +78,73 @@ VfoaOptions modelOptions(const Args& a) {
   return o;
 }
 
+// One label per row of the tracks.
+// Fig. 9's transitions: the defaults, or learned from the labels of other recordings (--train).
+VfoaGroupOptions groupOptions(const Args& a) {
+  VfoaGroupOptions o;
+  if (!a.has("train")) return o;
+  const VfoaLabelSequences s = readVfoaLabelSequences(a.get("train"));
+  std::vector<VfoaGroupLabels> people;
+  for (size_t p = 0; p < s.people.size(); ++p) people.push_back({s.t[p], s.state[p]});
+  o = learnVfoaGroupOptions(people, s.firstPerson(), s.unfocused(), o);
+  std::printf("learned      from %s: dwell unfocused %.2f s, object %.2f s, person %.2f s, looking back %.2f s, looking elsewhere %.2f s; "
+              "to unfocused %.2f, following %.2f\n",
+              a.get("train").c_str(), o.dwell_unfocused_s, o.dwell_object_s, o.dwell_person_s, o.dwell_mutual_s, o.dwell_person_looking_s, o.to_unfocused,
+              o.follow);
+  return o;
+}
+
+std::vector<int> decodeTracks(const VfoaTracks& tracks, const std::vector<VfoaPersonTrack>& people, const VfoaOptions& options, bool coupled,
+                              bool online, int lag, const VfoaGroupOptions& group_options = {}) {
+  // One model for everyone: the fixed targets and the people (a person is never their own focus:
+  // their own direction is absent from their observations).
+  std::vector<std::string> targets = tracks.targets;
+  targets.insert(targets.end(), tracks.people.begin(), tracks.people.end());
+  const VfoaModel model(targets, options);
+  std::vector<std::vector<int>> labels;
+  if (coupled && people.size() > 1) {
+    std::vector<std::vector<VfoaObservation>> observations;
+    for (const VfoaPersonTrack& p : people) observations.push_back(p.observations);
+    const VfoaGroupModel group(model, static_cast<int>(tracks.targets.size()), static_cast<int>(tracks.people.size()), group_options);
+    labels = online ? group.filterLabels(observations, lag) : group.decode(observations);
+  } else {
+    for (const VfoaPersonTrack& p : people) labels.push_back(online ? model.filterTrack(p.observations, lag) : model.decode(p.observations));
+  }
+  std::vector<int> out(tracks.rows.size(), model.unfocused());
+  for (size_t i = 0; i < people.size(); ++i)
+    for (size_t k = 0; k < labels[i].size(); ++k) out[people[i].rows[k]] = labels[i][k];
+  return out;
+}
+
+constexpr double kNearestTauDeg = 15;  // the rule's threshold: a target within it of the ray
+
+// Every model on the same tracks, as Sheikhi & Odobez's Fig. 6 lays it out.
+void printComparison(const Args& a, const VfoaTracks& tracks, const std::vector<VfoaPersonTrack>& people, int lag, const VfoaGroupOptions& group) {
+  std::vector<bool> eyes_choices{false};
+  if (tracks.has_eyes) eyes_choices.push_back(true);
+  std::vector<bool> coupled_choices{false};
+  if (tracks.people.size() > 1) coupled_choices.push_back(true);
+  std::printf("compare      frame recognition rate, %%, over %zu people (rows: model; columns: offline and online lag %d)\n", tracks.people.size(), lag);
+  std::printf("  %-26s %8s %8s %16s\n", "model", "offline", "online", "offline tracked");
+  for (bool eyes : eyes_choices) {
+    const VfoaScore s = scoreVfoa(tracks, nearestVfoaLabels(tracks, people, eyes, deg2rad(kNearestTauDeg)));
+    std::printf("  %-26s %8.1f %8s %16.1f\n", eyes ? "nearest target, eyes" : "nearest target, head", 100 * s.overall(), "", 100 * s.trackedOverall());
+  }
+  for (VfoaMapping m : {VfoaMapping::Baseline, VfoaMapping::G1, VfoaMapping::G2, VfoaMapping::G3})
+    for (bool eyes : eyes_choices)
+      for (bool coupled : coupled_choices) {
+        Args b = a;
+        b.options["model"] = vfoaMappingName(m);
+        if (eyes) b.options["eyes"] = "";
+        else b.options.erase("eyes");
+        const VfoaOptions o = modelOptions(b);
+        const std::string name = std::string(vfoaMappingName(m)) + (eyes ? " + eyes" : "") + (coupled ? ", together" : ", alone");
+        const VfoaScore off = scoreVfoa(tracks, decodeTracks(tracks, people, o, coupled, false, 0, group));
+        const double on = scoreVfoa(tracks, decodeTracks(tracks, people, o, coupled, true, lag, group)).overall();
+        std::printf("  %-26s %8.1f %8.1f %16.1f\n", name.c_str(), 100 * off.overall(), 100 * on, 100 * off.trackedOverall());
+      }
+}
+
 }  // namespace
 
 int cmdVfoa(const Args& a) {
@@ -80,27 +157,21 @@ int cmdVfoa(const Args& a) {
   const VfoaOptions options = modelOptions(a);
   const double lag = number(a, "lag", 0);
   if (!(lag >= 0 && lag <= 1000 && lag == std::floor(lag))) throw std::runtime_error("--lag: a whole number of frames, 0..1000");
-  const VfoaTracks tracks = readVfoaTracks(a.get("tracks"), a.get("targets"));
+  VfoaTracks tracks = readVfoaTracks(a.get("tracks"), a.get("targets"));
+  if (a.has("truth")) readVfoaLabels(a.get("truth"), tracks);
   if (options.use_eyes && !tracks.has_eyes) throw std::runtime_error("vfoa --eyes: " + a.get("tracks") + " has no gx,gy,gz columns");
-  // One model for everyone: the fixed targets and the people (a person is never their own focus:
-  // their own direction is absent from their observations).
-  std::vector<std::string> targets = tracks.targets;
-  targets.insert(targets.end(), tracks.people.begin(), tracks.people.end());
-  const VfoaModel people_model(targets, options);
-  const std::vector<std::string>& states = people_model.states();
-
-  std::vector<int> labels(tracks.rows.size(), people_model.unfocused());
+  if (a.has("compare") && !tracks.has_focus) throw std::runtime_error("vfoa --compare: the true focus is needed (a focus column, or --truth LABELS.csv)");
+  const bool coupled = !a.has("alone") && tracks.people.size() > 1;
+  const std::vector<VfoaPersonTrack> people = vfoaPersonTracks(tracks, AngleFrame(upOption(a)));
   long gaps = 0;
-  for (const VfoaPersonTrack& p : vfoaPersonTracks(tracks, AngleFrame(upOption(a)))) {
-    const std::vector<int> l = a.has("online") ? people_model.filterTrack(p.observations, static_cast<int>(lag)) : people_model.decode(p.observations);
-    for (size_t k = 0; k < l.size(); ++k) {
-      labels[p.rows[k]] = l[k];
-      gaps += !p.observations[k].head;
-    }
-  }
+  for (const VfoaPersonTrack& p : people)
+    for (const VfoaObservation& o : p.observations) gaps += !o.head;
+  const VfoaGroupOptions group = groupOptions(a);
+  const std::vector<int> labels = decodeTracks(tracks, people, options, coupled, a.has("online"), static_cast<int>(lag), group);
+  std::vector<std::string> states = tracks.states();
   std::printf("tracks       %s: %zu rows, %zu people, %zu fixed targets, %ld rows without a head pose\n", a.get("tracks").c_str(), tracks.rows.size(),
               tracks.people.size(), tracks.targets.size(), gaps);
-  std::printf("model        %s%s, %s\n", vfoaMappingName(options.mapping), options.use_eyes ? " + eyes" : "",
+  std::printf("model        %s%s%s, %s\n", vfoaMappingName(options.mapping), options.use_eyes ? " + eyes" : "", coupled ? ", people together" : "",
               a.has("online") ? ("online, lag " + std::to_string(static_cast<int>(lag)) + " frames").c_str() : "offline (Viterbi)");
   if (a.has("out")) {
     AtomicFile out(a.get("out"));
@@ -116,6 +187,7 @@ int cmdVfoa(const Args& a) {
   for (size_t p = 0; p < tracks.people.size(); ++p)
     std::printf("FRR          %-12s %6.1f%% of %ld frames\n", tracks.people[p].c_str(), 100 * score.rate(static_cast<int>(p)), score.frames[p]);
   std::printf("FRR          %-12s %6.1f%%\n", "overall", 100 * score.overall());
+  std::printf("FRR          %-12s %6.1f%% (the frames with a head pose)\n", "tracked", 100 * score.trackedOverall());
   std::printf("confusion    true \\ recognised:");
   for (const std::string& s : states) std::printf(" %s", s.c_str());
   std::printf("\n");
@@ -127,6 +199,7 @@ int cmdVfoa(const Args& a) {
     for (long v : score.confusion[t]) std::printf(" %6ld", v);
     std::printf("\n");
   }
+  if (a.has("compare")) printComparison(a, tracks, people, static_cast<int>(lag), group);
   return 0;
 }
 

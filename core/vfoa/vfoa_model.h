@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "vfoa/head_reference.h"
 #include "vfoa/view_angles.h"
 
 namespace gazelab {
@@ -104,16 +105,15 @@ class VfoaModel {
 
  private:
   friend class Filter;
-  // The head's references at a frame: R_t (or R_0) and H_pr.
-  struct Reference {
-    ViewAngles r{}, prior{};
-    bool valid = false;
-  };
-  class ReferenceTracker;
-  // The log of p(F_t = f | F_{t-1} = f') p(H_t, G_t | F_t = f, F_{t-1} = f') for every (f', f),
-  // row-major in `out` (states x states), given the reference of this frame: the one step that
-  // Viterbi and the forward filter share.
-  void stepLog(const VfoaObservation& frame, double dt, const Reference& reference, std::vector<double>& out) const;
+  friend class VfoaGroupModel;  // the same emissions and references, with coupled transitions
+  // Row-major (states x states) logs over (f', f): the transitions p(F_t = f | F_{t-1} = f'), the
+  // context's prior applied to a transition matrix (Eq. 8), the emissions
+  // p(H_t, G_t | F_t = f, F_{t-1} = f') given this frame's reference, and their sum, the one
+  // step that Viterbi and the forward filter share.
+  void transitionLog(const VfoaObservation& frame, double dt, std::vector<double>& out) const;
+  void applyContext(const VfoaObservation& frame, std::vector<double>& log_a) const;
+  void emissionLog(const VfoaObservation& frame, const HeadReference& reference, std::vector<double>& out) const;
+  void stepLog(const VfoaObservation& frame, double dt, const HeadReference& reference, std::vector<double>& out) const;
   std::vector<std::string> states_;
   VfoaOptions options_;
   std::optional<VfoaContextTable> context_;

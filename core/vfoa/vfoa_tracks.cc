@@ -157,6 +157,31 @@ VfoaTracks readVfoaTracks(const std::string& tracks_csv, const std::string& targ
   return out;
 }
 
+void readVfoaLabels(const std::string& labels_csv, VfoaTracks& tracks) {
+  Cells labels(labels_csv, {"t_s", "person", "focus"});
+  const std::vector<std::string> states = tracks.states();
+  std::map<std::string, int> state_index;
+  for (size_t k = 0; k < states.size(); ++k) state_index[states[k]] = static_cast<int>(k);
+  const size_t n = labels.table().rows.size();
+  if (n != tracks.rows.size())
+    labels.issue(n == 0 ? 1 : labels.line(n - 1), "", std::to_string(n) + " rows, but the tracks have " + std::to_string(tracks.rows.size()));
+  labels.finish();
+  for (size_t r = 0; r < n && !labels.full(); ++r) {
+    VfoaTrackRow& row = tracks.rows[r];
+    const std::string who = labels.text(r, "person"), f = labels.text(r, "focus");
+    const double t = labels.number(r, "t_s", false);
+    if (who != tracks.people[static_cast<size_t>(row.person)]) labels.issue(labels.line(r), "person", "'" + who + "' where the tracks' row " + std::to_string(row.line) + " has '" + tracks.people[static_cast<size_t>(row.person)] + "'");
+    else if (std::isfinite(t) && std::abs(t - row.t) > 1e-3) labels.issue(labels.line(r), "t_s", "differs from the tracks' row " + std::to_string(row.line));
+    row.focus.reset();
+    if (f.empty()) continue;
+    const auto it = state_index.find(f);
+    if (it == state_index.end()) labels.issue(labels.line(r), "focus", "'" + f.substr(0, 40) + "' is not a target, a person or 'unfocused'");
+    else row.focus = it->second;
+  }
+  labels.finish();
+  tracks.has_focus = true;
+}
+
 std::vector<VfoaPersonTrack> vfoaPersonTracks(const VfoaTracks& tracks, const AngleFrame& frame, double max_gap_s) {
   const size_t people = tracks.people.size(), fixed = tracks.targets.size();
   // Each person's rows in time order (the file keeps each person's times increasing).
@@ -211,9 +236,65 @@ std::vector<VfoaPersonTrack> vfoaPersonTracks(const VfoaTracks& tracks, const An
   return out;
 }
 
+VfoaLabelSequences readVfoaLabelSequences(const std::string& labels_csv) {
+  Cells cells(labels_csv, {"t_s", "person", "focus"});
+  VfoaLabelSequences out;
+  std::map<std::string, int> person_index;
+  std::set<std::string> labels;
+  for (size_t r = 0; r < cells.table().rows.size(); ++r) {
+    const std::string p = cells.text(r, "person");
+    if (p.empty()) cells.issue(cells.line(r), "person", "a row needs a person");
+    else if (!person_index.count(p)) person_index[p] = static_cast<int>(out.people.size()), out.people.push_back(p);
+    labels.insert(cells.text(r, "focus"));
+  }
+  cells.finish();
+  for (const std::string& l : labels)
+    if (!l.empty() && l != "unfocused" && !person_index.count(l)) out.objects.push_back(l);
+  std::map<std::string, int> state;
+  for (size_t k = 0; k < out.objects.size(); ++k) state[out.objects[k]] = static_cast<int>(k);
+  for (size_t k = 0; k < out.people.size(); ++k) state[out.people[k]] = out.firstPerson() + static_cast<int>(k);
+  state["unfocused"] = out.unfocused();
+  out.t.resize(out.people.size());
+  out.state.resize(out.people.size());
+  for (size_t r = 0; r < cells.table().rows.size() && !cells.full(); ++r) {
+    const auto p = static_cast<size_t>(person_index[cells.text(r, "person")]);
+    const double t = cells.number(r, "t_s", false);
+    if (!out.t[p].empty() && !(t > out.t[p].back())) cells.issue(cells.line(r), "t_s", "the person's time must increase");
+    const std::string l = cells.text(r, "focus");
+    out.t[p].push_back(t);
+    out.state[p].push_back(l.empty() ? -1 : state[l]);
+  }
+  cells.finish();
+  return out;
+}
+
 double VfoaScore::rate(int person) const {
   const long n = frames[static_cast<size_t>(person)];
   return n > 0 ? static_cast<double>(right[static_cast<size_t>(person)]) / n : 0.0;
+}
+
+std::vector<int> nearestVfoaLabels(const VfoaTracks& tracks, const std::vector<VfoaPersonTrack>& people, bool eyes, double tau) {
+  const int unfocused = static_cast<int>(tracks.states().size()) - 1;
+  std::vector<int> labels(tracks.rows.size(), unfocused);
+  auto cosine = [](const ViewAngles& a, const ViewAngles& b) {
+    return std::sin(a.tilt) * std::sin(b.tilt) + std::cos(a.tilt) * std::cos(b.tilt) * std::cos(a.pan - b.pan);
+  };
+  for (const VfoaPersonTrack& p : people)
+    for (size_t k = 0; k < p.observations.size(); ++k) {
+      const VfoaObservation& o = p.observations[k];
+      const std::optional<ViewAngles> ray = eyes && o.eyes ? o.eyes : o.head;
+      if (!ray) continue;
+      double best = std::cos(tau);
+      for (size_t f = 0; f < o.targets.size(); ++f)
+        if (o.targets[f] && cosine(*ray, *o.targets[f]) > best) best = cosine(*ray, *o.targets[f]), labels[p.rows[k]] = static_cast<int>(f);
+    }
+  return labels;
+}
+
+double VfoaScore::trackedOverall() const {
+  long n = 0, r = 0;
+  for (size_t k = 0; k < tracked_frames.size(); ++k) n += tracked_frames[k], r += tracked_right[k];
+  return n > 0 ? static_cast<double>(r) / n : 0.0;
 }
 
 double VfoaScore::overall() const {
@@ -227,12 +308,18 @@ VfoaScore scoreVfoa(const VfoaTracks& tracks, const std::vector<int>& labels) {
   s.states = tracks.states();
   s.frames.assign(tracks.people.size(), 0);
   s.right.assign(tracks.people.size(), 0);
+  s.tracked_frames.assign(tracks.people.size(), 0);
+  s.tracked_right.assign(tracks.people.size(), 0);
   s.confusion.assign(s.states.size(), std::vector<long>(s.states.size(), 0));
   for (size_t r = 0; r < tracks.rows.size() && r < labels.size(); ++r) {
     const VfoaTrackRow& row = tracks.rows[r];
     if (!row.focus) continue;
     ++s.frames[static_cast<size_t>(row.person)];
     s.right[static_cast<size_t>(row.person)] += labels[r] == *row.focus;
+    if (row.position && row.forward) {
+      ++s.tracked_frames[static_cast<size_t>(row.person)];
+      s.tracked_right[static_cast<size_t>(row.person)] += labels[r] == *row.focus;
+    }
     ++s.confusion[static_cast<size_t>(*row.focus)][static_cast<size_t>(labels[r])];
   }
   return s;

@@ -43,6 +43,12 @@ struct VfoaTracks {
 // Throws FileError naming the file, line and column.
 VfoaTracks readVfoaTracks(const std::string& tracks_csv, const std::string& targets_csv);
 
+// The true focus from a labels file (t_s,person,focus: one row per row of the tracks, in their
+// order, as gazelab-cli vfoa --out writes), replacing any focus column. Throws FileError naming
+// the line and column of a row whose time or person differs from the track's, an unknown label,
+// or a row count that differs.
+void readVfoaLabels(const std::string& labels_csv, VfoaTracks& tracks);
+
 // One person's observations in time order, each with its row in VfoaTracks::rows. Another
 // person is a target at the position of their row nearest in time, within `max_gap_s`.
 struct VfoaPersonTrack {
@@ -52,14 +58,33 @@ struct VfoaPersonTrack {
 };
 std::vector<VfoaPersonTrack> vfoaPersonTracks(const VfoaTracks& tracks, const AngleFrame& frame, double max_gap_s = 0.2);
 
+// Each person's true states in time order, from a labels file alone (t_s,person,focus): the
+// labels that are people are the people; every other one but `unfocused` is an object. For
+// learning the group model's transitions (vfoa/vfoa_group.h) from another recording.
+struct VfoaLabelSequences {
+  std::vector<std::string> objects, people;
+  std::vector<std::vector<double>> t;
+  std::vector<std::vector<int>> state;  // objects, then people, then unfocused
+  int firstPerson() const { return static_cast<int>(objects.size()); }
+  int unfocused() const { return static_cast<int>(objects.size() + people.size()); }
+};
+VfoaLabelSequences readVfoaLabelSequences(const std::string& labels_csv);  // throws FileError
+
+// The nearest-target rule, the floor every model must beat: per row, the target whose direction
+// is nearest the head's (or, with `eyes`, the eyes' where known, else the head's) and within
+// `tau`, else unfocused.
+std::vector<int> nearestVfoaLabels(const VfoaTracks& tracks, const std::vector<VfoaPersonTrack>& people, bool eyes, double tau_rad);
+
 // The frame recognition rate (the share of frames with a true focus that are labelled with it),
 // per person and over all, and the confusion matrix (true state by recognised state).
 struct VfoaScore {
   std::vector<std::string> states;
-  std::vector<long> frames, right;  // per person
+  std::vector<long> frames, right;                  // per person
+  std::vector<long> tracked_frames, tracked_right;  // per person, the frames with a head pose
   std::vector<std::vector<long>> confusion;
   double rate(int person) const;
   double overall() const;
+  double trackedOverall() const;  // over the frames with a head pose only
 };
 // `labels[r]`: the state recognised at row r.
 VfoaScore scoreVfoa(const VfoaTracks& tracks, const std::vector<int>& labels);
