@@ -10,6 +10,7 @@ add_executable(gazelab_core_tests
   core/sim/scene_test.cc
   core/sim/renderer_test.cc
   core/sim/sim_lab_test.cc
+  core/sim/group_session_test.cc
   core/sim/board_holder_test.cc
   core/camera/camera_model_test.cc
   core/camera/kinect_disparity_model_test.cc
@@ -57,6 +58,7 @@ add_executable(gazelab_core_tests
   core/attention/bias_correction_test.cc
   core/vfoa/vfoa_model_test.cc
   core/vfoa/vfoa_tracks_test.cc
+  core/vfoa/vfoa_group_test.cc
   core/attention/gaze_events_test.cc
   core/attention/gaze_target_test.cc
   core/experiment/calibration_capture_test.cc
@@ -189,6 +191,11 @@ add_test(NAME app.cli.VfoaOnTwoPeoplesTracks
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app/vfoa_cli.sh $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_SOURCE_DIR}/app/vfoa ${CMAKE_CURRENT_BINARY_DIR}/cli_vfoa)
 set_tests_properties(app.cli.VfoaOnTwoPeoplesTracks PROPERTIES TIMEOUT 120
   PASS_REGULAR_EXPRESSION "FRR +overall +[89][0-9]\\.[0-9]%.*FRR +overall.*FRR +overall.*FRR +overall.*wrote.*FRR +ann.*confusion.*bad_tracks.csv:8: x: '1.6O00' is not a decimal number.*vfoa cli ok"
+  FAIL_REGULAR_EXPRESSION "FAIL:")
+add_test(NAME app.cli.VfoaOnASimulatedGroup
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app/vfoa_group_cli.sh $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_vfoa_group)
+set_tests_properties(app.cli.VfoaOnASimulatedGroup PROPERTIES TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "group .*4 people \\(one walks past\\).*learned +from .*people together.*FRR +walker.*nearest target, head.*g3 \\+ eyes, together.*bad_truth.csv:3: person: 'p3' where the tracks' row 3 has 'p2'.*vfoa group cli ok"
   FAIL_REGULAR_EXPRESSION "FAIL:")
 add_test(NAME app.cli.BenchVfoa COMMAND gazelab-cli bench vfoa --minutes 1)
 set_tests_properties(app.cli.BenchVfoa PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "g3 +offline Viterbi: .* ms")
