@@ -21,6 +21,7 @@
 #include "tracking/gaze_tracker.h"
 #include "tracking/landmark_gaze_tracker.h"
 #include "tracking/skin_face_detector.h"
+#include "vfoa/vfoa_group.h"
 #include "vfoa/vfoa_model.h"
 
 namespace gazelab::cli {
@@ -313,6 +314,30 @@ int benchVfoa(const Args& a) {
     for (const auto& track : tracks) model.decode(track);
     const double s = seconds(t0, Clock::now());
     std::printf("  %-8s offline Viterbi: %7.1f ms for the session (3 people)  ratio to the 100 ms floor: %.2f\n", vfoaMappingName(m), 1e3 * s, 1e3 * s / 100);
+  }
+  // The people together (Masse et al.'s coupled transitions): 8 fixed targets and the 3 people,
+  // each person's own state absent from their frames.
+  std::vector<std::string> group_names(names.begin(), names.begin() + 8);
+  for (int p = 0; p < people; ++p) group_names.push_back("person" + std::to_string(p));
+  auto group_tracks = tracks;
+  for (int p = 0; p < people; ++p)
+    for (auto& o : group_tracks[static_cast<size_t>(p)]) {
+      o.targets.resize(8 + people);
+      for (int k = 0; k < people; ++k) o.targets[static_cast<size_t>(8 + k)] = o.targets[static_cast<size_t>(k)];
+      o.targets[static_cast<size_t>(8 + p)].reset();
+    }
+  for (VfoaMapping m : {VfoaMapping::G1, VfoaMapping::G3}) {
+    const VfoaModel model(group_names, paperVfoaOptions(m));
+    const VfoaGroupModel group(model, 8, people, VfoaGroupOptions{});
+    auto t0 = Clock::now();
+    const auto online = group.filterLabels(group_tracks, 0);
+    double s = seconds(t0, Clock::now());
+    if (online.size() != static_cast<size_t>(people) || online[0].size() != static_cast<size_t>(frames)) throw std::runtime_error("bench vfoa: the group filter lost frames");
+    std::printf("  %-8s together, online:  %9.0f frames/s (3 people each)  ratio to the 100,000 floor: %.2f\n", vfoaMappingName(m), frames / s, frames / s / 1e5);
+    t0 = Clock::now();
+    group.decode(group_tracks);
+    s = seconds(t0, Clock::now());
+    std::printf("  %-8s together, offline: %7.1f ms for the session (3 people)  ratio to the 100 ms floor: %.2f\n", vfoaMappingName(m), 1e3 * s, 1e3 * s / 100);
   }
   return 0;
 }

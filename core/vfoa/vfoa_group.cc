@@ -154,12 +154,37 @@ std::vector<std::vector<int>> VfoaGroupModel::decode(const std::vector<std::vect
     for (int k = 0; k < P; ++k)
       if (k != i) before[i][k] = framesBefore(tracks[i], tracks[k], options_.max_gap_s);
 
+  // Log rows by (person, k, l) for the time step they were made for: the frame rate is steady, so
+  // each row is worked out once.
+  struct RowCache {
+    double dt = -1;
+    std::vector<double> logs;
+    std::vector<char> have;
+  };
+  std::vector<RowCache> cache(static_cast<size_t>(P));
+  std::vector<double> scratch(N);
+  auto logRow = [&](int i, int k, int l, double dt) -> const double* {
+    RowCache& c = cache[static_cast<size_t>(i)];
+    if (c.dt != dt) {
+      c.dt = dt;
+      c.logs.assign(N * (N + 1) * N, 0.0);
+      c.have.assign(N * (N + 1), 0);
+    }
+    const size_t key = static_cast<size_t>(k) * (N + 1) + static_cast<size_t>(l + 1);
+    double* out = c.logs.data() + key * N;
+    if (!c.have[key]) {
+      rows.row(i, k, l, Kinds(options_, dt), scratch.data());
+      for (size_t f = 0; f < N; ++f) out[f] = scratch[f] > 0 ? std::log(scratch[f]) : kNegInf;
+      c.have[key] = 1;
+    }
+    return out;
+  };
   // Start: each person alone.
   std::vector<std::vector<int>> paths;
   for (const auto& t : tracks) paths.push_back(model_.decode(t));
   // decode() labels gaps unfocused; the coordinate ascent works on the raw Viterbi states, which
   // differ only in gaps: start from these and relabel gaps at the end.
-  std::vector<double> m, row(N), unary;
+  std::vector<double> unary;
   for (int sweep = 0; sweep < options_.max_sweeps; ++sweep) {
     bool changed = false;
     for (int i = 0; i < P; ++i) {
@@ -176,12 +201,8 @@ std::vector<std::vector<int>> VfoaGroupModel::decode(const std::vector<std::vect
           if (pm[q - 1] != self) continue;
           const int f = before[mm][i][q];
           if (f < 0) continue;
-          const Kinds c(options_, tm[q].t - tm[q - 1].t);
-          for (int l = 0; l < n; ++l) {
-            rows.row(mm, self, l, c, row.data());
-            const double v = row[static_cast<size_t>(pm[q])];
-            unary[static_cast<size_t>(f) * N + static_cast<size_t>(l)] += v > 0 ? std::log(v) : kNegInf;
-          }
+          for (int l = 0; l < n; ++l)
+            unary[static_cast<size_t>(f) * N + static_cast<size_t>(l)] += logRow(mm, self, l, tm[q].t - tm[q - 1].t)[pm[q]];
         }
       }
       const EmissionTable& em = emissions[static_cast<size_t>(i)];
@@ -192,17 +213,16 @@ std::vector<std::vector<int>> VfoaGroupModel::decode(const std::vector<std::vect
           out[static_cast<size_t>(self) * N + static_cast<size_t>(self)] = kNegInf;
           return;
         }
-        const Kinds c(options_, track[t].t - track[t - 1].t);
+        const double dt = track[t].t - track[t - 1].t;
         for (int k = 0; k < n; ++k) {
           int l = -1;
           if (k >= first_person_ && k < first_person_ + P && k != self) {
             const int f = before[i][k - first_person_][t];
             if (f >= 0) l = paths[static_cast<size_t>(k - first_person_)][static_cast<size_t>(f)];
           }
-          rows.row(i, k, l, c, row.data());
+          const double* log_row = logRow(i, k, l, dt);
           const size_t K = static_cast<size_t>(k);
-          for (size_t f = 0; f < N; ++f)
-            if (row[f] > 0) out[K * N + f] = std::log(row[f]) + em.at(t, K, f) + unary[t * N + f];
+          for (size_t f = 0; f < N; ++f) out[K * N + f] = log_row[f] + em.at(t, K, f) + unary[t * N + f];
         }
       });
       if (next != paths[static_cast<size_t>(i)]) changed = true, paths[static_cast<size_t>(i)] = std::move(next);
