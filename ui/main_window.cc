@@ -315,7 +315,10 @@ bool MainWindow::reloadLab(const QString& lab_file) {
 GazeCalibrationPage* MainWindow::openGazeCalibration() {
   if (!gaze_calibration_) {
     const QString dir = gazeProfilesDirectory();
-    gaze_calibration_ = new GazeCalibrationPage(*gaze_, dir, this);
+    // The speaker-based frames: the robot speaks through the lab's device queue.
+    LabRunner* runner = runner_.get();
+    gaze_calibration_ = new GazeCalibrationPage(
+        *gaze_, dir, [runner](const std::string& sentence) { runner->command([sentence](Robot& robot, ActiveHead&) { robot.say(sentence); }); }, this);
     gaze_calibration_->setAttribute(Qt::WA_DeleteOnClose);
   }
   gaze_calibration_->show();

@@ -241,18 +241,26 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
   // robot's face (the speaker).
   std::vector<BiasFrame> speaker;
   std::vector<std::pair<std::int64_t, std::int64_t>> speaking;  // when the robot speaks, for the attention models' context
+  std::vector<AskedInterval> asked;                             // what the protocol asks for, likewise
+  constexpr std::int64_t kNotEnded = std::numeric_limits<std::int64_t>::max();
   {
     const CsvTable events = readCsv(dir + "/streams/events.csv");
     const int kind = events.column("kind"), t_ns = events.column("t_ns"), detail = events.column("detail");
     std::vector<std::int64_t> onsets;
     const std::int64_t split_stamp = split < n ? ev.samples[split].stamp : std::numeric_limits<std::int64_t>::max();
     if (kind >= 0 && t_ns >= 0 && detail >= 0)
-      for (const auto& row : events.rows)
-        if (row[static_cast<size_t>(kind)] == "speech") {
-          const std::int64_t t = std::stoll(row[static_cast<size_t>(t_ns)]);
+      for (const auto& row : events.rows) {
+        const std::string& k = row[static_cast<size_t>(kind)];
+        const std::string& what = row[static_cast<size_t>(detail)];
+        const std::int64_t t = std::stoll(row[static_cast<size_t>(t_ns)]);
+        if (k == "speech") {
           if (t < split_stamp) onsets.push_back(t);
-          speaking.emplace_back(t, t + fromSeconds(speakingSeconds(row[static_cast<size_t>(detail)])));
+          speaking.emplace_back(t, t + fromSeconds(speakingSeconds(what)));
         }
+        // The protocol's asked target: from "look TARGET" to the next instruction or the step's end.
+        if ((k == "instruction" || k == "step_end" || k == "protocol_end") && !asked.empty() && asked.back().end == kNotEnded) asked.back().end = t;
+        if (k == "instruction" && what.rfind("look ", 0) == 0) asked.push_back({t, kNotEnded, what.substr(5)});
+      }
     ev.speech_onsets = static_cast<int>(onsets.size());
     const auto windows = speakerWindows(onsets);
     for (size_t i = 0; i < split; ++i) {
@@ -306,7 +314,7 @@ GazeEvaluation evaluateGazeSession(const std::string& dir, const GazeEvaluationO
     std::vector<std::optional<std::string>> focus(n);
     for (size_t i = 0; i < n; ++i)
       if (truth_of[i]) focus[i] = truth_of[i]->target;
-    ev.vfoa_data = vfoaSessionData(ev.samples, tracked.targets, focus, names, speaking);
+    ev.vfoa_data = vfoaSessionData(ev.samples, tracked.targets, focus, names, speaking, asked);
     ev.vfoa = evaluateVfoa(*ev.vfoa_data, *o.vfoa);
     ev.vfoa_options = *o.vfoa;
   }

@@ -79,14 +79,24 @@ ParticipantsEvaluation summariseParticipants(std::vector<GazeEvaluation> session
   // The attention models' context (the robot speaking), learned on the other participants and
   // applied to each (Sheikhi & Odobez's Eq. 8; never tested on its own training data).
   const bool all_vfoa = sessions.size() > 1 && std::all_of(sessions.begin(), sessions.end(), [](const GazeEvaluation& s) { return s.vfoa_data.has_value(); });
-  if (all_vfoa)
-    for (size_t i = 0; i < sessions.size(); ++i) {
-      std::vector<const VfoaSessionData*> others;
-      for (size_t j = 0; j < sessions.size(); ++j)
-        if (j != i) others.push_back(&*sessions[j].vfoa_data);
-      const VfoaContextTable table = learnSpeakingContext(others);
-      e.vfoa_speaking.push_back(evaluateVfoa(*sessions[i].vfoa_data, sessions[i].vfoa_options.value_or(VfoaEvaluationOptions{}), &table));
+  if (all_vfoa) {
+    const bool asks = std::all_of(sessions.begin(), sessions.end(), [](const GazeEvaluation& s) {
+      return std::any_of(s.vfoa_data->asked.begin(), s.vfoa_data->asked.end(), [](int a) { return a >= 0; });
+    });
+    std::vector<VfoaContextKind> kinds{VfoaContextKind::Speaking};
+    if (asks) kinds.insert(kinds.end(), {VfoaContextKind::Asked, VfoaContextKind::Both});
+    for (VfoaContextKind kind : kinds) {
+      std::vector<VfoaEvaluation> per_session;
+      for (size_t i = 0; i < sessions.size(); ++i) {
+        std::vector<const VfoaSessionData*> others;
+        for (size_t j = 0; j < sessions.size(); ++j)
+          if (j != i) others.push_back(&*sessions[j].vfoa_data);
+        const auto [data, table] = withVfoaContext(*sessions[i].vfoa_data, learnVfoaContext(others), kind);
+        per_session.push_back(evaluateVfoa(data, sessions[i].vfoa_options.value_or(VfoaEvaluationOptions{}), &table));
+      }
+      e.vfoa_contexts.emplace_back(kind, std::move(per_session));
     }
+  }
   e.sessions = std::move(sessions);
   return e;
 }
@@ -187,27 +197,28 @@ std::string participantsEvaluationTable(const ParticipantsEvaluation& e) {
                 100 * e.event_agreement_mean, e.events_at_90, of.c_str());
   out += buf;
   out += "(removed: the share of the uncorrected mean error that the corrected mean removes; halved: the participants whose own correction removes at least half)\n";
-  if (!e.vfoa_speaking.empty()) {
+  if (!e.vfoa_contexts.empty()) {
     // Sheikhi & Odobez's Fig. 7, shaped: each model without a context and with the robot's
     // speaking, learned on the other participants; the mean frame recognition rate over them.
     out += "vfoa         the mean frame recognition rate (%) over the participants; context learned on the others\n";
     out += "vfoa model   context   head offline  head online  head+eyes offline  head+eyes online\n";
-    const std::vector<VfoaModelResult>& shape = e.vfoa_speaking.front().results;
-    auto meanOf = [&](size_t k, bool with_context) {
+    const std::vector<VfoaModelResult>& shape = e.vfoa_contexts.front().second.front().results;
+    // context 0: none; c > 0: vfoa_contexts[c - 1].
+    auto meanOf = [&](size_t k, size_t context) {
       double sum = 0;
-      for (size_t i = 0; i < e.sessions.size(); ++i) sum += (with_context ? e.vfoa_speaking[i] : *e.sessions[i].vfoa).results[k].rate();
+      for (size_t i = 0; i < e.sessions.size(); ++i) sum += (context > 0 ? e.vfoa_contexts[context - 1].second[i] : *e.sessions[i].vfoa).results[k].rate();
       return 100 * sum / static_cast<double>(e.sessions.size());
     };
     for (size_t k = 0; k < shape.size(); ++k) {
       if (shape[k].model == "nearest") {
-        std::snprintf(buf, sizeof buf, "  %-9s  %-8s  %12s  %11s  %17.1f  %16s\n", "nearest", "-", "-", "-", meanOf(k, false), "-");
+        std::snprintf(buf, sizeof buf, "  %-9s  %-8s  %12s  %11s  %17.1f  %16s\n", "nearest", "-", "-", "-", meanOf(k, 0), "-");
         out += buf;
         continue;
       }
       if (shape[k].eyes || shape[k].online || k + 3 >= shape.size()) continue;
-      for (bool with_context : {false, true}) {
-        std::snprintf(buf, sizeof buf, "  %-9s  %-8s  %12.1f  %11.1f  %17.1f  %16.1f\n", shape[k].model.c_str(), with_context ? "speaking" : "none",
-                      meanOf(k, with_context), meanOf(k + 1, with_context), meanOf(k + 2, with_context), meanOf(k + 3, with_context));
+      for (size_t c = 0; c <= e.vfoa_contexts.size(); ++c) {
+        std::snprintf(buf, sizeof buf, "  %-9s  %-8s  %12.1f  %11.1f  %17.1f  %16.1f\n", shape[k].model.c_str(),
+                      c == 0 ? "none" : vfoaContextName(e.vfoa_contexts[c - 1].first), meanOf(k, c), meanOf(k + 1, c), meanOf(k + 2, c), meanOf(k + 3, c));
         out += buf;
       }
     }

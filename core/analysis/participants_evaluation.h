@@ -26,9 +26,10 @@ struct ParticipantsEvaluation {
   std::vector<double> tau_deg;
   double event_agreement_mean = 0;                 // over the participants
   int events_at_90 = 0;                            // participants whose events agree on >= 90% of frames
-  // Each session's attention models with the speaking context learned on the others (when every
-  // session was evaluated with --vfoa and there are two or more).
-  std::vector<VfoaEvaluation> vfoa_speaking;
+  // Each session's attention models with each context (speaking, asked, both) learned on the
+  // others (when every session was evaluated with --vfoa and there are two or more); "asked" only
+  // when the sessions' protocols ask for targets.
+  std::vector<std::pair<VfoaContextKind, std::vector<VfoaEvaluation>>> vfoa_contexts;
 };
 
 // The summary of sessions evaluated alike. Throws std::invalid_argument naming the session whose

@@ -12,19 +12,23 @@ double speakingSeconds(const std::string& sentence) { return std::max(0.5, 0.08 
 
 VfoaSessionData vfoaSessionData(const std::vector<GazeSample>& samples, const std::vector<std::vector<NamedTarget>>& targets,
                                 const std::vector<std::optional<std::string>>& truth, const std::vector<std::string>& names,
-                                const std::vector<std::pair<std::int64_t, std::int64_t>>& speaking) {
+                                const std::vector<std::pair<std::int64_t, std::int64_t>>& speaking, const std::vector<AskedInterval>& asked) {
   VfoaSessionData d;
   d.names = names;
   std::map<std::string, int> index;
   for (size_t k = 0; k < names.size(); ++k) index[names[k]] = static_cast<int>(k);
   const int unfocused = static_cast<int>(names.size());
   d.truth.assign(samples.size(), -1);
+  d.asked.assign(samples.size(), -1);
   d.nearest.assign(samples.size(), unfocused);
   for (size_t i = 0; i < samples.size(); ++i) {
     const GazeSample& s = samples[i];
     VfoaObservation o = vfoaObservation(s, i < targets.size() ? targets[i] : std::vector<NamedTarget>{}, names);
     o.context = std::any_of(speaking.begin(), speaking.end(), [&](const auto& w) { return s.stamp >= w.first && s.stamp <= w.second; }) ? 1 : 0;
     d.track.push_back(std::move(o));
+    for (const AskedInterval& a : asked)
+      if (s.stamp >= a.start && s.stamp <= a.end)
+        if (const auto it = index.find(a.target); it != index.end()) d.asked[i] = it->second;
     if (i < truth.size() && truth[i]) {
       const auto it = index.find(*truth[i]);
       d.truth[i] = truth[i]->empty() || it == index.end() ? unfocused : it->second;
@@ -34,15 +38,83 @@ VfoaSessionData vfoaSessionData(const std::vector<GazeSample>& samples, const st
   return d;
 }
 
-VfoaContextTable learnSpeakingContext(const std::vector<const VfoaSessionData*>& training) {
-  std::vector<std::pair<int, int>> pairs;
-  int states = 1;
-  for (const VfoaSessionData* d : training) {
-    states = static_cast<int>(d->names.size()) + 1;
-    for (size_t i = 0; i < d->track.size(); ++i)
-      if (d->truth[i] >= 0) pairs.emplace_back(d->track[i].context, d->truth[i]);
+const char* vfoaContextName(VfoaContextKind k) {
+  switch (k) {
+    case VfoaContextKind::Speaking: return "speaking";
+    case VfoaContextKind::Asked: return "asked";
+    case VfoaContextKind::Both: return "both";
   }
-  return VfoaContextTable::learn(pairs, 2, states);
+  return "?";
+}
+
+VfoaLearnedContext learnVfoaContext(const std::vector<const VfoaSessionData*>& training) {
+  VfoaLearnedContext l;
+  std::map<std::string, size_t> column;
+  l.speaking_counts.assign(2, {});
+  long hits = 0;
+  for (const VfoaSessionData* d : training) {
+    std::vector<std::string> states = d->names;
+    states.push_back("unfocused");
+    for (size_t i = 0; i < d->track.size(); ++i) {
+      const int f = d->truth[i];
+      if (f < 0 || f >= static_cast<int>(states.size())) continue;
+      auto [it, fresh] = column.try_emplace(states[static_cast<size_t>(f)], l.states.size());
+      if (fresh) {
+        l.states.push_back(states[static_cast<size_t>(f)]);
+        for (auto& row : l.speaking_counts) row.push_back(0);
+      }
+      l.speaking_counts[d->track[i].context == 1 ? 1 : 0][it->second] += 1;
+      ++l.frames;
+      if (i < d->asked.size() && d->asked[i] >= 0) {
+        ++l.asked_frames;
+        hits += f == d->asked[i];
+      }
+    }
+  }
+  // A tenth of the asked frames as virtual ones, spread over the states (here taken as the
+  // largest session's), at least one.
+  size_t k = 2;
+  for (const VfoaSessionData* d : training) k = std::max(k, d->names.size() + 1);
+  const double alpha = std::max(0.1 * static_cast<double>(l.asked_frames), 1.0) / static_cast<double>(k);
+  l.asked_share = (static_cast<double>(hits) + alpha) / (static_cast<double>(l.asked_frames) + static_cast<double>(k) * alpha);
+  return l;
+}
+
+std::pair<VfoaSessionData, VfoaContextTable> withVfoaContext(const VfoaSessionData& data, const VfoaLearnedContext& learned, VfoaContextKind kind) {
+  const size_t K = data.names.size() + 1;
+  const bool speaking = kind != VfoaContextKind::Asked, asked = kind != VfoaContextKind::Speaking;
+  // The speaking table over this session's states by name (a name the training never saw has no
+  // counts), Dirichlet MAP with alpha = 0.1 N / (K N_C).
+  std::map<std::string, size_t> column;
+  for (size_t c = 0; c < learned.states.size(); ++c) column[learned.states[c]] = c;
+  const double alpha = std::max(0.1 * static_cast<double>(learned.frames), 1.0) / (static_cast<double>(K) * 2);
+  std::vector<std::vector<double>> b_speaking(2, std::vector<double>(K, 1.0));
+  for (size_t c = 0; c < 2; ++c) {
+    double sum = 0;
+    for (size_t f = 0; f < K; ++f) {
+      const std::string name = f + 1 == K ? "unfocused" : data.names[f];
+      const auto it = column.find(name);
+      b_speaking[c][f] = (it == column.end() ? 0.0 : learned.speaking_counts[c][it->second]) + alpha;
+      sum += b_speaking[c][f];
+    }
+    for (double& v : b_speaking[c]) v /= sum;
+  }
+  VfoaContextTable table;
+  for (int c = 0; c < static_cast<int>(2 * (K + 1)); ++c) {
+    const int speak = c % 2, ask = c / 2 - 1;
+    std::vector<double> row(K, 1.0);
+    for (size_t f = 0; f < K; ++f) {
+      if (speaking) row[f] *= b_speaking[static_cast<size_t>(speak)][f];
+      if (asked && ask >= 0) row[f] *= static_cast<int>(f) == ask ? learned.asked_share : (1 - learned.asked_share) / static_cast<double>(K - 1);
+    }
+    table.b.push_back(row);
+  }
+  VfoaSessionData out = data;
+  for (size_t i = 0; i < out.track.size(); ++i) {
+    const int ask = i < out.asked.size() ? out.asked[i] : -1;
+    out.track[i].context = (out.track[i].context == 1 ? 1 : 0) + 2 * (ask + 1);
+  }
+  return {std::move(out), std::move(table)};
 }
 
 VfoaEvaluation evaluateVfoa(const VfoaSessionData& d, const VfoaEvaluationOptions& options, const VfoaContextTable* context) {

@@ -282,8 +282,12 @@ void SimLab::freeViewingStep() {
                                      "Please stay where you are.", "That was very good."};
     robot().say(kRemarks[remarks_rng_.uniformInt(0, 5)]);
     next_remark_ = t + remarks_rng_.uniform(lab_.robot_remarks_every_s.x(), lab_.robot_remarks_every_s.y());
-    if (remarks_rng_.bernoulli(participant_->traits().speaker_look)) look_at_speaker_ = t + participant_->traits().speaker_latency;
   }
+  // Whoever made the robot speak (its remarks, the operator, a calibration page), the participant
+  // hears it: what was said just now, not what was said while a protocol held their gaze.
+  for (const auto& said = robot_sim_->speech; speech_heard_ < said.size(); ++speech_heard_)
+    if (now_ - said[speech_heard_].first <= fromSeconds(0.5) && remarks_rng_.bernoulli(participant_->traits().speaker_look))
+      look_at_speaker_ = toSeconds(said[speech_heard_].first) + participant_->traits().speaker_latency;
   if (look_at_speaker_ >= 0 && t >= look_at_speaker_) {
     look_at_speaker_ = -1;
     goal_ = "robot_face";

@@ -172,6 +172,7 @@ class SimLab {
   // The robot's remarks in free viewing, and the participant's look at it after each.
   Random remarks_rng_;
   double next_remark_ = -1;  // s; below 0: no remarks
+  std::size_t speech_heard_ = 0;  // the robot's utterances the participant has heard
   double look_at_speaker_ = -1;  // s: when the participant turns to the robot; below 0: not asked
   double tilt_deg_ = 0, tilt_target_deg_ = 0;
 

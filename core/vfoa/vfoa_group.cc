@@ -185,9 +185,14 @@ std::vector<std::vector<int>> VfoaGroupModel::decode(const std::vector<std::vect
   // decode() labels gaps unfocused; the coordinate ascent works on the raw Viterbi states, which
   // differ only in gaps: start from these and relabel gaps at the end.
   std::vector<double> unary;
+  // A person's best path depends only on the others' paths: decoded again only when one of
+  // those has changed since.
+  std::vector<char> stale(static_cast<size_t>(P), 1);
   for (int sweep = 0; sweep < options_.max_sweeps; ++sweep) {
     bool changed = false;
     for (int i = 0; i < P; ++i) {
+      if (!stale[static_cast<size_t>(i)]) continue;
+      stale[static_cast<size_t>(i)] = 0;
       const auto& track = tracks[static_cast<size_t>(i)];
       const int self = first_person_ + i;
       // Terms of the others' transitions that depend on this person's state: person m looked at
@@ -225,7 +230,11 @@ std::vector<std::vector<int>> VfoaGroupModel::decode(const std::vector<std::vect
           for (size_t f = 0; f < N; ++f) out[K * N + f] = log_row[f] + em.at(t, K, f) + unary[t * N + f];
         }
       });
-      if (next != paths[static_cast<size_t>(i)]) changed = true, paths[static_cast<size_t>(i)] = std::move(next);
+      if (next != paths[static_cast<size_t>(i)]) {
+        changed = true;
+        paths[static_cast<size_t>(i)] = std::move(next);
+        for (int k = 0; k < P; ++k) stale[static_cast<size_t>(k)] = k != i;
+      }
     }
     if (!changed) break;
   }

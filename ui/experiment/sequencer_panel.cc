@@ -191,6 +191,10 @@ SequencerPanel::SequencerPanel(LabRunner& runner, QWidget* parent) : QWidget(par
   gaze_->setObjectName("gaze");
   gaze_->setWordWrap(true);
   layout->addWidget(gaze_);
+  focus_ = new QLabel;
+  focus_->setObjectName("focus");
+  focus_->setWordWrap(true);
+  layout->addWidget(focus_);
 
   next_ = bigButton(tr("Next (Space)"), "next", "#2e7d32");
   stop_ = bigButton(tr("Stop (Esc)"), "stop", "#c62828");
@@ -229,7 +233,8 @@ void SequencerPanel::setRunning(bool on) {
   form_->setEnabled(!on);
   setup_->setVisible(!on);
   steps_->setVisible(plan_.has_value());
-  for (QWidget* w : {static_cast<QWidget*>(progress_), static_cast<QWidget*>(elapsed_), static_cast<QWidget*>(waiting_), static_cast<QWidget*>(gaze_)})
+  for (QWidget* w : {static_cast<QWidget*>(progress_), static_cast<QWidget*>(elapsed_), static_cast<QWidget*>(waiting_), static_cast<QWidget*>(gaze_),
+                     static_cast<QWidget*>(focus_)})
     w->setVisible(on);
   next_->setEnabled(on);
   stop_->setEnabled(on);
@@ -286,6 +291,8 @@ bool SequencerPanel::start() {
   r.realtime = !fast_->isChecked();
   plan_ = r.plan;
   gaze_->clear();
+  focus_->clear();
+  asked_frames_ = asked_right_ = 0;
   steps_->clear();
   for (const PlannedStep& s : plan_->steps) steps_->addItem(q(s.label));
   shown_step_ = -1;
@@ -426,7 +433,18 @@ void SequencerPanel::addSamples(const std::vector<LiveGaze>& fresh) {
   for (const LiveGaze& g : fresh) {
     runner_.protocolGaze(g.sample);  // for wait_fixation
     fixation_.add(g.sample);
+    if (!fixation_.target().empty() && g.focus_probability > 0) {
+      ++asked_frames_;
+      asked_right_ += g.focus == fixation_.target();
+    }
   }
+  // The attention model's focus, and whether it is what the step asks for.
+  const LiveGaze& newest = fresh.back();
+  QString focus = tr("Attention: %1 (%2%)").arg(q(newest.focus)).arg(qRound(100 * newest.focus_probability));
+  if (!fixation_.target().empty())
+    focus += newest.focus == fixation_.target() ? QString::fromUtf8(" · ✓ ") + tr("the asked target")
+                                                : QString::fromUtf8(" · ") + tr("not the asked target (%1)").arg(q(fixation_.target()));
+  focus_->setText(focus);
   if (fixation_.accepted() && !fixation_counted_) {
     fixation_counted_ = true;
     ++accepted_count_;

@@ -48,6 +48,9 @@ class SequencerPanel : public QWidget {
   const FixationAcceptance& fixation() const { return fixation_; }
   // Fixations the live gaze held long enough (one per asked target and step) in this run.
   int fixationsAccepted() const { return accepted_count_; }
+  // Of this run's live samples while a target was asked, how many had a focus (the attention
+  // model's) and how many of those were the asked target.
+  std::pair<int, int> focusOnAskedTarget() const { return {asked_frames_, asked_right_}; }
 
  signals:
   void objectPlaced(const QString& object, const QString& marker);  // for the live gaze's targets
@@ -68,7 +71,7 @@ class SequencerPanel : public QWidget {
   QPushButton *start_, *next_, *pause_, *stop_;
   QWidget* form_ = nullptr;
   QScrollArea* setup_ = nullptr;
-  QLabel *message_, *elapsed_, *waiting_, *gaze_;
+  QLabel *message_, *elapsed_, *waiting_, *gaze_, *focus_;
   QListWidget* steps_;
   QProgressBar* progress_;
   std::vector<QShortcut*> run_keys_;
@@ -82,6 +85,7 @@ class SequencerPanel : public QWidget {
   int fixation_step_ = -1;
   bool fixation_counted_ = false;
   int accepted_count_ = 0;
+  int asked_frames_ = 0, asked_right_ = 0;
 };
 
 }  // namespace gazelab

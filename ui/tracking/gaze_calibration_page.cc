@@ -1,5 +1,7 @@
 #include "tracking/gaze_calibration_page.h"
 
+#include <algorithm>
+
 #include <QComboBox>
 #include <QDir>
 #include <QFileInfo>
@@ -14,8 +16,15 @@
 
 namespace gazelab {
 
-GazeCalibrationPage::GazeCalibrationPage(LiveGazeTracker& tracker, const QString& profile_dir, QWidget* parent)
-    : QDialog(parent), tracker_(tracker) {
+namespace {
+constexpr double kRemarkEveryS = 5;  // long enough for a listener's look to end before the next
+const char* const kRemarks[] = {"Hello, I am Baxter.", "Thank you for taking part.", "Please stay where you are.", "We start in a moment.",
+                                "That was very good.", "Look at me, please."};
+}  // namespace
+
+GazeCalibrationPage::GazeCalibrationPage(LiveGazeTracker& tracker, const QString& profile_dir, std::function<void(const std::string&)> say,
+                                         QWidget* parent)
+    : QDialog(parent), tracker_(tracker), say_(std::move(say)) {
   setObjectName("gaze_calibration_page");
   setWindowTitle(tr("Participant gaze calibration"));
   auto* layout = new QVBoxLayout(this);
@@ -30,9 +39,15 @@ GazeCalibrationPage::GazeCalibrationPage(LiveGazeTracker& tracker, const QString
   // A pseudonymous ID: letters, digits, '-' and '_', never a name with spaces.
   participant_->setValidator(new QRegularExpressionValidator(QRegularExpression("[A-Za-z0-9_-]{1,16}"), participant_));
   form->addRow(tr("Participant ID"), participant_);
+  frames_source_ = new QComboBox(this);
+  frames_source_->setObjectName("frames");
+  frames_source_->addItem(tr("The targets the lab names"), "targets");
+  if (say_) frames_source_->addItem(tr("The robot's face after it speaks (no targets)"), "speaker");
+  form->addRow(tr("Frames"), frames_source_);
   method_ = new QComboBox(this);
   method_->setObjectName("method");
-  for (BiasMethod m : {BiasMethod::LMedS, BiasMethod::Affine, BiasMethod::Median, BiasMethod::Mean}) method_->addItem(biasMethodName(m), biasMethodName(m));
+  fillMethods();
+  connect(frames_source_, &QComboBox::currentIndexChanged, this, &GazeCalibrationPage::fillMethods);
   form->addRow(tr("Method"), method_);
   seconds_ = new QSpinBox(this);
   seconds_->setObjectName("seconds");
@@ -80,6 +95,18 @@ GazeCalibrationPage::GazeCalibrationPage(LiveGazeTracker& tracker, const QString
   resize(640, 460);
 }
 
+bool GazeCalibrationPage::speakerFrames() const { return frames_source_->currentData().toString() == "speaker"; }
+
+void GazeCalibrationPage::fillMethods() {
+  // On the speaker's frames, one target only: its mean or median (Fig. 12's Spk-Mean, Spk-Med).
+  method_->clear();
+  if (speakerFrames()) {
+    for (BiasMethod m : {BiasMethod::Median, BiasMethod::Mean}) method_->addItem(biasMethodName(m), biasMethodName(m));
+  } else {
+    for (BiasMethod m : {BiasMethod::LMedS, BiasMethod::Affine, BiasMethod::Median, BiasMethod::Mean}) method_->addItem(biasMethodName(m), biasMethodName(m));
+  }
+}
+
 void GazeCalibrationPage::collect() {
   frames_.clear();
   profile_.reset();
@@ -88,8 +115,11 @@ void GazeCalibrationPage::collect() {
   result_->clear();
   state_ = State::Collecting;
   start_time_ = -1;  // from the next sample's lab time
+  onsets_.clear();
   collect_->setEnabled(false);
-  status_->setText(tr("Collecting: the participant looks at the targets the lab names…"));
+  frames_source_->setEnabled(false);
+  status_->setText(speakerFrames() ? tr("Collecting: the robot speaks now and then; the participant need do nothing…")
+                                   : tr("Collecting: the participant looks at the targets the lab names…"));
 }
 
 void GazeCalibrationPage::addSamples(const std::vector<LiveGaze>& samples) {
@@ -98,25 +128,44 @@ void GazeCalibrationPage::addSamples(const std::vector<LiveGaze>& samples) {
     if (start_time_ < 0) {
       start_time_ = g.sim_time;
       collect_until_ = start_time_ + seconds_->value();
+      next_remark_ = start_time_ + 1;
     }
     if (g.sim_time > collect_until_) break;
+    if (speakerFrames()) {
+      // A remark every few seconds while there is time for the look that follows it.
+      if (g.sim_time >= next_remark_ && g.sim_time + SpeakerWindowOptions{}.end_s <= collect_until_) {
+        say_(kRemarks[onsets_.size() % (sizeof kRemarks / sizeof *kRemarks)]);
+        onsets_.push_back(g.sim_time);
+        next_remark_ = g.sim_time + kRemarkEveryS;
+      }
+      const SpeakerWindowOptions w;
+      const bool listening = std::any_of(onsets_.begin(), onsets_.end(), [&](double o) { return g.sim_time >= o + w.start_s && g.sim_time <= o + w.end_s; });
+      if (!listening || g.sample.source != GazeSource::Eyes || g.sample.event != GazeEvent::Fixation || !g.robot_face_point) continue;
+      frames_.push_back(biasFrame(g.sample.head_pose, {g.sample.gaze.origin, g.measured}, *g.robot_face_point, g.robot_face_point));
+      continue;
+    }
     // The eyes' own gaze (before any correction applied now) on a known target.
     if (g.sample.source != GazeSource::Eyes || !g.known_target_point) continue;
     frames_.push_back(biasFrame(g.sample.head_pose, {g.sample.gaze.origin, g.measured}, *g.known_target_point, g.robot_face_point));
   }
   const double now = samples.back().sim_time;
   progress_->setValue(static_cast<int>(100.0 * std::clamp((now - start_time_) / seconds_->value(), 0.0, 1.0)));
-  status_->setText(tr("Collecting: %1 frames on known targets").arg(frames_.size()));
+  status_->setText(speakerFrames() ? tr("Collecting: %1 frames after %2 remarks").arg(frames_.size()).arg(onsets_.size())
+                                   : tr("Collecting: %1 frames on known targets").arg(frames_.size()));
   if (now >= collect_until_) compute();
 }
 
 void GazeCalibrationPage::compute() {
   collect_->setEnabled(true);
+  frames_source_->setEnabled(true);
   progress_->setValue(100);
   const size_t split = frames_.size() * 6 / 10;
   if (split < 10 || frames_.size() - split < 5) {
     state_ = State::Idle;
-    status_->setText(tr("Too few frames on known targets (%1): is the face tracked? Collect again.").arg(frames_.size()));
+    status_->setText(speakerFrames() ? tr("Too few frames after the robot's remarks (%1): is the face tracked, and does the participant turn to the "
+                                          "robot? Collect again, for longer.")
+                                           .arg(frames_.size())
+                                     : tr("Too few frames on known targets (%1): is the face tracked? Collect again.").arg(frames_.size()));
     return;
   }
   const BiasMethod method = *biasMethodFromName(method_->currentData().toString().toStdString());
@@ -126,7 +175,7 @@ void GazeCalibrationPage::compute() {
   after_deg_ = meanGazeErrorDeg(test, checked);
   GazeProfile p;
   p.participant = participant_->text().toStdString();
-  p.method = biasMethodName(method);
+  p.method = std::string(speakerFrames() ? "speaker-" : "") + biasMethodName(method);
   p.bias = estimateGazeBias(frames_, method);  // the profile: every frame
   profile_ = p;
   state_ = State::Computed;

@@ -3,8 +3,13 @@
 // looks at known targets, fit the bias (mean, median or LMedS) on the first 60% of the frames
 // and show the error before and after on the rest, then save the profile (fitted on all frames)
 // and apply it to the live gaze. The participant is named by a pseudonymous ID only.
+// Without targets (seed 001 §4, §7.4: Spk-Mean, Spk-Med): the robot says something every few
+// seconds through `say`, and the frames are the eyes' gaze 1.0-2.2 s after each remark, when a
+// listener looks at the speaker, with the robot's face as their target.
 #include <QDialog>
+#include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "attention/bias_correction.h"
@@ -22,7 +27,9 @@ namespace gazelab {
 class GazeCalibrationPage : public QDialog {
   Q_OBJECT
  public:
-  GazeCalibrationPage(LiveGazeTracker& tracker, const QString& profile_dir, QWidget* parent = nullptr);
+  // `say`: the robot speaks (queued to the lab); without it the speaker-based frames are not offered.
+  GazeCalibrationPage(LiveGazeTracker& tracker, const QString& profile_dir, std::function<void(const std::string&)> say = {},
+                      QWidget* parent = nullptr);
 
   // The live samples as they come (the main window forwards them).
   void addSamples(const std::vector<LiveGaze>& samples);
@@ -37,15 +44,22 @@ class GazeCalibrationPage : public QDialog {
 
   QLineEdit* participantEdit() const { return participant_; }
   QSpinBox* secondsBox() const { return seconds_; }
+  QComboBox* framesBox() const { return frames_source_; }  // "targets" or "speaker"
+  int remarksMade() const { return static_cast<int>(onsets_.size()); }
 
  private:
   void collect();
   void compute();
   void save();
+  void fillMethods();
+  bool speakerFrames() const;
 
   LiveGazeTracker& tracker_;
   QLineEdit *participant_, *file_;
-  QComboBox* method_;
+  QComboBox *method_, *frames_source_;
+  std::function<void(const std::string&)> say_;
+  std::vector<double> onsets_;  // lab times of the page's remarks
+  double next_remark_ = 0;
   QSpinBox* seconds_;
   QProgressBar* progress_;
   QPushButton *collect_, *save_;

@@ -114,9 +114,11 @@ TEST(ParticipantsEvaluation, TheSpeakingContextIsLearnedOnTheOthers) {
     sessions.push_back(e);
   }
   const ParticipantsEvaluation e = summariseParticipants(sessions);
-  ASSERT_EQ(e.vfoa_speaking.size(), 3u);
+  ASSERT_EQ(e.vfoa_contexts.size(), 1u);  // no protocol asks for a target here: speaking only
+  ASSERT_EQ(e.vfoa_contexts[0].first, VfoaContextKind::Speaking);
+  ASSERT_EQ(e.vfoa_contexts[0].second.size(), 3u);
   // results[1]: the baseline, head only, offline.
-  const double without = e.sessions[0].vfoa->results[1].rate(), with = e.vfoa_speaking[0].results[1].rate();
+  const double without = e.sessions[0].vfoa->results[1].rate(), with = e.vfoa_contexts[0].second[0].results[1].rate();
   std::printf("baseline, head only: %.1f%% without the context, %.1f%% with it\n", 100 * without, 100 * with);
   EXPECT_NEAR(without, 0.6, 0.05);
   EXPECT_GT(with, 0.95);

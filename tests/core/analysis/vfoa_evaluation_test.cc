@@ -71,5 +71,46 @@ TEST(VfoaEvaluation, ScoresOnlyFramesWithATruth) {
     if (m.model != "nearest") EXPECT_EQ(m.right, 2) << m.model;  // looking straight at the robot: frames 0 and 3
 }
 
+// The asked-target context, tied over targets so that sessions asking for different targets
+// teach one another: two training sessions with their own target names, each looking at the
+// asked target on 3 frames of 4; a third session whose head lies halfway between two targets is
+// decided by which one the protocol asks for. The prior acts through the transitions (Eq. 8), so
+// a shift it alone supports must pay for itself over the step: 5-s steps do (2-s steps do not).
+TEST(VfoaEvaluation, TheAskedTargetContextIsLearnedOnSessionsWithOtherTargets) {
+  auto session = [](std::vector<std::string> names, double head_pan_deg, bool with_truth) {
+    VfoaSessionData d;
+    d.names = std::move(names);
+    for (int k = 0; k < 600; ++k) {
+      VfoaObservation o;
+      o.t = k / 30.0;
+      o.head = ViewAngles{deg2rad(head_pan_deg), 0};
+      o.targets = {ViewAngles{0, 0}, ViewAngles{deg2rad(20), 0}};
+      d.track.push_back(o);
+      const int asked = (k / 150) % 2;  // five seconds each, as a protocol's step
+      d.asked.push_back(asked);
+      d.truth.push_back(with_truth ? (k % 4 == 3 ? 1 - asked : asked) : asked);
+      d.nearest.push_back(2);
+    }
+    return d;
+  };
+  const VfoaSessionData a = session({"marker:a", "marker:b"}, 10, true), b = session({"cube", "ball"}, 10, true);
+  const VfoaLearnedContext learned = learnVfoaContext({&a, &b});
+  // 900 of 1200 frames on the asked target, alpha = 120 / 3: (900 + 40) / (1200 + 120).
+  EXPECT_NEAR(learned.asked_share, 940.0 / 1320.0, 1e-9);
+  EXPECT_EQ(learned.asked_frames, 1200);
+  // The third session: each frame's focus is the asked target; the head, at 10 deg, says nothing.
+  const VfoaSessionData test = session({"robot_face", "screen"}, 10, false);
+  VfoaEvaluationOptions options;
+  options.alpha_pan = options.alpha_tilt = 1.0;
+  const double without = evaluateVfoa(test, options).results[1].rate();
+  const auto [with_data, table] = withVfoaContext(test, learned, VfoaContextKind::Asked);
+  EXPECT_EQ(table.b.size(), 2u * 4u);  // speaking or not, times nothing asked or one of the 3 states
+  EXPECT_EQ(with_data.track[170].context, 2 * (1 + 1));
+  const double with = evaluateVfoa(with_data, options, &table).results[1].rate();
+  std::printf("baseline, head halfway between two targets: %.1f%% without the asked target, %.1f%% with it\n", 100 * without, 100 * with);
+  EXPECT_LT(without, 0.6);
+  EXPECT_GT(with, 0.95);
+}
+
 }  // namespace
 }  // namespace gazelab

@@ -238,6 +238,11 @@ class SequencerPanelTest : public QObject {
                 log.keys, log.retries, frames, 100 * share, p->fixationsAccepted(), static_cast<long long>(p->status().kinect_frames));
     QVERIFY(frames > 5 * 40);
     QVERIFY(share >= 0.85);
+    // The dock's attention line: the live focus on the asked marker while it was asked.
+    const auto [asked, right] = p->focusOnAskedTarget();
+    std::printf("the live focus was the asked target in %d of %d samples\n", right, asked);
+    QVERIFY(asked > 100);
+    QVERIFY(right >= 0.7 * asked);
     // The panel marked each fixation's step as the current one, and the 3D view had its target.
     QCOMPARE(log.current_marked, 5);
     QCOMPARE(log.asked_points, 5);

@@ -2,6 +2,7 @@
 // through Participant ▸ Gaze calibration, as seed 001 §3-4 does: collect, compute, see the error
 // before and after, save and apply. The saved profile reads back; the live gaze is then corrected.
 #include <QApplication>
+#include <QComboBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -96,6 +97,40 @@ class GazeCalibrationPageTest : public QObject {
     page->findChild<QLineEdit*>("profile_file")->setText("/proc/gazelab/P07.gaze");
     QTest::mouseClick(page->findChild<QPushButton*>("save"), Qt::LeftButton);
     QVERIFY(page->findChild<QLabel*>("status")->text().startsWith("Not saved"));
+  }
+
+  // Without targets (Fig. 12's Spk-Med): the page makes the robot speak every 5 s and fits the
+  // bias on the eyes' gaze 1.0-2.2 s after each remark, on the robot's face; the participant, who
+  // turns to the speaker on most remarks, is never asked to look anywhere. The held-out frames
+  // are the later remarks' windows, so the fit is checked on the same kind of frame.
+  void speakerFramesNeedNoTargets() {
+    QTemporaryDir dir;
+    LabConfig lab = LabConfig::load(defaultLabFilePath());
+    lab.participant.bias_deg = Eigen::Vector2d(6.0, 8.0);
+    MainWindow w(lab, 3);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    GazeCalibrationPage* page = w.openGazeCalibration();
+    QVERIFY(page);
+    page->participantEdit()->setText("P08");
+    page->findChild<QLineEdit*>("profile_file")->setText(dir.filePath("P08.gaze"));
+    QComboBox* frames = page->framesBox();
+    frames->setCurrentIndex(frames->findData("speaker"));
+    QComboBox* method = page->findChild<QComboBox*>("method");
+    QCOMPARE(method->count(), 2);  // median and mean only
+    method->setCurrentIndex(method->findData("median"));
+    page->secondsBox()->setValue(60);
+    QTest::mouseClick(page->findChild<QPushButton*>("collect"), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(page->state() != GazeCalibrationPage::State::Collecting, 400000);
+    std::printf("%s\n%d remarks, %d frames\n", qPrintable(page->findChild<QLabel*>("result")->text()), page->remarksMade(), page->collectedFrames());
+    QVERIFY2(page->state() == GazeCalibrationPage::State::Computed, qPrintable(page->findChild<QLabel*>("status")->text()));
+    QVERIFY(page->remarksMade() >= 10);
+    QVERIFY(page->collectedFrames() >= 30);
+    QCOMPARE(page->profile()->method, std::string("speaker-median"));
+    QVERIFY(page->errorAfterDeg() < page->errorBeforeDeg());
+    QTest::mouseClick(page->findChild<QPushButton*>("save"), Qt::LeftButton);
+    QCOMPARE(loadGazeProfile(dir.filePath("P08.gaze").toStdString()).method, std::string("speaker-median"));
+    QVERIFY(w.gazeTracker().bias().has_value());
   }
 };
 
