@@ -292,7 +292,7 @@ bool SequencerPanel::start() {
   plan_ = r.plan;
   gaze_->clear();
   focus_->clear();
-  asked_frames_ = asked_right_ = 0;
+  asked_ = {};
   steps_->clear();
   for (const PlannedStep& s : plan_->steps) steps_->addItem(q(s.label));
   shown_step_ = -1;
@@ -434,8 +434,9 @@ void SequencerPanel::addSamples(const std::vector<LiveGaze>& fresh) {
     runner_.protocolGaze(g.sample);  // for wait_fixation
     fixation_.add(g.sample);
     if (!fixation_.target().empty() && g.focus_probability > 0) {
-      ++asked_frames_;
-      asked_right_ += g.focus == fixation_.target();
+      ++asked_.samples;
+      asked_.focus += g.focus == fixation_.target();
+      asked_.ray += g.sample.target == fixation_.target();
     }
   }
   // The attention model's focus, and whether it is what the step asks for.

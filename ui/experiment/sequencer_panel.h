@@ -48,9 +48,13 @@ class SequencerPanel : public QWidget {
   const FixationAcceptance& fixation() const { return fixation_; }
   // Fixations the live gaze held long enough (one per asked target and step) in this run.
   int fixationsAccepted() const { return accepted_count_; }
-  // Of this run's live samples while a target was asked, how many had a focus (the attention
-  // model's) and how many of those were the asked target.
-  std::pair<int, int> focusOnAskedTarget() const { return {asked_frames_, asked_right_}; }
+  // Of this run's live samples while a target was asked: how many had a focus (the attention
+  // model's), how many of those were on the asked target, and how many of those had the asked
+  // target as the gaze ray's own (the nearest-target rule).
+  struct AskedCounts {
+    int samples = 0, focus = 0, ray = 0;
+  };
+  AskedCounts focusOnAskedTarget() const { return asked_; }
 
  signals:
   void objectPlaced(const QString& object, const QString& marker);  // for the live gaze's targets
@@ -85,7 +89,7 @@ class SequencerPanel : public QWidget {
   int fixation_step_ = -1;
   bool fixation_counted_ = false;
   int accepted_count_ = 0;
-  int asked_frames_ = 0, asked_right_ = 0;
+  AskedCounts asked_;
 };
 
 }  // namespace gazelab

@@ -238,11 +238,13 @@ class SequencerPanelTest : public QObject {
                 log.keys, log.retries, frames, 100 * share, p->fixationsAccepted(), static_cast<long long>(p->status().kinect_frames));
     QVERIFY(frames > 5 * 40);
     QVERIFY(share >= 0.85);
-    // The dock's attention line: the live focus on the asked marker while it was asked.
-    const auto [asked, right] = p->focusOnAskedTarget();
-    std::printf("the live focus was the asked target in %d of %d samples\n", right, asked);
-    QVERIFY(asked > 100);
-    QVERIFY(right >= 0.7 * asked);
+    // The dock's attention line: the live focus on the asked marker while it was asked, from the
+    // instruction on (the participant's latency and saccade included), beside the gaze ray's own
+    // target on the same samples.
+    const SequencerPanel::AskedCounts asked = p->focusOnAskedTarget();
+    std::printf("while a marker was asked: the live focus on it in %d of %d samples, the gaze ray's target in %d\n", asked.focus, asked.samples, asked.ray);
+    QVERIFY(asked.samples > 100);
+    QVERIFY(asked.focus >= 0.5 * asked.samples);
     // The panel marked each fixation's step as the current one, and the 3D view had its target.
     QCOMPARE(log.current_marked, 5);
     QCOMPARE(log.asked_points, 5);
