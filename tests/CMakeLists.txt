@@ -197,6 +197,13 @@ add_test(NAME app.cli.VfoaOnASimulatedGroup
 set_tests_properties(app.cli.VfoaOnASimulatedGroup PROPERTIES TIMEOUT 300
   PASS_REGULAR_EXPRESSION "group .*4 people \\(one walks past\\).*learned +from .*people together.*FRR +walker.*nearest target, head.*g3 \\+ eyes, together.*bad_truth.csv:3: person: 'p3' where the tracks' row 3 has 'p2'.*vfoa group cli ok"
   FAIL_REGULAR_EXPRESSION "FAIL:")
+# Two simulated protocol runs scored by the attention models, each with the contexts learned on
+# the other: the robot speaking, the protocol's asked target, and both.
+add_test(NAME app.cli.EvaluateVfoaOnProtocolRunsWithTheirContexts
+  COMMAND sh -c "rm -rf \"$1\" && \"$0\" run E2 --lab sim --participant P01 --seed 7 --out \"$1/a\" --no-head-cameras > /dev/null && \"$0\" run E2 --lab sim --participant P02 --seed 8 --out \"$1/b\" --no-head-cameras > /dev/null && \"$0\" evaluate \"$1/a\" \"$1/b\" --vfoa"
+          $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_vfoa_protocols)
+set_tests_properties(app.cli.EvaluateVfoaOnProtocolRunsWithTheirContexts PROPERTIES TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "vfoa model +context.*g1 +none.*g1 +speaking.*g1 +asked.*g1 +both")
 add_test(NAME app.cli.BenchVfoa COMMAND gazelab-cli bench vfoa --minutes 1)
 set_tests_properties(app.cli.BenchVfoa PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "g3 +offline Viterbi: .* ms")
 

@@ -112,6 +112,15 @@ int cmdEvaluate(const Args& a) {
       throw std::runtime_error("evaluate: " + protocol_run + " is a protocol run and " + plain +
                                " is not; evaluate protocol runs (gazelab-cli run) and simulated sessions (gazelab-cli sim) apart");
     if (protocol_run.empty()) return evaluateParticipantSessions(a);
+    // The attention models need the true focus: simulated protocol runs are then evaluated as
+    // the participants' sessions (the protocol's asked targets a context of theirs).
+    if (a.has("vfoa")) {
+      for (const std::string& dir : a.positional)
+        if (!std::filesystem::exists(dir + "/truth/ground_truth.csv"))
+          throw std::runtime_error("evaluate --vfoa: " + dir + " has no truth (truth/ground_truth.csv): the attention models are scored on simulated sessions");
+      if (a.has("out")) throw std::runtime_error("evaluate --vfoa: --out is the protocol evaluation's report; evaluate without --vfoa for it");
+      return evaluateParticipantSessions(a);
+    }
   }
   if (!a.positional.empty() && !a.has("help")) {
     // One simulated session is measured against its truth; several protocol runs, a report
