@@ -143,6 +143,7 @@ std::vector<std::vector<int>> VfoaGroupModel::decode(const std::vector<std::vect
     table.n = N;
     table.pairwise = model_.options().mapping == VfoaMapping::G3;
     HeadReferenceTracker refs(model_.options());
+    table.v.reserve(tracks[static_cast<size_t>(i)].size() * N * (table.pairwise ? N : 1));
     for (const VfoaObservation& o : tracks[static_cast<size_t>(i)]) {
       model_.emissionLog(o, refs.push(o.t, o.head), e);
       if (table.pairwise) table.v.insert(table.v.end(), e.begin(), e.end());
@@ -179,11 +180,9 @@ std::vector<std::vector<int>> VfoaGroupModel::decode(const std::vector<std::vect
     }
     return out;
   };
-  // Start: each person alone.
-  std::vector<std::vector<int>> paths;
-  for (const auto& t : tracks) paths.push_back(model_.decode(t));
-  // decode() labels gaps unfocused; the coordinate ascent works on the raw Viterbi states, which
-  // differ only in gaps: start from these and relabel gaps at the end.
+  // The first sweep decodes each person with the later ones' paths not known yet (their foci
+  // count as unknown); gaps are labelled unfocused at the end.
+  std::vector<std::vector<int>> paths(static_cast<size_t>(P));
   std::vector<double> unary;
   // A person's best path depends only on the others' paths: decoded again only when one of
   // those has changed since.
@@ -202,7 +201,7 @@ std::vector<std::vector<int>> VfoaGroupModel::decode(const std::vector<std::vect
         if (mm == i) continue;
         const auto& tm = tracks[static_cast<size_t>(mm)];
         const auto& pm = paths[static_cast<size_t>(mm)];
-        for (size_t q = 1; q < tm.size(); ++q) {
+        for (size_t q = 1; q < pm.size(); ++q) {
           if (pm[q - 1] != self) continue;
           const int f = before[mm][i][q];
           if (f < 0) continue;
@@ -212,18 +211,20 @@ std::vector<std::vector<int>> VfoaGroupModel::decode(const std::vector<std::vect
       }
       const EmissionTable& em = emissions[static_cast<size_t>(i)];
       std::vector<int> next = viterbiPath(track.size(), n, [&](size_t t, std::vector<double>& out) {
-        out.assign(N * N, kNegInf);
         if (t == 0) {
+          out.assign(N * N, kNegInf);
           for (size_t f = 0; f < N; ++f) out[f * N + f] = em.at(0, f, f) + unary[f];
           out[static_cast<size_t>(self) * N + static_cast<size_t>(self)] = kNegInf;
           return;
         }
         const double dt = track[t].t - track[t - 1].t;
+        out.resize(N * N);
         for (int k = 0; k < n; ++k) {
           int l = -1;
           if (k >= first_person_ && k < first_person_ + P && k != self) {
             const int f = before[i][k - first_person_][t];
-            if (f >= 0) l = paths[static_cast<size_t>(k - first_person_)][static_cast<size_t>(f)];
+            const auto& other = paths[static_cast<size_t>(k - first_person_)];
+            if (f >= 0 && !other.empty()) l = other[static_cast<size_t>(f)];
           }
           const double* log_row = logRow(i, k, l, dt);
           const size_t K = static_cast<size_t>(k);
