@@ -270,6 +270,8 @@ LabConfig fromDocument(const KeyValueDocument& doc) {
       p.bias_deg = r.range("bias_deg", p.bias_deg, 0.0, 30.0);
       p.alpha_pan = r.range("alpha_pan", p.alpha_pan, 0.0, 1.0);
       p.alpha_tilt = r.range("alpha_tilt", p.alpha_tilt, 0.0, 1.0);
+      p.midline = r.range("midline", p.midline, 0.0, 1.0);
+      p.recentre_s = r.range("recentre_s", p.recentre_s, 0.05, 60.0);
       p.speaker_look = r.range("speaker_look", p.speaker_look, 0.0, 1.0);
       p.speaker_latency_s = r.range("speaker_latency_s", p.speaker_latency_s, 0.0, 5.0);
       p.speaker_hold_s = r.range("speaker_hold_s", p.speaker_hold_s, 0.1, 30.0);

@@ -111,6 +111,10 @@ struct ParticipantConfig {
   Eigen::Vector2d bias_deg{2.0, 6.0};   // magnitude range of the personal gaze bias
   Eigen::Vector2d alpha_pan{0.5, 0.7};  // head share of a pan gaze shift (seed 001 §1)
   Eigen::Vector2d alpha_tilt{0.3, 0.5};
+  // The midline effect: a head turning back towards the body's midline stops short of its
+  // geometric share by this fraction of the way (0: none), then re-centres with this time constant.
+  Eigen::Vector2d midline{0.2, 0.9};
+  Eigen::Vector2d recentre_s{1.5, 5.0};
   Eigen::Vector2d dwell_s{0.8, 3.0};    // time on one target in free viewing
   // When the robot speaks: the chance that a participant looks at it (each participant's own,
   // drawn from this range), after a latency from its first word, for a while.

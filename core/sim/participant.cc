@@ -81,6 +81,9 @@ ParticipantTraits ParticipantTraits::draw(const ParticipantConfig& c, Random& rn
   Random social = rng.derive("speaker");
   t.speaker_look = social.uniform(c.speaker_look.x(), c.speaker_look.y());
   t.speaker_latency = social.uniform(c.speaker_latency_s.x(), c.speaker_latency_s.y());
+  Random head = rng.derive("midline");
+  t.midline = head.uniform(c.midline.x(), c.midline.y());
+  t.recentre_s = head.uniform(c.recentre_s.x(), c.recentre_s.y());
   return t;
 }
 
@@ -143,6 +146,14 @@ void Participant::startSaccade(const Eigen::Vector2d& to, bool micro) {
   saccade_start_ = time_;
   saccade_from_ = state_.gaze;
   saccade_to_ = to;
+  if (!micro) {
+    // The midline effect (Sheikhi & Odobez Eq. 5-6): a shift back towards the body's midline
+    // leaves the head short of its geometric share, nearer where it was.
+    const double from = wrapAngle(state_.gaze.x() - body_reference_.x()), onto = wrapAngle(to.x() - body_reference_.x());
+    const double geometric = traits_.alpha_pan * onto, head = wrapAngle(state_.head_pan - body_reference_.x());
+    const double lagging = head + traits_.alpha_pan * (onto - head);
+    midline_offset_ = std::abs(onto) < std::abs(from) ? traits_.midline * (lagging - geometric) : 0.0;
+  }
   const double amplitude = amplitudeDeg(to, state_.gaze);
   saccade_duration_ = traits_.saccade_intercept + traits_.saccade_slope * amplitude;
   if (!micro) saccades_.push_back({time_, amplitude, saccade_duration_});
@@ -254,7 +265,8 @@ void Participant::step(double dt, const GazeGoal& goal) {
   // Head: a fraction alpha of the gaze shift away from the body reference (Eq. 2, 4).
   const Eigen::Vector2d gaze_goal = in_saccade_ ? saccade_to_ : state_.gaze;
   const Eigen::Vector2d shift = panTiltDelta(gaze_goal, body_reference_);
-  Eigen::Vector2d head_goal(body_reference_.x() + traits_.alpha_pan * shift.x(),
+  midline_offset_ *= std::exp(-dt / traits_.recentre_s);
+  Eigen::Vector2d head_goal(body_reference_.x() + traits_.alpha_pan * shift.x() + midline_offset_,
                             body_reference_.y() + traits_.alpha_tilt * shift.y());
   const Eigen::Vector2d head_now(state_.head_pan, state_.head_tilt);
   Eigen::Vector2d dh = panTiltDelta(head_goal, head_now) * std::min(1.0, dt / traits_.head_time_constant);

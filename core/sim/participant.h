@@ -2,8 +2,9 @@
 // The simulated participant: a head that moves in 6 DoF (seated, or walking between floor
 // spots) and two eyes whose gaze makes fixations with microsaccades and drift, saccades on the
 // main sequence (duration = intercept + slope * amplitude), smooth pursuit of moving targets
-// with catch-up saccades, and blinks. Head-eye coordination follows seed 001 §1: the head covers
-// a fraction alpha of a gaze shift away from a body reference that drifts (Eq. 2-4).
+// with catch-up saccades, and blinks. Head-eye coordination follows Sheikhi & Odobez: the head
+// covers a fraction alpha of a gaze shift away from a body reference that drifts (Eq. 2-4); back
+// towards the body's midline it stops short, then re-centres (the midline effect, Eq. 5-6).
 //
 // Each participant's traits (eye geometry, personal gaze bias, dynamics, colours) are drawn
 // from a seed, away from any estimator's defaults. The visual axis (the ground-truth gaze) is
@@ -38,6 +39,8 @@ struct ParticipantTraits {
   double blink_duration = 0.15;      // s
   double pursuit_gain = 0.92;
   double head_time_constant = 0.25;  // s
+  double midline = 0.5;              // the midline effect's strength (Sheikhi & Odobez Eq. 5-6)
+  double recentre_s = 3.0;           // how fast the head re-centres after it
   double speaker_look = 0.8;         // the chance of looking at the robot when it speaks
   double speaker_latency = 0.6;      // s after its first word
   Rgb skin, iris, hair, lips, shirt;
@@ -117,6 +120,7 @@ class Participant {
 
   // head and body
   Eigen::Vector2d body_reference_{kPi, 0};
+  double midline_offset_ = 0;  // rad: how far the head's pan goal stays from its geometric share
   Eigen::Vector2d reference_drift_{0, 0};
   Eigen::Vector3d sway_ = Eigen::Vector3d::Zero();
   Eigen::Vector2d walk_target_;

@@ -22,6 +22,7 @@ std::string describeTruth(const SimLab& lab) {
     << "  eyeball_radius: " << t.eyeball_radius << "\n  iris_radius: " << t.iris_radius << "\n"
     << "  ipd: " << t.ipd << "\n  alpha_pan: " << t.alpha_pan << "\n  alpha_tilt: " << t.alpha_tilt << "\n"
     << "  speaker_look: " << t.speaker_look << "\n  speaker_latency: " << t.speaker_latency << "\n"
+    << "  midline: " << t.midline << "\n  recentre_s: " << t.recentre_s << "\n"
     << "  saccade_intercept_s: " << t.saccade_intercept << "\n  saccade_slope_s_per_deg: " << t.saccade_slope << "\n"
     << "kinect:\n"
     << "  color: [" << k.color.fx << ", " << k.color.fy << ", " << k.color.cx << ", " << k.color.cy << ", " << k.color.k1 << ", "
