@@ -220,109 +220,147 @@
 <context>
     <name>gazelab::GazeCalibrationPage</name>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="20"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="29"/>
         <source>Participant gaze calibration</source>
         <translation>Étalonnage du regard du participant</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="22"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="31"/>
         <source>Ask the participant to look at the targets the lab names (the robot&apos;s face, its hands, the table&apos;s markers) while the gaze is collected. The first 60% of the frames fit the bias, the rest measure it.</source>
         <translation>Demandez au participant de regarder les cibles que le labo nomme (le visage du robot, ses mains, les marqueurs de la table) pendant la collecte du regard. Les premiers 60 % des images ajustent le biais, le reste le mesure.</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="32"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="41"/>
         <source>Participant ID</source>
         <translation>Identifiant du participant</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="36"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="44"/>
+        <source>The targets the lab names</source>
+        <translation>Les cibles que le laboratoire nomme</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="45"/>
+        <source>The robot&apos;s face after it speaks (no targets)</source>
+        <translation>Le visage du robot après qu&apos;il parle (sans cibles)</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="46"/>
+        <source>Frames</source>
+        <translation>Images</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="51"/>
         <source>Method</source>
         <translation>Méthode</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="41"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="56"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="42"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="57"/>
         <source>Collect for</source>
         <translation>Collecter pendant</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="45"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="60"/>
         <source>Profile file</source>
         <translation>Fichier de profil</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="55"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="70"/>
         <source>Press Collect when the participant is seated.</source>
         <translation>Appuyez sur Collecter quand le participant est assis.</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="65"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="80"/>
         <source>Collect</source>
         <translation>Collecter</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="67"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="82"/>
         <source>Save and apply</source>
         <translation>Enregistrer et appliquer</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="70"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="85"/>
         <source>Close</source>
         <translation>Fermer</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="92"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="121"/>
+        <source>Collecting: the robot speaks now and then; the participant need do nothing…</source>
+        <translation>Collecte : le robot parle de temps en temps ; le participant n&apos;a rien à faire…</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="122"/>
         <source>Collecting: the participant looks at the targets the lab names…</source>
         <translation>Collecte : le participant regarde les cibles que le labo nomme…</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="109"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="155"/>
+        <source>Collecting: %1 frames after %2 remarks</source>
+        <translation>Collecte : %1 images après %2 remarques</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="156"/>
         <source>Collecting: %1 frames on known targets</source>
         <translation>Collecte : %1 images sur des cibles connues</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="119"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="167"/>
+        <source>Too few frames after the robot&apos;s remarks (%1): is the face tracked, and does the participant turn to the robot? Collect again, for longer.</source>
+        <translation>Trop peu d&apos;images après les remarques du robot (%1) : le visage est-il suivi, et le participant se tourne-t-il vers le robot ? Collectez de nouveau, plus longtemps.</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="170"/>
         <source>Too few frames on known targets (%1): is the face tracked? Collect again.</source>
         <translation>Trop peu d’images sur des cibles connues (%1) : le visage est-il suivi ? Collectez à nouveau.</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="134"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="187"/>
         <source>Computed from %1 frames. Save to apply it to the live gaze.</source>
         <translation>Calculé sur %1 images. Enregistrez pour l’appliquer au regard en direct.</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="135"/>
-        <source>Error on the last 40% (%1 frames): %2° before, %3° after (%4 on the first 60%: bias pan %5°, tilt %6°, %7 inliers).
-Profile (all frames): bias pan %8°, tilt %9°; gain pan %10, tilt %11.</source>
-        <translation>Erreur sur les derniers 40 % (%1 images) : %2° avant, %3° après (%4 sur les premiers 60 % : biais en lacet %5°, en tangage %6°, %7 conservées).
-Profil (toutes les images) : biais en lacet %8°, en tangage %9° ; gain en lacet %10, en tangage %11.</translation>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="188"/>
+        <source>Median error on the last 40% (%1 frames): %2° before, %3° after (%4 on the first 60%: bias pan %5°, tilt %6°, %7 inliers).</source>
+        <translation>Erreur médiane sur les derniers 40 % (%1 images) : %2° avant, %3° après (%4 sur les premiers 60 % : biais en lacet %5°, en tangage %6°, %7 conservées).</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="150"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="189"/>
+        <source>Error on the last 40% (%1 frames): %2° before, %3° after (%4 on the first 60%: bias pan %5°, tilt %6°, %7 inliers).</source>
+        <translation>Erreur sur les derniers 40 % (%1 images) : %2° avant, %3° après (%4 sur les premiers 60 % : biais en lacet %5°, en tangage %6°, %7 conservées).</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="190"/>
+        <source>Profile (all frames): bias pan %8°, tilt %9°; gain pan %10, tilt %11.</source>
+        <translation>Profil (toutes les images) : biais en lacet %8°, en tangage %9° ; gain en lacet %10, en tangage %11.</translation>
+    </message>
+    <message>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="204"/>
         <source>Where the head pose stands in for the eyes, the head covers %1 of a gaze shift in pan and %2 in tilt (the head-to-gaze model, %3 of %4 frames).</source>
         <translation>Là où la pose de la tête remplace les yeux, la tête couvre %1 d’un déplacement du regard en lacet et %2 en tangage (le modèle tête-regard, %3 images sur %4).</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="156"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="210"/>
         <source>No head-to-gaze model (too few frames): where the head pose stands in, its axis is the gaze.</source>
         <translation>Pas de modèle tête-regard (trop peu d’images) : là où la pose de la tête remplace les yeux, son axe est le regard.</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="162"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="216"/>
         <source>Not saved: the participant ID is letters, digits, &apos;-&apos; and &apos;_&apos; (a pseudonym, never a name).</source>
         <translation>Non enregistré : l’identifiant du participant est fait de lettres, de chiffres, de « - » et de « _ » (un pseudonyme, jamais un nom).</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="171"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="225"/>
         <source>Not saved: %1</source>
         <translation>Non enregistré : %1</translation>
     </message>
     <message>
-        <location filename="../ui/tracking/gaze_calibration_page.cc" line="177"/>
+        <location filename="../ui/tracking/gaze_calibration_page.cc" line="231"/>
         <source>Saved to %1 and applied to the live gaze.</source>
         <translation>Enregistré dans %1 et appliqué au regard en direct.</translation>
     </message>
@@ -722,37 +760,37 @@ Fonctionne sur le laboratoire simulé.</translation>
         <translation>Le laboratoire se rechargera depuis %1 si on le redemande (Fichier ▸ Recharger le laboratoire) une fois le protocole terminé.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="336"/>
+        <location filename="../ui/main_window.cc" line="339"/>
         <source>Quit</source>
         <translation>Quitter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="336"/>
+        <location filename="../ui/main_window.cc" line="339"/>
         <source>A protocol is running. Stop it (its session is kept up to now) and quit?</source>
         <translation>Un protocole est en cours. L&apos;arrêter (sa session est conservée jusqu&apos;ici) et quitter ?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="384"/>
+        <location filename="../ui/main_window.cc" line="390"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="384"/>
+        <location filename="../ui/main_window.cc" line="390"/>
         <source>no</source>
         <translation>non</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="385"/>
+        <location filename="../ui/main_window.cc" line="391"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="393"/>
+        <location filename="../ui/main_window.cc" line="399"/>
         <source>lab time %1 s · frame %2 · looking at: %3</source>
         <translation>temps du labo %1 s · image %2 · regarde : %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="396"/>
+        <location filename="../ui/main_window.cc" line="402"/>
         <source>(in flight)</source>
         <translation>(en mouvement)</translation>
     </message>
@@ -927,154 +965,169 @@ Fonctionne sur le laboratoire simulé.</translation>
         <translation>Lancer le protocole</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="195"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="199"/>
         <source>Next (Space)</source>
         <translation>Suivant (Espace)</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="196"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="200"/>
         <source>Stop (Esc)</source>
         <translation>Arrêt (Échap)</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="197"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="201"/>
         <source>Pause (P)</source>
         <translation>Pause (P)</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="251"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="256"/>
         <source>The participant cannot start a session: %1</source>
         <translation>Le participant ne peut pas commencer de session : %1</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="256"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="261"/>
         <source>No protocol file is chosen (%1 holds none).</source>
         <translation>Aucun fichier de protocole choisi (%1 n&apos;en contient aucun).</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="267"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="272"/>
         <source>The protocol is refused:
 %1</source>
         <translation>Le protocole est refusé :
 %1</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="272"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="277"/>
         <source>The sessions folder %1 cannot be made.</source>
         <translation>Le dossier des sessions %1 ne peut pas être créé.</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="299"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="306"/>
         <source>%1 for %2, seed %3, into %4</source>
         <translation>%1 pour %2, graine %3, dans %4</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="340"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="347"/>
         <source>Paused: the robot is stopped. Resume (P) starts this step again.</source>
         <translation>En pause : le robot est arrêté. Reprendre (P) recommence cette étape.</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="343"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="350"/>
         <source> (%1 s)</source>
         <translation> (%1 s)</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="345"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="352"/>
         <source>Running: %1</source>
         <translation>En cours : %1</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="347"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="354"/>
         <source>Fixation on %1: press Space when the participant has held it</source>
         <translation>Fixation sur %1 : appuyez sur Espace quand le participant l&apos;a tenue</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="348"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="355"/>
         <source>The participant answers: press Space when they have finished</source>
         <translation>Le participant répond : appuyez sur Espace quand il a fini</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="349"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="356"/>
         <source>Walking to %1: press Space when the participant has arrived</source>
         <translation>Marche vers %1 : appuyez sur Espace quand le participant est arrivé</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="352"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="359"/>
         <source>%1 on %2</source>
         <translation>%1 sur %2</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="353"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="360"/>
         <source>Place the objects: %1; then press Space</source>
         <translation>Placez les objets : %1 ; puis appuyez sur Espace</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="355"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="362"/>
         <source>Waiting for the operator</source>
         <translation>En attente de l&apos;opérateur</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="355"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="362"/>
         <source>: press Space</source>
         <translation> : appuyez sur Espace</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="359"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="366"/>
         <source>Annotate with the keys %1; Space ends the step</source>
         <translation>Annotez avec les touches %1 ; Espace termine l&apos;étape</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="379"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="386"/>
         <source>step %1 of %2 · %3 s · total %4 s · %5 frames</source>
         <translation>étape %1 sur %2 · %3 s · total %4 s · %5 images</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="397"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="404"/>
         <source>The robot&apos;s sentences are spoken aloud (espeak-ng).</source>
         <translation>Les phrases du robot sont dites à voix haute (espeak-ng).</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="398"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="405"/>
         <source>The robot&apos;s sentences are not spoken aloud (espeak-ng is not installed, or the run is not in real time).</source>
         <translation>Les phrases du robot ne sont pas dites à voix haute (espeak-ng n&apos;est pas installé, ou le déroulé n&apos;est pas en temps réel).</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="408"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="415"/>
         <source>%1 finished: %2 steps, %3 frames; the session is in %4</source>
         <translation>%1 terminé : %2 étapes, %3 images ; la session est dans %4</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="414"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="421"/>
         <source>The protocol could not start: %1</source>
         <translation>Le protocole n&apos;a pas pu démarrer : %1</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="416"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="423"/>
         <source>%1 aborted at step %2 (%3); the session up to then is in %4</source>
         <translation>%1 interrompu à l&apos;étape %2 (%3) ; la session jusque-là est dans %4</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="436"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="444"/>
+        <source>Attention: %1 (%2%)</source>
+        <translation>Attention : %1 (%2 %)</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="446"/>
+        <source>the asked target</source>
+        <translation>la cible demandée</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="447"/>
+        <source>not the asked target (%1)</source>
+        <translation>pas la cible demandée (%1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="455"/>
         <source>Live gaze: none (%1)</source>
         <translation>Regard en direct : aucun (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="437"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="456"/>
         <source>Live gaze on %1</source>
         <translation>Regard en direct sur %1</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="437"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="456"/>
         <source>no target</source>
         <translation>aucune cible</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="440"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="459"/>
         <source>%1 held: accepted</source>
         <translation>%1 tenue : acceptée</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="443"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="462"/>
         <source> · holding %1 for %2 s</source>
         <translation> · tient %1 depuis %2 s</translation>
     </message>

@@ -361,7 +361,10 @@ void MainWindow::refresh() {
   sequencer_->showSnapshot(s);
   sequencer_->addSamples(fresh);
   scene_->showAskedTarget(s.protocol.running ? s.protocol.asked_point : std::nullopt);
-  if (gaze_calibration_) gaze_calibration_->addSamples(fresh);
+  if (gaze_calibration_) {
+    gaze_calibration_->setLabTime(s.sim_time);
+    gaze_calibration_->addSamples(fresh);
+  }
   // What the tracker saw, drawn on the colour image, while its newest sample is recent.
   const std::optional<LiveGaze> g = gaze_->latest();
   const bool recent = g && s.color_stamp - g->sample.stamp <= fromSeconds(0.25);

@@ -321,6 +321,14 @@ double meanGazeErrorDeg(const std::vector<BiasFrame>& frames, const std::optiona
   return sum / static_cast<double>(frames.size());
 }
 
+double medianGazeErrorDeg(const std::vector<BiasFrame>& frames, const std::optional<GazeBias>& bias) {
+  if (frames.empty()) return 0;
+  std::vector<double> e;
+  for (const BiasFrame& f : frames) e.push_back(rad2deg(angleBetween(bias ? correctGaze(f.measured, *bias) : f.measured, f.target)));
+  std::nth_element(e.begin(), e.begin() + static_cast<long>(e.size() / 2), e.end());
+  return e[e.size() / 2];
+}
+
 std::vector<std::pair<std::int64_t, std::int64_t>> speakerWindows(const std::vector<std::int64_t>& onsets,
                                                                   const SpeakerWindowOptions& o) {
   std::vector<std::pair<std::int64_t, std::int64_t>> w;

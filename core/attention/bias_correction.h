@@ -86,6 +86,9 @@ Eigen::Vector3d standInGaze(const Pose& head_pose, const Eigen::Vector3d& refere
 // Mean angle (deg) between each frame's gaze, corrected when a bias is given, and its target;
 // 0 for no frames.
 double meanGazeErrorDeg(const std::vector<BiasFrame>& frames, const std::optional<GazeBias>& bias);
+// The median of the same angles: for frames of which some are not on their target (a listener
+// who did not turn to the speaker).
+double medianGazeErrorDeg(const std::vector<BiasFrame>& frames, const std::optional<GazeBias>& bias);
 
 // Speaker-based frame selection: the time windows [onset + start, onset + end] (seconds) after
 // each speech onset (nanoseconds), in which a listener looks at the speaker.

@@ -152,7 +152,8 @@ void Participant::startSaccade(const Eigen::Vector2d& to, bool micro) {
     const double from = wrapAngle(state_.gaze.x() - body_reference_.x()), onto = wrapAngle(to.x() - body_reference_.x());
     const double geometric = traits_.alpha_pan * onto, head = wrapAngle(state_.head_pan - body_reference_.x());
     const double lagging = head + traits_.alpha_pan * (onto - head);
-    midline_offset_ = std::abs(onto) < std::abs(from) ? traits_.midline * (lagging - geometric) : 0.0;
+    // Only a real return (over 10 degrees of pan): the head barely takes part in small shifts.
+    midline_offset_ = std::abs(from) - std::abs(onto) > deg2rad(10) ? traits_.midline * (lagging - geometric) : 0.0;
   }
   const double amplitude = amplitudeDeg(to, state_.gaze);
   saccade_duration_ = traits_.saccade_intercept + traits_.saccade_slope * amplitude;

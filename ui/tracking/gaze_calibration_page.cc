@@ -132,11 +132,13 @@ void GazeCalibrationPage::addSamples(const std::vector<LiveGaze>& samples) {
     }
     if (g.sim_time > collect_until_) break;
     if (speakerFrames()) {
-      // A remark every few seconds while there is time for the look that follows it.
-      if (g.sim_time >= next_remark_ && g.sim_time + SpeakerWindowOptions{}.end_s <= collect_until_) {
+      // A remark every few seconds while there is time for the look that follows it, stamped
+      // with the lab's time (the robot says it at the lab's next step).
+      const double now = std::max(lab_time_, g.sim_time);
+      if (now >= next_remark_ && now + SpeakerWindowOptions{}.end_s <= collect_until_) {
         say_(kRemarks[onsets_.size() % (sizeof kRemarks / sizeof *kRemarks)]);
-        onsets_.push_back(g.sim_time);
-        next_remark_ = g.sim_time + kRemarkEveryS;
+        onsets_.push_back(now);
+        next_remark_ = now + kRemarkEveryS;
       }
       const SpeakerWindowOptions w;
       const bool listening = std::any_of(onsets_.begin(), onsets_.end(), [&](double o) { return g.sim_time >= o + w.start_s && g.sim_time <= o + w.end_s; });
@@ -171,8 +173,10 @@ void GazeCalibrationPage::compute() {
   const BiasMethod method = *biasMethodFromName(method_->currentData().toString().toStdString());
   const std::vector<BiasFrame> fit(frames_.begin(), frames_.begin() + static_cast<long>(split)), test(frames_.begin() + static_cast<long>(split), frames_.end());
   const GazeBias checked = estimateGazeBias(fit, method);
-  before_deg_ = meanGazeErrorDeg(test, std::nullopt);
-  after_deg_ = meanGazeErrorDeg(test, checked);
+  // The speaker's frames hold some where the listener did not turn: their median, not mean.
+  const bool speaker = speakerFrames();
+  before_deg_ = speaker ? medianGazeErrorDeg(test, std::nullopt) : meanGazeErrorDeg(test, std::nullopt);
+  after_deg_ = speaker ? medianGazeErrorDeg(test, checked) : meanGazeErrorDeg(test, checked);
   GazeProfile p;
   p.participant = participant_->text().toStdString();
   p.method = std::string(speakerFrames() ? "speaker-" : "") + biasMethodName(method);
@@ -181,8 +185,9 @@ void GazeCalibrationPage::compute() {
   state_ = State::Computed;
   save_->setEnabled(true);
   status_->setText(tr("Computed from %1 frames. Save to apply it to the live gaze.").arg(frames_.size()));
-  result_->setText(tr("Error on the last 40% (%1 frames): %2° before, %3° after (%4 on the first 60%: bias pan %5°, tilt %6°, %7 inliers).\n"
-                      "Profile (all frames): bias pan %8°, tilt %9°; gain pan %10, tilt %11.")
+  const QString errors = speaker ? tr("Median error on the last 40% (%1 frames): %2° before, %3° after (%4 on the first 60%: bias pan %5°, tilt %6°, %7 inliers).")
+                                 : tr("Error on the last 40% (%1 frames): %2° before, %3° after (%4 on the first 60%: bias pan %5°, tilt %6°, %7 inliers).");
+  result_->setText((errors + "\n" + tr("Profile (all frames): bias pan %8°, tilt %9°; gain pan %10, tilt %11."))
                        .arg(test.size())
                        .arg(before_deg_, 0, 'f', 2)
                        .arg(after_deg_, 0, 'f', 2)

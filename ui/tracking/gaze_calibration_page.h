@@ -31,8 +31,10 @@ class GazeCalibrationPage : public QDialog {
   GazeCalibrationPage(LiveGazeTracker& tracker, const QString& profile_dir, std::function<void(const std::string&)> say = {},
                       QWidget* parent = nullptr);
 
-  // The live samples as they come (the main window forwards them).
+  // The live samples as they come (the main window forwards them), and the lab's time now: the
+  // samples lag it by the tracker's time, and a remark is said at the lab's time, not theirs.
   void addSamples(const std::vector<LiveGaze>& samples);
+  void setLabTime(double sim_time) { lab_time_ = sim_time; }
 
   enum class State { Idle, Collecting, Computed, Saved };
   State state() const { return state_; }
@@ -59,7 +61,7 @@ class GazeCalibrationPage : public QDialog {
   QComboBox *method_, *frames_source_;
   std::function<void(const std::string&)> say_;
   std::vector<double> onsets_;  // lab times of the page's remarks
-  double next_remark_ = 0;
+  double next_remark_ = 0, lab_time_ = -1;
   QSpinBox* seconds_;
   QProgressBar* progress_;
   QPushButton *collect_, *save_;

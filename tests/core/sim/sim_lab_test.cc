@@ -283,5 +283,22 @@ TEST(SimLab, AParticipantTurnsToTheRobotWhenItSpeaks) {
   EXPECT_GE(turned, static_cast<int>(0.5 * static_cast<double>(speech.size())));
 }
 
+// Speech from outside the lab's own remarks (an operator, a calibration page) is heard too, but
+// not what was said while the participant was not free to turn (more than half a second ago).
+TEST(SimLab, AParticipantHearsTheRobotWhoeverMakesItSpeak) {
+  SimLab sim(LabConfig::load(defaultLabFilePath()), 3);
+  int turned = 0, said = 0;
+  for (int k = 0; k < 60 * 30; ++k) {
+    if (k % 150 == 30) {
+      sim.robot().say("Look at me, please.");
+      ++said;
+    }
+    sim.step(1.0 / 30);
+    if (k % 150 == 30 + static_cast<int>(30 * (sim.participantTraits().speaker_latency + 0.3))) turned += sim.groundTruth().goal == "robot_face";
+  }
+  std::printf("%d remarks from outside; on the robot's face after %d (the participant's chance %.2f)\n", said, turned, sim.participantTraits().speaker_look);
+  EXPECT_GE(turned, said / 2);
+}
+
 }  // namespace
 }  // namespace gazelab

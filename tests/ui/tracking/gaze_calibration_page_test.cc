@@ -102,7 +102,8 @@ class GazeCalibrationPageTest : public QObject {
   // Without targets (Fig. 12's Spk-Med): the page makes the robot speak every 5 s and fits the
   // bias on the eyes' gaze 1.0-2.2 s after each remark, on the robot's face; the participant, who
   // turns to the speaker on most remarks, is never asked to look anywhere. The held-out frames
-  // are the later remarks' windows, so the fit is checked on the same kind of frame.
+  // are the later remarks' windows, so the fit is checked on the same kind of frame, by the median
+  // error (some windows hold a look elsewhere).
   void speakerFramesNeedNoTargets() {
     QTemporaryDir dir;
     LabConfig lab = LabConfig::load(defaultLabFilePath());
