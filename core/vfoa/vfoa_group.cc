@@ -227,7 +227,11 @@ std::vector<std::vector<int>> VfoaGroupModel::decode(const std::vector<std::vect
           }
           const double* log_row = logRow(i, k, l, dt);
           const size_t K = static_cast<size_t>(k);
-          for (size_t f = 0; f < N; ++f) out[K * N + f] = log_row[f] + em.at(t, K, f) + unary[t * N + f];
+          // The emission and the others' terms of each state, one row for all but G3's pairs.
+          const double* e = em.pairwise ? &em.v[(t * N + K) * N] : &em.v[t * N];
+          const double* u = &unary[t * N];
+          double* o = &out[K * N];
+          for (size_t f = 0; f < N; ++f) o[f] = log_row[f] + e[f] + u[f];
         }
       });
       if (next != paths[static_cast<size_t>(i)]) {
