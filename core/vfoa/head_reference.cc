@@ -31,7 +31,7 @@ class HeadReferenceTracker::Impl {
   explicit Impl(const VfoaOptions& o) : o_(o) {}
 
   HeadReference push(double t, std::optional<ViewAngles> head) {
-    if (head && !(std::isfinite(head->pan) && std::isfinite(head->tilt))) head.reset();
+    if (!finiteAngles(head)) head.reset();
     if (head) {
       window_samples_.push_back({t, *head});
       window_.add(*head);

@@ -15,8 +15,6 @@ constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 
 enum Kind { kUnfocused, kObject, kPerson, kMutual, kLooking, kKinds };
 
-bool finiteHead(const VfoaObservation& o) { return o.head && std::isfinite(o.head->pan) && std::isfinite(o.head->tilt); }
-
 double dwellOf(const VfoaGroupOptions& o, int kind) {
   switch (kind) {
     case kUnfocused: return o.dwell_unfocused_s;
@@ -29,14 +27,20 @@ double dwellOf(const VfoaGroupOptions& o, int kind) {
 
 // Person k's frame before each of person i's frames: the latest strictly earlier one within
 // max_gap, or -1.
-std::vector<int> framesBefore(const std::vector<VfoaObservation>& i, const std::vector<VfoaObservation>& k, double max_gap) {
+std::vector<int> framesBefore(const std::vector<double>& i, const std::vector<double>& k, double max_gap) {
   std::vector<int> out(i.size(), -1);
   size_t j = 0;
   for (size_t n = 0; n < i.size(); ++n) {
-    while (j < k.size() && k[j].t < i[n].t) ++j;
-    if (j > 0 && i[n].t - k[j - 1].t <= max_gap) out[n] = static_cast<int>(j - 1);
+    while (j < k.size() && k[j] < i[n]) ++j;
+    if (j > 0 && i[n] - k[j - 1] <= max_gap) out[n] = static_cast<int>(j - 1);
   }
   return out;
+}
+
+std::vector<double> timesOf(const std::vector<VfoaObservation>& track) {
+  std::vector<double> t;
+  for (const VfoaObservation& o : track) t.push_back(o.t);
+  return t;
 }
 
 }  // namespace
@@ -149,10 +153,12 @@ std::vector<std::vector<int>> VfoaGroupModel::decode(const std::vector<std::vect
       else table.v.insert(table.v.end(), e.begin(), e.begin() + n);  // row 0: every row is the same
     }
   }
+  std::vector<std::vector<double>> times;
+  for (const auto& track : tracks) times.push_back(timesOf(track));
   std::vector<std::vector<std::vector<int>>> before(static_cast<size_t>(P), std::vector<std::vector<int>>(static_cast<size_t>(P)));
   for (int i = 0; i < P; ++i)
     for (int k = 0; k < P; ++k)
-      if (k != i) before[i][k] = framesBefore(tracks[i], tracks[k], options_.max_gap_s);
+      if (k != i) before[i][k] = framesBefore(times[i], times[k], options_.max_gap_s);
 
   // Log rows by (person, k, l) for the time step they were made for: the frame rate is steady, so
   // each row is worked out once.
@@ -244,7 +250,7 @@ std::vector<std::vector<int>> VfoaGroupModel::decode(const std::vector<std::vect
   }
   for (int i = 0; i < P; ++i)
     for (size_t t = 0; t < tracks[static_cast<size_t>(i)].size(); ++t)
-      if (!finiteHead(tracks[static_cast<size_t>(i)][t])) paths[static_cast<size_t>(i)][t] = u;
+      if (!finiteAngles(tracks[static_cast<size_t>(i)][t].head)) paths[static_cast<size_t>(i)][t] = u;
   return paths;
 }
 
@@ -332,7 +338,7 @@ std::vector<std::vector<int>> VfoaGroupModel::filterLabels(const std::vector<std
   for (size_t i = 0; i < posts.size(); ++i) {
     std::vector<int> l;
     for (size_t t = 0; t < posts[i].size(); ++t)
-      l.push_back(finiteHead(tracks[i][t]) ? static_cast<int>(std::max_element(posts[i][t].begin(), posts[i][t].end()) - posts[i][t].begin()) : n_ - 1);
+      l.push_back(finiteAngles(tracks[i][t].head) ? static_cast<int>(std::max_element(posts[i][t].begin(), posts[i][t].end()) - posts[i][t].begin()) : n_ - 1);
     labels.push_back(std::move(l));
   }
   return labels;
@@ -343,18 +349,11 @@ VfoaGroupOptions learnVfoaGroupOptions(const std::vector<VfoaGroupLabels>& peopl
   double time[kKinds] = {}, leaves[kKinds] = {};
   double shifts = 0, to_unfocused = 0, looking_shifts = 0, followed = 0;
   const RowMaker kinds{u + 1, u, first, P, &prior};
-  std::vector<std::vector<VfoaObservation>> times(static_cast<size_t>(P));
-  for (int i = 0; i < P; ++i)
-    for (double t : people[static_cast<size_t>(i)].t) {
-      VfoaObservation o;
-      o.t = t;
-      times[static_cast<size_t>(i)].push_back(o);
-    }
   for (int i = 0; i < P; ++i) {
     const VfoaGroupLabels& me = people[static_cast<size_t>(i)];
     std::vector<std::vector<int>> before(static_cast<size_t>(P));
     for (int k = 0; k < P; ++k)
-      if (k != i) before[static_cast<size_t>(k)] = framesBefore(times[i], times[k], prior.max_gap_s);
+      if (k != i) before[static_cast<size_t>(k)] = framesBefore(me.t, people[static_cast<size_t>(k)].t, prior.max_gap_s);
     for (size_t t = 1; t < me.state.size(); ++t) {
       const int k = me.state[t - 1], j = me.state[t];
       if (k < 0 || j < 0) continue;

@@ -17,7 +17,6 @@ namespace {
 
 constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 
-bool finite(const std::optional<ViewAngles>& a) { return a && std::isfinite(a->pan) && std::isfinite(a->tilt); }
 
 }  // namespace
 
@@ -118,7 +117,7 @@ void VfoaModel::emissionLog(const VfoaObservation& frame, const HeadReference& r
   const auto N = static_cast<size_t>(n);
   out.assign(N * N, 0.0);
   thread_local std::vector<double> emission, pan_rel, tilt_term, eyes_term;
-  if (!finite(frame.head)) return;  // a gap: no observation
+  if (!finiteAngles(frame.head)) return;  // a gap: no observation
 
   const double sp = deg2rad(options_.sigma_pan_deg), st = deg2rad(options_.sigma_tilt_deg);
   const double log_norm = -std::log(2 * kPi * sp * st);
@@ -129,7 +128,7 @@ void VfoaModel::emissionLog(const VfoaObservation& frame, const HeadReference& r
   // turns, so one step wraps them.
   auto wrapNear = [](double x) { return x > kPi ? x - 2 * kPi : x <= -kPi ? x + 2 * kPi : x; };
   const double h_rel = wrapAngle(h.pan - r.pan), prior_rel = wrapAngle(ref.prior.pan - r.pan);
-  const bool eyes = options_.use_eyes && finite(frame.eyes) && frame.eyes_confidence >= options_.eyes_min_confidence;
+  const bool eyes = options_.use_eyes && finiteAngles(frame.eyes) && frame.eyes_confidence >= options_.eyes_min_confidence;
   const double se = deg2rad(options_.sigma_eyes_deg), log_eyes_norm = -std::log(2 * kPi * se * se);
 
   emission.assign(N, kNegInf);  // as after no shift (f' = f)
@@ -138,7 +137,7 @@ void VfoaModel::emissionLog(const VfoaObservation& frame, const HeadReference& r
   eyes_term.assign(N, 0.0);
   for (int f = 0; f < u; ++f) {
     const auto F = static_cast<size_t>(f);
-    if (F >= frame.targets.size() || !finite(frame.targets[F])) continue;
+    if (F >= frame.targets.size() || !finiteAngles(frame.targets[F])) continue;
     const ViewAngles mu = *frame.targets[F];
     const double target = wrapAngle(mu.pan - r.pan);
     pan_rel[F] = target;
@@ -170,7 +169,7 @@ void VfoaModel::emissionLog(const VfoaObservation& frame, const HeadReference& r
   // focus, the previous one and the reference.
   for (int p = 0; p < u; ++p) {
     const auto P = static_cast<size_t>(p);
-    if (P >= frame.targets.size() || !finite(frame.targets[P])) continue;
+    if (P >= frame.targets.size() || !finiteAngles(frame.targets[P])) continue;
     for (int f = 0; f < u; ++f) {
       const auto F = static_cast<size_t>(f);
       if (f == p || emission[F] == kNegInf) continue;
@@ -193,7 +192,7 @@ std::vector<int> VfoaModel::decode(const std::vector<VfoaObservation>& track) co
     stepLog(track[t], t == 0 ? 0.0 : track[t].t - track[t - 1].t, refs.push(track[t].t, track[t].head), m);
   });
   for (size_t t = 0; t < track.size(); ++t)
-    if (!finite(track[t].head)) path[t] = unfocused();
+    if (!finiteAngles(track[t].head)) path[t] = unfocused();
   return path;
 }
 
@@ -232,7 +231,7 @@ std::vector<int> VfoaModel::filterTrack(const std::vector<VfoaObservation>& trac
   }
   for (const auto& p : f.finish()) labels.push_back(argmax(p));
   for (size_t t = 0; t < track.size() && t < labels.size(); ++t)
-    if (!finite(track[t].head)) labels[t] = unfocused();
+    if (!finiteAngles(track[t].head)) labels[t] = unfocused();
   return labels;
 }
 

@@ -2,6 +2,9 @@
 // Directions as pan and tilt, the angles the attention models work in (Sheikhi & Odobez Eq. 1-8,
 // Masse et al. Eq. 11-16): pan about a frame's up axis (positive to the left, counter-clockwise
 // seen from above), tilt above the horizontal plane. Pan differences are wrapped by geometry/pose.h's wrapAngle.
+#include <cmath>
+#include <optional>
+
 #include <Eigen/Core>
 
 #include "geometry/pose.h"  // wrapAngle
@@ -11,6 +14,9 @@ namespace gazelab {
 struct ViewAngles {
   double pan = 0, tilt = 0;  // rad
 };
+
+// A direction the models can use: present and finite (a missing or NaN one is a gap).
+inline bool finiteAngles(const std::optional<ViewAngles>& a) { return a && std::isfinite(a->pan) && std::isfinite(a->tilt); }
 
 // A fixed right-handed frame given by its up direction: pan is measured from the horizontal axis
 // nearest the frame's +x (or +z when up is along x), about up.
