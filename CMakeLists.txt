@@ -27,7 +27,7 @@ endif()
 
 # Required: every part of the core and the simulated lab.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
 find_package(Ceres 2.1 REQUIRED)
 find_package(TIFF 4 REQUIRED)  # the Kinect's disparity in sessions (recording/tiff_image.h)
 find_package(JPEG REQUIRED)    # its colour (recording/jpeg_image.h)

@@ -36,6 +36,10 @@ add_library(gazelab_core STATIC
   devices/serial/serial_port.cc
   devices/serial/dynamixel_bus.cc
   devices/serial/servo_chain_emulator.cc
+  devices/serial/pty_device.cc
+  devices/serial/visca_camera_emulator.cc
+  devices/serial/serial_active_head.cc
+  devices/video/video_capture_camera.cc
   devices/freenect/fakenect_dump.cc
   devices/sim/sim_devices.cc
   sim/participant.cc
@@ -105,7 +109,7 @@ target_compile_definitions(gazelab_core PUBLIC GAZELAB_RESOURCE_DIR="${GAZELAB_R
 target_compile_options(gazelab_core PRIVATE -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 target_link_libraries(gazelab_core
   PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads
-  PRIVATE opencv_calib3d Ceres::ceres PkgConfig::KDL PkgConfig::URDFDOM TIFF::TIFF JPEG::JPEG PkgConfig::ZSTD)
+  PRIVATE opencv_calib3d opencv_videoio Ceres::ceres PkgConfig::KDL PkgConfig::URDFDOM TIFF::TIFF JPEG::JPEG PkgConfig::ZSTD)
 set_target_properties(gazelab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(GAZELAB_HAVE_DLIB)
   # dlib's headers are heavy: only the one file that wraps it sees them.

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "config/key_value_file.h"
 #include "devices/backends.h"
@@ -55,6 +57,69 @@ void readCamera(SectionReader& r, const std::string& prefix, CameraModel& cam) {
   const Eigen::VectorXd d = r.numbers(prefix + "distortion", 5, dist0);
   cam.k1 = d(0); cam.k2 = d(1); cam.p1 = d(2); cam.p2 = d(3); cam.k3 = d(4);
   for (const auto& p : cameraModelProblems(cam)) r.fail(prefix + p.part, p.message);
+}
+
+
+// "setting position setting position ...": at least two rows, settings rising from 0 to 1,
+// positions 0..0xFFFF and monotonic.
+LensPositionTable readLensTable(SectionReader& r, const std::string& key, const LensPositionTable& fallback) {
+  if (!r.has(key)) return fallback;
+  std::istringstream in(r.text(key));
+  LensPositionTable t;
+  for (double setting = 0, position = 0; in >> setting >> position;) t.rows.emplace_back(setting, static_cast<int>(position));
+  std::string why;
+  if (!in.eof() || t.rows.size() < 2) why = "pairs of a setting (0-1) and a position are needed, at least two";
+  else if (t.rows.front().first != 0.0 || t.rows.back().first != 1.0) why = "the settings must run from 0 to 1";
+  for (std::size_t k = 0; why.empty() && k < t.rows.size(); ++k) {
+    if (t.rows[k].second < 0 || t.rows[k].second > 0xFFFF) why = "a position must lie in 0..65535";
+    else if (k > 0 && !(t.rows[k].first > t.rows[k - 1].first)) why = "the settings must rise";
+    else if (k > 1 && (t.rows[k].second - t.rows[k - 1].second) * (t.rows[k - 1].second - t.rows[k - 2].second) < 0) why = "the positions must be monotonic";
+  }
+  if (why.empty() && t.rows.front().second == t.rows.back().second) why = "the positions must change from 0 to 1";
+  if (!why.empty()) {
+    r.fail(key, why);
+    return fallback;
+  }
+  return t;
+}
+
+template <std::size_t N>
+std::array<int, N> readIntegers(SectionReader& r, const std::string& key, const std::array<int, N>& fallback, int lo, int hi) {
+  if (!r.has(key)) return fallback;
+  const Eigen::VectorXd v = r.numbers(key, static_cast<int>(N));
+  std::array<int, N> out = fallback;
+  for (std::size_t k = 0; k < N; ++k) {
+    if (v(static_cast<int>(k)) != std::floor(v(static_cast<int>(k))) || v(static_cast<int>(k)) < lo || v(static_cast<int>(k)) > hi) {
+      r.fail(key, "whole numbers in " + std::to_string(lo) + ".." + std::to_string(hi) + " are needed");
+      return fallback;
+    }
+    out[k] = static_cast<int>(v(static_cast<int>(k)));
+  }
+  return out;
+}
+
+void readSerialHead(SectionReader& r, SerialHeadConfig& s) {
+  s.servo_port = r.text("servo_port", "", 300);
+  if (s.servo_port.empty()) r.fail("servo_port", "a serial head needs the servo chain's line (servo_port = /dev/ttyUSB0)");
+  s.servo_baud = r.integer("servo_baud", s.servo_baud, 9600, 4000000);
+  s.servo_ids = readIntegers(r, "servo_ids", s.servo_ids, 0, 252);
+  for (int a = 0; a < 4; ++a)
+    for (int b = a + 1; b < 4; ++b)
+      if (s.servo_ids[a] == s.servo_ids[b]) r.fail("servo_ids", "each joint needs its own servo ID");
+  s.servo_sign = readIntegers(r, "servo_sign", s.servo_sign, -1, 1);
+  for (int sign : s.servo_sign)
+    if (sign == 0) r.fail("servo_sign", "each sign is 1 or -1");
+  s.servo_zero = readIntegers(r, "servo_zero", s.servo_zero, 0, 4095);
+  s.servo_rate = r.number("servo_rate", s.servo_rate, 10, 500);
+  s.camera_port = r.text("camera_port", "", 300);
+  s.camera_baud = r.integer("camera_baud", s.camera_baud, 9600, 38400);
+  s.camera_address = readIntegers(r, "camera_address", s.camera_address, 1, 7);
+  if (s.camera_address[0] == s.camera_address[1]) r.fail("camera_address", "each camera needs its own VISCA address");
+  s.zoom_table = readLensTable(r, "zoom_table", s.zoom_table);
+  s.focus_table = readLensTable(r, "focus_table", s.focus_table);
+  s.camera_source[0] = r.text("camera_left", s.camera_source[0], 300);
+  s.camera_source[1] = r.text("camera_right", s.camera_source[1], 300);
+  s.camera_rate = r.number("camera_rate", s.camera_rate, 1, 120);
 }
 
 }  // namespace
@@ -255,6 +320,7 @@ LabConfig fromDocument(const KeyValueDocument& doc) {
       h.focus_dioptres = r.vec3("focus_dioptres", h.focus_dioptres);
       h.aperture = r.number("aperture", h.aperture, 0.0, 0.1);
       h.focus_spread = r.number("focus_spread", h.focus_spread, 0.0, 0.3);
+      if (h.backend.name == "serial") readSerialHead(r, h.serial);
     } else if (s.type == "calibrations") {
       LabCalibrationFiles& c = lab.calibrations;
       c.rgbd = readCalibrationPath(r, "rgbd", path);
@@ -295,6 +361,28 @@ LabConfig LabConfig::load(const std::string& path) { return fromDocument(KeyValu
 
 LabConfig LabConfig::parse(const std::string& text, const std::string& file_name) {
   return fromDocument(KeyValueDocument::parse(text, file_name));
+}
+
+int LensPositionTable::positionOf(double setting) const {
+  setting = std::clamp(setting, rows.front().first, rows.back().first);
+  for (std::size_t k = 1; k < rows.size(); ++k)
+    if (setting <= rows[k].first) {
+      const double u = (setting - rows[k - 1].first) / (rows[k].first - rows[k - 1].first);
+      return static_cast<int>(std::lround(rows[k - 1].second + u * (rows[k].second - rows[k - 1].second)));
+    }
+  return rows.back().second;
+}
+
+double LensPositionTable::settingOf(int position) const {
+  const bool rising = rows.back().second > rows.front().second;
+  auto before = [rising](int a, int b) { return rising ? a <= b : a >= b; };
+  if (before(position, rows.front().second)) return rows.front().first;
+  for (std::size_t k = 1; k < rows.size(); ++k)
+    if (before(position, rows[k].second) && rows[k].second != rows[k - 1].second) {
+      const double u = static_cast<double>(position - rows[k - 1].second) / (rows[k].second - rows[k - 1].second);
+      return rows[k - 1].first + u * (rows[k].first - rows[k - 1].first);
+    }
+  return rows.back().first;
 }
 
 }  // namespace gazelab

@@ -3,8 +3,10 @@
 // device. The simulated lab draws each device's true parameters around these nominal values,
 // so an estimator that starts from the nominal values does not start at the answer.
 // Format and every key: docs/lab-file.md.
+#include <array>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -84,8 +86,39 @@ inline double focusForDistance(const Eigen::Vector3d& k, double zoom, double dis
   return (1.0 / distance - k.x() - k.z() * zoom) / k.y();
 }
 
+// A lens position table: a setting 0..1 (zoom wide to tele, focus near to far) and the device's
+// position for it (VISCA's 16-bit zoom and focus positions), piecewise linear between the rows,
+// its settings increasing from 0 to 1 and its positions monotonic.
+struct LensPositionTable {
+  std::vector<std::pair<double, int>> rows;
+  int positionOf(double setting) const;     // setting clamped to 0..1
+  double settingOf(int position) const;     // clamped to the table's ends
+};
+
+// How the serial head's parts are wired (backend = serial; docs/serial-head.md): the servo chain
+// and the cameras' VISCA line, and where each camera's images come from.
+struct SerialHeadConfig {
+  std::string servo_port;          // e.g. /dev/ttyUSB0
+  int servo_baud = 1000000;
+  std::array<int, 4> servo_ids{1, 2, 3, 4};       // pan, tilt, left and right vergence
+  std::array<int, 4> servo_sign{1, 1, 1, 1};      // +1: the servo's ticks grow with the joint angle
+  std::array<int, 4> servo_zero{2048, 2048, 2048, 2048};  // ticks at joint angle 0
+  double servo_rate = 100;         // Hz of the driver's write-and-read cycle
+  std::string camera_port;         // VISCA; empty: the lenses are fixed
+  int camera_baud = 9600;
+  std::array<int, 2> camera_address{1, 2};        // left, right, as AddressSet numbers the chain
+  LensPositionTable zoom_table{{{0.0, 0}, {1.0, 0x4000}}};
+  LensPositionTable focus_table{{{0.0, 0xC000}, {1.0, 0x1000}}};
+  // Each camera's images: `sim` (the simulated lab renders what a camera on the real head, at
+  // its measured joints and lens, sees), or an OpenCV VideoCapture source: a V4L2 device
+  // (/dev/video0), a video file or an image sequence (frames/%04d.png).
+  std::array<std::string, 2> camera_source{"sim", "sim"};
+  double camera_rate = 30;         // Hz; paces image sequences
+};
+
 struct ActiveHeadConfig {
   DeviceBackend backend;
+  SerialHeadConfig serial;         // backend = serial only
   Eigen::Vector3d position{0.45, 0.0, 0.05};
   double yaw = 0.0;       // rad, pan zero direction in the lab
   double baseline = 0.30; // m between the vergence axes

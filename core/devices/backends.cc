@@ -7,7 +7,7 @@ namespace gazelab {
 namespace {
 
 bool built(const std::string& backend) {
-  if (backend == "sim" || backend == "none") return true;
+  if (backend == "sim" || backend == "none" || backend == "serial") return true;
 #ifdef GAZELAB_HAVE_FREENECT
   if (backend == "freenect") return true;
 #endif

@@ -5,8 +5,11 @@
 
 #include "devices/active_head.h"
 #include "devices/backends.h"
+#include "devices/camera.h"
 #include "devices/rgbd_camera.h"
 #include "devices/robot.h"
+#include "devices/serial/serial_active_head.h"
+#include "devices/video/video_capture_camera.h"
 #include "lab/lab_calibrations.h"
 #include "sim/sim_lab.h"
 #include "sim/sim_truth_recorder.h"
@@ -70,7 +73,9 @@ Lab::Lab(const LabConfig& config, std::uint64_t seed) : config_(config), seed_(s
   const std::string& kb = config.kinect.backend.name;
   const std::string& rb = config.robot_backend.name;
   const std::string& hb = config.active_head.backend.name;
-  if (kb == "sim" || rb == "sim" || hb == "sim") sim_ = std::make_unique<SimLab>(config, seed);
+  const SerialHeadConfig& sh = config.active_head.serial;
+  const bool head_images_simulated = hb == "serial" && (sh.camera_source[0] == "sim" || sh.camera_source[1] == "sim");
+  if (kb == "sim" || rb == "sim" || hb == "sim" || head_images_simulated) sim_ = std::make_unique<SimLab>(config, seed);
   realtime_ = (kb != "sim" && kb != "none") || (rb != "sim" && rb != "none") || (hb != "sim" && hb != "none");
   if (realtime_) clock_ = std::make_unique<ElapsedClock>();
   else if (sim_) clock_ = std::make_unique<SimClock>(*sim_);
@@ -85,6 +90,26 @@ Lab::Lab(const LabConfig& config, std::uint64_t seed) : config_(config), seed_(s
 #endif
   if (rb == "sim") robot_ = &sim_->robot();
   if (hb == "sim") head_ = &sim_->activeHead();
+  if (hb == "serial") {
+    std::array<Camera*, 2> cameras{};
+    for (int k = 0; k < 2; ++k) {
+      const HeadCamera which = k == 0 ? HeadCamera::Left : HeadCamera::Right;
+      if (sh.camera_source[k] == "sim") {
+        cameras[k] = sim_->activeHead().camera(which);
+        continue;
+      }
+      const ActiveHeadConfig& hc = config_.active_head;
+      head_cameras_[k] = std::make_unique<VideoCaptureCamera>(
+          std::string("Head camera ") + (k == 0 ? "left" : "right"), sh.camera_source[k], hc.width, hc.height, sh.camera_rate, *clock_,
+          [this, k, &hc] {
+            const ActiveHeadState s = head_->state();
+            return hc.lens.at(s.zoom[k], s.focus[k], hc.width, hc.height);
+          });
+      cameras[k] = head_cameras_[k].get();
+    }
+    real_head_ = std::make_unique<SerialActiveHead>(config_.active_head, *clock_, cameras);
+    head_ = real_head_.get();
+  }
 }
 
 Lab::~Lab() = default;
@@ -106,6 +131,8 @@ void Lab::advance(double seconds) {
     if (sim_) {
       const TimestampNs behind = clock_->now() - sim_->now();
       if (behind >= kNsPerSecond / 1000) sim_->step(toSeconds(behind));
+      // Simulated cameras on a real head see from where the real head is.
+      if (real_head_) sim_->mountHeadOn(real_head_->state());
     }
   } else if (sim_) {
     sim_->step(seconds);

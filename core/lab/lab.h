@@ -1,6 +1,6 @@
 #pragma once
 // A lab: the devices its lab file names, each driven by the backend its section's `backend`
-// key says (devices/backends.h: sim, freenect, none; the simulated lab by default), on one
+// key says (devices/backends.h: sim, freenect, serial, none; the simulated lab by default), on one
 // session clock, with the lab's calibration files loaded (lab/lab_calibrations.h).
 //
 // A lab whose devices are all simulated runs as fast as it is advanced, on the simulator's own
@@ -24,6 +24,7 @@
 namespace gazelab {
 
 class ActiveHead;
+class Camera;
 class RgbdCamera;
 class Robot;
 class SessionAnnotator;
@@ -75,6 +76,8 @@ class Lab {
   std::unique_ptr<SimLab> sim_;
   std::unique_ptr<Clock> clock_;
   std::unique_ptr<RgbdCamera> real_kinect_;
+  std::unique_ptr<ActiveHead> real_head_;
+  std::unique_ptr<Camera> head_cameras_[2];  // a real head's VideoCapture cameras
   RgbdCamera* kinect_ = nullptr;
   Robot* robot_ = nullptr;
   ActiveHead* head_ = nullptr;

@@ -36,6 +36,10 @@ FrameRecorder::FrameRecorder(Lab& lab, SessionWriter& writer, const RecordOption
   }
   if (lab.activeHead())
     writer.declareStream("streams/active_head.csv", {"t_ns", "pan", "tilt", "vergence_left", "vergence_right", "zoom_left", "zoom_right", "focus_left", "focus_right"});
+  if (lab.activeHead() && lab.config().active_head.backend.name != "sim") {
+    head_clock_ = true;
+    writer.declareStream("streams/clock_active_head.csv", {"t_ns", "device_ticks", "arrival_ns", "offset_ns", "drift_ppm", "residual_ns"});
+  }
   truth_ = lab.truthRecorder(writer);
   // The calibrations the session was recorded with stay with it (calibration/), for its tracking.
   copyLabCalibrations(lab.config(), [&writer](const std::string& path, const std::string& text) { writer.writeFile(path, text); });
@@ -90,10 +94,20 @@ void FrameRecorder::recordFrame() {
     writer.writeRow("streams/robot_state.csv", row);
   }
   if (ActiveHead* head = lab_.activeHead()) {
+    for (const DeviceEvent& e : head->takeEvents()) {
+      writer.writeEvent(e.stamp, e.kind, e.detail);
+      ++summary_.device_events;
+    }
+    for (const DeviceClockSample& s : head->takeClockSamples())
+      if (head_clock_)
+        writer.writeRow("streams/clock_active_head.csv", {F::format(s.mapped), std::to_string(s.ticks), F::format(s.arrival), F::format(s.offset_ns),
+                                                          F::format(s.drift_ppm), F::format(s.residual_ns)});
     const ActiveHeadState hs = head->state();
-    writer.writeRow("streams/active_head.csv", {F::format(hs.stamp), F::format(hs.position[0]), F::format(hs.position[1]), F::format(hs.position[2]),
-                                                F::format(hs.position[3]), F::format(hs.zoom[0]), F::format(hs.zoom[1]), F::format(hs.focus[0]),
-                                                F::format(hs.focus[1])});
+    if (hs.stamp > last_head_stamp_)
+      writer.writeRow("streams/active_head.csv", {F::format(hs.stamp), F::format(hs.position[0]), F::format(hs.position[1]), F::format(hs.position[2]),
+                                                  F::format(hs.position[3]), F::format(hs.zoom[0]), F::format(hs.zoom[1]), F::format(hs.focus[0]),
+                                                  F::format(hs.focus[1])});
+    last_head_stamp_ = std::max(last_head_stamp_, hs.stamp);
     if (options_.head_cameras && frame_ % 2 == 0) {
       std::optional<ImageFrame> images[2];
       for (HeadCamera c : {HeadCamera::Left, HeadCamera::Right})

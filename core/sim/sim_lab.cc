@@ -109,6 +109,7 @@ bool SimLab::RobotSim::moving() const {
 }
 
 void SimLab::HeadSim::step(const ActiveHeadConfig& cfg, double dt) {
+  if (mounted) return;
   const Eigen::Vector2d lim[4] = {cfg.pan_limits, cfg.tilt_limits, cfg.vergence_limits, cfg.vergence_limits};
   for (int j = 0; j < 4; ++j) {
     const double want = stopping ? 0.0 : std::clamp(v_cmd[j], -cfg.max_velocity, cfg.max_velocity);
@@ -242,6 +243,15 @@ SimLab::~SimLab() = default;
 RgbdCamera& SimLab::kinect() { return *kinect_device_; }
 Robot& SimLab::robot() { return *robot_device_; }
 ActiveHead& SimLab::activeHead() { return *head_device_; }
+
+void SimLab::mountHeadOn(const ActiveHeadState& measured) {
+  HeadSim& h = *head_sim_;
+  h.mounted = true;
+  h.q = measured.position;
+  h.v = measured.velocity;
+  h.zoom = measured.zoom;
+  h.focus = measured.focus;
+}
 
 std::optional<Eigen::Vector3d> SimLab::targetPoint(const std::string& target) const {
   RobotPosture posture;

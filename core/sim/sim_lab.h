@@ -108,6 +108,9 @@ class SimLab {
   RgbdCamera& kinect();
   Robot& robot();
   ActiveHead& activeHead();
+  // The head's cameras on a real head: from now on its joints and lenses are `measured` (the
+  // real head's readings), set at every call, and the simulated head no longer moves itself.
+  void mountHeadOn(const ActiveHeadState& measured);
 
   // Rendering, used by the simulated devices.
   void renderKinect(RgbdFrame& out);

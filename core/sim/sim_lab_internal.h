@@ -26,6 +26,7 @@ struct SimLab::HeadSim {
   std::array<double, 4> q{}, v{}, v_cmd{};
   std::array<double, 2> zoom{0.3, 0.3}, focus{0.5, 0.5};
   bool stopping = false;
+  bool mounted = false;  // a real head's joints and lenses, set from outside: not stepped here
 
   void step(const ActiveHeadConfig& cfg, double dt);
 };

@@ -73,6 +73,8 @@ void DynamixelBus::write(std::uint8_t id, std::uint16_t address, const std::vect
   exchange(encodeInstruction(id, kWrite, writeParams(address, data)), {id}, 0);
 }
 
+void DynamixelBus::reboot(std::uint8_t id) { exchange(encodeInstruction(id, kReboot, {}), {id}, 0); }
+
 void DynamixelBus::syncWrite(std::uint16_t address, std::uint16_t length, const std::vector<std::pair<std::uint8_t, std::vector<std::uint8_t>>>& data) {
   const auto packet = encodeInstruction(kBroadcastId, kSyncWrite, syncWriteParams(address, length, data));
   port_.write(packet.data(), packet.size());

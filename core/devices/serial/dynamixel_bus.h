@@ -33,6 +33,7 @@ class DynamixelBus {
   std::uint16_t ping(std::uint8_t id);  // the servo's model number
   std::vector<std::uint8_t> read(std::uint8_t id, std::uint16_t address, std::uint16_t length);
   void write(std::uint8_t id, std::uint16_t address, const std::vector<std::uint8_t>& data);
+  void reboot(std::uint8_t id);  // clears a hardware error; the servo's torque is off after it
   void syncWrite(std::uint16_t address, std::uint16_t length, const std::vector<std::pair<std::uint8_t, std::vector<std::uint8_t>>>& data);
   // Each servo's `length` bytes, in the order of `ids`.
   std::vector<std::vector<std::uint8_t>> syncRead(std::uint16_t address, std::uint16_t length, const std::vector<std::uint8_t>& ids);

@@ -1,10 +1,5 @@
 #include "devices/serial/servo_chain_emulator.h"
 
-#include <fcntl.h>
-#include <pty.h>
-#include <termios.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -14,7 +9,7 @@ namespace gazelab {
 using namespace dynamixel;
 
 namespace {
-constexpr double kTicksPerRev = 4096, kRpmPerUnit = 0.229;
+constexpr double kTicksPerRev = 4096, kRpmPerUnit = 0.229, kRevPerMin2PerUnit = 214.577;
 
 void put32(std::vector<std::uint8_t>& t, std::uint16_t address, std::int32_t v) {
   const auto b = le32(v);
@@ -23,16 +18,6 @@ void put32(std::vector<std::uint8_t>& t, std::uint16_t address, std::int32_t v) 
 }  // namespace
 
 ServoChainEmulator::ServoChainEmulator(const std::vector<std::uint8_t>& ids, std::uint16_t model) {
-  int slave = -1;
-  char name[256] = {};
-  if (::openpty(&master_, &slave, name, nullptr, nullptr) != 0) throw std::runtime_error("the servo chain's emulator cannot open a pseudo-terminal");
-  termios t{};
-  ::tcgetattr(slave, &t);
-  ::cfmakeraw(&t);
-  ::tcsetattr(slave, TCSANOW, &t);
-  ::close(slave);  // the driver opens it by its name
-  ::fcntl(master_, F_SETFL, ::fcntl(master_, F_GETFL) | O_NONBLOCK);
-  path_ = name;
   for (std::uint8_t id : ids) {
     Servo s;
     s.table[0] = static_cast<std::uint8_t>(model & 0xFF);
@@ -48,12 +33,6 @@ ServoChainEmulator::ServoChainEmulator(const std::vector<std::uint8_t>& ids, std
   }
 }
 
-ServoChainEmulator::~ServoChainEmulator() { closeLine(); }
-
-void ServoChainEmulator::closeLine() {
-  if (master_ >= 0) ::close(master_);
-  master_ = -1;
-}
 
 void ServoChainEmulator::setSilent(std::uint8_t id, bool silent) { servos_.at(id).silent = silent; }
 
@@ -66,14 +45,10 @@ void ServoChainEmulator::setHardwareError(std::uint8_t id, std::uint8_t bits) {
 std::int32_t ServoChainEmulator::value(std::uint8_t id, std::uint16_t address) const { return readLe32(&servos_.at(id).table[address]); }
 
 void ServoChainEmulator::answer(std::uint8_t id, std::uint8_t error, const std::vector<std::uint8_t>& params) {
-  if (master_ < 0 || servos_.at(id).silent) return;
+  if (servos_.at(id).silent) return;
   std::vector<std::uint8_t> bytes = encodeStatus(id, static_cast<std::uint8_t>(error | (servos_.at(id).table[70] ? kAlertBit : 0)), params);
   if (corrupt_next_) bytes.back() ^= 0x5A, corrupt_next_ = false;
-  for (std::size_t done = 0; done < bytes.size();) {
-    const ssize_t w = ::write(master_, bytes.data() + done, bytes.size() - done);
-    if (w <= 0) return;
-    done += static_cast<std::size_t>(w);
-  }
+  line_.write(bytes);
 }
 
 std::uint8_t ServoChainEmulator::writeTable(Servo& s, std::uint16_t address, const std::uint8_t* data, std::size_t n) {
@@ -140,15 +115,25 @@ void ServoChainEmulator::handle(const Packet& p) {
 }
 
 void ServoChainEmulator::step(double dt) {
-  if (master_ < 0) return;
-  std::uint8_t buf[512];
-  for (ssize_t r; (r = ::read(master_, buf, sizeof buf)) > 0;) parser_.feed(buf, static_cast<std::size_t>(r));
+  const std::vector<std::uint8_t> in = line_.readAvailable();
+  parser_.feed(in.data(), in.size());
   while (auto p = parser_.next()) handle(*p);
+  elapsed_s_ += dt;
+  const auto tick = static_cast<std::uint16_t>(static_cast<std::int64_t>(elapsed_s_ * 1000.0) % 32768);  // realtime tick, ms
   for (auto& [id, s] : servos_) {
-    const std::int32_t goal = s.table[64] ? readLe32(&s.table[104]) : 0;
-    const double ticks_per_s = goal * kRpmPerUnit * kTicksPerRev / 60.0;
-    s.position = std::clamp(s.position + ticks_per_s * dt, static_cast<double>(readLe32(&s.table[52])), static_cast<double>(readLe32(&s.table[48])));
-    put32(s.table, 128, goal);
+    s.table[120] = static_cast<std::uint8_t>(tick & 0xFF);
+    s.table[121] = static_cast<std::uint8_t>(tick >> 8);
+    // The velocity profile: the present velocity goes to the goal at the profile acceleration
+    // (214.577 rev/min^2 a unit; 0 is unlimited), as an X-series servo's does in velocity mode.
+    const double goal = s.table[64] ? readLe32(&s.table[104]) : 0;
+    const double accel_units = readLe32(&s.table[108]) * kRevPerMin2PerUnit / kRpmPerUnit / 60.0;  // velocity units per s
+    const double dv = goal - s.velocity;
+    s.velocity = accel_units <= 0 ? goal : s.velocity + std::clamp(dv, -accel_units * dt, accel_units * dt);
+    const double ticks_per_s = s.velocity * kRpmPerUnit * kTicksPerRev / 60.0;
+    const double lo = readLe32(&s.table[52]), hi = readLe32(&s.table[48]);
+    s.position = std::clamp(s.position + ticks_per_s * dt, lo, hi);
+    if (s.position <= lo || s.position >= hi) s.velocity = 0;
+    put32(s.table, 128, static_cast<std::int32_t>(std::lround(s.velocity)));
     put32(s.table, 132, static_cast<std::int32_t>(std::lround(s.position)));
   }
 }

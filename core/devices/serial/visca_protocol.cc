@@ -82,6 +82,10 @@ std::optional<Reply> ReplyParser::next() {
       r.address = m[2] - 1;
       return r;
     }
+    if (m == std::vector<std::uint8_t>{0x88, 0x01, 0x00, 0x01}) {  // IF_Clear's broadcast, back round the chain
+      r.kind = ReplyKind::InterfaceCleared;
+      return r;
+    }
     const int from = (m[0] >> 4) - 8;
     if ((m[0] & 0x0F) != 0 || from < 1 || from > 7) {
       bad("a header byte that no camera sends");

@@ -34,7 +34,7 @@ std::vector<std::uint8_t> addressSet();      // broadcast: the first camera take
 enum class ErrorCode : std::uint8_t { MessageLength = 0x01, Syntax = 0x02, BufferFull = 0x03, Canceled = 0x04, NoSocket = 0x05, NotExecutable = 0x41 };
 std::string errorText(std::uint8_t code);
 
-enum class ReplyKind { Acknowledge, Completion, Error, NetworkChange, Address };
+enum class ReplyKind { Acknowledge, Completion, Error, NetworkChange, Address, InterfaceCleared };
 
 struct Reply {
   ReplyKind kind = ReplyKind::Completion;

@@ -118,7 +118,9 @@ void SimBaxter::stop() {
 SimActiveHead::SimActiveHead(SimLab& lab)
     : lab_(lab), left_(lab, SimCamera::Which::HeadLeft), right_(lab, SimCamera::Which::HeadRight) {}
 
-DeviceStatus SimActiveHead::status() const { return {"Active head (simulated)", true, false, "", 1000}; }
+DeviceStatus SimActiveHead::status() const {
+  return {"Active head (simulated)", true, false, latched_ ? "stopped: re-arm to move" : "", 1000};
+}
 
 ActiveHeadState SimActiveHead::state() const {
   const auto& h = lab_.headSim();
@@ -132,6 +134,7 @@ ActiveHeadState SimActiveHead::state() const {
 }
 
 void SimActiveHead::commandVelocity(const std::array<double, 4>& velocity) {
+  if (latched_) return;
   auto& h = lab_.headSim();
   h.stopping = false;
   h.v_cmd = velocity;
@@ -148,6 +151,12 @@ void SimActiveHead::stop() {
   auto& h = lab_.headSim();
   h.stopping = true;
   h.v_cmd = {0, 0, 0, 0};
+  latched_ = true;
+}
+
+std::string SimActiveHead::rearm() {
+  latched_ = false;
+  return "";
 }
 
 }  // namespace gazelab

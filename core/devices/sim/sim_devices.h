@@ -66,11 +66,14 @@ class SimActiveHead final : public ActiveHead {
   void commandVelocity(const std::array<double, 4>& velocity) override;
   void setZoomFocus(HeadCamera camera, double zoom, double focus) override;
   void stop() override;
+  std::string rearm() override;
+  bool latched() const override { return latched_; }
   Camera* camera(HeadCamera which) override { return which == HeadCamera::Left ? &left_ : &right_; }
 
  private:
   SimLab& lab_;
   SimCamera left_, right_;
+  bool latched_ = false;
 };
 
 }  // namespace gazelab

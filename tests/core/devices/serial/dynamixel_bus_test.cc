@@ -1,12 +1,11 @@
 #include "devices/serial/dynamixel_bus.h"
 
-#include <atomic>
 #include <chrono>
-#include <mutex>
 #include <thread>
 
 #include <gtest/gtest.h>
 
+#include "devices/serial/emulator_runner.h"
 #include "devices/serial/servo_chain_emulator.h"
 
 namespace gazelab {
@@ -14,42 +13,9 @@ namespace {
 
 using namespace dynamixel;
 
-// The emulated chain of the head's four servos, stepped every millisecond on a thread of its
-// own, as a servo chain answers whenever asked.
-class Chain {
- public:
-  Chain() : emulator_({1, 2, 3, 4}) {
-    thread_ = std::thread([this] {
-      while (!quit_) {
-        {
-          std::lock_guard<std::mutex> lock(mutex_);
-          emulator_.step(0.001);
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
-      }
-    });
-  }
-  ~Chain() {
-    quit_ = true;
-    thread_.join();
-  }
-  template <typename F>
-  auto with(F f) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return f(emulator_);
-  }
-  const std::string& path() const { return emulator_.path(); }
-
- private:
-  ServoChainEmulator emulator_;
-  std::mutex mutex_;
-  std::atomic<bool> quit_{false};
-  std::thread thread_;
-};
-
 TEST(DynamixelBus, DrivesTheEmulatedChainAndNamesEachFault) {
-  Chain chain;
-  DynamixelBus bus(SerialPort(chain.path(), 1000000), 0.1, 2);
+  EmulatorRunner<ServoChainEmulator> chain(::testing::TempDir() + "/dynamixel_bus_test_servos", std::vector<std::uint8_t>{1, 2, 3, 4});
+  DynamixelBus bus(SerialPort(chain.link(), 1000000), 0.1, 2);
   for (std::uint8_t id = 1; id <= 4; ++id) EXPECT_EQ(bus.ping(id), 1020);
   // Torque on, then the four goal velocities in one sync write: the servos move.
   for (std::uint8_t id = 1; id <= 4; ++id) bus.write(id, 64, {1});
@@ -101,7 +67,7 @@ TEST(DynamixelBus, DrivesTheEmulatedChainAndNamesEachFault) {
   }
   EXPECT_FALSE(chain.with([](ServoChainEmulator& e) { return e.torqueOn(1); }));
   // The line unplugged: the next transaction says the line is gone.
-  chain.with([](ServoChainEmulator& e) { e.closeLine(); return 0; });
+  chain.unplug();
   EXPECT_THROW(bus.ping(2), SerialLineError);
 }
 

@@ -31,12 +31,13 @@ TEST(ViscaProtocol, RepliesOutOfAStream) {
                      0xA0, 0x61, 0x41, 0xFF,                          // camera 2: not executable
                      0x12, 0x34, 0xFF,                                // noise
                      0x88, 0x30, 0x03, 0xFF,                          // AddressSet: two cameras answered
-                     0x90, 0x38, 0xFF};                               // camera 1 powered on
+                     0x90, 0x38, 0xFF,                                // camera 1 powered on
+                     0x88, 0x01, 0x00, 0x01, 0xFF};                   // IF_Clear, back round the chain
   ReplyParser parser;
   for (std::size_t k = 0; k < stream.size(); k += 5) parser.feed(stream.data() + k, std::min<std::size_t>(5, stream.size() - k));
   std::vector<Reply> replies;
   while (auto r = parser.next()) replies.push_back(*r);
-  ASSERT_EQ(replies.size(), 7u);
+  ASSERT_EQ(replies.size(), 8u);
   EXPECT_EQ(replies[0].kind, ReplyKind::Acknowledge);
   EXPECT_EQ(replies[0].socket, 1);
   EXPECT_EQ(replies[0].address, 1);
@@ -50,6 +51,7 @@ TEST(ViscaProtocol, RepliesOutOfAStream) {
   EXPECT_EQ(replies[5].kind, ReplyKind::Address);
   EXPECT_EQ(replies[5].address, 2);
   EXPECT_EQ(replies[6].kind, ReplyKind::NetworkChange);
+  EXPECT_EQ(replies[7].kind, ReplyKind::InterfaceCleared);
   EXPECT_EQ(parser.corrupt(), 1);
   // Sixteen bytes and no terminator: dropped, and the next reply is read.
   const Bytes runaway(16, 0x01);
