@@ -8,3 +8,8 @@ if(GAZELAB_BUILD_UI)
   add_executable(gazelab gazelab_main.cc)
   target_link_libraries(gazelab PRIVATE gazelab_ui)
 endif()
+
+# The serial head's devices emulated on pseudo-terminals (docs/serial-head.md).
+add_executable(gazelab-head-emulator gazelab_head_emulator.cc)
+target_include_directories(gazelab-head-emulator PRIVATE ${CMAKE_SOURCE_DIR}/core)
+target_link_libraries(gazelab-head-emulator PRIVATE gazelab_core)

@@ -170,6 +170,16 @@ add_test(NAME app.cli.EvaluateRefusesASessionWithoutTruth
 set_tests_properties(app.cli.EvaluateRefusesASessionWithoutTruth PROPERTIES WILL_FAIL FALSE
   PASS_REGULAR_EXPRESSION "cli_no_session/session.json: not a GazeLab session")
 
+# The serial head end to end (issue 28): E1 over the emulated servo chain and VISCA cameras, the
+# face follower driving them through the real driver; and the servo line unplugged for 3 s mid-run
+# (the session complete, the gap an event, the head held until the operator's re-arm).
+foreach(mode run fault)
+  add_test(NAME app.cli.SerialHeadE1.${mode}
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app/serial_head_run.sh $<TARGET_FILE:gazelab-cli> $<TARGET_FILE:gazelab-head-emulator>
+            ${CMAKE_SOURCE_DIR}/resources/labs/serial-head.lab ${CMAKE_CURRENT_BINARY_DIR}/cli_serial_head_${mode} ${mode})
+  set_tests_properties(app.cli.SerialHeadE1.${mode} PROPERTIES TIMEOUT 700 PASS_REGULAR_EXPRESSION "serial head ${mode} ok")
+endforeach()
+
 # Bad command lines and interruptions (issue 25): an option a verb does not know is refused
 # with the nearest known one; Ctrl-C and SIGTERM close the session marked aborted, saying why,
 # with the signal's exit status; a refused track leaves its output file as it was.

@@ -1,5 +1,9 @@
 // gazelab-cli run: a protocol (experiments/E1..E5) end to end on a lab (simulated by default).
+#include <atomic>
 #include <cstdio>
+#include <iostream>
+#include <string>
+#include <thread>
 #include <filesystem>
 #include <stdexcept>
 
@@ -25,7 +29,8 @@ int cmdRun(const Args& a) {
               "  a pseudonymous code (such as P07), never a name; running records their consent. --number\n"
               "  is the counterbalancing row (default: the ID's digits). A simulated lab runs as fast as it steps\n"
               "  unless --realtime; a lab with a real device runs in real time. A bad protocol file is refused\n"
-              "  before anything is written.");
+              "  before anything is written. A real head held after a fault (its line lost, a servo in error)\n"
+              "  moves again when the operator types r and Enter.");
     return a.has("help") ? 0 : 2;
   }
   if (!a.has("out")) throw std::runtime_error("run: --out DIR is required");
@@ -52,6 +57,13 @@ int cmdRun(const Args& a) {
   LabConfig lab = loadLab(lab_args);
   applyBiasOption(a, lab);
   o.stop_reason = interruptReason;
+  // The operator's re-arm of a head held after a fault or a stop: a line `r` on stdin.
+  static std::atomic<bool> rearm{false};
+  std::thread([] {
+    for (std::string line; std::getline(std::cin, line);)
+      if (line == "r") rearm = true;
+  }).detach();
+  o.rearm_requested = [] { return rearm.exchange(false); };
   ProgressLine progress("running");
   const ProtocolRunSummary s = runProtocol(lab, protocol, p, o, [&](double f) { progress.update(f); }, interrupted);
   progress.finish();

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "devices/active_head.h"
 #include "devices/robot.h"
 #include "lab/lab.h"
 #include "recording/session_recorder.h"
@@ -111,6 +112,11 @@ void ProtocolRun::step() {
   if (options_.simulated_operator && operatorPressesNext(*sequencer_, lab_.sim(), options_.sim_operator, lab_.now()))
     sequencer_->key(OperatorKey::Next, lab_.now());
   if (options_.on_frame) options_.on_frame(*sequencer_, lab_.now());
+  if (options_.rearm_requested && options_.rearm_requested())
+    if (ActiveHead* head = lab_.activeHead(); head && head->latched()) {
+      const std::string why = head->rearm();
+      writer_->writeEvent(lab_.now(), "operator_rearm", why.empty() ? "active head: re-armed" : "active head: " + why);
+    }
   recorder_->recordFrame();
 }
 

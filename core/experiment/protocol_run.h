@@ -47,6 +47,9 @@ struct ProtocolRunOptions {
   // Why the run ended when runProtocol's should_stop asked it to ("interrupted by SIGINT"):
   // the protocol_end event's reason. Empty: the operator's Stop key.
   std::function<std::string()> stop_reason;
+  // Polled once per frame: true when the operator asks to re-arm a head held after a fault or
+  // a stop (the CLI's `r` on stdin, the workstation's button). The answer is an event.
+  std::function<bool()> rearm_requested;
 };
 
 struct ProtocolRunSummary {

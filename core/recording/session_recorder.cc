@@ -66,8 +66,9 @@ void FrameRecorder::recordFrame() {
     for (const DeviceEvent& e : robot->takeEvents()) writer.writeEvent(e.stamp, e.kind, e.detail);
 
   if (RgbdCamera* kinect = lab_.kinect()) {
-    // A simulated Kinect renders a frame on each grab; a real one hands over what it queued.
-    if (!lab_.realtime()) {
+    // A simulated Kinect renders a frame on each grab (in a real-time lab too, beside a real
+    // head or robot); a real one hands over what it queued.
+    if (lab_.kinectSimulated()) {
       if (auto f = kinect->grab()) kinectFrame(std::move(*f));
     } else {
       while (auto f = kinect->grab()) kinectFrame(std::move(*f));

@@ -244,7 +244,7 @@ void LabRunner::run() {
     // A simulated Kinect renders a frame on each grab; a real one hands over its queue, of which
     // the newest is shown.
     std::optional<RgbdFrame> f;
-    if (kinect && !runtime_->realtime()) f = kinect->grab();
+    if (kinect && runtime_->kinectSimulated()) f = kinect->grab();
     else if (kinect)
       while (auto g = kinect->grab()) f = std::move(g);
     if (f && free_viewing_ && follow_) follow_->kinectFrame(*f);

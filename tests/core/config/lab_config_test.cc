@@ -94,6 +94,45 @@ TEST(LabConfig, StructuralProblemsAreRefused) {
   EXPECT_NE(std::string(refuse(edit(defaultLabText(), "\\[kinect\\]", "[kinect")).what()).find("closing ']'"), std::string::npos);
 }
 
+std::string serialLabText() {
+  std::ifstream in(resourceDirectory() + "/labs/serial-head.lab");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The serial head's wiring: read as written, its lens tables mapping both ways; a bad table, a
+// servo ID used twice and a missing line each refused with their key.
+TEST(LabConfig, SerialHeadWiringIsReadAndCheckedByKey) {
+  const LabConfig lab = LabConfig::parse(serialLabText(), "serial-head.lab");
+  const SerialHeadConfig& s = lab.active_head.serial;
+  EXPECT_EQ(lab.active_head.backend.name, "serial");
+  EXPECT_EQ(s.servo_port, "/tmp/gazelab-head/servos");
+  EXPECT_EQ(s.servo_ids[3], 4);
+  EXPECT_EQ(s.camera_address[1], 2);
+  EXPECT_EQ(s.zoom_table.positionOf(0.5), 0x2000);
+  EXPECT_EQ(s.focus_table.positionOf(0.25), 0x9400);
+  EXPECT_NEAR(s.focus_table.settingOf(0x9400), 0.25, 1e-12);
+  EXPECT_EQ(s.zoom_table.positionOf(7.0), 0x4000);  // clamped to the table
+  // A three-row table bends where its middle row says.
+  const LabConfig bent = LabConfig::parse(edit(serialLabText(), "zoom_table = 0 0 1 16384", "zoom_table = 0 0 0.5 12000 1 16384"), "x.lab");
+  EXPECT_EQ(bent.active_head.serial.zoom_table.positionOf(0.25), 6000);
+  EXPECT_NEAR(bent.active_head.serial.zoom_table.settingOf(14192), 0.75, 1e-12);
+
+  std::string text = edit(serialLabText(), "zoom_table = 0 0 1 16384", "zoom_table = 0 0 0.5 20000 1 16384");
+  text = edit(text, "servo_ids = 1 2 3 4", "servo_ids = 1 2 2 4");
+  text = edit(text, "focus_table = 0 49152 1 4096", "focus_table = 0 49152 0.9");
+  text = edit(text, "servo_port = /tmp/gazelab-head/servos\n", "");
+  const FileError e = refuse(text);
+  const std::string all = e.what();
+  EXPECT_NE(all.find(":" + std::to_string(lineOf(text, "zoom_table")) + ": [active_head] zoom_table: the positions must be monotonic"), std::string::npos) << all;
+  EXPECT_NE(all.find("[active_head] servo_ids: each joint needs its own servo ID"), std::string::npos) << all;
+  EXPECT_NE(all.find("[active_head] focus_table: pairs of a setting"), std::string::npos) << all;
+  EXPECT_NE(all.find("[active_head] servo_port: a serial head needs the servo chain's line"), std::string::npos) << all;
+  // The wiring keys of a head that is not serial are unknown keys, not silently ignored.
+  EXPECT_NE(std::string(refuse(edit(serialLabText(), "backend = serial", "backend = sim")).what()).find("[active_head] servo_port: unknown key"), std::string::npos);
+}
+
 TEST(LabConfig, MissingFileIsNamed) {
   try {
     LabConfig::load("/nonexistent/lab.lab");
