@@ -13,3 +13,12 @@ endif()
 add_executable(gazelab-head-emulator gazelab_head_emulator.cc)
 target_include_directories(gazelab-head-emulator PRIVATE ${CMAKE_SOURCE_DIR}/core)
 target_link_libraries(gazelab-head-emulator PRIVATE gazelab_core)
+
+# The simulated lab's Baxter as a ROS 1 node (docs/ros-baxter.md), when ROS is there.
+if(GAZELAB_HAVE_ROS)
+  add_executable(gazelab-baxter-sim gazelab_baxter_sim.cc)
+  set_source_files_properties(gazelab_baxter_sim.cc PROPERTIES COMPILE_OPTIONS -std=c++17)
+  add_dependencies(gazelab-baxter-sim baxter_core_msgs)
+  target_include_directories(gazelab-baxter-sim PRIVATE ${CMAKE_SOURCE_DIR}/core ${CMAKE_BINARY_DIR}/generated)
+  target_link_libraries(gazelab-baxter-sim PRIVATE gazelab_core PkgConfig::ROSCPP)
+endif()

@@ -227,6 +227,18 @@ set_tests_properties(app.cli.EvaluateVfoaOnProtocolRunsWithTheirContexts PROPERT
 add_test(NAME app.cli.BenchVfoa COMMAND gazelab-cli bench vfoa --minutes 1)
 set_tests_properties(app.cli.BenchVfoa PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "g3 +offline Viterbi: .* ms")
 
+# Baxter over ROS 1: the generated messages' md5 sums, and the backend against the simulated
+# Baxter's node on a master of the test's own (loopback, a free port), in a binary of its own.
+if(GAZELAB_HAVE_ROS)
+  add_executable(gazelab_ros_tests core/devices/ros/ros_baxter_test.cc)
+  set_source_files_properties(core/devices/ros/ros_baxter_test.cc PROPERTIES COMPILE_OPTIONS -std=c++17)
+  add_dependencies(gazelab_ros_tests baxter_core_msgs gazelab-baxter-sim)
+  target_include_directories(gazelab_ros_tests PRIVATE ${CMAKE_BINARY_DIR}/generated)
+  target_link_libraries(gazelab_ros_tests PRIVATE gazelab_core PkgConfig::ROSCPP GTest::gtest GTest::gtest_main)
+  target_compile_definitions(gazelab_ros_tests PRIVATE GAZELAB_BAXTER_SIM="$<TARGET_FILE:gazelab-baxter-sim>")
+  gtest_discover_tests(gazelab_ros_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+endif()
+
 # The libfreenect Kinect backend with no hardware: a simulated session's Kinect stream written as
 # a fakenect dump and replayed through Debian's fakenect (libfreenect-bin) into
 # resources/labs/fakenect.lab (Kinect libfreenect, robot and head simulated): frames bit for

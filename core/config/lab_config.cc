@@ -250,6 +250,11 @@ LabConfig fromDocument(const KeyValueDocument& doc) {
     } else if (s.type == "robot") {
       lab.robot_backend = readBackend(r, "robot");
       lab.robot_urdf = r.text("urdf", lab.robot_urdf);
+      if (lab.robot_backend.name == "ros") {
+        lab.ros_master = r.text("ros_master", "", 300);
+        lab.ros_ip = r.text("ros_ip", "", 100);
+        if (!lab.ros_master.empty() && lab.ros_master.rfind("http://", 0) != 0) r.fail("ros_master", "a master's URI, such as http://127.0.0.1:11311");
+      }
       lab.robot_remarks_every_s = r.range("remarks_every_s", lab.robot_remarks_every_s, 0.0, 600.0);
       if (lab.robot_remarks_every_s.x() == 0 && lab.robot_remarks_every_s.y() > 0)
         r.fail("remarks_every_s", "0 0 for no remarks, or a range of seconds above 0");

@@ -197,6 +197,9 @@ struct LabConfig {
   Eigen::Vector3d hand_marker_rpy{0.0, 0.0, 0.0};      // its orientation there (roll pitch yaw, rad); z out of its face
 
   DeviceBackend robot_backend;
+  // backend = ros: the ROS master to register with (empty: ROS_MASTER_URI) and the address this
+  // node gives the others (empty: ROS_IP, else the host's name).
+  std::string ros_master, ros_ip;
   KinectConfig kinect;
   ActiveHeadConfig active_head;
   LabCalibrationFiles calibrations;

@@ -11,6 +11,9 @@ bool built(const std::string& backend) {
 #ifdef GAZELAB_HAVE_FREENECT
   if (backend == "freenect") return true;
 #endif
+#ifdef GAZELAB_HAVE_ROS
+  if (backend == "ros") return true;
+#endif
   return false;
 }
 

@@ -7,6 +7,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include "devices/baxter_kinematics.h"
+#include "devices/device_clock.h"
 #include "devices/samples.h"
 
 namespace gazelab {
@@ -38,6 +39,8 @@ class Robot {
   // What the robot did since the last call that the session records as events: "speech" (the
   // sentence, stamped when the robot began to say it), and for a real robot its faults.
   virtual std::vector<DeviceEvent> takeEvents() = 0;
+  // A real robot's joint readings' clock mapping (its own stamps onto the session clock).
+  virtual std::vector<DeviceClockSample> takeClockSamples() { return {}; }
   virtual void stop() = 0;
   virtual Camera* headCamera() = 0;
 };

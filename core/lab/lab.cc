@@ -16,6 +16,9 @@
 #ifdef GAZELAB_HAVE_FREENECT
 #include "devices/freenect/freenect_kinect.h"
 #endif
+#ifdef GAZELAB_HAVE_ROS
+#include "devices/ros/ros_baxter.h"
+#endif
 
 namespace gazelab {
 
@@ -89,6 +92,12 @@ Lab::Lab(const LabConfig& config, std::uint64_t seed) : config_(config), seed_(s
   }
 #endif
   if (rb == "sim") robot_ = &sim_->robot();
+#ifdef GAZELAB_HAVE_ROS
+  if (rb == "ros") {
+    real_robot_ = std::make_unique<RosBaxter>(config_, *clock_);
+    robot_ = real_robot_.get();
+  }
+#endif
   if (hb == "sim") head_ = &sim_->activeHead();
   if (hb == "serial") {
     std::array<Camera*, 2> cameras{};
@@ -131,8 +140,10 @@ void Lab::advance(double seconds) {
     if (sim_) {
       const TimestampNs behind = clock_->now() - sim_->now();
       if (behind >= kNsPerSecond / 1000) sim_->step(toSeconds(behind));
-      // Simulated cameras on a real head see from where the real head is.
+      // Simulated cameras on a real head see from where the real head is, and a real robot
+      // stands in the simulated world where it really is.
       if (real_head_) sim_->mountHeadOn(real_head_->state());
+      if (real_robot_) sim_->mountRobotOn(real_robot_->state());
     }
   } else if (sim_) {
     sim_->step(seconds);

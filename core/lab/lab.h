@@ -77,6 +77,7 @@ class Lab {
   std::unique_ptr<Clock> clock_;
   std::unique_ptr<RgbdCamera> real_kinect_;
   std::unique_ptr<ActiveHead> real_head_;
+  std::unique_ptr<Robot> real_robot_;
   std::unique_ptr<Camera> head_cameras_[2];  // a real head's VideoCapture cameras
   RgbdCamera* kinect_ = nullptr;
   Robot* robot_ = nullptr;

@@ -86,6 +86,7 @@ CameraModel baxterHeadCameraModel() {
 }
 
 void SimLab::RobotSim::step(const BaxterKinematics& kin, double dt) {
+  if (mounted) return;
   if (stopped) return;
   for (int a = 0; a < 2; ++a) {
     const JointLimits& lim = kin.limits(static_cast<Arm>(a));
@@ -243,6 +244,13 @@ SimLab::~SimLab() = default;
 RgbdCamera& SimLab::kinect() { return *kinect_device_; }
 Robot& SimLab::robot() { return *robot_device_; }
 ActiveHead& SimLab::activeHead() { return *head_device_; }
+
+void SimLab::mountRobotOn(const RobotState& measured) {
+  RobotSim& r = *robot_sim_;
+  r.mounted = true;
+  for (int a = 0; a < 2; ++a) r.q[a] = r.target[a] = measured.arm[a];
+  r.head_pan = r.head_target = measured.head_pan;
+}
 
 void SimLab::mountHeadOn(const ActiveHeadState& measured) {
   HeadSim& h = *head_sim_;

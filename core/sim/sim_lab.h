@@ -111,6 +111,8 @@ class SimLab {
   // The head's cameras on a real head: from now on its joints and lenses are `measured` (the
   // real head's readings), set at every call, and the simulated head no longer moves itself.
   void mountHeadOn(const ActiveHeadState& measured);
+  // The same for a real robot: the simulated world's Baxter stands where `measured` says.
+  void mountRobotOn(const RobotState& measured);
 
   // Rendering, used by the simulated devices.
   void renderKinect(RgbdFrame& out);

@@ -17,6 +17,7 @@ struct SimLab::RobotSim {
   bool stopped = false;
   std::vector<std::pair<TimestampNs, std::string>> speech;  // what was said, when
   TimestampNs speech_until = 0;
+  bool mounted = false;  // a real robot's joints, set from outside: not stepped here
 
   void step(const BaxterKinematics& kin, double dt);
   bool moving() const;

@@ -1,0 +1,4 @@
+Header header
+geometry_msgs/Pose   pose
+geometry_msgs/Twist  twist
+geometry_msgs/Wrench wrench

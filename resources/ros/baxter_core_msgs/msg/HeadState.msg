@@ -1,0 +1,4 @@
+float32 pan
+bool isTurning
+bool isNodding
+bool isPanEnabled
