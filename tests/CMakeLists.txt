@@ -237,6 +237,14 @@ if(GAZELAB_HAVE_ROS)
   target_link_libraries(gazelab_ros_tests PRIVATE gazelab_core PkgConfig::ROSCPP GTest::gtest GTest::gtest_main)
   target_compile_definitions(gazelab_ros_tests PRIVATE GAZELAB_BAXTER_SIM="$<TARGET_FILE:gazelab-baxter-sim>")
   gtest_discover_tests(gazelab_ros_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+  # E1 on resources/labs/ros-serial.lab through scripts/run-ros-serial.sh (master, robot node and
+  # head emulator on loopback): whole, with the robot's node killed and restarted, and with the
+  # master killed (100 s each in real time).
+  foreach(mode none node master)
+    add_test(NAME app.cli.RosSerialE1.${mode}
+      COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app/ros_serial_run.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_ros_serial_${mode} ${mode})
+    set_tests_properties(app.cli.RosSerialE1.${mode} PROPERTIES TIMEOUT 700 PASS_REGULAR_EXPRESSION "ros serial ${mode} ok")
+  endforeach()
 endif()
 
 # The libfreenect Kinect backend with no hardware: a simulated session's Kinect stream written as

@@ -19,13 +19,24 @@ namespace {
 
 using F = SessionWriter;
 
+// A real device's clock fit, one row per sample (devices/device_clock.h).
+void declareClockStream(SessionWriter& writer, const std::string& path) {
+  writer.declareStream(path, {"t_ns", "device_ticks", "arrival_ns", "offset_ns", "drift_ppm", "residual_ns"});
+}
+
+void writeClockSamples(SessionWriter& writer, const std::string& path, const std::vector<DeviceClockSample>& samples) {
+  for (const DeviceClockSample& s : samples)
+    writer.writeRow(path, {F::format(s.mapped), std::to_string(s.ticks), F::format(s.arrival), F::format(s.offset_ns), F::format(s.drift_ppm),
+                           F::format(s.residual_ns)});
+}
+
 }  // namespace
 
 FrameRecorder::FrameRecorder(Lab& lab, SessionWriter& writer, const RecordOptions& o) : lab_(lab), writer_(writer), options_(o) {
   if (lab.kinect()) writer.declareStream("streams/kinect_tilt.csv", {"t_ns", "tilt_deg", "accel_x", "accel_y", "accel_z"});
   if (lab.kinect() && lab.config().kinect.backend.name != "sim") {
     kinect_clock_ = true;
-    writer.declareStream("streams/clock_kinect.csv", {"t_ns", "device_ticks", "arrival_ns", "offset_ns", "drift_ppm", "residual_ns"});
+    declareClockStream(writer, "streams/clock_kinect.csv");
   }
   if (lab.robot()) {
     std::vector<std::string> robot_cols = {"t_ns"};
@@ -33,12 +44,16 @@ FrameRecorder::FrameRecorder(Lab& lab, SessionWriter& writer, const RecordOption
       for (const char* j : {"s0", "s1", "e0", "e1", "w0", "w1", "w2"}) robot_cols.push_back(std::string(side) + "_" + j);
     robot_cols.insert(robot_cols.end(), {"head_pan", "moving"});
     writer.declareStream("streams/robot_state.csv", robot_cols);
+    if (lab.config().robot_backend.name != "sim") {
+      robot_clock_ = true;
+      declareClockStream(writer, "streams/clock_robot.csv");
+    }
   }
   if (lab.activeHead())
     writer.declareStream("streams/active_head.csv", {"t_ns", "pan", "tilt", "vergence_left", "vergence_right", "zoom_left", "zoom_right", "focus_left", "focus_right"});
   if (lab.activeHead() && lab.config().active_head.backend.name != "sim") {
     head_clock_ = true;
-    writer.declareStream("streams/clock_active_head.csv", {"t_ns", "device_ticks", "arrival_ns", "offset_ns", "drift_ppm", "residual_ns"});
+    declareClockStream(writer, "streams/clock_active_head.csv");
   }
   truth_ = lab.truthRecorder(writer);
   // The calibrations the session was recorded with stay with it (calibration/), for its tracking.
@@ -77,32 +92,31 @@ void FrameRecorder::recordFrame() {
       writer.writeEvent(e.stamp, e.kind, e.detail);
       ++summary_.device_events;
     }
-    for (const DeviceClockSample& s : kinect->takeClockSamples())
-      if (kinect_clock_)
-        writer.writeRow("streams/clock_kinect.csv", {F::format(s.mapped), std::to_string(s.ticks), F::format(s.arrival), F::format(s.offset_ns),
-                                                     F::format(s.drift_ppm), F::format(s.residual_ns)});
+    const auto kinect_samples = kinect->takeClockSamples();
+    if (kinect_clock_) writeClockSamples(writer, "streams/clock_kinect.csv", kinect_samples);
     const TiltState tilt = kinect->tiltState();
     writer.writeRow("streams/kinect_tilt.csv", {F::format(tilt.stamp), F::format(tilt.tilt_deg), F::format(tilt.accelerometer.x()),
                                                 F::format(tilt.accelerometer.y()), F::format(tilt.accelerometer.z())});
   }
   if (Robot* robot = lab_.robot()) {
+    const auto robot_samples = robot->takeClockSamples();
+    if (robot_clock_) writeClockSamples(writer, "streams/clock_robot.csv", robot_samples);
     const RobotState rs = robot->state();
     std::vector<std::string> row = {F::format(rs.stamp)};
     for (int a = 0; a < 2; ++a)
       for (double q : rs.arm[a]) row.push_back(F::format(q));
     row.push_back(F::format(rs.head_pan));
     row.push_back(rs.moving ? "1" : "0");
-    writer.writeRow("streams/robot_state.csv", row);
+    if (rs.stamp > last_robot_stamp_) writer.writeRow("streams/robot_state.csv", row);
+    last_robot_stamp_ = std::max(last_robot_stamp_, rs.stamp);
   }
   if (ActiveHead* head = lab_.activeHead()) {
     for (const DeviceEvent& e : head->takeEvents()) {
       writer.writeEvent(e.stamp, e.kind, e.detail);
       ++summary_.device_events;
     }
-    for (const DeviceClockSample& s : head->takeClockSamples())
-      if (head_clock_)
-        writer.writeRow("streams/clock_active_head.csv", {F::format(s.mapped), std::to_string(s.ticks), F::format(s.arrival), F::format(s.offset_ns),
-                                                          F::format(s.drift_ppm), F::format(s.residual_ns)});
+    const auto head_samples = head->takeClockSamples();
+    if (head_clock_) writeClockSamples(writer, "streams/clock_active_head.csv", head_samples);
     const ActiveHeadState hs = head->state();
     if (hs.stamp > last_head_stamp_)
       writer.writeRow("streams/active_head.csv", {F::format(hs.stamp), F::format(hs.position[0]), F::format(hs.position[1]), F::format(hs.position[2]),

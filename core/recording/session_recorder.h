@@ -72,7 +72,9 @@ class FrameRecorder {
   std::int64_t frame_ = 0;
   bool kinect_clock_ = false;
   bool head_clock_ = false;
-  TimestampNs last_head_stamp_ = -1;  // a head whose readings stopped writes no row: the gap shows
+  bool robot_clock_ = false;
+  TimestampNs last_robot_stamp_ = 0;   // as the head's: a robot whose readings stopped writes no row
+  TimestampNs last_head_stamp_ = 0;   // a head whose readings stopped writes no row: the gap shows
   std::optional<RgbdFrame> last_kinect_;
   std::optional<ImageFrame> last_head_[2];
 };
