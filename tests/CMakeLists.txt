@@ -40,6 +40,7 @@ add_executable(gazelab_core_tests
   core/devices/serial/pty_device_test.cc
   core/devices/serial/visca_camera_emulator_test.cc
   core/devices/serial/serial_active_head_test.cc
+  core/devices/video/video_capture_camera_test.cc
   core/devices/device_clock_test.cc
   core/devices/freenect/fakenect_dump_test.cc
   core/lab/lab_test.cc

@@ -9,6 +9,7 @@ VideoCaptureCamera::VideoCaptureCamera(std::string name, std::string source, int
                                        std::function<CameraModel()> model)
     : name_(std::move(name)), source_(std::move(source)), width_(width), height_(height), rate_hz_(rate_hz), clock_(clock), model_(std::move(model)) {
   live_ = source_.rfind("/dev/video", 0) == 0;
+  sequence_ = source_.find('%') != std::string::npos;
   capture_ = std::make_unique<cv::VideoCapture>();
   const bool opened = live_ ? capture_->open(source_, cv::CAP_V4L2) : capture_->open(source_);
   opened_ = clock_.now();
@@ -66,15 +67,16 @@ std::optional<ImageFrame> VideoCaptureCamera::grab() {
   while (true) {
     if (!ahead_) {
       cv::Mat image;
+      const double position_ms = capture_->get(cv::CAP_PROP_POS_MSEC);  // the next frame's time, before it is read
       if (!capture_->read(image) || image.empty()) {
         std::lock_guard<std::mutex> lock(mutex_);
         ended_ = true;
         if (problem_.empty()) problem_ = source_ + ": the end of the recording";
         break;
       }
-      const double ms = capture_->get(cv::CAP_PROP_POS_MSEC);
-      // Image sequences have no times of their own (OpenCV gives 0): they play at rate_hz.
-      const double t = ms > 0 && next_index_ > 0 ? ms / 1000.0 : static_cast<double>(next_index_) / rate_hz_;
+      // A video file has its frames' times; an image sequence has none of its own (OpenCV numbers
+      // it at a nominal 25 Hz) and plays at rate_hz.
+      const double t = sequence_ ? static_cast<double>(next_index_) / rate_hz_ : position_ms / 1000.0;
       ahead_ = ImageFrame{opened_ + fromSeconds(t), next_index_++, image};
     }
     if (ahead_->stamp > now) break;

@@ -3,8 +3,8 @@
 // or an image sequence (frames/%04d.png). A device is read on its own thread and grab() gives
 // its newest frame, stamped with its arrival on the session clock. A file or a sequence plays in
 // real time from the moment it is opened: grab() gives the newest frame whose time has come (a
-// file's own timestamps; a sequence at `rate_hz`), so a slow reader drops frames as it would with
-// a device. The images must have the lab's image size: others are refused, frame by frame, in
+// file's own timestamps; a sequence at `rate_hz`, ending at its first missing number), so a slow
+// reader drops frames as it would with a device. The images must have the lab's image size: others are refused, frame by frame, in
 // status(). nominalModel() is the caller's: the lens at the head's current zoom and focus.
 #include <atomic>
 #include <functional>
@@ -44,6 +44,7 @@ class VideoCaptureCamera final : public Camera {
   std::function<CameraModel()> model_;
   std::unique_ptr<cv::VideoCapture> capture_;
   bool live_ = false;
+  bool sequence_ = false;  // frames/%04d.png
   TimestampNs opened_ = 0;
   std::int64_t next_index_ = 0;       // a file's next frame
   std::optional<ImageFrame> ahead_;   // a file's frame read, its time not yet come
