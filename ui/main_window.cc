@@ -11,6 +11,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -117,9 +118,19 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
   status_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
   status_->verticalHeader()->hide();
   status_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  // A real head holds after a fault (its line lost, a servo in error) until the operator re-arms it.
+  rearm_head_ = new QPushButton(tr("Re-arm the head"));
+  rearm_head_->setToolTip(tr("The active head is held after a fault or a stop: let it move again"));
+  rearm_head_->setEnabled(false);
+  connect(rearm_head_, &QPushButton::clicked, this, [this] { runner_->rearmHead(); });
+  auto* devices = new QWidget;
+  auto* devices_layout = new QVBoxLayout(devices);
+  devices_layout->setContentsMargins(0, 0, 0, 0);
+  devices_layout->addWidget(status_);
+  devices_layout->addWidget(rearm_head_, 0, Qt::AlignLeft);
   auto* status_dock = new QDockWidget(tr("Devices"), this);
   status_dock->setObjectName("dock_devices");
-  status_dock->setWidget(status_);
+  status_dock->setWidget(devices);
   addDockWidget(Qt::BottomDockWidgetArea, status_dock);
   // The experiment sequencer, beside the head's cameras.
   sequencer_ = new SequencerPanel(*runner_, this);
@@ -395,6 +406,10 @@ void MainWindow::refresh() {
   head_right_->setImage(s.head_right);
   robot_cam_->setImage(s.robot_camera);
   scene_->showSnapshot(s);
+  rearm_head_->setEnabled(s.head_latched);
+  if (!s.head_rearm_answer.empty() && s.head_rearm_answer != shown_rearm_answer_)
+    statusBar()->showMessage(tr("The head cannot move yet: %1").arg(QString::fromStdString(s.head_rearm_answer)), 8000);
+  shown_rearm_answer_ = s.head_rearm_answer;
   status_->setRowCount(static_cast<int>(s.devices.size()));
   for (int i = 0; i < static_cast<int>(s.devices.size()); ++i) {
     const LabDevice& device = s.devices[static_cast<size_t>(i)];

@@ -8,6 +8,7 @@
 #include "camera/camera_model.h"
 #include "geometry/pose.h"
 
+class QPushButton;
 class QTableWidget;
 class QLabel;
 class QTimer;
@@ -81,6 +82,8 @@ class MainWindow : public QMainWindow {
   VfoaTimeline* vfoa_ = nullptr;
   ImageView *kinect_, *depth_, *head_left_, *head_right_, *robot_cam_;
   QTableWidget* status_ = nullptr;
+  QPushButton* rearm_head_ = nullptr;
+  std::string shown_rearm_answer_;
   QLabel* clock_label_ = nullptr;
   QTimer* timer_ = nullptr;
   std::int64_t last_frame_ = -1, frames_shown_ = 0;

@@ -98,6 +98,7 @@ void LabRunner::beginProtocol(ProtocolRequest& r) {
   st.run = protocol_status_.run + 1;
   st.out_dir = r.options.out_dir;
   r.options.simulated_operator = false;
+  r.options.rearm_requested = [this] { return rearm_requested_.exchange(false); };
   protocol_realtime_ = r.realtime;
   try {
     // A simulated lab: the run's own, on its seed. Real devices: the lab as it is. Its face
@@ -229,6 +230,7 @@ void LabRunner::run() {
     if (sim_) sim_->setFreeViewing(free_viewing_);
     if (robot && head_device)
       for (auto& c : commands) c(*robot, *head_device);
+    if (head_device && rearm_requested_.exchange(false)) rearm_answer_ = head_device->latched() ? head_device->rearm() : "";
     runtime_->advance(runtime_->realtime() ? period : std::max(period, std::min(elapsed, 0.2)));
     if (holder && sim_) {
       Pose camera = sim_->kinectColorPose();
@@ -293,7 +295,11 @@ LabSnapshot LabRunner::describe(const RgbdFrame* f, std::optional<ActiveHeadFram
     s.endpoint[0] = robot->endpointPose(Arm::Left);
     s.endpoint[1] = robot->endpointPose(Arm::Right);
   }
-  if (head_device) s.head = head_device->state();
+  if (head_device) {
+    s.head = head_device->state();
+    s.head_latched = head_device->latched();
+    s.head_rearm_answer = rearm_answer_;
+  }
   const auto now = std::chrono::steady_clock::now();
   const double dt = frame_ == 0 ? period : std::chrono::duration<double>(now - last_publish_).count();
   last_publish_ = now;

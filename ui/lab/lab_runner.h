@@ -64,6 +64,8 @@ struct LabSnapshot {
   double kinect_fps = 0;
   QImage kinect_color, kinect_depth, head_left, head_right, robot_camera;
   std::vector<LabDevice> devices;  // each with its backend and status (the cameras under their device's)
+  bool head_latched = false;       // the head is held (stopped, or after a fault) until re-armed
+  std::string head_rearm_answer;   // the last re-arm's: "" when it moves again, else why not
   // 3D scene state: the participant's head, gaze and target are the simulator's truth, shown
   // only when `truth` (a simulated Kinect's lab).
   bool truth = false;
@@ -115,6 +117,9 @@ class LabRunner : public QObject {
   // keep the devices' own limits; Robot::stop and ActiveHead::stop always work).
   using DeviceCommand = std::function<void(Robot&, ActiveHead&)>;
   void command(DeviceCommand c);
+  // The operator's re-arm of a head held after a fault or a stop: on the lab's thread before
+  // its next step; during a protocol run it is the run's event (operator_rearm).
+  void rearmHead() { rearm_requested_ = true; }
   void setAssistant(std::optional<AssistantRequest> request);
   void setIrWanted(bool on) { ir_wanted_ = on; }
   // The simulated lab's free viewing (the participant picks targets, the robot reaches
@@ -147,6 +152,8 @@ class LabRunner : public QObject {
   std::unique_ptr<FaceFollowLoop> follow_;
   std::thread thread_;
   std::atomic<bool> running_{false};
+  std::atomic<bool> rearm_requested_{false};
+  std::string rearm_answer_;  // the lab's thread's
   std::atomic<bool> ir_wanted_{false}, head_every_frame_{false}, free_viewing_{true};
   std::deque<DeviceCommand> commands_;
   std::optional<AssistantRequest> assistant_;

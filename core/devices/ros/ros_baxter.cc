@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <deque>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -37,6 +38,22 @@ TimestampNs steadyNow() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+// Messages a second over the last two seconds.
+class RateMeter {
+ public:
+  void tick(TimestampNs t) {
+    times_.push_back(t);
+    while (!times_.empty() && t - times_.front() > 2 * kNsPerSecond) times_.pop_front();
+  }
+  double hz(TimestampNs now) const {
+    if (times_.size() < 2 || now - times_.back() > kNsPerSecond) return 0.0;
+    return (times_.size() - 1) / toSeconds(times_.back() - times_.front());
+  }
+
+ private:
+  std::deque<TimestampNs> times_;
+};
+
 }  // namespace
 
 // Baxter's head camera: the newest image of /cameras/head_camera/image.
@@ -45,8 +62,7 @@ class RosHeadCamera final : public Camera {
   explicit RosHeadCamera(const Clock& clock) : clock_(clock) {}
   DeviceStatus status() const override {
     std::lock_guard<std::mutex> lock(mutex_);
-    DeviceStatus s{"Baxter head camera (/cameras/head_camera/image)", frames_ > 0, !problem_.empty(), problem_, 0};
-    return s;
+    return {"Baxter head camera (/cameras/head_camera/image)", frames_ > 0, !problem_.empty(), problem_, rate_.hz(steadyNow())};
   }
   std::optional<ImageFrame> grab() override {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -63,6 +79,7 @@ class RosHeadCamera final : public Camera {
     }
     problem_.clear();
     newest_ = ImageFrame{clock_.now(), frames_++, image};
+    rate_.tick(steadyNow());
   }
 
  private:
@@ -71,6 +88,7 @@ class RosHeadCamera final : public Camera {
   std::optional<ImageFrame> newest_;
   std::int64_t frames_ = 0;
   std::string problem_;
+  RateMeter rate_;
 };
 
 struct RosBaxter::Node {
@@ -97,6 +115,7 @@ struct RosBaxter::Node {
   std::vector<DeviceEvent> events;
   std::vector<DeviceClockSample> clock_samples;
   DeviceClock device_clock{1e9, 62};
+  RateMeter states_rate;
   std::string problem = "registering with the ROS master";
   bool registered = false, lost = false;
 
@@ -163,6 +182,7 @@ struct RosBaxter::Node {
     state = s;
     have_state = true;
     last_state_steady = steadyNow();
+    states_rate.tick(last_state_steady);
   }
   void onEndpoint(int a, const baxter_core_msgs::EndpointState::ConstPtr& msg) {
     const auto& p = msg->pose;
@@ -299,6 +319,7 @@ DeviceStatus RosBaxter::status() const {
   s.connected = node_->have_state && !node_->lost;
   s.fault = !node_->problem.empty();
   s.message = node_->problem;
+  s.frame_rate = s.connected ? node_->states_rate.hz(steadyNow()) : 0.0;
   return s;
 }
 

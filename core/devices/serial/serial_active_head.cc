@@ -464,7 +464,7 @@ DeviceStatus SerialActiveHead::status() const {
   s.message = servo_problem_;
   if (!lens_problem_.empty()) s.message += (s.message.empty() ? "" : "; ") + lens_problem_;
   if (s.message.empty() && latched_) s.message = stopping_ ? "stopped: re-arm to move" : "held after a fault: re-arm to move";
-  s.frame_rate = measured_rate_;
+  s.frame_rate = servo_line_open_ && servo_problem_.empty() ? measured_rate_ : 0.0;
   return s;
 }
 
