@@ -441,366 +441,381 @@
 <context>
     <name>gazelab::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cc" line="51"/>
+        <location filename="../ui/main_window.cc" line="52"/>
         <source>GazeLab — %1</source>
         <translation>GazeLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="66"/>
+        <location filename="../ui/main_window.cc" line="67"/>
         <source>Kinect colour: waiting for frames</source>
         <translation>Kinect couleur : en attente d&apos;images</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="67"/>
+        <location filename="../ui/main_window.cc" line="68"/>
         <source>Kinect depth: waiting for frames</source>
         <translation>Kinect profondeur : en attente d&apos;images</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="68"/>
+        <location filename="../ui/main_window.cc" line="69"/>
         <source>Active head, left camera</source>
         <translation>Tête active, caméra gauche</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="69"/>
+        <location filename="../ui/main_window.cc" line="70"/>
         <source>Active head, right camera</source>
         <translation>Tête active, caméra droite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="70"/>
+        <location filename="../ui/main_window.cc" line="71"/>
         <source>Baxter&apos;s head camera</source>
         <translation>Caméra de tête de Baxter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="71"/>
+        <location filename="../ui/main_window.cc" line="72"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="72"/>
+        <location filename="../ui/main_window.cc" line="73"/>
         <source>&amp;Reload lab</source>
         <translation>&amp;Recharger le laboratoire</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="74"/>
+        <location filename="../ui/main_window.cc" line="75"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="76"/>
+        <location filename="../ui/main_window.cc" line="77"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="78"/>
+        <location filename="../ui/main_window.cc" line="79"/>
         <source>Kinect colour</source>
         <translation>Kinect couleur</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="79"/>
+        <location filename="../ui/main_window.cc" line="80"/>
         <source>Kinect depth</source>
         <translation>Kinect profondeur</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="80"/>
+        <location filename="../ui/main_window.cc" line="81"/>
         <source>Active head left</source>
         <translation>Tête active, gauche</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="81"/>
+        <location filename="../ui/main_window.cc" line="82"/>
         <source>Active head right</source>
         <translation>Tête active, droite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="82"/>
+        <location filename="../ui/main_window.cc" line="83"/>
         <source>Baxter head camera</source>
         <translation>Caméra de tête de Baxter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="87"/>
+        <location filename="../ui/main_window.cc" line="88"/>
         <source>Kinect factory calibration</source>
         <translation>Étalonnage d’usine de la Kinect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="93"/>
+        <location filename="../ui/main_window.cc" line="94"/>
         <source>RGB-D calibration %1 (the lab file&apos;s)</source>
         <translation>Calibration RGB-D %1 (celle du fichier de laboratoire)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="98"/>
+        <location filename="../ui/main_window.cc" line="99"/>
         <source>RGB-D calibration %1</source>
         <translation>Étalonnage RGB-D %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="101"/>
+        <location filename="../ui/main_window.cc" line="102"/>
         <source>Kinect factory calibration (%1 cannot be read: %2)</source>
         <translation>Étalonnage d’usine de la Kinect (%1 illisible : %2)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="110"/>
+        <location filename="../ui/main_window.cc" line="111"/>
         <source>Gaze</source>
         <translation>Regard</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="116"/>
+        <location filename="../ui/main_window.cc" line="117"/>
         <source>Device</source>
         <translation>Appareil</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="116"/>
+        <location filename="../ui/main_window.cc" line="117"/>
         <source>Connected</source>
         <translation>Connecté</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="116"/>
+        <location filename="../ui/main_window.cc" line="117"/>
         <source>Fault</source>
         <translation>Défaut</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="116"/>
+        <location filename="../ui/main_window.cc" line="117"/>
         <source>Backend</source>
         <translation>Pilote</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="116"/>
+        <location filename="../ui/main_window.cc" line="117"/>
         <source>Rate (Hz)</source>
         <translation>Fréquence (Hz)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="120"/>
+        <location filename="../ui/main_window.cc" line="122"/>
+        <source>Re-arm the head</source>
+        <translation>Réarmer la tête</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="123"/>
+        <source>The active head is held after a fault or a stop: let it move again</source>
+        <translation>La tête active est retenue après une panne ou un arrêt : la laisser bouger de nouveau</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="131"/>
         <source>Devices</source>
         <translation>Appareils</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="126"/>
+        <location filename="../ui/main_window.cc" line="137"/>
         <source>Experiment</source>
         <translation>Expérience</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="141"/>
+        <location filename="../ui/main_window.cc" line="152"/>
         <source>No gaze profile for %1: the live gaze is not corrected.</source>
         <translation>Aucun profil de regard pour %1 : le regard en direct n&apos;est pas corrigé.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="145"/>
+        <location filename="../ui/main_window.cc" line="156"/>
         <source>Gaze profile %1 applied to the live gaze.</source>
         <translation>Profil de regard %1 appliqué au regard en direct.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="147"/>
+        <location filename="../ui/main_window.cc" line="158"/>
         <source>The gaze profile %1 cannot be read (%2): the live gaze is not corrected.</source>
         <translation>Le profil de regard %1 est illisible (%2) : le regard en direct n&apos;est pas corrigé.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="159"/>
+        <location filename="../ui/main_window.cc" line="170"/>
         <source>&amp;Experiment</source>
         <translation>&amp;Expérience</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="160"/>
+        <location filename="../ui/main_window.cc" line="171"/>
         <source>&amp;Run a protocol…</source>
         <translation>&amp;Lancer un protocole…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="165"/>
+        <location filename="../ui/main_window.cc" line="176"/>
         <source>&amp;Attention in head-pose tracks…</source>
         <translation>&amp;Attention dans des pistes de pose de tête…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="166"/>
+        <location filename="../ui/main_window.cc" line="177"/>
         <source>&amp;Calibrate</source>
         <translation>&amp;Calibrage</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="168"/>
+        <location filename="../ui/main_window.cc" line="179"/>
         <source>1. Camera intrinsics: Kinect colour…</source>
         <translation>1. Paramètres intrinsèques : Kinect couleur…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="169"/>
+        <location filename="../ui/main_window.cc" line="180"/>
         <source>2. Kinect colour and depth (RGB-D)…</source>
         <translation>2. Kinect couleur et profondeur (RGB-D)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="170"/>
+        <location filename="../ui/main_window.cc" line="181"/>
         <source>3. Robot–camera (marker on Baxter&apos;s hand)…</source>
         <translation>3. Robot–caméra (marqueur sur la main de Baxter)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="171"/>
+        <location filename="../ui/main_window.cc" line="182"/>
         <source>Camera intrinsics: active head left…</source>
         <translation>Paramètres intrinsèques : tête active, gauche…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="172"/>
+        <location filename="../ui/main_window.cc" line="183"/>
         <source>Camera intrinsics: active head right…</source>
         <translation>Paramètres intrinsèques : tête active, droite…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="173"/>
+        <location filename="../ui/main_window.cc" line="184"/>
         <source>Active head stereo pair…</source>
         <translation>Paire stéréo de la tête active…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="174"/>
+        <location filename="../ui/main_window.cc" line="185"/>
         <source>Active head zoom-lens tables…</source>
         <translation>Tables de zoom de la tête active…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="177"/>
+        <location filename="../ui/main_window.cc" line="188"/>
         <source>&amp;Participant</source>
         <translation>&amp;Participant</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="178"/>
+        <location filename="../ui/main_window.cc" line="189"/>
         <source>&amp;Gaze calibration…</source>
         <translation>Étalonnage du &amp;regard…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="179"/>
+        <location filename="../ui/main_window.cc" line="190"/>
         <source>&amp;Settings</source>
         <translation>&amp;Réglages</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="180"/>
+        <location filename="../ui/main_window.cc" line="191"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="182"/>
+        <location filename="../ui/main_window.cc" line="193"/>
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="192"/>
+        <location filename="../ui/main_window.cc" line="203"/>
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="192"/>
+        <location filename="../ui/main_window.cc" line="203"/>
         <source>The new language takes effect the next time GazeLab starts.</source>
         <translation>La nouvelle langue prendra effet au prochain démarrage de GazeLab.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="195"/>
+        <location filename="../ui/main_window.cc" line="206"/>
         <source>&amp;Attention model</source>
         <translation>Modèle d’&amp;attention</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="204"/>
+        <location filename="../ui/main_window.cc" line="215"/>
         <source>Baseline (fixed reference)</source>
         <translation>Référence (direction fixe)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="205"/>
+        <location filename="../ui/main_window.cc" line="216"/>
         <source>G1 (the reference follows the body)</source>
         <translation>G1 (la référence suit le corps)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="206"/>
+        <location filename="../ui/main_window.cc" line="217"/>
         <source>G2 (G1 with the midline effect)</source>
         <translation>G2 (G1 avec l’effet de ligne médiane)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="207"/>
+        <location filename="../ui/main_window.cc" line="218"/>
         <source>G3 (G1 with gaze shifts)</source>
         <translation>G3 (G1 avec les changements de regard)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="216"/>
+        <location filename="../ui/main_window.cc" line="227"/>
         <source>Use the eyes where they are read</source>
         <translation>Utiliser les yeux quand ils sont lus</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="229"/>
+        <location filename="../ui/main_window.cc" line="240"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="230"/>
+        <location filename="../ui/main_window.cc" line="241"/>
         <source>&amp;About GazeLab</source>
         <translation>À &amp;propos de GazeLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="231"/>
+        <location filename="../ui/main_window.cc" line="242"/>
         <source>About GazeLab</source>
         <translation>À propos de GazeLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="232"/>
+        <location filename="../ui/main_window.cc" line="243"/>
         <source>GazeLab: a workstation for gaze experiments in human-robot interaction.
 Running on the simulated lab.</source>
         <translation>GazeLab : un poste de travail pour les expériences de regard en interaction humain-robot.
 Fonctionne sur le laboratoire simulé.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="241"/>
+        <location filename="../ui/main_window.cc" line="252"/>
         <source>Lab %1: Kinect %2, robot %3, active head %4</source>
         <translation>Laboratoire %1 : Kinect %2, robot %3, tête active %4</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="239"/>
+        <location filename="../ui/main_window.cc" line="250"/>
         <source>Simulated lab, seed %1</source>
         <translation>Laboratoire simulé, graine %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="281"/>
+        <location filename="../ui/main_window.cc" line="292"/>
         <source>Robot–camera</source>
         <translation>Robot–caméra</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="288"/>
+        <location filename="../ui/main_window.cc" line="299"/>
         <source>Calibrate the Kinect&apos;s colour camera first (Calibrate ▸ 1 or 2).</source>
         <translation>Calibrez d&apos;abord la caméra couleur de la Kinect (Calibrage ▸ 1 ou 2).</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="294"/>
+        <location filename="../ui/main_window.cc" line="305"/>
         <source>The colour camera&apos;s calibration cannot be read:
 %1</source>
         <translation>Le calibrage de la caméra couleur ne peut pas être lu :
 %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="297"/>
+        <location filename="../ui/main_window.cc" line="308"/>
         <source>Colour camera: %1</source>
         <translation>Caméra couleur : %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="310"/>
+        <location filename="../ui/main_window.cc" line="321"/>
         <source>The lab reloads from %1 when asked again (File ▸ Reload lab) once the protocol has ended.</source>
         <translation>Le laboratoire se rechargera depuis %1 si on le redemande (Fichier ▸ Recharger le laboratoire) une fois le protocole terminé.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="351"/>
+        <location filename="../ui/main_window.cc" line="362"/>
         <source>Quit</source>
         <translation>Quitter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="351"/>
+        <location filename="../ui/main_window.cc" line="362"/>
         <source>A protocol is running. Stop it (its session is kept up to now) and quit?</source>
         <translation>Un protocole est en cours. L&apos;arrêter (sa session est conservée jusqu&apos;ici) et quitter ?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="402"/>
+        <location filename="../ui/main_window.cc" line="411"/>
+        <source>The head cannot move yet: %1</source>
+        <translation>La tête ne peut pas encore bouger : %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="417"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="402"/>
+        <location filename="../ui/main_window.cc" line="417"/>
         <source>no</source>
         <translation>non</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="403"/>
+        <location filename="../ui/main_window.cc" line="418"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="411"/>
+        <location filename="../ui/main_window.cc" line="426"/>
         <source>lab time %1 s · frame %2 · looking at: %3</source>
         <translation>temps du labo %1 s · image %2 · regarde : %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="414"/>
+        <location filename="../ui/main_window.cc" line="429"/>
         <source>(in flight)</source>
         <translation>(en mouvement)</translation>
     </message>
