@@ -3,16 +3,18 @@
 # starts a ROS master on loopback, the simulated Baxter's node (gazelab-baxter-sim) and the
 # head's emulator (gazelab-head-emulator), runs `gazelab-cli run E1` on
 # resources/labs/ros-serial.lab against them, and stops them all, whatever happens.
-#   scripts/run-ros-serial.sh --out DIR [--port N] [--lines DIR] [--bag] [--fault KIND] [--build DIR]
-#     --port N     the master's port (default 11311)
+#   scripts/run-ros-serial.sh --out DIR [--port N] [--lines DIR] [--bag] [--fault KIND] [--build DIR] [--exec CMD ...]
+#     --port N     the master's port (default 11311; `free`: one the system has free)
 #     --lines DIR  where the emulated serial lines are made (default /tmp/gazelab-head)
 #     --bag        also rosbag-record the robot's topics into DIR.bag
 #     --fault KIND mid-run, 25 s in: `node` kills the robot's node and restarts it 5 s later;
 #                  `master` kills the ROS master; `serial` unplugs the servo line for 3 s and
 #                  the operator re-arms the head 8 s after it is back
+#     --exec CMD   run CMD (the rest of the line) instead of `gazelab-cli run E1`, with the lab
+#                  file in GAZELAB_LAB and the session folder in GAZELAB_OUT (the workstation's test)
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
-out="" port=11311 lines=/tmp/gazelab-head bag=0 fault=none build="$here/build"
+out="" port=11311 lines=/tmp/gazelab-head bag=0 fault=none build="$here/build" exec_cmd=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out=$2; shift 2 ;;
@@ -21,10 +23,12 @@ while [ $# -gt 0 ]; do
     --bag) bag=1; shift ;;
     --fault) fault=$2; shift 2 ;;
     --build) build=$2; shift 2 ;;
-    *) sed -n '2,13p' "$0"; exit 2 ;;
+    --exec) shift; exec_cmd=("$@"); break ;;
+    *) sed -n '2,15p' "$0"; exit 2 ;;
   esac
 done
-[ -n "$out" ] || { sed -n '2,13p' "$0"; exit 2; }
+[ -n "$out" ] || { sed -n '2,15p' "$0"; exit 2; }
+[ "$port" = free ] && port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 case "$fault" in none|node|master|serial) ;; *) echo "run-ros-serial: --fault is node, master or serial" >&2; exit 2 ;; esac
 [ -x "$build/app/gazelab-baxter-sim" ] || { echo "run-ros-serial: $build/app/gazelab-baxter-sim is missing (this build has no ROS: see the README)" >&2; exit 1; }
 
@@ -72,6 +76,10 @@ faults() {
   esac
 }
 status=0
-faults | "$build/app/gazelab-cli" run E1 --lab "$work/ros-serial.lab" --participant P01 --seed 3 --out "$out" || status=$?
+if [ ${#exec_cmd[@]} -gt 0 ]; then
+  GAZELAB_LAB="$work/ros-serial.lab" GAZELAB_OUT="$out" "${exec_cmd[@]}" || status=$?
+else
+  faults | "$build/app/gazelab-cli" run E1 --lab "$work/ros-serial.lab" --participant P01 --seed 3 --out "$out" || status=$?
+fi
 [ -f "$work/node2.pid" ] && pids+=("$(cat "$work/node2.pid")")
 exit $status

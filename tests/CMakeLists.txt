@@ -100,12 +100,12 @@ add_test(NAME app.cli.RefusesABadLabFileNamingLineAndField
   COMMAND gazelab-cli check-lab ${CMAKE_CURRENT_SOURCE_DIR}/app/bad.lab)
 set_tests_properties(app.cli.RefusesABadLabFileNamingLineAndField PROPERTIES
   PASS_REGULAR_EXPRESSION "bad.lab:7: \\[table\\] legs: unknown key.*bad.lab:8: \\[kinect\\] look_at: missing required field.*bad.lab:10: \\[kinect\\] noise_disparity: 'lots' is not a number")
-# A backend this build lacks, and a calibration file that does not load, each named by line and key.
-add_test(NAME app.cli.CheckLabRefusesAMissingBackendAndABadCalibration
-  COMMAND sh -c "mkdir -p \"$2\"; sed 's/^\\[robot\\]$/[robot]\\nbackend = ros/' \"$1\" > \"$2/ros.lab\"; \"$0\" check-lab \"$2/ros.lab\"; cp \"$1\" \"$2/cal.lab\"; printf '[calibrations]\\nrgbd = nowhere.yaml\\n' >> \"$2/cal.lab\"; \"$0\" check-lab \"$2/cal.lab\"; echo exit $?"
+# A backend GazeLab does not know, and a calibration file that does not load, each named by line and key.
+add_test(NAME app.cli.CheckLabRefusesAnUnknownBackendAndABadCalibration
+  COMMAND sh -c "mkdir -p \"$2\"; sed 's/^\\[kinect\\]$/[kinect]\\nbackend = kinect2/' \"$1\" > \"$2/unknown.lab\"; \"$0\" check-lab \"$2/unknown.lab\"; cp \"$1\" \"$2/cal.lab\"; printf '[calibrations]\\nrgbd = nowhere.yaml\\n' >> \"$2/cal.lab\"; \"$0\" check-lab \"$2/cal.lab\"; echo exit $?"
           $<TARGET_FILE:gazelab-cli> ${CMAKE_SOURCE_DIR}/resources/labs/default.lab ${CMAKE_CURRENT_BINARY_DIR}/cli_check_lab)
-set_tests_properties(app.cli.CheckLabRefusesAMissingBackendAndABadCalibration PROPERTIES
-  PASS_REGULAR_EXPRESSION "ros.lab:82: \\[robot\\] backend: this build has no 'ros' robot backend .*; it has: sim, none.*cal.lab:[0-9]+: calibrations.rgbd: .*nowhere.yaml: .*exit 1")
+set_tests_properties(app.cli.CheckLabRefusesAnUnknownBackendAndABadCalibration PROPERTIES
+  PASS_REGULAR_EXPRESSION "unknown.lab:89: \\[kinect\\] backend: 'kinect2' is not a kinect backend GazeLab knows; this build has: sim.*cal.lab:[0-9]+: calibrations.rgbd: .*nowhere.yaml: .*exit 1")
 add_test(NAME app.cli.SimRecordsASession
   COMMAND sh -c "rm -rf \"$1\" && \"$0\" sim --seconds 1 --seed 3 --out \"$1\" && test -s \"$1/kinect/disparity/000029.tiff\"" $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_session)
 set_tests_properties(app.cli.SimRecordsASession PROPERTIES TIMEOUT 300 FIXTURES_SETUP sim_session)

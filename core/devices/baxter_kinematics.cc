@@ -208,4 +208,14 @@ Pose BaxterKinematics::screenPose(double head_pan) const {
   return toPose(f);
 }
 
+std::optional<ArmJoints> BaxterKinematics::reach(Arm arm, const Vector3d& position, const ArmJoints& seed) const {
+  IkOptions o;
+  o.orientation = false;
+  Pose target = Pose::Identity();
+  target.translation() = position;
+  const IkResult ik = inverse(arm, target, seed, o);
+  if (!ik.converged || ik.position_error > 1e-3) return std::nullopt;
+  return ik.joints;
+}
+
 }  // namespace gazelab

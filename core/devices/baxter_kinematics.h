@@ -54,6 +54,9 @@ class BaxterKinematics {
   // Positions of the joint frames s0..w2 and the endpoint (8 points), to draw the arm.
   std::array<Vector3d, 8> jointPositions(Arm arm, const ArmJoints& q) const;
   IkResult inverse(Arm arm, const Pose& target, const ArmJoints& seed, const IkOptions& options = {}) const;
+  // The joints that put the gripper at `position` (any orientation) within 1 mm, from `seed`;
+  // nothing when the point is out of reach. A robot's moveArmTo.
+  std::optional<ArmJoints> reach(Arm arm, const Vector3d& position, const ArmJoints& seed) const;
 
   // Head pan joint and the head camera / screen frames.
   double headPanLower() const { return head_pan_lower_; }

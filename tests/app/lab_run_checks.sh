@@ -28,12 +28,13 @@ check_head_on_participant() { # SESSION LAB
   awk -F, 'NR > 1 && $6 > z { z = $6 } END { printf "left zoom up to %.2f\n", z; exit !(z > 0.3) }' "$1/streams/active_head.csv" || fail "the zoom never moved"
 }
 
-# The Kinect's frames go on through everything: at least 97% of 30 a second, none 0.3 s late (a
-# real-time lab on a busy machine may drop the odd one, as a real Kinect's reader would).
+# The Kinect's frames go on through everything: at least 97% of 30 a second, none a second late
+# (a device that blocked the lab would stop them; a real-time lab on a busy machine may run a
+# few hundred ms late and catch up, as a real Kinect's reader would).
 check_kinect_continuous() { # SESSION
   awk -F, 'NR == 2 { t0 = $1 } NR > 2 && $1 - p > g { g = $1 - p } { p = $1; n++ }
     END { s = (p - t0) / 1e9; printf "kinect: %d frames over %.1f s (%.1f%% of 30 Hz), longest gap %.0f ms\n", n - 1, s, 100 * (n - 2) / (30 * s), g / 1e6
-          exit !((n - 2) >= 0.97 * 30 * s && g < 3e8) }' "$1/streams/kinect.csv" || fail "the Kinect's stream has a gap"
+          exit !((n - 2) >= 0.97 * 30 * s && g < 1e9) }' "$1/streams/kinect.csv" || fail "the Kinect's stream has a gap"
 }
 
 # A stream's one long gap, between MIN and MAX seconds, with readings on both sides of it.

@@ -36,6 +36,17 @@ foreach(fn runsE2PressingKeysAsAnOperator escapeStopsAndKeepsTheSession refusesA
   set_tests_properties(ui.SequencerPanel.${fn} PROPERTIES TIMEOUT 900 ENVIRONMENT QTEST_FUNCTION_TIMEOUT=880000)
 endforeach()
 
+# The same panel running E1 on resources/labs/ros-serial.lab: Baxter over a ROS master of the
+# test's own with the simulated Baxter's node, the head over its emulated serial lines
+# (scripts/run-ros-serial.sh starts and stops them around the test).
+if(GAZELAB_HAVE_ROS)
+  add_test(NAME ui.SequencerPanel.runsE1OnRosAndSerialDevices
+    COMMAND ${CMAKE_SOURCE_DIR}/scripts/run-ros-serial.sh --build ${CMAKE_BINARY_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/ui_ros_serial
+            --port free --lines ${CMAKE_CURRENT_BINARY_DIR}/ui_ros_serial_lines --exec $<TARGET_FILE:gazelab_ui_sequencer_panel_test> runsE1OnRosAndSerialDevices)
+  set_tests_properties(ui.SequencerPanel.runsE1OnRosAndSerialDevices PROPERTIES TIMEOUT 900 ENVIRONMENT QTEST_FUNCTION_TIMEOUT=880000
+    PASS_REGULAR_EXPRESSION "E1 through the panel over ROS and serial lines.*Totals: [0-9]+ passed, 0 failed, 0 skipped")
+endif()
+
 # Experiment ▸ Attention in head-pose tracks on a simulated group's files.
 add_executable(gazelab_ui_vfoa_tracks_dialog_test tracking/vfoa_tracks_dialog_test.cc)
 target_link_libraries(gazelab_ui_vfoa_tracks_dialog_test PRIVATE gazelab_ui Qt6::Test)

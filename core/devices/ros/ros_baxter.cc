@@ -349,19 +349,14 @@ bool RosBaxter::moveArm(Arm arm, const ArmJoints& target, double speed_ratio) {
 }
 
 bool RosBaxter::moveArmTo(Arm arm, const Vector3d& position, double speed_ratio) {
-  IkOptions o;
-  o.orientation = false;
-  Pose target = Pose::Identity();
-  target.translation() = position;
   ArmJoints seed;
   {
     std::lock_guard<std::mutex> lock(node_->mutex);
     const int a = static_cast<int>(arm);
     seed = node_->target[a] ? *node_->target[a] : node_->state.arm[a];
   }
-  const IkResult ik = node_->kinematics.inverse(arm, target, seed, o);
-  if (!ik.converged || ik.position_error > 1e-3) return false;
-  return moveArm(arm, ik.joints, speed_ratio);
+  const auto joints = node_->kinematics.reach(arm, position, seed);
+  return joints && moveArm(arm, *joints, speed_ratio);
 }
 
 bool RosBaxter::moveHead(double pan, double speed_ratio) {

@@ -76,13 +76,8 @@ bool SimBaxter::moveArm(Arm arm, const ArmJoints& target, double speed_ratio) {
 }
 
 bool SimBaxter::moveArmTo(Arm arm, const Vector3d& position, double speed_ratio) {
-  IkOptions o;
-  o.orientation = false;
-  Pose target = Pose::Identity();
-  target.translation() = position;
-  const IkResult ik = lab_.kinematics().inverse(arm, target, lab_.robotSim().q[static_cast<int>(arm)], o);
-  if (!ik.converged || ik.position_error > 1e-3) return false;
-  return moveArm(arm, ik.joints, speed_ratio);
+  const auto joints = lab_.kinematics().reach(arm, position, lab_.robotSim().q[static_cast<int>(arm)]);
+  return joints && moveArm(arm, *joints, speed_ratio);
 }
 
 bool SimBaxter::moveHead(double pan, double speed_ratio) {

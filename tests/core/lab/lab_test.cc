@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "config/key_value_file.h"
+#include "devices/backends.h"
 #include "devices/rgbd_camera.h"
 #include "devices/robot.h"
 #include "lab/lab_calibrations.h"
@@ -41,16 +42,23 @@ FileIssue onlyIssue(const std::function<void()>& f) {
   return {};
 }
 
+// Which backends refuse depends on the build: `ros` needs roscpp at build time.
 TEST(Lab, RefusesABackendThisBuildLacksOrDoesNotKnowWithLineAndKey) {
   const std::string ros = labText("robot", "backend = ros");
-  FileIssue i = onlyIssue([&] { LabConfig::parse(ros, "lab.lab"); });
-  EXPECT_EQ(i.line, lineOf(ros, "backend = ros"));
-  EXPECT_EQ(i.field, "[robot] backend");
-  EXPECT_NE(i.message.find("no 'ros' robot backend"), std::string::npos) << i.message;
-  EXPECT_NE(i.message.find("it has: sim, none"), std::string::npos) << i.message;
+  const auto built = builtBackends("robot");
+  if (std::find(built.begin(), built.end(), "ros") == built.end()) {
+    const FileIssue i = onlyIssue([&] { LabConfig::parse(ros, "lab.lab"); });
+    EXPECT_EQ(i.line, lineOf(ros, "backend = ros"));
+    EXPECT_EQ(i.field, "[robot] backend");
+    EXPECT_NE(i.message.find("no 'ros' robot backend (it needs roscpp at build time)"), std::string::npos) << i.message;
+    EXPECT_NE(i.message.find("it has: sim, none"), std::string::npos) << i.message;
+  } else {
+    EXPECT_EQ(LabConfig::parse(ros, "lab.lab").robot_backend.name, "ros");
+    EXPECT_EQ(backendProblem("robot", "ros"), "");
+  }
 
   const std::string unknown = labText("kinect", "backend = kinect2");
-  i = onlyIssue([&] { LabConfig::parse(unknown, "lab.lab"); });
+  FileIssue i = onlyIssue([&] { LabConfig::parse(unknown, "lab.lab"); });
   EXPECT_EQ(i.line, lineOf(unknown, "backend = kinect2"));
   EXPECT_NE(i.message.find("'kinect2' is not a kinect backend"), std::string::npos) << i.message;
   EXPECT_NE(i.message.find("this build has: sim"), std::string::npos) << i.message;

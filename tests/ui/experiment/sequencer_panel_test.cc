@@ -346,6 +346,50 @@ class SequencerPanelTest : public QObject {
       QCOMPARE(countEvents(dir, "annotation", "place"), 1);
     }
   }
+
+  // E1 through the panel on resources/labs/ros-serial.lab: Baxter over a real ROS master (the
+  // simulated Baxter's node) and the head over its emulated serial lines, the face follower
+  // driving them. scripts/run-ros-serial.sh --exec starts the devices around this test and
+  // names the lab it made in GAZELAB_LAB (ctest's ui.SequencerPanel.runsE1OnRosAndSerialDevices).
+  void runsE1OnRosAndSerialDevices() {
+    const QByteArray lab = qgetenv("GAZELAB_LAB"), out = qgetenv("GAZELAB_OUT");
+    if (lab.isEmpty() || out.isEmpty()) QSKIP("started by scripts/run-ros-serial.sh --exec, which sets GAZELAB_LAB and GAZELAB_OUT");
+    fs::create_directories(out.toStdString());
+    MainWindow w(LabConfig::load(lab.toStdString()), 5);
+    w.show();
+    QVERIFY(activate(w));
+    auto connected = [&](const std::string& device) {
+      for (const LabDevice& d : w.lab().snapshot().devices)
+        if (d.name == device) return d.status.connected && !d.status.fault;
+      return false;
+    };
+    QVERIFY2(QTest::qWaitFor([&] { return connected("robot") && connected("active_head"); }, 30000), "the robot or the head never connected");
+    const OperatorLog log = operate(w, "E1", "P12", 12, QString(out), true, false);
+    SequencerPanel* p = w.sequencerPanel();
+    QVERIFY2(p->status().result == "finished", p->status().result.c_str());
+    const std::string dir = p->sessionDirectory().toStdString();
+    const SessionReader r(dir);
+    QCOMPARE(r.metadata("status"), std::string("complete"));
+    QCOMPARE(r.metadata("source"), std::string("devices"));
+    QCOMPARE(countEvents(dir, "step_end"), static_cast<int>(p->plan()->steps.size()));
+    const CsvTable robot = r.stream("streams/robot_state.csv"), head = r.stream("streams/active_head.csv");
+    const CsvTable robot_clock = r.stream("streams/clock_robot.csv"), head_clock = r.stream("streams/clock_active_head.csv");
+    // The robot's readings over ROS at the Kinect's frames, the head's over its serial line.
+    const double seconds = toSeconds(std::stoll(robot.rows.back()[0]) - std::stoll(robot.rows.front()[0]));
+    std::printf("E1 through the panel over ROS and serial lines: %zu steps, %d keys, %lld Kinect frames; %zu robot readings and %zu head readings over %.1f s; "
+                "%zu and %zu clock samples\n",
+                p->plan()->steps.size(), log.keys, static_cast<long long>(p->status().kinect_frames), robot.rows.size(), head.rows.size(), seconds,
+                robot_clock.rows.size(), head_clock.rows.size());
+    QVERIFY(robot.rows.size() > 20 * seconds);
+    QVERIFY(head.rows.size() > 20 * seconds);
+    QVERIFY(robot_clock.rows.size() > 50 * seconds);
+    // The arm moved: E1's hand left neutral.
+    double moved = 0;
+    for (const auto& row : robot.rows) moved = std::max(moved, std::abs(std::stod(row[2]) - kBaxterNeutral[1]));
+    QVERIFY2(moved > 0.05, qPrintable(QString::number(moved)));
+    if (const QByteArray shots = qgetenv("GAZELAB_TEST_SCREENSHOTS"); !shots.isEmpty())
+      w.grab().save(QDir(QString(shots)).filePath("sequencer_E1_ros_serial.png"));
+  }
 };
 
 QTEST_MAIN(SequencerPanelTest)

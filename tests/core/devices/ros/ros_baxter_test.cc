@@ -104,7 +104,8 @@ class RosLab : public ::testing::Test {
 
 // The backend drives the simulated robot over real ROS: joint targets clamped to the limits and
 // reached, Cartesian targets through the lab's IK (the unreachable refused), the head pan, the
-// head camera's images, the endpoint on the robot's own topic, and stop() holding every joint.
+// head camera's images, the endpoint on the robot's own topic, and stop() holding every joint
+// where it was.
 TEST_F(RosLab, DrivesTheSimulatedBaxterOverRos) {
   const pid_t node = startNode();
   ASSERT_GT(node, 0);
@@ -142,12 +143,18 @@ TEST_F(RosLab, DrivesTheSimulatedBaxterOverRos) {
   ASSERT_TRUE(robot.moveArm(Arm::Right, {0.5, 0.3, 0.5, 1.2, 0.5, 0.5, 0.5}, 0.3));
   ASSERT_TRUE(waitFor([&] { return robot.state().moving; }, 3.0));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const RobotState at_stop = robot.state();
   robot.stop();
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  // It settles where it was (the measured position, a few joint-state periods old, is its
+  // target), and stays there.
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   const RobotState held = robot.state();
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  for (int j = 0; j < 7; ++j) EXPECT_NEAR(robot.state().arm[1][j], held.arm[1][j], 2e-3) << "joint " << j;
-  EXPECT_LT(std::abs(held.arm[1][3] - 1.2), 0.7);  // it had started and had not arrived
+  for (int j = 0; j < 7; ++j) {
+    EXPECT_NEAR(held.arm[1][j], at_stop.arm[1][j], 0.02) << "joint " << j;
+    EXPECT_NEAR(robot.state().arm[1][j], held.arm[1][j], 1e-3) << "joint " << j;
+  }
+  EXPECT_GT(std::abs(held.arm[1][3] - 1.2), 0.1);  // it had started and had not arrived
 
   // The head camera's images, and the joint states' stamps mapped onto the session clock.
   ASSERT_TRUE(waitFor([&] { return robot.headCamera()->grab().has_value(); }, 5.0));
