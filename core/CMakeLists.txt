@@ -85,6 +85,7 @@ add_library(gazelab_core STATIC
   tracking/iris_radius_estimate.cc
   control/head_face_follower.cc
   control/face_follow_loop.cc
+  control/behaviour_arbiter.cc
   vfoa/view_angles.cc
   vfoa/hmm.cc
   vfoa/head_reference.cc

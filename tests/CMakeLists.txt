@@ -53,6 +53,7 @@ add_executable(gazelab_core_tests
   core/tracking/skin_face_detector_test.cc
   core/tracking/face_locator_test.cc
   core/control/head_face_follower_test.cc
+  core/control/behaviour_arbiter_test.cc
   core/tracking/participant_skin_chart_test.cc
   core/tracking/stereo_head_pose_test.cc
   core/tracking/eye_model_fit_test.cc
