@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <deque>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -22,6 +21,7 @@
 #include <baxter_core_msgs/JointCommand.h>
 
 #include "devices/camera.h"
+#include "devices/rate_meter.h"
 #include "devices/ros/ros_support.h"
 #include "sim/sim_lab.h"
 
@@ -37,22 +37,6 @@ std::string jointName(int arm, int j) { return std::string(arm == 0 ? "left_" : 
 TimestampNs steadyNow() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
-
-// Messages a second over the last two seconds.
-class RateMeter {
- public:
-  void tick(TimestampNs t) {
-    times_.push_back(t);
-    while (!times_.empty() && t - times_.front() > 2 * kNsPerSecond) times_.pop_front();
-  }
-  double hz(TimestampNs now) const {
-    if (times_.size() < 2 || now - times_.back() > kNsPerSecond) return 0.0;
-    return (times_.size() - 1) / toSeconds(times_.back() - times_.front());
-  }
-
- private:
-  std::deque<TimestampNs> times_;
-};
 
 }  // namespace
 

@@ -29,6 +29,7 @@
 
 #include "config/lab_config.h"
 #include "devices/active_head.h"
+#include "devices/rate_meter.h"
 #include "util/clock.h"
 
 namespace gazelab {
@@ -89,7 +90,7 @@ class SerialActiveHead final : public ActiveHead {
   std::vector<DeviceEvent> events_;
   std::vector<DeviceClockSample> clock_samples_;
   std::vector<SentCommand> sent_;
-  double measured_rate_ = 0;
+  RateMeter readings_rate_;  // the servo cycles that read the joints
   std::atomic<bool> quit_{false};
   std::thread thread_;
 };

@@ -51,6 +51,7 @@ void VideoCaptureCamera::readDevice() {
     if (!accept(image)) continue;
     std::lock_guard<std::mutex> lock(mutex_);
     newest_ = ImageFrame{arrival, frames_++, image.clone()};
+    rate_.tick(arrival);
     problem_.clear();
   }
 }
@@ -85,7 +86,7 @@ std::optional<ImageFrame> VideoCaptureCamera::grab() {
   }
   if (out) {
     std::lock_guard<std::mutex> lock(mutex_);
-    ++frames_;
+    rate_.tick(now);
   }
   return out;
 }
@@ -97,8 +98,7 @@ DeviceStatus VideoCaptureCamera::status() const {
   s.connected = !ended_;
   s.fault = !problem_.empty();
   s.message = problem_;
-  const double elapsed = toSeconds(clock_.now() - opened_);
-  s.frame_rate = elapsed > 0 ? static_cast<double>(frames_) / elapsed : 0;
+  s.frame_rate = rate_.hz(clock_.now());
   return s;
 }
 

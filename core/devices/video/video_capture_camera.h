@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "devices/camera.h"
+#include "devices/rate_meter.h"
 #include "util/clock.h"
 
 namespace cv {
@@ -50,7 +51,8 @@ class VideoCaptureCamera final : public Camera {
   std::optional<ImageFrame> ahead_;   // a file's frame read, its time not yet come
   mutable std::mutex mutex_;
   std::optional<ImageFrame> newest_;  // a device's, not yet grabbed
-  std::int64_t frames_ = 0;
+  std::int64_t frames_ = 0;          // a device's, numbering them
+  RateMeter rate_;
   std::string problem_;
   bool ended_ = false;
   std::atomic<bool> quit_{false};
