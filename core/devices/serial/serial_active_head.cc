@@ -33,20 +33,31 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// Opening a line at most every kReconnectS: the first try at once.
+class Reconnect {
+ public:
+  bool due() {
+    const auto now = std::chrono::steady_clock::now();
+    if (last_ && now - *last_ < std::chrono::duration<double>(kReconnectS)) return false;
+    last_ = now;
+    return true;
+  }
+
+ private:
+  std::optional<std::chrono::steady_clock::time_point> last_;
+};
+
 }  // namespace
 
 // The servo chain's side, owned by the driver thread.
 struct SerialActiveHead::Servos {
   std::optional<DynamixelBus> bus;
-  std::chrono::steady_clock::time_point last_try{};
-  bool tried = false;
+  Reconnect reconnect;
   bool torque_on = false;
   bool lost = false;  // a device_lost is out and its device_back is not
   int servo_in_error = -1;
   std::array<double, 4> last_sent{};
   DeviceClock clock{1000.0, 15};
-  int cycles = 0;
-  std::chrono::steady_clock::time_point rate_since = std::chrono::steady_clock::now();
 };
 
 // The cameras' VISCA side, owned by the lens thread.
@@ -69,8 +80,7 @@ struct SerialActiveHead::Lenses {
   std::optional<SerialPort> port;
   visca::ReplyParser parser;
   std::array<Camera, 2> camera;
-  std::chrono::steady_clock::time_point last_try{};
-  bool tried = false;
+  Reconnect reconnect;
   bool lost = false;
   std::thread thread;
 };
@@ -201,9 +211,7 @@ void SerialActiveHead::servoCycle(double dt) {
 
   try {
     if (!s.bus) {
-      if (s.tried && secondsSince(s.last_try) < kReconnectS) return;
-      s.tried = true;
-      s.last_try = std::chrono::steady_clock::now();
+      if (!s.reconnect.due()) return;
       s.bus.emplace(SerialPort(sc.servo_port, sc.servo_baud));
       for (std::uint8_t id : ids) s.bus->ping(id);
       configure();
@@ -255,8 +263,6 @@ void SerialActiveHead::servoCycle(double dt) {
       measured.position[j] = sc.servo_sign[j] * (readLe32(&a[12]) - sc.servo_zero[j]) * kRadPerTick;
     }
     const DeviceClockSample sample = s.clock.map(static_cast<std::uint64_t>(answers[0][0] | answers[0][1] << 8), asked + (arrived - asked) / 2);
-    ++s.cycles;
-    const double since = secondsSince(s.rate_since);
     bool stopped_at_rest = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -265,11 +271,7 @@ void SerialActiveHead::servoCycle(double dt) {
       measured.focus = state_.focus;
       state_ = measured;
       clock_samples_.push_back(sample);
-      if (since >= 1.0) {
-        measured_rate_ = s.cycles / since;
-        s.cycles = 0;
-        s.rate_since = std::chrono::steady_clock::now();
-      }
+      readings_rate_.tick(arrived);
       if (s.lost) servo_problem_.clear();
       stopped_at_rest = stopping_ && std::all_of(measured.velocity.begin(), measured.velocity.end(), [](double w) { return std::abs(w) < 1e-3; });
     }
@@ -325,9 +327,7 @@ void SerialActiveHead::lensCycle() {
   };
   try {
     if (!l.port) {
-      if (l.tried && secondsSince(l.last_try) < kReconnectS) return;
-      l.tried = true;
-      l.last_try = std::chrono::steady_clock::now();
+      if (!l.reconnect.due()) return;
       l.port.emplace(sc.camera_port, sc.camera_baud);
       l.parser = visca::ReplyParser();
       const auto address_set = visca::addressSet();
@@ -464,7 +464,7 @@ DeviceStatus SerialActiveHead::status() const {
   s.message = servo_problem_;
   if (!lens_problem_.empty()) s.message += (s.message.empty() ? "" : "; ") + lens_problem_;
   if (s.message.empty() && latched_) s.message = stopping_ ? "stopped: re-arm to move" : "held after a fault: re-arm to move";
-  s.frame_rate = servo_line_open_ && servo_problem_.empty() ? measured_rate_ : 0.0;
+  s.frame_rate = servo_line_open_ && servo_problem_.empty() ? readings_rate_.hz(clock_.now()) : 0.0;
   return s;
 }
 
