@@ -9,7 +9,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <functional>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -21,6 +20,7 @@
 #include <baxter_core_msgs/JointCommand.h>
 
 #include "devices/camera.h"
+#include "../device_waits.h"
 
 extern char** environ;
 
@@ -67,21 +67,6 @@ void end(pid_t pid, int sig = SIGTERM) {
   ::kill(pid, sig);
   int status = 0;
   ::waitpid(pid, &status, 0);
-}
-
-bool waitFor(const std::function<bool()>& done, double seconds) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < until) {
-    if (done()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return done();
-}
-
-bool hasEvent(const std::vector<DeviceEvent>& events, const std::string& kind) {
-  for (const DeviceEvent& e : events)
-    if (e.kind == kind) return true;
-  return false;
 }
 
 // A master of the test's own on loopback at a free port, and the simulated Baxter's node on it.

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <functional>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -10,26 +9,12 @@
 #include "devices/serial/emulator_runner.h"
 #include "devices/serial/servo_chain_emulator.h"
 #include "devices/serial/visca_camera_emulator.h"
+#include "../device_waits.h"
 
 namespace gazelab {
 namespace {
 
 constexpr double kRadPerTick = 2 * 3.14159265358979323846 / 4096;
-
-bool waitFor(const std::function<bool()>& done, double seconds) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < until) {
-    if (done()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return done();
-}
-
-bool hasEvent(const std::vector<DeviceEvent>& events, const std::string& kind, const std::string& words) {
-  for (const DeviceEvent& e : events)
-    if (e.kind == kind && e.detail.find(words) != std::string::npos) return true;
-  return false;
-}
 
 // The default lab's head, wired as a serial head to the emulated servos and cameras. The tilt
 // servo is mounted the other way round and off centre, as a real build's are.
