@@ -27,6 +27,7 @@ add_library(gazelab_core STATIC
   config/key_value_file.cc
   config/lab_config.cc
   devices/baxter_kinematics.cc
+  devices/head_limits.cc
   devices/active_head_kinematics.cc
   devices/speech_synth.cc
   devices/device_clock.cc
@@ -83,9 +84,10 @@ add_library(gazelab_core STATIC
   tracking/landmark_gaze_tracker.cc
   tracking/eye_axes.cc
   tracking/iris_radius_estimate.cc
-  control/head_face_follower.cc
-  control/face_follow_loop.cc
   control/behaviour_arbiter.cc
+  control/head_servo.cc
+  control/lens_control.cc
+  control/head_control_loop.cc
   vfoa/view_angles.cc
   vfoa/hmm.cc
   vfoa/head_reference.cc

@@ -52,7 +52,9 @@ add_executable(gazelab_core_tests
   core/recording/jpeg_image_test.cc
   core/tracking/skin_face_detector_test.cc
   core/tracking/face_locator_test.cc
-  core/control/head_face_follower_test.cc
+  core/control/head_servo_test.cc
+  core/control/lens_control_test.cc
+  core/control/head_control_loop_test.cc
   core/control/behaviour_arbiter_test.cc
   core/tracking/participant_skin_chart_test.cc
   core/tracking/stereo_head_pose_test.cc

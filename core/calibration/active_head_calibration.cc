@@ -1,5 +1,7 @@
 #include "calibration/active_head_calibration.h"
 
+#include <algorithm>
+
 #include "devices/active_head_kinematics.h"
 
 namespace gazelab {
@@ -12,6 +14,12 @@ ActiveHeadCalibration ActiveHeadCalibration::nominal(const ActiveHeadConfig& hea
 
 CameraModel ActiveHeadCalibration::camera(int which, double zoom, double focus, const ActiveHeadConfig& head) const {
   return lens[which].at(zoom, focus, head.width, head.height);
+}
+
+double ActiveHeadCalibration::focusFor(int which, double zoom, double distance, const ActiveHeadConfig& head) const {
+  double focus = focusForDistance(head.focus_dioptres, zoom, distance);
+  if (const auto& table = focus_table[which]) focus += table->focusAt(zoom) - focusForDistance(head.focus_dioptres, zoom, table->distance);
+  return std::clamp(focus, 0.0, 1.0);
 }
 
 Pose ActiveHeadCalibration::cameraPose(const ActiveHeadConfig& head, const std::array<double, 4>& q, int which) const {

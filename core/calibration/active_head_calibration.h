@@ -6,10 +6,12 @@
 // that records its vergence reference, the right camera is placed from the left one by the
 // pair's extrinsics moved to the current vergence angles (Atienza & Zelinsky Eq. 3-5), so that
 // the two cameras' rays meet as the calibration measured them. Without one, both are placed by
-// the kinematics.
+// the kinematics. The focus that brings a distance into focus is the lab file's focus law, moved
+// to agree with the camera's focus table where its zoom calibration has one.
 #include <array>
 #include <optional>
 
+#include "calibration/focus_table.h"
 #include "calibration/vergence.h"
 #include "config/lab_config.h"
 
@@ -18,11 +20,15 @@ namespace gazelab {
 struct ActiveHeadCalibration {
   ZoomLens lens[2];                   // left, right
   std::optional<VergenceModel> pair;  // the stereo calibration, with its vergence reference
+  std::optional<FocusTable> focus_table[2];  // from each camera's zoom calibration
 
   // The lab file's lens for both cameras and no stereo calibration.
   static ActiveHeadCalibration nominal(const ActiveHeadConfig& head);
 
   CameraModel camera(int which, double zoom, double focus, const ActiveHeadConfig& head) const;
+  // The focus setting (0..1) that brings `distance` (m) into focus for camera `which` at `zoom`:
+  // the focus law, shifted by what the focus table measured at its own distance.
+  double focusFor(int which, double zoom, double distance, const ActiveHeadConfig& head) const;
   // Camera to lab; `q`: pan, tilt, left vergence, right vergence (rad).
   Pose cameraPose(const ActiveHeadConfig& head, const std::array<double, 4>& q, int which) const;
 };

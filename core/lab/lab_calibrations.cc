@@ -148,7 +148,10 @@ Pose LabCalibrations::kinectPose(const KinectConfig& nominal) const {
 ActiveHeadCalibration LabCalibrations::activeHead(const ActiveHeadConfig& nominal) const {
   ActiveHeadCalibration c = ActiveHeadCalibration::nominal(nominal);
   for (int k = 0; k < 2; ++k)
-    if (zoom[k]) c.lens[k] = zoom[k]->lens;
+    if (zoom[k]) {
+      c.lens[k] = zoom[k]->lens;
+      c.focus_table[k] = zoom[k]->focus_table;
+    }
   if (stereo && stereo->vergence_reference) {
     VergenceModel pair;  // each camera turning about its own "up" axis through its centre (Eq. 3-5)
     pair.reference_angle[0] = (*stereo->vergence_reference)[0];

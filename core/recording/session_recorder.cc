@@ -3,7 +3,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "control/face_follow_loop.h"
+#include "control/head_control_loop.h"
 #include "devices/active_head.h"
 #include "devices/camera.h"
 #include "devices/freenect/fakenect_dump.h"
@@ -58,8 +58,12 @@ FrameRecorder::FrameRecorder(Lab& lab, SessionWriter& writer, const RecordOption
   truth_ = lab.truthRecorder(writer);
   // The calibrations the session was recorded with stay with it (calibration/), for its tracking.
   copyLabCalibrations(lab.config(), [&writer](const std::string& path, const std::string& text) { writer.writeFile(path, text); });
-  // The live pipeline's face following, on the devices' factory calibration.
-  if (lab.activeHead() && o.head_cameras && o.follow_face) follower_ = std::make_unique<FaceFollowLoop>(lab.config(), lab.calibrations());
+  // The live pipeline's head control, on the lab's calibrations.
+  if (lab.activeHead() && o.head_cameras && o.follow_face) {
+    control_ = std::make_unique<HeadControlLoop>(lab.config(), lab.calibrations());
+    writer.declareStream("streams/head_control.csv", {"t_ns", "controller", "v_pan", "v_tilt", "v_vergence_left", "v_vergence_right", "zoom_left",
+                                                      "zoom_right", "focus_left", "focus_right", "distance_m", "halted", "latched"});
+  }
   if (!o.fakenect_dump.empty()) dump_ = std::make_unique<FakenectDumpWriter>(o.fakenect_dump);
 }
 
@@ -69,14 +73,14 @@ void FrameRecorder::kinectFrame(RgbdFrame&& f) {
   writer_.writeKinectFrame(f);
   if (dump_) dump_->write(f, lab_.kinect()->tiltState());
   ++summary_.kinect_frames;
-  if (follower_) follower_->kinectFrame(f);
   last_kinect_ = std::move(f);
+  kinect_new_ = true;
 }
 
 void FrameRecorder::recordFrame() {
   SessionWriter& writer = writer_;
-  const double period = 1.0 / lab_.config().kinect.frame_rate;
   if (truth_) truth_->frame(writer);
+  kinect_new_ = false;
   if (Robot* robot = lab_.robot())
     for (const DeviceEvent& e : robot->takeEvents()) writer.writeEvent(e.stamp, e.kind, e.detail);
 
@@ -123,19 +127,35 @@ void FrameRecorder::recordFrame() {
                                                   F::format(hs.position[3]), F::format(hs.zoom[0]), F::format(hs.zoom[1]), F::format(hs.focus[0]),
                                                   F::format(hs.focus[1])});
     last_head_stamp_ = std::max(last_head_stamp_, hs.stamp);
-    if (options_.head_cameras && frame_ % 2 == 0) {
-      std::optional<ImageFrame> images[2];
+    std::optional<ImageFrame> images[2];
+    if (options_.head_cameras && frame_ % 2 == 0)
       for (HeadCamera c : {HeadCamera::Left, HeadCamera::Right})
         if ((images[static_cast<int>(c)] = head->camera(c)->grab())) {
           writer.writeImage(c == HeadCamera::Left ? "head_left" : "head_right", *images[static_cast<int>(c)]);
           ++summary_.head_frames;
         }
-      if (follower_) follower_->headFrames(*head, images[0] ? &*images[0] : nullptr, images[1] ? &*images[1] : nullptr, 2 * period);
-      for (int c = 0; c < 2; ++c)
-        if (images[c]) last_head_[c] = std::move(images[c]);
+    if (control_) {
+      control_->cycle(*head, lab_.now(), kinect_new_ ? &*last_kinect_ : nullptr, images[0] ? &*images[0] : nullptr, images[1] ? &*images[1] : nullptr);
+      writeHeadControl();
     }
+    for (int c = 0; c < 2; ++c)
+      if (images[c]) last_head_[c] = std::move(images[c]);
   }
   ++frame_;
+}
+
+void FrameRecorder::writeHeadControl() {
+  for (const DeviceEvent& e : control_->takeEvents()) writer_.writeEvent(e.stamp, e.kind, e.detail);
+  for (const HeadControlCycle& c : control_->takeCycles()) {
+    std::vector<std::string> row = {F::format(c.stamp), headControllerName(c.controller)};
+    for (double v : c.velocity) row.push_back(F::format(v));
+    for (double z : c.zoom) row.push_back(F::format(z));
+    for (double f : c.focus) row.push_back(F::format(f));
+    row.push_back(c.distance ? F::format(*c.distance) : "");
+    row.push_back(c.halted ? "1" : "0");
+    row.push_back(c.latched ? "1" : "0");
+    writer_.writeRow("streams/head_control.csv", row);
+  }
 }
 
 RecordSummary recordSession(Lab& lab, const RecordOptions& o, const std::function<void(double)>& progress, const std::function<bool()>& should_stop) {

@@ -16,8 +16,8 @@
 
 namespace gazelab {
 
-class FaceFollowLoop;
 class FakenectDumpWriter;
+class HeadControlLoop;
 class Lab;
 class SessionAnnotator;
 class SessionWriter;
@@ -27,8 +27,8 @@ struct RecordOptions {
   std::string out_dir;
   std::string participant = "P00";
   bool head_cameras = true;  // also record the active head's two cameras (every 2nd frame)
-  // Keep the active head on the face (pan, tilt, vergence, zoom and focus), driven by the
-  // skin-colour face in the Kinect's frames, as the live pipeline does.
+  // Keep the active head on the face (pan, tilt, vergence, zoom and focus) as the live pipeline
+  // does (control/head_control_loop.h), each cycle in streams/head_control.csv.
   bool follow_face = true;
   std::string color_format = "jpg";
   // Also write the Kinect's frames as a fakenect dump in this folder (empty: none).
@@ -59,14 +59,17 @@ class FrameRecorder {
   // The newest frames recorded, for a live view (the head's cameras: 0 left, 1 right).
   const std::optional<RgbdFrame>& lastKinectFrame() const { return last_kinect_; }
   const std::optional<ImageFrame>& lastHeadImage(int which) const { return last_head_[which]; }
+  // The head's control loop, when the recording drives the head (who is in control, the lens).
+  const HeadControlLoop* headControl() const { return control_.get(); }
 
  private:
   void kinectFrame(RgbdFrame&& frame);
+  void writeHeadControl();
   Lab& lab_;
   SessionWriter& writer_;
   RecordOptions options_;
   std::unique_ptr<SessionAnnotator> truth_;
-  std::unique_ptr<FaceFollowLoop> follower_;
+  std::unique_ptr<HeadControlLoop> control_;
   std::unique_ptr<FakenectDumpWriter> dump_;
   RecordSummary summary_;
   std::int64_t frame_ = 0;
@@ -76,6 +79,7 @@ class FrameRecorder {
   TimestampNs last_robot_stamp_ = 0;   // as the head's: a robot whose readings stopped writes no row
   TimestampNs last_head_stamp_ = 0;   // a head whose readings stopped writes no row: the gap shows
   std::optional<RgbdFrame> last_kinect_;
+  bool kinect_new_ = false;  // last_kinect_ arrived in this frame
   std::optional<ImageFrame> last_head_[2];
 };
 

@@ -424,6 +424,12 @@ DynamicScene SimLab::dynamicScene() const {
     b.square = board_->square;
     d.parts.push_back(b);
   }
+  if (eyes_covered_) {
+    const ParticipantState& ps = participant_->state();
+    Pose card = ps.headPose();
+    card.translation() = ps.cyclopeanEye(participant_->traits()) + card.linear().col(0) * 0.03;
+    d.parts.push_back(Primitive::make(Primitive::Kind::Box, card, {0.003, 0.085, 0.04}, {40, 45, 70}, "eye_cover"));
+  }
   return d;
 }
 

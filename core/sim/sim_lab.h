@@ -95,6 +95,9 @@ class SimLab {
   std::vector<std::string> targetNames() const;
   void walkTo(const std::string& spot);
   void setBoard(std::optional<BoardPlacement> board) { board_ = board; }
+  // A dark card held before the participant's eyes (it moves with the head), as an occlusion of
+  // the eyes alone: the face's skin around it stays in view.
+  void setEyesCovered(bool on) { eyes_covered_ = on; }
 
   GroundTruth groundTruth() const;
   const KinectTruth& kinectTruth() const { return kinect_truth_; }
@@ -168,6 +171,7 @@ class SimLab {
   KinectTruth kinect_truth_;
   ActiveHeadTruth head_truth_;
   std::optional<BoardPlacement> board_;
+  bool eyes_covered_ = false;
 
   bool free_viewing_ = true;
   bool robot_reaching_ = true;

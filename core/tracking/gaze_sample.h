@@ -30,6 +30,10 @@ struct GazeSample {
   bool head_from_stereo = false;      // the head pose is the Kinect's last, moved as the active head's two cameras saw the head move
   bool eyes_held = false;             // the eyes are the head cameras' of their last frame, turned with the head (they run slower)
   bool lids_closed = false;           // the face was seen with no open eye in it (a blink, or eyes shut)
+  // The head pose is this frame's own tracking: the face's features were found in this frame (the
+  // Kinect's eyes, or the head cameras' eyes or closed lids), not held from a moment ago. What the
+  // head's control counts as the tracker's output.
+  bool tracked_now = false;
   // One eye's gaze: the point between the eyes (lab frame). Its ray starts at that eye, and its
   // direction differs from the two eyes' by their vergence (3 deg at the table); placeGaze re-aims
   // it from here through where it meets the lab, and clears this.

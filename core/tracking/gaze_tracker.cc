@@ -255,6 +255,7 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
   const bool head_sees_closed = head && head_saw_lids && axes.empty() && lone_eyes.empty();
   if (head_sees_closed) held_ = Held{frame.stamp, {}, true};
   if (head_sees_closed || held_closed) {
+    s.tracked_now = features.found || head_sees_closed;
     s.source = GazeSource::Head;
     s.reason = "eyes closed (the active head's cameras see the face but no open eye)";
     s.lids_closed = true;
@@ -295,6 +296,7 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
     axes = eyeAxes(frame.color, features, depth_.calibration().color, camera_to_lab_, normal_lab, eye_surface, s.head_pose.linear(), iris_radius);
     s.eyes_camera = "kinect";
   }
+  s.tracked_now = features.found || s.head_from_stereo || !s.eyes_held;
 
   setGazeFromEyes(s, axes, options_.max_eye_disagreement_deg, options_.min_confidence, &eye_surface);
   return s;

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <opencv2/imgproc.hpp>
 
-#include "control/face_follow_loop.h"
+#include "control/head_control_loop.h"
 #include "devices/active_head.h"
 #include "devices/baxter_kinematics.h"
 #include "devices/camera.h"
@@ -46,7 +46,7 @@ LabRunner::LabRunner(const LabConfig& lab, std::uint64_t seed, QObject* parent)
       runtime_(std::make_unique<Lab>(lab, seed)),
       sim_(runtime_->sim()),
       speech_(std::make_unique<SpeechSynth>()) {
-  if (runtime_->activeHead()) follow_ = std::make_unique<FaceFollowLoop>(lab, runtime_->calibrations());
+  if (runtime_->activeHead()) follow_ = std::make_unique<HeadControlLoop>(lab, runtime_->calibrations());
   if (runtime_->robot()) kinematics_ = std::make_unique<BaxterKinematics>(robotUrdfPath(lab));
 }
 
@@ -134,7 +134,7 @@ void LabRunner::endProtocol(const std::string& why) {
   protocol_.reset();
   // Back to free viewing on the run's lab, from where the protocol left it.
   if (sim_) sim_->setRobotReaching(true);
-  if (runtime_->activeHead()) follow_ = std::make_unique<FaceFollowLoop>(lab_, runtime_->calibrations());
+  if (runtime_->activeHead()) follow_ = std::make_unique<HeadControlLoop>(lab_, runtime_->calibrations());
 }
 
 void LabRunner::run() {
@@ -144,7 +144,6 @@ void LabRunner::run() {
   using clock = std::chrono::steady_clock;
   const double period = 1.0 / lab_.kinect.frame_rate;
   auto last = clock::now();
-  double last_head_frames = -1;
   auto protocol_wall0 = clock::now();
   TimestampNs protocol_lab0 = 0, shown_head_stamp = -1;
   while (running_) {
@@ -249,16 +248,17 @@ void LabRunner::run() {
     if (kinect && runtime_->kinectSimulated()) f = kinect->grab();
     else if (kinect)
       while (auto g = kinect->grab()) f = std::move(g);
-    if (f && free_viewing_ && follow_) follow_->kinectFrame(*f);
     std::optional<ActiveHeadFrames> head;
     if (head_device && (head_every_frame_ || frame_ % 3 == 0)) {
       ActiveHeadFrames& h = head.emplace();
       h.state = head_device->state();
       if (auto l = head_device->camera(HeadCamera::Left)->grab()) h.left = *l;
       if (auto r = head_device->camera(HeadCamera::Right)->grab()) h.right = *r;
-      const double head_now = toSeconds(runtime_->now());
-      if (free_viewing_) follow_->headFrames(*head_device, &h.left, &h.right, last_head_frames < 0 ? 3 * period : head_now - last_head_frames);
-      last_head_frames = head_now;
+    }
+    if (follow_ && head_device && free_viewing_) {
+      follow_->cycle(*head_device, runtime_->now(), f ? &*f : nullptr, head ? &head->left : nullptr, head ? &head->right : nullptr);
+      follow_->takeCycles();
+      follow_->takeEvents();
     }
     LabSnapshot s = describe(f ? &*f : nullptr, std::move(head));
     if (s.head_frames && robot)
@@ -298,6 +298,12 @@ LabSnapshot LabRunner::describe(const RgbdFrame* f, std::optional<ActiveHeadFram
   if (head_device) {
     s.head = head_device->state();
     s.head_latched = head_device->latched();
+    // Who drives the head: the protocol's recorder during a run, else the free viewing's loop.
+    const HeadControlLoop* control = protocol_ ? protocol_->recorder().headControl() : follow_.get();
+    if (control) {
+      s.head_control = control->lastCycle();
+      if (control->lastEvent()) s.head_control_event = control->lastEvent()->detail;
+    }
     s.head_rearm_answer = rearm_answer_;
   }
   const auto now = std::chrono::steady_clock::now();

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "config/lab_config.h"
+#include "control/head_control_loop.h"
 #include "devices/active_head.h"
 #include "devices/robot.h"
 #include "devices/samples.h"
@@ -27,7 +28,7 @@
 namespace gazelab {
 
 class BaxterKinematics;
-class FaceFollowLoop;
+class HeadControlLoop;
 class SimLab;
 class SpeechSynth;
 
@@ -66,6 +67,8 @@ struct LabSnapshot {
   std::vector<LabDevice> devices;  // each with its backend and status (the cameras under their device's)
   bool head_latched = false;       // the head is held (stopped, or after a fault) until re-armed
   std::string head_rearm_answer;   // the last re-arm's: "" when it moves again, else why not
+  std::optional<HeadControlCycle> head_control;  // the head control loop's last cycle: who drives, the lens, the distance
+  std::string head_control_event;  // its last hand-over or watchdog event
   // 3D scene state: the participant's head, gaze and target are the simulator's truth, shown
   // only when `truth` (a simulated Kinect's lab).
   bool truth = false;
@@ -125,7 +128,7 @@ class LabRunner : public QObject {
   // The simulated lab's free viewing (the participant picks targets, the robot reaches
   // around); a calibration turns it off so that only its own commands move the devices.
   void setFreeViewing(bool on) { free_viewing_ = on; }
-  // While free viewing, the active head follows the participant's face (FaceFollowLoop).
+  // While free viewing, the active head follows the participant's face (HeadControlLoop).
   // Every frame renders the head cameras too (at a third of the rate otherwise).
   void setHeadCamerasEveryFrame(bool on) { head_every_frame_ = on; }
 
@@ -149,7 +152,7 @@ class LabRunner : public QObject {
   std::unique_ptr<Lab> runtime_;
   SimLab* sim_ = nullptr;  // runtime_'s simulated world, if any
   std::unique_ptr<BaxterKinematics> kinematics_;  // to draw the arms
-  std::unique_ptr<FaceFollowLoop> follow_;
+  std::unique_ptr<HeadControlLoop> follow_;
   std::thread thread_;
   std::atomic<bool> running_{false};
   std::atomic<bool> rearm_requested_{false};

@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "devices/head_limits.h"
 #include "devices/serial/dynamixel_bus.h"
 #include "devices/serial/visca_protocol.h"
 
@@ -146,18 +147,7 @@ std::array<double, 4> SerialActiveHead::limitedVelocity(double dt) {
     if (!latched_ && !stopping_ && fresh) want = command_;
     q = state_.position;
   }
-  const Eigen::Vector2d limit[4] = {config_.pan_limits, config_.tilt_limits, config_.vergence_limits, config_.vergence_limits};
-  const double vmax = config_.max_velocity, amax = config_.max_acceleration;
-  std::array<double, 4> v{};
-  for (int j = 0; j < 4; ++j) {
-    double w = std::isfinite(want[j]) ? std::clamp(want[j], -vmax, vmax) : 0.0;
-    // Room to brake before the joint's range ends, at the acceleration limit.
-    if (w > 0) w = std::min(w, std::sqrt(2 * amax * std::max(0.0, limit[j].y() - q[j])));
-    if (w < 0) w = std::max(w, -std::sqrt(2 * amax * std::max(0.0, q[j] - limit[j].x())));
-    const double last = servos_->last_sent[j];
-    v[j] = std::clamp(w, last - amax * dt, last + amax * dt);
-  }
-  return v;
+  return limitHeadVelocity(config_, q, want, servos_->last_sent, dt);
 }
 
 void SerialActiveHead::servoCycle(double dt) {
@@ -177,7 +167,7 @@ void SerialActiveHead::servoCycle(double dt) {
   // The servos' own limits, a backstop to the driver's: written with the torque off (EEPROM).
   auto configure = [&]() {
     torque(false);
-    const Eigen::Vector2d limit[4] = {config_.pan_limits, config_.tilt_limits, config_.vergence_limits, config_.vergence_limits};
+    const std::array<Eigen::Vector2d, 4> limit = headJointLimits(config_);
     const int velocity_limit = static_cast<int>(std::ceil(config_.max_velocity / kRadPerSecPerUnit));
     const int accel = std::max(1, static_cast<int>(std::floor(config_.max_acceleration / kRadPerSec2PerUnit)));
     for (int j = 0; j < 4; ++j) {
