@@ -32,7 +32,7 @@ verbs:
   bench      time the simulated lab (bench sim), the camera calibration (bench calibration),
              skin-colour face detection (bench skin), the gaze pipeline (bench gaze) or the
              real-image pipeline with dlib's landmarks (bench face PHOTO), a protocol run (bench run E1)
-             or the attention models (bench vfoa)
+             the attention models (bench vfoa) or the active head's control (bench head)
 )";
 
 }  // namespace

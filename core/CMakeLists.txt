@@ -49,6 +49,7 @@ add_library(gazelab_core STATIC
   sim/sim_lab.cc
   sim/board_holder.cc
   sim/sim_truth_recorder.cc
+  sim/walking_run.cc
   sim/group_session.cc
   lab/lab.cc
   lab/lab_calibrations.cc

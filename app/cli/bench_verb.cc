@@ -16,6 +16,11 @@
 #include "calibration/camera_calibration.h"
 #include "cli/cli_args.h"
 #include "config/key_value_file.h"
+#include "control/behaviour_arbiter.h"
+#include "control/head_servo.h"
+#include "control/lens_control.h"
+#include "devices/active_head_kinematics.h"
+#include "devices/head_limits.h"
 #include "devices/rgbd_camera.h"
 #include "sim/sim_lab.h"
 #include "tracking/gaze_tracker.h"
@@ -342,6 +347,161 @@ int benchVfoa(const Args& a) {
   return 0;
 }
 
+// One joint's step response: rise time (10% to 90% of the step), overshoot past the step's end
+// (% of the step) and settling time (within 2% of the step, for good).
+struct StepResponse {
+  double rise_s = -1, overshoot = 0, settle_s = -1;
+};
+StepResponse stepResponse(const std::vector<std::pair<double, double>>& trace, double from, double to) {
+  StepResponse r;
+  const double step = to - from;
+  double t10 = -1, t90 = -1;
+  for (const auto& [t, q] : trace) {
+    const double share = (q - from) / step;
+    if (t10 < 0 && share >= 0.1) t10 = t;
+    if (t90 < 0 && share >= 0.9) t90 = t;
+    r.overshoot = std::max(r.overshoot, 100 * (share - 1));
+  }
+  if (t10 >= 0 && t90 >= 0) r.rise_s = t90 - t10;
+  for (size_t i = trace.size(); i-- > 0;)
+    if (std::abs(trace[i].second - to) > 0.02 * std::abs(step)) {
+      if (i + 1 < trace.size()) r.settle_s = trace[i + 1].first;
+      break;
+    } else if (i == 0) {
+      r.settle_s = 0;
+    }
+  return r;
+}
+
+int benchHead(const Args& a) {
+  if (a.has("help")) {
+    std::puts("usage: gazelab-cli bench head [--lab FILE] [--repeats R]\n"
+              "  the active head's control (control/head_servo.h, lens_control.h): each joint's step response on the\n"
+              "  simulated head (its velocity and acceleration limits, 30 Hz control cycles), under the tracker's 3D law\n"
+              "  and under the skin-colour follower's image law (Eq. 2, PI on gamma; the face projected by the simulated\n"
+              "  cameras), and the zoom's; then the time of one control step (arbitration, four joints, zoom and focus,\n"
+              "  the limits) against the 0.1 ms floor, the fastest of R runs of 100,000 steps.");
+    return 0;
+  }
+  const LabConfig lab = loadLab(a);
+  const ActiveHeadConfig& hc = lab.active_head;
+  const ActiveHeadCalibration calibration = ActiveHeadCalibration::nominal(hc);
+  const double period = 1.0 / lab.kinect.frame_rate, seconds_run = 3.0;
+  const Eigen::Vector3d seat(lab.participant.seat.x(), lab.participant.seat.y(), lab.participant.seat_eye_height);
+  std::printf("active head step responses: %.0f Hz control cycles on the simulated head (max %.1f rad/s, %.0f rad/s^2)\n", 1 / period,
+              hc.max_velocity, hc.max_acceleration);
+  std::printf("  %-44s %10s %10s %10s\n", "joint, law, step", "rise (s)", "overshoot", "settle (s)");
+  // A face moves at once from `from` to `to`; the law (tracker or image) drives the head for 3 s.
+  auto run = [&](const char* name, const Eigen::Vector3d& from, const Eigen::Vector3d& to, bool image, int joint) {
+    SimLab sim(lab, 1);
+    ActiveHeadState st;
+    st.position = activeHeadLookAt(hc, from);
+    st.zoom = {0.5, 0.5};
+    st.focus = {0.5, 0.5};
+    sim.mountHeadOn(st);
+    ActiveHeadState measured = st;
+    HeadServo servo(hc);
+    std::array<double, 4> last{};
+    std::vector<std::pair<double, double>> trace;
+    // The head's own dynamics, integrated here at 1 ms within each cycle: the limits as the
+    // simulated head applies them (speed, then acceleration).
+    for (double t = 0; t < seconds_run; t += period) {
+      std::array<double, 4> want{};
+      if (image) {
+        std::optional<HeadServo::FaceInImage> faces[2];
+        for (int k = 0; k < 2; ++k) {
+          sim.mountHeadOn(measured);
+          const CameraModel cam = sim.activeHeadCameraModel(k);
+          if (const auto px = cam.project(sim.activeHeadCameraPose(k).inverse() * to)) faces[k] = HeadServo::FaceInImage{{px->x(), px->y()}, cam};
+        }
+        want = servo.fromImages(measured, faces, std::nullopt, period);
+      } else {
+        want = servo.towardsPoint(measured, to);
+      }
+      last = limitHeadVelocity(hc, measured.position, want, last, period);
+      for (int ms = 0; ms < static_cast<int>(std::lround(period * 1000)); ++ms)
+        for (size_t j = 0; j < 4; ++j) {
+          const double dv = std::clamp(last[j] - measured.velocity[j], -hc.max_acceleration * 1e-3, hc.max_acceleration * 1e-3);
+          measured.velocity[j] += dv;
+          measured.position[j] += measured.velocity[j] * 1e-3;
+        }
+      trace.emplace_back(t + period, measured.position[static_cast<size_t>(joint)]);
+    }
+    const double q0 = activeHeadLookAt(hc, from)[static_cast<size_t>(joint)];
+    const StepResponse r = stepResponse(trace, q0, trace.back().second);
+    std::printf("  %-44s %10.3f %9.1f%% %10.3f   (%+.3f rad)\n", name, r.rise_s, r.overshoot, r.settle_s, trace.back().second - q0);
+  };
+  const Eigen::Vector3d right = seat + Eigen::Vector3d(0, -0.35, 0), up = seat + Eigen::Vector3d(0, 0, 0.2);
+  const Eigen::Vector3d near = hc.position + 0.8 * (seat - hc.position).normalized();
+  run("pan, tracker (P speed), 0.35 m sideways", seat, right, false, 0);
+  run("tilt, tracker (P speed), 0.2 m up", seat, up, false, 1);
+  run("right vergence, tracker (alpha/2), nearer", seat, near, false, 3);
+  run("pan, skin follower (PI on gamma), sideways", seat, right, true, 0);
+  run("tilt, skin follower (Eq. 2), 0.2 m up", seat, up, true, 1);
+  run("right vergence, skin follower (Eq. 2), nearer", seat, near, true, 3);
+  {
+    const LensControl lens(hc, calibration);
+    ActiveHeadState st;
+    st.zoom = {lens.zoomFor(0, 1.2), lens.zoomFor(1, 1.2)};
+    st.focus = {0.5, 0.5};
+    const double z0 = st.zoom[0];
+    std::vector<std::pair<double, double>> trace;
+    for (double t = 0; t < seconds_run; t += period) {
+      std::array<double, 2> zoom, focus;
+      lens.update(st, {0.7, 0.7}, period, zoom, focus);
+      st.zoom = zoom;
+      st.focus = focus;
+      trace.emplace_back(t + period, zoom[0]);
+    }
+    const StepResponse r = stepResponse(trace, z0, trace.back().second);
+    std::printf("  %-44s %10.3f %9.1f%% %10.3f   (%+.3f)\n", "zoom, the face from 1.2 m to 0.7 m", r.rise_s, r.overshoot, r.settle_s, trace.back().second - z0);
+  }
+  // The control step's cost, without the tracking that feeds it.
+  const int repeats = std::max(1, static_cast<int>(number(a, "repeats", 5))), steps = 100000;
+  double best[2] = {1e9, 1e9};
+  double sink = 0;
+  for (int r = 0; r < repeats; ++r)
+    for (int image = 0; image < 2; ++image) {
+      BehaviourArbiter arbiter;
+      HeadServo servo(hc);
+      const LensControl lens(hc, calibration);
+      ActiveHeadState st;
+      st.position = activeHeadLookAt(hc, seat);
+      st.zoom = st.focus = {0.5, 0.5};
+      std::array<double, 4> last{};
+      const CameraModel cam = calibration.camera(0, 0.5, 0.5, hc);
+      const auto t0 = Clock::now();
+      for (int i = 0; i < steps; ++i) {
+        const TimestampNs now = fromSeconds(i * period);
+        const Eigen::Vector3d face = seat + Eigen::Vector3d(0, 0.05 * std::sin(i * 0.01), 0);
+        std::array<double, 4> want;
+        if (image) {
+          arbiter.skinOutput(now);
+          std::optional<HeadServo::FaceInImage> faces[2] = {HeadServo::FaceInImage{{cam.cx + 3 * std::sin(i * 0.01), cam.cy}, cam},
+                                                            HeadServo::FaceInImage{{cam.cx - 2, cam.cy + 1}, cam}};
+          arbiter.decide(now);
+          want = servo.fromImages(st, faces, 1.2, period);
+        } else {
+          arbiter.trackerOutput(now);
+          arbiter.decide(now);
+          want = servo.towardsPoint(st, face);
+        }
+        last = limitHeadVelocity(hc, st.position, want, last, period);
+        std::array<double, 2> zoom, focus;
+        lens.update(st, {1.2 + 0.01 * std::sin(i * 0.1), 1.2}, period, zoom, focus);
+        st.zoom = zoom;
+        st.focus = focus;
+        sink += last[0] + zoom[0];
+      }
+      best[image] = std::min(best[image], seconds(t0, Clock::now()) / steps);
+    }
+  std::printf("control step (arbitration, four joints, zoom and focus, limits), fastest of %d x %d:\n", repeats, steps);
+  std::printf("  tracker's 3D law:  %.2f us per cycle  ratio to the 0.1 ms floor: %.4f\n", 1e6 * best[0], best[0] / 1e-4);
+  std::printf("  image law (Eq. 2, PI on gamma):  %.2f us per cycle  ratio to the 0.1 ms floor: %.4f\n", 1e6 * best[1], best[1] / 1e-4);
+  if (!std::isfinite(sink)) throw std::runtime_error("bench head: the commands are not finite");
+  return 0;
+}
+
 int cmdBench(const Args& a) {
   const std::string what = a.positional.empty() ? "sim" : a.positional[0];
   if (what == "sim") return benchSim(a);
@@ -351,7 +511,8 @@ int cmdBench(const Args& a) {
   if (what == "gaze") return benchGaze(a);
   if (what == "run") return benchRun(a);
   if (what == "vfoa") return benchVfoa(a);
-  throw std::runtime_error("bench: unknown subject '" + what + "' (sim, calibration, skin, gaze, face, run or vfoa)");
+  if (what == "head") return benchHead(a);
+  throw std::runtime_error("bench: unknown subject '" + what + "' (sim, calibration, skin, gaze, face, run, vfoa or head)");
 }
 
 }  // namespace gazelab::cli

@@ -11,6 +11,11 @@
 
 namespace gazelab {
 
+namespace {
+constexpr double kVelocityGapS = 0.2;  // tracker outputs farther apart: their difference is no velocity
+constexpr double kEyesBelowTop = 0.5;  // the eyes below a skin patch's top, in its widths
+}
+
 HeadControlLoop::HeadControlLoop(const LabConfig& lab, const LabCalibrations& calibrations, const HeadControlOptions& options)
     : head_config_(lab.active_head),
       calibration_(calibrations.activeHead(lab.active_head)),
@@ -41,7 +46,7 @@ void HeadControlLoop::findSkinFaces(const ActiveHeadState& state, const ImageFra
     const auto face = (own ? *own : *head_skin_).detect(f->image);
     if (!face) continue;
     // The servo's point is the eyes' level: about a third of the face's width below its top.
-    faces_[k] = HeadServo::FaceInImage{{face->centre.x, face->box.y + 0.35 * face->box.width},
+    faces_[k] = HeadServo::FaceInImage{{face->centre.x, face->box.y + kEyesBelowTop * face->box.width},
                                        calibration_.camera(static_cast<int>(k), state.zoom[k], state.focus[k], head_config_)};
     face_width_px_[k] = face->box.width;
     arbiter_.skinOutput(now);
@@ -66,13 +71,23 @@ void HeadControlLoop::cycle(ActiveHead& head, TimestampNs now, const RgbdFrame* 
     }
     sample_ = tracker_->process(*kinect, head_frames ? &*head_frames : nullptr);
     if (sample_.has_head_pose && sample_.tracked_now) {
-      tracked_head_ = sample_.head_pose.translation();
+      const Eigen::Vector3d p = sample_.head_pose.translation();
+      const double gap = toSeconds(kinect->stamp - tracked_stamp_);
+      // Its velocity from its last outputs, half of each new one taken; after a gap, none.
+      if (tracked_head_ && gap > 0 && gap <= kVelocityGapS)
+        tracked_velocity_ = 0.5 * tracked_velocity_ + 0.5 * (p - *tracked_head_) / gap;
+      else
+        tracked_velocity_.setZero();
+      tracked_head_ = p;
+      tracked_stamp_ = kinect->stamp;
       arbiter_.trackerOutput(now);
     }
     kinect_face_ = kinect_skin_->locate(*kinect);
     if (kinect_face_) arbiter_.skinOutput(now);
   }
   if (images) findSkinFaces(state, frames, now);
+  const std::optional<TimestampNs> images_before = last_images_;
+  if (images) last_images_ = now;
 
   const HeadController controller = arbiter_.decide(now);
   for (const Handover& h : arbiter_.takeHandovers()) {
@@ -91,11 +106,14 @@ void HeadControlLoop::cycle(ActiveHead& head, TimestampNs now, const RgbdFrame* 
     c.distance = (p - head_config_.position).norm();
   };
   if (controller == HeadController::Tracker && tracked_head_) {
-    want = servo_.towardsPoint(state, *tracked_head_);
+    want = servo_.towardsPoint(state, *tracked_head_, tracked_velocity_);
     distancesTo(*tracked_head_);
   } else if (controller == HeadController::SkinFollower) {
     if (faces_[0] || faces_[1]) {
-      if (images) skin_velocity_ = servo_.fromImages(state, faces_, kinect_face_ ? std::optional<double>((*kinect_face_ - head_config_.position).norm()) : std::nullopt, dt);
+      if (images) {
+        const double since = images_before ? toSeconds(now - *images_before) : dt;
+        skin_velocity_ = servo_.fromImages(state, faces_, kinect_face_ ? std::optional<double>((*kinect_face_ - head_config_.position).norm()) : std::nullopt, since);
+      }
       want = skin_velocity_;  // between the head's frames, the last frame's command stands
       if (kinect_face_) {
         distancesTo(*kinect_face_);

@@ -84,12 +84,14 @@ class HeadControlLoop {
 
   GazeSample sample_;
   std::optional<Eigen::Vector3d> tracked_head_;  // lab frame, the tracker's last
+  Eigen::Vector3d tracked_velocity_ = Eigen::Vector3d::Zero();  // m/s, filtered over its last outputs
+  TimestampNs tracked_stamp_ = 0;
   std::optional<Eigen::Vector3d> kinect_face_;   // lab frame, the Kinect's skin-colour face, last frame
   std::optional<HeadServo::FaceInImage> faces_[2];
   std::array<double, 2> face_width_px_{};        // in each head image, where seen
   std::array<double, 4> skin_velocity_{};        // the image servo's, held between the head's frames
   std::array<double, 4> last_sent_{};
-  std::optional<TimestampNs> last_cycle_, last_frame_;
+  std::optional<TimestampNs> last_cycle_, last_frame_, last_images_;
   bool halted_ = false;
   std::vector<DeviceEvent> events_;
   std::vector<HeadControlCycle> cycles_;

@@ -32,12 +32,17 @@ Eigen::Vector3d HeadServo::inStereoFrame(const std::array<double, 4>& q, const E
   return stereo.inverse() * point_lab;
 }
 
-std::array<double, 4> HeadServo::towardsPoint(const ActiveHeadState& state, const Eigen::Vector3d& point_lab) const {
+std::array<double, 4> HeadServo::towardsPoint(const ActiveHeadState& state, const Eigen::Vector3d& point_lab, const Eigen::Vector3d& velocity_lab) const {
   std::array<double, 4> v{};
   const Eigen::Vector3d h = inStereoFrame(state.position, point_lab);
   if (h.x() <= head_.baseline / 2) return v;  // beside or behind the cameras: no aim to take
-  v[0] = options_.tracker_kp * std::atan(h.y() / h.x());
-  v[1] = options_.tracker_kp * std::atan(h.z() / h.x());
+  // The point's angular speeds in the stereo frame, held where it is now.
+  const Eigen::Vector3d hv = inStereoFrame(state.position, point_lab + velocity_lab) - h;
+  const double rho2 = h.x() * h.x() + h.y() * h.y();
+  const double pan_rate = (h.x() * hv.y() - h.y() * hv.x()) / rho2;
+  const double tilt_rate = (h.x() * hv.z() - h.z() * hv.x()) / (h.x() * h.x() + h.z() * h.z());
+  v[0] = options_.tracker_kp * std::atan(h.y() / h.x()) + pan_rate;
+  v[1] = options_.tracker_kp * std::atan(h.z() / h.x()) + tilt_rate;
   const double half = std::atan((head_.baseline / 2) / h.x());
   const double want[2] = {-half, half};
   for (size_t k = 0; k < 2; ++k)
@@ -58,25 +63,40 @@ std::array<double, 4> HeadServo::fromImages(const ActiveHeadState& state, const 
     aim[k] = state.position[2 + k] - theta_x[k];
     ++seen;
   }
-  if (seen == 0) return v;
+  if (seen == 0) {
+    reset();
+    return v;
+  }
+  const double ty = seen == 2 ? 0.5 * (theta_y[0] + theta_y[1]) : theta_y[faces[0] ? 0 : 1];
+  // How fast the face moves across the head's base: each camera's aim with the pan, and the
+  // tilt's, against the last frame's, half of each new rate taken.
+  const std::array<double, 3> aim_now = {state.position[0] + aim[0], state.position[0] + aim[1], state.position[1] - ty};
+  const std::array<bool, 3> have = {faces[0].has_value(), faces[1].has_value(), true};
+  for (size_t i = 0; i < 3; ++i) {
+    if (have[i] && seen_[i] && dt > 0)
+      rate_[i] = 0.5 * rate_[i] + 0.5 * (aim_now[i] - last_aim_[i]) / dt;
+    else
+      rate_[i] = 0;
+    seen_[i] = have[i];
+    last_aim_[i] = aim_now[i];
+  }
   const double b = head_.baseline;
   if (seen == 2) {
     gamma_ = symmetryAngle(b, aim[0], aim[1]);
-    for (size_t k = 0; k < 2; ++k) v[2 + k] = -eq2Speed(theta_x[k], options_.v_max);
+    for (size_t k = 0; k < 2; ++k) v[2 + k] = -eq2Speed(theta_x[k], options_.v_max) + rate_[k];
   } else {
     const size_t k = faces[0] ? 0 : 1, o = 1 - k;
-    v[2 + k] = -eq2Speed(theta_x[k], options_.v_max);
+    v[2 + k] = -eq2Speed(theta_x[k], options_.v_max) + rate_[k];
     gamma_ = aim[k];
     if (distance) {
       // The face on camera k's ray at `distance`: the other camera's aim and gamma from there.
       const double side[2] = {b / 2, -b / 2};
       const double fx = *distance * std::cos(aim[k]), fy = side[k] + *distance * std::sin(aim[k]);
       gamma_ = std::atan2(fy, fx);
-      v[2 + o] = eq2Speed(std::atan2(fy - side[o], fx) - state.position[2 + o], options_.v_max);
+      v[2 + o] = eq2Speed(std::atan2(fy - side[o], fx) - state.position[2 + o], options_.v_max) + rate_[k];
     }
   }
-  const double ty = seen == 2 ? 0.5 * (theta_y[0] + theta_y[1]) : theta_y[faces[0] ? 0 : 1];
-  v[1] = -eq2Speed(ty, options_.v_max);
+  v[1] = -eq2Speed(ty, options_.v_max) + rate_[2];
   // The PI law on gamma, its integral bounded and held beyond a quarter turn.
   if (std::abs(gamma_) < kQuarterTurn && options_.pan_ki > 0) {
     integral_ += gamma_ * std::max(dt, 0.0);

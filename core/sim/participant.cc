@@ -124,6 +124,7 @@ Participant::Participant(const ParticipantConfig& config, const ParticipantTrait
     : config_(config), traits_(traits), robot_face_(robot_face), rng_(std::move(rng)) {
   base_position_ = Eigen::Vector3d(config.seat.x(), config.seat.y(), config.seat_eye_height - kEyeHeight);
   if (config.mode == "walking") base_position_.z() = config.seat_eye_height + 0.40;
+  base_height_goal_ = base_position_.z();
   walk_target_ = base_position_.head<2>();
   state_.head_position = base_position_;
   const Eigen::Vector2d to_robot = panTiltFromDirection(robot_face_ - base_position_);
@@ -136,8 +137,15 @@ Participant::Participant(const ParticipantConfig& config, const ParticipantTrait
   next_blink_ = rng_.exponential(traits_.blink_rate);
 }
 
-void Participant::walkTo(const Eigen::Vector2d& spot) {
-  if (config_.mode == "walking") walk_target_ = spot;
+void Participant::walkTo(const Eigen::Vector2d& spot, bool facing) {
+  if (config_.mode != "walking") return;
+  walk_target_ = spot;
+  walk_facing_ = facing;
+}
+
+void Participant::setStanding(bool standing) {
+  if (config_.mode != "walking") return;
+  base_height_goal_ = config_.seat_eye_height - kEyeHeight + (standing ? 0.40 + kEyeHeight : 0.0);
 }
 
 void Participant::startSaccade(const Eigen::Vector2d& to, bool micro) {
@@ -247,10 +255,12 @@ void Participant::step(double dt, const GazeGoal& goal) {
   state_.walking = to_spot.norm() > 0.02;
   Eigen::Vector2d reference = panTiltFromDirection(robot_face_ - base_position_);
   if (state_.walking) {
-    const double speed = 0.9;
+    const double speed = walk_facing_ ? 0.6 : 0.9;
     base_position_.head<2>() += to_spot.normalized() * std::min(to_spot.norm(), speed * dt);
-    reference = Eigen::Vector2d(std::atan2(to_spot.y(), to_spot.x()), -0.15);
+    if (!walk_facing_) reference = Eigen::Vector2d(std::atan2(to_spot.y(), to_spot.x()), -0.15);
   }
+  const double rise = base_height_goal_ - base_position_.z();  // sitting down or standing up, at 0.3 m/s
+  base_position_.z() += std::clamp(rise, -0.3 * dt, 0.3 * dt);
   const double tau_ref = 8.0, sd_ref = deg2rad(3.0) * std::sqrt(2.0 / tau_ref);
   reference_drift_ += -reference_drift_ * (dt / tau_ref) +
                       Eigen::Vector2d(rng_.normal(0, sd_ref), rng_.normal(0, 0.5 * sd_ref)) * std::sqrt(dt);

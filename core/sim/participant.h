@@ -88,8 +88,13 @@ class Participant {
 
   // Advances by dt (seconds, small: the lab steps at 1 ms) towards the goal.
   void step(double dt, const GazeGoal& goal);
-  // Walking participants go to a floor spot (lab xy); seated ones ignore it.
-  void walkTo(const Eigen::Vector2d& spot);
+  // Walking participants go to a floor spot (lab xy); seated ones ignore it. `facing`: they keep
+  // facing where they stood facing (stepping back or sideways, slower), rather than turn to
+  // where they walk.
+  void walkTo(const Eigen::Vector2d& spot, bool facing = false);
+  // A walking participant sits down (its eyes down to the seat's height) or stands up, in about
+  // a second and a half, where they are.
+  void setStanding(bool standing);
 
   // Ground truth of the last completed saccade (amplitude deg, duration s), for tests.
   struct SaccadeRecord {
@@ -124,6 +129,8 @@ class Participant {
   Eigen::Vector2d reference_drift_{0, 0};
   Eigen::Vector3d sway_ = Eigen::Vector3d::Zero();
   Eigen::Vector2d walk_target_;
+  bool walk_facing_ = false;
+  double base_height_goal_ = 0;
   Eigen::Vector3d base_position_;
   double roll_drift_ = 0;
 

@@ -262,6 +262,7 @@ void SimLab::mountHeadOn(const ActiveHeadState& measured) {
 }
 
 std::optional<Eigen::Vector3d> SimLab::targetPoint(const std::string& target) const {
+  if (target == "active_head") return lab_.active_head.position;
   RobotPosture posture;
   if (robot_sim_) {
     posture.left = robot_sim_->q[static_cast<int>(Arm::Left)];
@@ -281,6 +282,10 @@ void SimLab::walkTo(const std::string& spot) {
   for (const auto& s : lab_.floor_spots)
     if (s.name == spot) participant_->walkTo(s.position.head<2>());
 }
+
+void SimLab::walkTo(const Eigen::Vector2d& spot, bool facing) { participant_->walkTo(spot, facing); }
+
+void SimLab::setStanding(bool standing) { participant_->setStanding(standing); }
 
 bool SimLab::placeObject(const std::string& object, const std::string& marker) {
   if (!placeObjectOnMarker(lab_, object, marker)) return false;

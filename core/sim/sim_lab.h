@@ -90,10 +90,16 @@ class SimLab {
   void setRobotReaching(bool on) { robot_reaching_ = on; }
   // Puts an object on a marker ("marker:m3" or "m3"), as an operator would; false if either is unknown.
   bool placeObject(const std::string& object, const std::string& marker);
-  void setGazeGoal(const std::string& target);  // "robot_face", "left_hand", "marker:m1", ...
+  // "robot_face", "left_hand", "marker:m1", ...; also "active_head" (between its cameras), which
+  // is no attention target of the lab's (lab/lab_targets.h) but what a person testing the head looks at.
+  void setGazeGoal(const std::string& target);
   std::optional<Eigen::Vector3d> targetPoint(const std::string& target) const;
   std::vector<std::string> targetNames() const;
   void walkTo(const std::string& spot);
+  // A walking participant to a lab point (xy), keeping the way they face (Participant::walkTo),
+  // and sitting down or standing up where they are.
+  void walkTo(const Eigen::Vector2d& spot, bool facing);
+  void setStanding(bool standing);
   void setBoard(std::optional<BoardPlacement> board) { board_ = board; }
   // A dark card held before the participant's eyes (it moves with the head), as an occlusion of
   // the eyes alone: the face's skin around it stays in view.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -11,6 +12,7 @@
 #include "devices/rgbd_camera.h"
 #include "lab/lab.h"
 #include "sim/sim_lab.h"
+#include "sim/walking_run.h"
 
 namespace gazelab {
 namespace {
@@ -22,14 +24,16 @@ struct ControlRun {
   Lab lab;
   HeadControlLoop loop;
   std::vector<DeviceEvent> events;
-  explicit ControlRun(std::uint64_t seed) : lab(LabConfig::load(defaultLabFilePath()), seed), loop(lab.config(), lab.calibrations()) {}
+  explicit ControlRun(std::uint64_t seed, const LabConfig& config = LabConfig::load(defaultLabFilePath()))
+      : lab(config, seed), loop(lab.config(), lab.calibrations()) {}
 
   void run(double seconds, const std::function<void(double t, const ActiveHeadState& before, const HeadControlCycle&)>& each = {},
-           bool frames = true) {
+           bool frames = true, const std::function<void(double t)>& before_advance = {}) {
     const double period = 1.0 / lab.config().kinect.frame_rate;
     const int n = static_cast<int>(std::lround(seconds / period));
     ActiveHead& head = *lab.activeHead();
     for (int i = 0; i < n; ++i) {
+      if (before_advance) before_advance(toSeconds(lab.now()));
       lab.advance(period);
       std::optional<RgbdFrame> kinect;
       std::optional<ImageFrame> left, right;
@@ -177,6 +181,60 @@ TEST(HeadControlLoop, TheWatchdogHaltsTheHeadAndALatchedHeadGetsNoCommands) {
   EXPECT_EQ(head.rearm(), "");
   r.run(0.2);
   EXPECT_FALSE(r.loop.lastCycle()->latched);
+}
+
+// Atienza & Zelinsky's Fig. 9 run (sim/walking_run.h): a person steps in to 0.5 m from the head,
+// back to 3 m and in again, turns to the screen and back, and sits down. The eyes stay within
+// 10% of the image's width of each camera's centre on at least 95% of the frames; the zoom and
+// the vergence follow the distance (zoomed in and verged less at 3 m than at 0.5 m).
+TEST(HeadControlLoop, FollowsAPersonWalkingToAndFromTheHeadAsFig9) {
+  const LabConfig lab = WalkingRun::lab(LabConfig::load(defaultLabFilePath()));
+  ControlRun r(21, lab);
+  WalkingRun walk(lab);
+  const ActiveHeadConfig& hc = lab.active_head;
+  struct Phase {
+    int frames = 0, centred = 0, tracker = 0;
+    double distance = 0, zoom = 0, vergence = 0, worst = 0;
+  };
+  std::map<std::string, Phase> phases;
+  std::vector<std::string> order;
+  int frames = 0, centred = 0;
+  std::array<double, 4> last{};
+  double last_t = 0;
+  r.run(walk.seconds(), [&](double t, const ActiveHeadState& before, const HeadControlCycle& c) {
+        expectWithinLimits(hc, before, c, last, t - last_t);
+        last_t = t;
+        const std::string name = walk.phase(t);
+        if (!phases.count(name)) order.push_back(name);
+        Phase& p = phases[name];
+        const double off = std::max(r.offCentre(0), r.offCentre(1));
+        const bool in = off < 0.1 * hc.width;
+        ++p.frames;
+        p.centred += in;
+        p.tracker += c.controller == HeadController::Tracker;
+        p.worst = std::max(p.worst, off);
+        const SimLab& sim = *r.lab.sim();
+        p.distance += (sim.participantState().cyclopeanEye(sim.participantTraits()) - hc.position).norm();
+        p.zoom += c.zoom[0];
+        p.vergence += before.position[3] - before.position[2];
+        if (t > 1.0) {  // after the head has found the face
+          ++frames;
+          centred += in;
+        }
+      }, true, [&](double t) { walk.apply(*r.lab.sim(), t); });
+  std::printf("%-24s %6s %8s %8s %6s %10s %11s\n", "phase", "frames", "centred", "tracker", "zoom", "vergence", "distance");
+  for (const std::string& name : order) {
+    const Phase& p = phases[name];
+    std::printf("%-24s %6d %7.0f%% %7.0f%% %6.2f %7.3f rad %9.2f m  (at most %.0f px off)\n", name.c_str(), p.frames, 100.0 * p.centred / p.frames,
+                100.0 * p.tracker / p.frames, p.zoom / p.frames, p.vergence / p.frames, p.distance / p.frames, p.worst);
+  }
+  std::printf("the eyes within 10%% of both cameras' centres on %d of %d frames (%.1f%%)\n", centred, frames, 100.0 * centred / frames);
+  for (const DeviceEvent& e : ofKind(r.events, "control_handover")) std::printf("  %.3f s  %s\n", toSeconds(e.stamp), e.detail.c_str());
+  EXPECT_GE(centred, 0.95 * frames);
+  const Phase& near = phases["stepping in to 0.5 m"];
+  const Phase& far = phases["stepping back to 3 m"];
+  EXPECT_GT(far.zoom / far.frames, near.zoom / near.frames);
+  EXPECT_LT(far.vergence / far.frames, near.vergence / near.frames);
 }
 
 }  // namespace

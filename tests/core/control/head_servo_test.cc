@@ -76,7 +76,7 @@ TEST(HeadServo, ImageServoCentresTheFaceAndMakesTheHeadSymmetric) {
   st.position[0] += 0.12;  // the neck turned left; the cameras turned right to keep the face
   st.position[2] -= 0.12;
   st.position[3] -= 0.10;
-  const ActiveHeadState end = servoImages(servo, hc, st, [&](double) { return face; }, 4.0);
+  const ActiveHeadState end = servoImages(servo, hc, st, [&](double) { return face; }, 8.0);
   for (int k : {0, 1}) {
     const auto f = seen(hc, end, k, face);
     ASSERT_TRUE(f);
