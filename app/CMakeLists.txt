@@ -1,5 +1,5 @@
 # gazelab-cli: one file per group of verbs under cli/.
-add_executable(gazelab-cli gazelab_cli.cc cli/cli_args.cc cli/progress_line.cc cli/interrupt.cc cli/sim_verbs.cc cli/calibrate_verb.cc cli/tracking_verbs.cc cli/evaluate_verb.cc cli/bench_verb.cc cli/experiment_verbs.cc cli/vfoa_verb.cc)
+add_executable(gazelab-cli gazelab_cli.cc cli/cli_args.cc cli/progress_line.cc cli/interrupt.cc cli/sim_verbs.cc cli/calibrate_verb.cc cli/tracking_verbs.cc cli/evaluate_verb.cc cli/bench_verb.cc cli/experiment_verbs.cc cli/vfoa_verb.cc cli/plot_verb.cc)
 target_include_directories(gazelab-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gazelab-cli PRIVATE gazelab_core opencv_calib3d)
 target_compile_definitions(gazelab-cli PRIVATE GAZELAB_OPENCV_SAMPLES_DIR="${GAZELAB_OPENCV_SAMPLES_DIR}")

@@ -1,4 +1,4 @@
-// gazelab-cli: the headless workstation. Verbs: sim, record, run, demo, check-lab, calibrate, skin, face, track, evaluate, vfoa, bench.
+// gazelab-cli: the headless workstation. Verbs: sim, record, run, demo, check-lab, calibrate, skin, face, track, evaluate, vfoa, plot, bench.
 #include <cstdio>
 #include <map>
 #include <string>
@@ -18,7 +18,7 @@ usage: gazelab-cli VERB [options]     gazelab-cli VERB --help for a verb's optio
 
 verbs:
   sim        record a session of the simulated lab (sim capture KIND: a calibration capture;
-             sim group: head-pose tracks of several people)
+             sim group: head-pose tracks of several people; sim walk: seed 000 Fig. 9's run)
   run        run a protocol (E1-E5) end to end on the simulated lab and record the session
   demo       record a short simulated session into a temporary folder and summarise it
   record     record whatever devices a lab file names (simulated, a Kinect through libfreenect, ...)
@@ -29,6 +29,7 @@ verbs:
   track      run face, head-pose and gaze tracking on a session's Kinect frames
   evaluate   gaze accuracy of a simulated session before and after bias correction
   vfoa       each person's visual focus of attention in head-pose tracks from any tracker
+  plot       a session's figures as PNG (plot head: the active head's distance, zoom and vergence)
   bench      time the simulated lab (bench sim), the camera calibration (bench calibration),
              skin-colour face detection (bench skin), the gaze pipeline (bench gaze) or the
              real-image pipeline with dlib's landmarks (bench face PHOTO), a protocol run (bench run E1)
@@ -55,6 +56,7 @@ int main(int argc, char** argv) {
         {"run", {"lab", "bias-deg", "age", "glasses", "handedness", "lab-file", "no-head-cameras", "number", "out", "participant", "png", "realtime", "seed", "sex"}},
         {"demo", {"lab", "bias-deg", "fixed-head", "no-head-cameras", "out", "participant", "png", "seconds", "seed"}},
         {"check-lab", {}},
+        {"plot", {"out"}},
         {"bench", {"lab", "frames", "repeats", "seed", "images", "no-head-cameras", "minutes"}},
         {"calibrate", {"lab", "board", "square", "images", "out", "pattern", "subpix-window", "fix-aspect", "zero-tangent", "fix-k3", "ros", "camera-name",
                        "fix-intrinsics", "left", "right", "left-pattern", "right-pattern", "force", "camera", "vergence-deg"}},
@@ -78,6 +80,7 @@ int main(int argc, char** argv) {
     if (verb == "face") return cmdFace(a);
     if (verb == "run") return cmdRun(a);
     if (verb == "vfoa") return cmdVfoa(a);
+    if (verb == "plot") return cmdPlot(a);
     std::fprintf(stderr, "gazelab-cli: unknown verb '%s'\n\n%s", verb.c_str(), kUsage);
     return 2;
   } catch (const gazelab::FileError& e) {

@@ -106,6 +106,7 @@ add_library(gazelab_core STATIC
   analysis/vfoa_evaluation.cc
   analysis/protocol_evaluation.cc
   analysis/participants_evaluation.cc
+  analysis/head_control_record.cc
 )
 target_include_directories(gazelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gazelab_core PUBLIC GAZELAB_RESOURCE_DIR="${GAZELAB_RESOURCE_DIR}" GAZELAB_EXPERIMENTS_DIR="${GAZELAB_EXPERIMENTS_DIR}")

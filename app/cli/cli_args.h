@@ -42,6 +42,7 @@ int cmdTrack(const Args& a);
 int cmdFace(const Args& a);
 int cmdRun(const Args& a);
 int cmdVfoa(const Args& a);
+int cmdPlot(const Args& a);
 int benchRun(const Args& a);  // bench run
 
 }  // namespace gazelab::cli

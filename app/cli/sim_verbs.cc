@@ -14,6 +14,7 @@
 #include "recording/session_recorder.h"
 #include "experiment/calibration_capture.h"
 #include "sim/sim_lab.h"
+#include "sim/walking_run.h"
 
 namespace gazelab::cli {
 
@@ -127,8 +128,30 @@ int simGroup(const Args& a) {
   return 0;
 }
 
+// Seed 000 Fig. 9's run (sim/walking_run.h), recorded.
+int simWalk(const Args& a) {
+  if (a.has("help") || !a.has("out")) {
+    std::puts("usage: gazelab-cli sim walk --out DIR [--seed S] [--lab FILE] [--no-head-cameras] [--png]\n"
+              "  records Atienza & Zelinsky's Fig. 9 run on the simulated lab (19 s): a person stands 1.2 m before the\n"
+              "  active head, steps in to 0.5 m, back to 3 m and in again facing the head, turns to the screen and back,\n"
+              "  and sits down; the head on a stand at their face's height. `gazelab-cli plot head DIR` draws the\n"
+              "  distance, zoom and vergence over time.");
+    return a.has("help") ? 0 : 2;
+  }
+  LabConfig config = WalkingRun::lab(loadLab(a));
+  config.kinect.backend = config.robot_backend = config.active_head.backend = DeviceBackend{};
+  Lab lab(config, static_cast<std::uint64_t>(number(a, "seed", 1)));
+  WalkingRun walk(config);
+  Args b = a;
+  b.options["seconds"] = std::to_string(walk.seconds());
+  RecordOptions o = recordOptions(b);
+  o.before_frame = [&](double t) { walk.apply(*lab.sim(), t); };
+  return record("sim walk", lab, o);
+}
+
 int cmdSim(const Args& a) {
   if (!a.positional.empty() && a.positional[0] == "capture") return simCapture(a);
+  if (!a.positional.empty() && a.positional[0] == "walk") return simWalk(a);
   if (!a.positional.empty() && a.positional[0] == "group") return simGroup(a);
   if (a.has("help")) {
     std::puts("usage: gazelab-cli sim --seconds N --seed S --out DIR [--lab FILE] [--participant ID] [--no-head-cameras] [--fixed-head]\n"

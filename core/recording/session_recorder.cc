@@ -186,6 +186,7 @@ RecordSummary recordSession(Lab& lab, const RecordOptions& o, const std::functio
       why = o.stop_reason ? o.stop_reason() : "stopped";
       break;
     }
+    if (o.before_frame) o.before_frame(toSeconds(lab.now()));
     lab.advance(period);
     recorder.recordFrame();
     if (progress && (i % 15 == 0 || i + 1 == frames)) progress(static_cast<double>(i + 1) / static_cast<double>(frames));

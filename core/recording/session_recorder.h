@@ -36,6 +36,8 @@ struct RecordOptions {
   // Why the recording ended when should_stop asked it to: session_end's detail after
   // "aborted: ". Empty: "stopped".
   std::function<std::string()> stop_reason;
+  // Called before each advance of the lab with its time (s): a simulated scenario's script.
+  std::function<void(double lab_seconds)> before_frame;
 };
 
 struct RecordSummary {

@@ -1,0 +1,33 @@
+#pragma once
+// A session's record of the active head's control, for its plots (seed 000 Fig. 9: the face's
+// distance, the zoom and the vergence over time) and its summary: streams/head_control.csv (who
+// drove, the lens commanded, the distance) with the head's own readings of streams/active_head.csv
+// (the vergence angle it reached). Refuses (FileError naming the file, line and column) a session
+// without head control, a missing column and a value that is not a number.
+#include <string>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "control/behaviour_arbiter.h"
+
+namespace gazelab {
+
+struct HeadControlRecord {
+  std::vector<double> t;                     // s from the first cycle
+  std::vector<HeadController> controller;
+  std::vector<double> distance;              // m; NaN where the control had no face
+  std::vector<double> zoom_left, zoom_right;
+  std::vector<double> vergence_t;            // s, the head's readings' times
+  std::vector<double> vergence;              // rad, right minus left vergence joint: the angle between the cameras' axes
+  int handovers = 0;
+  double seconds[3] = {0, 0, 0};             // under none, the tracker, the skin follower
+};
+
+HeadControlRecord readHeadControlRecord(const std::string& session_dir);
+
+// Fig. 9's three plots, one image each ("distance", "zoom", "vergence"), over a band that shows
+// who drove the head; `width` x `height` pixels.
+std::vector<std::pair<std::string, cv::Mat>> headControlPlots(const HeadControlRecord& record, int width = 900, int height = 300);
+
+}  // namespace gazelab
