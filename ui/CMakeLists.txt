@@ -13,6 +13,7 @@ add_library(gazelab_ui STATIC
   main_window.cc
   workstation.cc
   lab/lab_runner.cc
+  lab/head_panel.cc
   views/image_view.cc
   views/scene_view.cc
   calibration/calibration_wizard.cc

@@ -12,6 +12,8 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QShortcut>
+#include <QToolBar>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -28,6 +30,7 @@
 #include "experiment/sequencer_panel.h"
 #include "i18n/language.h"
 #include "lab/lab_calibrations.h"
+#include "lab/head_panel.h"
 #include "lab/lab_runner.h"
 #include "tracking/gaze_calibration_page.h"
 #include "tracking/gaze_overlay.h"
@@ -132,6 +135,32 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
   status_dock->setObjectName("dock_devices");
   status_dock->setWidget(devices);
   addDockWidget(Qt::BottomDockWidgetArea, status_dock);
+  // The active head: who drives it, its joints and lens, the jog, Stop and Re-arm, Fig. 9's plots.
+  head_panel_ = new HeadPanel(*runner_, this);
+  auto* head_dock = new QDockWidget(tr("Active head"), this);
+  head_dock->setObjectName("dock_active_head");
+  head_dock->setWidget(head_panel_);
+  addDockWidget(Qt::BottomDockWidgetArea, head_dock);
+  connect(head_panel_, &HeadPanel::stopRequested, this, &MainWindow::stopAllMotors);
+  connect(head_panel_, &HeadPanel::rearmRequested, this, [this] { runner_->rearmHead(); });
+  // The Stop is always in view, and Esc works wherever the focus is in the window.
+  auto* safety = addToolBar(tr("Safety"));
+  safety->setObjectName("toolbar_safety");
+  safety->setMovable(false);
+  auto* stop_all = new QPushButton(tr("Stop all motors (Esc)"), this);
+  stop_all->setObjectName("stop_all_motors");
+  stop_all->setToolTip(tr("Halts the active head and the robot at once; the head stays held until it is re-armed"));
+  stop_all->setStyleSheet("QPushButton { background: #c62828; color: white; font-weight: bold; padding: 4px 14px; }");
+  connect(stop_all, &QPushButton::clicked, this, &MainWindow::stopAllMotors);
+  safety->addWidget(stop_all);
+  toolbar_rearm_ = new QPushButton(tr("Re-arm"), this);
+  toolbar_rearm_->setObjectName("toolbar_rearm");
+  toolbar_rearm_->setEnabled(false);
+  connect(toolbar_rearm_, &QPushButton::clicked, this, [this] { runner_->rearmHead(); });
+  safety->addWidget(toolbar_rearm_);
+  auto* escape = new QShortcut(Qt::Key_Escape, this);
+  escape->setContext(Qt::WindowShortcut);
+  connect(escape, &QShortcut::activated, this, &MainWindow::stopAllMotors);
   // The experiment sequencer, beside the head's cameras.
   sequencer_ = new SequencerPanel(*runner_, this);
   auto* sequencer_dock = new QDockWidget(tr("Experiment"), this);
@@ -167,6 +196,7 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
   view_menu->addAction(status_dock->toggleViewAction());
   view_menu->addAction(gaze_dock->toggleViewAction());
   view_menu->addAction(sequencer_dock->toggleViewAction());
+  view_menu->addAction(head_dock->toggleViewAction());
   QMenu* experiment = menuBar()->addMenu(tr("&Experiment"));
   QAction* run_protocol = experiment->addAction(tr("&Run a protocol…"), this, [sequencer_dock] {
     sequencer_dock->show();
@@ -267,6 +297,12 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
 MainWindow::~MainWindow() {
   runner_->stop();
   gaze_.reset();
+}
+
+void MainWindow::stopAllMotors() {
+  runner_->stopMotors();
+  sequencer_->stopProtocol();
+  statusBar()->showMessage(tr("Every motor stopped: the head stays held until it is re-armed."), 10000);
 }
 
 CalibrationWizard* MainWindow::openCalibration(Calibration which) {
@@ -406,7 +442,9 @@ void MainWindow::refresh() {
   head_right_->setImage(s.head_right);
   robot_cam_->setImage(s.robot_camera);
   scene_->showSnapshot(s);
-  rearm_head_->setEnabled(s.head_latched);
+  rearm_head_->setEnabled(s.head_latched || s.motors_stopped);
+  toolbar_rearm_->setEnabled(s.head_latched || s.motors_stopped);
+  head_panel_->showSnapshot(s);
   if (!s.head_rearm_answer.empty() && s.head_rearm_answer != shown_rearm_answer_)
     statusBar()->showMessage(tr("The head cannot move yet: %1").arg(QString::fromStdString(s.head_rearm_answer)), 8000);
   shown_rearm_answer_ = s.head_rearm_answer;

@@ -18,6 +18,7 @@ namespace gazelab {
 class CalibrationWizard;
 class GazeCalibrationPage;
 class GazePanel;
+class HeadPanel;
 class ImageView;
 class LiveGazeTracker;
 class LabRunner;
@@ -42,6 +43,10 @@ class MainWindow : public QMainWindow {
   VfoaTimeline* vfoaTimeline() const { return vfoa_; }
   GazePanel* gazePanel() const { return gaze_panel_; }
   SequencerPanel* sequencerPanel() const { return sequencer_; }
+  HeadPanel* headPanel() const { return head_panel_; }
+  // The operator's Stop (Esc, the toolbar's button): every motor halts and the head stays
+  // latched until re-armed; a running protocol is stopped too.
+  void stopAllMotors();
   LiveGazeTracker& gazeTracker() const { return *gaze_; }
   std::int64_t framesShown() const { return frames_shown_; }
   LabRunner& lab() const { return *runner_; }
@@ -74,6 +79,8 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<LiveGazeTracker> gaze_;
   GazePanel* gaze_panel_ = nullptr;
   SequencerPanel* sequencer_ = nullptr;
+  HeadPanel* head_panel_ = nullptr;
+  QPushButton* toolbar_rearm_ = nullptr;
   QPointer<GazeCalibrationPage> gaze_calibration_;
   QPointer<VfoaTracksDialog> vfoa_tracks_;
   CameraModel color_camera_;          // the tracker's colour camera, for its overlay

@@ -52,3 +52,9 @@ add_executable(gazelab_ui_vfoa_tracks_dialog_test tracking/vfoa_tracks_dialog_te
 target_link_libraries(gazelab_ui_vfoa_tracks_dialog_test PRIVATE gazelab_ui Qt6::Test)
 add_test(NAME ui.VfoaTracksDialog COMMAND gazelab_ui_vfoa_tracks_dialog_test)
 set_tests_properties(ui.VfoaTracksDialog PROPERTIES TIMEOUT 300)
+
+# The active head's dock on the live simulated lab: who drives the head, the jog, Esc and Re-arm.
+add_executable(gazelab_ui_head_panel_test lab/head_panel_test.cc)
+target_link_libraries(gazelab_ui_head_panel_test PRIVATE gazelab_ui Qt6::Test)
+add_test(NAME ui.HeadPanel COMMAND gazelab_ui_head_panel_test)
+set_tests_properties(ui.HeadPanel PROPERTIES TIMEOUT 300)

@@ -208,7 +208,8 @@ SequencerPanel::SequencerPanel(LabRunner& runner, QWidget* parent) : QWidget(par
   connect(next_, &QPushButton::clicked, this, [this] { key(OperatorKey::Next); });
   connect(stop_, &QPushButton::clicked, this, [this] { key(OperatorKey::Stop); });
   connect(pause_, &QPushButton::clicked, this, [this] { key(status_.state == SequencerState::Paused ? OperatorKey::Resume : OperatorKey::Pause); });
-  // The keys work wherever the focus is in the main window, while a protocol runs.
+  // The keys work wherever the focus is in the main window, while a protocol runs. Esc is the
+  // main window's: it stops every motor and this panel's run (stopProtocol).
   auto shortcut = [this](const QKeySequence& k, std::function<void()> f) {
     auto* s = new QShortcut(k, this);
     s->setContext(Qt::WindowShortcut);
@@ -216,7 +217,6 @@ SequencerPanel::SequencerPanel(LabRunner& runner, QWidget* parent) : QWidget(par
     run_keys_.push_back(s);
   };
   shortcut(Qt::Key_Space, [this] { key(OperatorKey::Next); });
-  shortcut(Qt::Key_Escape, [this] { key(OperatorKey::Stop); });
   shortcut(Qt::Key_P, [this] { pause_->click(); });
   for (int n = 1; n <= 9; ++n) shortcut(Qt::Key_0 + n, [this, n] { key(OperatorKey::Label, n); });
   setRunning(false);
@@ -311,6 +311,8 @@ bool SequencerPanel::start() {
   emit protocolStarted(q(p.id));
   return true;
 }
+
+void SequencerPanel::stopProtocol() { key(OperatorKey::Stop); }
 
 void SequencerPanel::key(OperatorKey k, int label) {
   if (!status_.running && status_.run != run_) {

@@ -39,6 +39,8 @@ class SequencerPanel : public QWidget {
   // The Start button: checks the participant, reads and plans the protocol, and starts it. On a
   // refusal, false, with the reason (file, line, field) in the message line.
   bool start();
+  // The operator's Stop of the run (Esc, the Stop button), as the sequencer's Stop key.
+  void stopProtocol();
   bool running() const { return status_.running; }
   const ProtocolStatus& status() const { return status_; }
   const std::optional<ProtocolPlan>& plan() const { return plan_; }

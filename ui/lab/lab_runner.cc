@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "control/head_control_loop.h"
+#include "devices/head_limits.h"
 #include "devices/active_head.h"
 #include "devices/baxter_kinematics.h"
 #include "devices/camera.h"
@@ -70,6 +71,11 @@ LabSnapshot LabRunner::snapshot() const {
 void LabRunner::command(DeviceCommand c) {
   std::lock_guard<std::mutex> lock(mutex_);
   commands_.push_back(std::move(c));
+}
+
+void LabRunner::jogHead(const std::array<double, 4>& velocity) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  jog_ = velocity;
 }
 
 void LabRunner::setAssistant(std::optional<AssistantRequest> request) {
@@ -172,6 +178,22 @@ void LabRunner::run() {
         }
       }
     }
+    std::optional<std::array<double, 4>> jog;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      jog = jog_;
+      if (jog && *jog == std::array<double, 4>{}) jog_.reset();  // all zeros: sent once, then the jog ends
+    }
+    if (stop_requested_.exchange(false)) {
+      if (runtime_->activeHead()) runtime_->activeHead()->stop();
+      if (runtime_->robot()) runtime_->robot()->stop();
+      if (sim_) sim_->setRobotReaching(false);
+      motors_stopped_ = true;
+    }
+    if (motors_stopped_) {
+      commands.clear();  // nothing moves a stopped lab until the operator re-arms it
+      jog.reset();
+    }
     if (request && !protocol_) {
       holder.reset();
       beginProtocol(*request);
@@ -229,7 +251,13 @@ void LabRunner::run() {
     if (sim_) sim_->setFreeViewing(free_viewing_);
     if (robot && head_device)
       for (auto& c : commands) c(*robot, *head_device);
-    if (head_device && rearm_requested_.exchange(false)) rearm_answer_ = head_device->latched() ? head_device->rearm() : "";
+    if (head_device && rearm_requested_.exchange(false)) {
+      rearm_answer_ = head_device->latched() ? head_device->rearm() : "";
+      if (rearm_answer_.empty() && motors_stopped_) {
+        motors_stopped_ = false;
+        if (sim_) sim_->setRobotReaching(true);
+      }
+    }
     runtime_->advance(runtime_->realtime() ? period : std::max(period, std::min(elapsed, 0.2)));
     if (holder && sim_) {
       Pose camera = sim_->kinectColorPose();
@@ -255,7 +283,11 @@ void LabRunner::run() {
       if (auto l = head_device->camera(HeadCamera::Left)->grab()) h.left = *l;
       if (auto r = head_device->camera(HeadCamera::Right)->grab()) h.right = *r;
     }
-    if (follow_ && head_device && free_viewing_) {
+    if (jog && head_device) {
+      // The operator's jog, within the head's limits; the face following waits meanwhile.
+      jog_sent_ = limitHeadVelocity(lab_.active_head, head_device->state().position, *jog, jog_sent_, period);
+      head_device->commandVelocity(jog_sent_);
+    } else if (follow_ && head_device && free_viewing_) {
       follow_->cycle(*head_device, runtime_->now(), f ? &*f : nullptr, head ? &head->left : nullptr, head ? &head->right : nullptr);
       follow_->takeCycles();
       follow_->takeEvents();
@@ -298,6 +330,8 @@ LabSnapshot LabRunner::describe(const RgbdFrame* f, std::optional<ActiveHeadFram
   if (head_device) {
     s.head = head_device->state();
     s.head_latched = head_device->latched();
+    s.motors_stopped = motors_stopped_;
+    s.head_jogging = jog_sent_ != std::array<double, 4>{};
     // Who drives the head: the protocol's recorder during a run, else the free viewing's loop.
     const HeadControlLoop* control = protocol_ ? protocol_->recorder().headControl() : follow_.get();
     if (control) {

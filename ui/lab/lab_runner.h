@@ -69,6 +69,8 @@ struct LabSnapshot {
   std::string head_rearm_answer;   // the last re-arm's: "" when it moves again, else why not
   std::optional<HeadControlCycle> head_control;  // the head control loop's last cycle: who drives, the lens, the distance
   std::string head_control_event;  // its last hand-over or watchdog event
+  bool motors_stopped = false;     // the operator's Stop holds (until the head is re-armed)
+  bool head_jogging = false;       // the operator jogs the head: the face following pauses
   // 3D scene state: the participant's head, gaze and target are the simulator's truth, shown
   // only when `truth` (a simulated Kinect's lab).
   bool truth = false;
@@ -123,6 +125,13 @@ class LabRunner : public QObject {
   // The operator's re-arm of a head held after a fault or a stop: on the lab's thread before
   // its next step; during a protocol run it is the run's event (operator_rearm).
   void rearmHead() { rearm_requested_ = true; }
+  // The operator's Stop: on the lab's thread before its next step, the head stops (and stays
+  // latched until re-armed), the robot stops and stops reaching, and no device command is run
+  // until the head is re-armed.
+  void stopMotors() { stop_requested_ = true; }
+  // The operator's jog of the head's joints (rad/s, within the head's limits): the face
+  // following pauses while a jog is held; all zeros ends it. Ignored during a protocol run.
+  void jogHead(const std::array<double, 4>& velocity);
   void setAssistant(std::optional<AssistantRequest> request);
   void setIrWanted(bool on) { ir_wanted_ = on; }
   // The simulated lab's free viewing (the participant picks targets, the robot reaches
@@ -155,7 +164,10 @@ class LabRunner : public QObject {
   std::unique_ptr<HeadControlLoop> follow_;
   std::thread thread_;
   std::atomic<bool> running_{false};
-  std::atomic<bool> rearm_requested_{false};
+  std::atomic<bool> rearm_requested_{false}, stop_requested_{false};
+  bool motors_stopped_ = false;  // the lab thread's: the operator's Stop holds until a re-arm
+  std::optional<std::array<double, 4>> jog_;  // under mutex_
+  std::array<double, 4> jog_sent_{};          // the lab thread's
   std::string rearm_answer_;  // the lab's thread's
   std::atomic<bool> ir_wanted_{false}, head_every_frame_{false}, free_viewing_{true};
   std::deque<DeviceCommand> commands_;
