@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   // The verbs that stop at their next step on Ctrl-C; the others end at once, as any program.
   if (verb == "sim" || verb == "demo" || verb == "record" || verb == "run" || verb == "calibrate" || verb == "track" || verb == "evaluate") installInterruptHandlers();
   try {
-    const Args a = parseArgs(argc, argv, 2, {"no-head-cameras", "fixed-head", "kinect-only", "png", "fix-aspect", "zero-tangent", "fix-k3", "fix-intrinsics", "realtime", "glasses", "force", "eyes", "online", "vfoa", "alone", "compare", "moving", "walker"});
+    const Args a = parseArgs(argc, argv, 2, {"no-head-cameras", "fixed-head", "kinect-only", "png", "fix-aspect", "zero-tangent", "fix-k3", "fix-intrinsics", "realtime", "glasses", "force", "eyes", "online", "vfoa", "alone", "compare", "moving", "walker", "no-dlib"});
     // What each verb reads (its kinds and sub-verbs together); anything else is a typing error.
     static const std::map<std::string, std::vector<std::string>> kOptions = {
         {"sim", {"lab", "bias-deg", "remarks-every", "fixed-head", "no-head-cameras", "out", "participant", "png", "seconds", "seed", "fakenect", "focus-distance", "settings", "views",
@@ -56,8 +56,8 @@ int main(int argc, char** argv) {
         {"run", {"lab", "bias-deg", "age", "glasses", "handedness", "lab-file", "no-head-cameras", "number", "out", "participant", "png", "realtime", "seed", "sex"}},
         {"demo", {"lab", "bias-deg", "fixed-head", "no-head-cameras", "out", "participant", "png", "seconds", "seed"}},
         {"check-lab", {}},
-        {"plot", {"out"}},
-        {"bench", {"lab", "frames", "repeats", "seed", "images", "no-head-cameras", "minutes"}},
+        {"plot", {"out", "lab"}},
+        {"bench", {"lab", "frames", "repeats", "seed", "images", "no-head-cameras", "minutes", "no-dlib"}},
         {"calibrate", {"lab", "board", "square", "images", "out", "pattern", "subpix-window", "fix-aspect", "zero-tangent", "fix-k3", "ros", "camera-name",
                        "fix-intrinsics", "left", "right", "left-pattern", "right-pattern", "force", "camera", "vergence-deg"}},
         {"skin", {"out", "published", "exposures", "sigma", "chart", "mask", "step", "threshold"}},

@@ -85,6 +85,7 @@ add_executable(gazelab_core_tests
   core/analysis/participants_evaluation_test.cc
   core/analysis/vfoa_evaluation_test.cc
   core/analysis/head_control_record_test.cc
+  core/analysis/session_tracking_test.cc
   core/analysis/gaze_evaluation_test.cc
 )
 target_link_libraries(gazelab_core_tests PRIVATE gazelab_core opencv_calib3d GTest::gtest GTest::gtest_main)
@@ -121,7 +122,7 @@ add_test(NAME app.cli.SimWalkThenPlotHead
   COMMAND sh -c "set -e; rm -rf \"$1\"; \"$0\" sim walk --seed 1 --out \"$1/session\" > /dev/null; grep -q control_handover \"$1/session/streams/events.csv\"; \"$0\" plot head \"$1/session\" --out \"$1/plots\"; test -s \"$1/plots/head_distance.png\"; test -s \"$1/plots/head_zoom.png\"; test -s \"$1/plots/head_vergence.png\"; echo all three plots written"
           $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_walk)
 set_tests_properties(app.cli.SimWalkThenPlotHead PROPERTIES TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "570 control cycles over 1[89]\\.[0-9] s: the tracker drove ([6-9][0-9])\\.[0-9]%, the skin-colour follower ([1-3]?[0-9])\\.[0-9]%.*all three plots written")
+  PASS_REGULAR_EXPRESSION "570 control cycles over 1[89]\\.[0-9] s: the tracker drove ([6-9][0-9])\\.[0-9]%, the skin-colour follower ([1-3]?[0-9])\\.[0-9]%.*0 of 570 commands beyond the head's limits.*all three plots written")
 # The tracking pipeline on a recorded session, as an operator runs it: the active head follows
 # the face while recording (so its zoomed images give the eyes), and the evaluation against the
 # truth prints the error before and after each bias correction.

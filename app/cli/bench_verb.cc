@@ -219,12 +219,14 @@ int benchSkin(const Args& a) {
 
 int benchGaze(const Args& a) {
   if (a.has("help")) {
-    std::puts("usage: gazelab-cli bench gaze [--frames N] [--seed S]\n"
+    std::puts("usage: gazelab-cli bench gaze [--frames N] [--seed S] [--no-dlib]\n"
               "  times the whole tracking pipeline per frame on one thread: skin-colour face, eye and mouth\n"
               "  features, registered depth, face plane and head pose, and the eye model fits, on N simulated\n"
               "  Kinect frames at 640x480 (default 60), alone and with the active head's two 320x240 images\n"
-              "  (the head held on the face, zoomed in). Prints the median and fastest time per frame against\n"
-              "  the 8 ms floor (twice seed 000's 60 Hz) and the 4 ms aim.");
+              "  (the head held on the face, zoomed in). Prints the median, mean and fastest time per frame against\n"
+              "  the 8 ms floor (twice seed 000's 60 Hz) and the 4 ms aim; the mean holds dlib's searches for a\n"
+              "  real face (every 15th frame while none is found), which the simulated faces never give; --no-dlib:\n"
+              "  skin colour alone.");
     return 0;
   }
   const int frames = std::max(1, static_cast<int>(number(a, "frames", 60)));
@@ -249,7 +251,9 @@ int benchGaze(const Args& a) {
   }
   std::printf("gaze tracking benchmark (%d simulated frames, one thread)\n", frames);
   for (bool with_head : {false, true}) {
-    GazeTracker tracker(ChromaChart::defaultChart(), nominalRgbdCalibration(lab.kinect), cameraLookAt(lab.kinect.position, lab.kinect.look_at), {},
+    GazeTrackerOptions go;
+    go.dlib_faces = !a.has("no-dlib");
+    GazeTracker tracker(ChromaChart::defaultChart(), nominalRgbdCalibration(lab.kinect), cameraLookAt(lab.kinect.position, lab.kinect.look_at), go,
                         with_head ? &lab.active_head : nullptr);
     std::vector<double> per_frame;
     int eyes = 0;
@@ -260,11 +264,13 @@ int benchGaze(const Args& a) {
         per_frame.push_back(seconds(t0, Clock::now()));
         eyes += g.source == GazeSource::Eyes;
       }
+    double sum = 0;
+    for (double t : per_frame) sum += t;
     std::sort(per_frame.begin(), per_frame.end());
-    const double median = 1e3 * per_frame[per_frame.size() / 2];
-    std::printf("  %-34s median %.2f ms  fastest %.2f ms per frame  (gaze from the eyes in %d%%)  ratio to the 8 ms floor %.2f\n",
-                with_head ? "Kinect 640x480 + head 2x320x240" : "Kinect 640x480", median, 1e3 * per_frame.front(),
-                100 * eyes / static_cast<int>(per_frame.size()), median / 8.0);
+    const double median = 1e3 * per_frame[per_frame.size() / 2], mean = 1e3 * sum / static_cast<double>(per_frame.size());
+    std::printf("  %-34s median %.2f ms  mean %.2f ms  fastest %.2f ms per frame  (gaze from the eyes in %d%%)  ratio to the 8 ms floor %.2f (mean %.2f)\n",
+                with_head ? "Kinect 640x480 + head 2x320x240" : "Kinect 640x480", median, mean, 1e3 * per_frame.front(),
+                100 * eyes / static_cast<int>(per_frame.size()), median / 8.0, mean / 8.0);
   }
   return 0;
 }

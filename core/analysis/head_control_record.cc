@@ -1,6 +1,7 @@
 #include "analysis/head_control_record.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -58,6 +59,14 @@ HeadControlRecord readHeadControlRecord(const std::string& dir) {
   r.distance = numbers(table, file, "distance_m", true);
   r.zoom_left = numbers(table, file, "zoom_left");
   r.zoom_right = numbers(table, file, "zoom_right");
+  r.focus_left = numbers(table, file, "focus_left");
+  r.focus_right = numbers(table, file, "focus_right");
+  {
+    const char* names[4] = {"v_pan", "v_tilt", "v_vergence_left", "v_vergence_right"};
+    std::vector<double> v[4];
+    for (int j = 0; j < 4; ++j) v[j] = numbers(table, file, names[j]);
+    for (size_t i = 0; i < v[0].size(); ++i) r.velocity.push_back({v[0][i], v[1][i], v[2][i], v[3][i]});
+  }
   const double t0 = t.empty() ? 0 : t.front();
   for (size_t i = 0; i < t.size(); ++i) {
     r.t.push_back((t[i] - t0) * 1e-9);
@@ -69,13 +78,45 @@ HeadControlRecord readHeadControlRecord(const std::string& dir) {
   }
   const std::string head_file = dir + "/streams/active_head.csv";
   const CsvTable head = readCsv(head_file);
-  const std::vector<double> ht = numbers(head, head_file, "t_ns"), left = numbers(head, head_file, "vergence_left"),
-                            right = numbers(head, head_file, "vergence_right");
+  const std::vector<double> ht = numbers(head, head_file, "t_ns"), pan = numbers(head, head_file, "pan"), tilt = numbers(head, head_file, "tilt"),
+                            left = numbers(head, head_file, "vergence_left"), right = numbers(head, head_file, "vergence_right");
   for (size_t i = 0; i < ht.size(); ++i) {
     r.vergence_t.push_back((ht[i] - t0) * 1e-9);
     r.vergence.push_back(right[i] - left[i]);
+    r.position.push_back({pan[i], tilt[i], left[i], right[i]});
   }
   return r;
+}
+
+std::vector<std::string> headCommandsBeyondLimits(const HeadControlRecord& r, const ActiveHeadConfig& hc) {
+  std::vector<std::string> out;
+  const Eigen::Vector2d range[4] = {hc.pan_limits, hc.tilt_limits, hc.vergence_limits, hc.vergence_limits};
+  const char* joint[4] = {"pan", "tilt", "left vergence", "right vergence"};
+  auto say = [&](double t, const std::string& what) {
+    char at[32];
+    std::snprintf(at, sizeof at, "%.3f s: ", t);
+    out.push_back(at + what);
+  };
+  size_t reading = 0;  // the head's last reading at or before the command
+  std::array<double, 4> last{};
+  for (size_t i = 0; i < r.t.size(); ++i) {
+    while (reading + 1 < r.vergence_t.size() && r.vergence_t[reading + 1] <= r.t[i] + 1e-9) ++reading;
+    const double dt = i > 0 ? r.t[i] - r.t[i - 1] : 0.0;
+    for (size_t j = 0; j < 4; ++j) {
+      const double v = r.velocity[i][j];
+      if (std::abs(v) > hc.max_velocity + 1e-9) say(r.t[i], std::string(joint[j]) + " at " + std::to_string(v) + " rad/s, over the speed limit");
+      if (std::abs(v - last[j]) > hc.max_acceleration * dt + 1e-6) say(r.t[i], std::string(joint[j]) + " changed by more than one acceleration step");
+      if (!r.position.empty()) {
+        const double q = r.position[reading][j];
+        const double room = v > 0 ? range[j].y() - q : q - range[j].x();
+        if (v * v > 2 * hc.max_acceleration * std::max(room, 0.0) + 1e-6) say(r.t[i], std::string(joint[j]) + " too fast to brake before its range ends");
+      }
+    }
+    last = r.velocity[i];
+    for (double x : {r.zoom_left[i], r.zoom_right[i], r.focus_left[i], r.focus_right[i]})
+      if (x < 0 || x > 1) say(r.t[i], "a zoom or focus outside 0..1");
+  }
+  return out;
 }
 
 namespace {

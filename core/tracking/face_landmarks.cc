@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 
 #include <opencv2/imgproc.hpp>
@@ -41,8 +44,23 @@ double median(std::vector<float> v) {
 
 struct FaceLandmarkDetector::Impl {
   dlib::frontal_face_detector detector = dlib::get_frontal_face_detector();
-  dlib::shape_predictor predictor;
+  std::shared_ptr<const dlib::shape_predictor> shared;
+  const dlib::shape_predictor& predictor() const { return *shared; }
 };
+
+namespace {
+// The shape predictors loaded in this process, by file: a model is 100 MB and a second to read.
+std::shared_ptr<const dlib::shape_predictor> loadPredictor(const std::string& model_file) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const dlib::shape_predictor>> loaded;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (auto p = loaded[model_file]) return p;
+  auto p = std::make_shared<dlib::shape_predictor>();
+  dlib::deserialize(model_file) >> *p;
+  loaded[model_file] = p;
+  return p;
+}
+}  // namespace
 
 bool FaceLandmarkDetector::available() { return true; }
 
@@ -50,12 +68,12 @@ FaceLandmarkDetector::FaceLandmarkDetector(const std::string& model_file) : impl
   if (!std::filesystem::exists(model_file))
     throw FileError({{model_file, 0, "", "no such file (the 68-point landmark model: Debian's libdlib-data installs it)"}});
   try {
-    dlib::deserialize(model_file) >> impl_->predictor;
+    impl_->shared = loadPredictor(model_file);
   } catch (const std::exception& e) {
     throw FileError({{model_file, 0, "", std::string("not a dlib shape predictor: ") + e.what()}});
   }
-  if (impl_->predictor.num_parts() != 68)
-    throw FileError({{model_file, 0, "", "a shape predictor of " + std::to_string(impl_->predictor.num_parts()) + " points, not 68"}});
+  if (impl_->predictor().num_parts() != 68)
+    throw FileError({{model_file, 0, "", "a shape predictor of " + std::to_string(impl_->predictor().num_parts()) + " points, not 68"}});
 }
 
 namespace {
@@ -87,7 +105,29 @@ std::vector<FaceLandmarks> FaceLandmarkDetector::detect(const cv::Mat& image, in
   for (const auto& d : found) {
     const dlib::rectangle r(std::lround(d.rect.left() / scale), std::lround(d.rect.top() / scale), std::lround(d.rect.right() / scale),
                             std::lround(d.rect.bottom() / scale));
-    out.push_back(toLandmarks(impl_->predictor(full, r), d.detection_confidence));
+    out.push_back(toLandmarks(impl_->predictor()(full, r), d.detection_confidence));
+  }
+  return out;
+}
+
+std::vector<FaceLandmarks> FaceLandmarkDetector::detectIn(const cv::Mat& image, const cv::Rect& region, double scale) const {
+  const cv::Mat grey = toGrey(image);
+  const cv::Rect roi = region & cv::Rect(0, 0, grey.cols, grey.rows);
+  std::vector<FaceLandmarks> out;
+  if (roi.width < 8 || roi.height < 8 || !(scale > 0)) return out;
+  cv::Mat scaled;
+  cv::resize(grey(roi), scaled, cv::Size(), scale, scale, scale < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+  if (scaled.cols < 80 || scaled.rows < 80) return out;  // smaller than the detector's window
+  dlib::array2d<unsigned char> img;
+  dlib::assign_image(img, dlib::cv_image<unsigned char>(scaled));
+  std::vector<dlib::rect_detection> found;
+  impl_->detector(img, found, 0.0);
+  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.detection_confidence > b.detection_confidence; });
+  const dlib::cv_image<unsigned char> full(grey);
+  for (const auto& d : found) {
+    const dlib::rectangle r(roi.x + std::lround(d.rect.left() / scale), roi.y + std::lround(d.rect.top() / scale),
+                            roi.x + std::lround(d.rect.right() / scale), roi.y + std::lround(d.rect.bottom() / scale));
+    out.push_back(toLandmarks(impl_->predictor()(full, r), d.detection_confidence));
   }
   return out;
 }
@@ -95,7 +135,7 @@ std::vector<FaceLandmarks> FaceLandmarkDetector::detect(const cv::Mat& image, in
 FaceLandmarks FaceLandmarkDetector::fit(const cv::Mat& image, const cv::Rect& box) const {
   const cv::Mat grey = toGrey(image);
   const dlib::rectangle r(box.x, box.y, box.x + box.width - 1, box.y + box.height - 1);
-  return toLandmarks(impl_->predictor(dlib::cv_image<unsigned char>(grey), r), 0.0);
+  return toLandmarks(impl_->predictor()(dlib::cv_image<unsigned char>(grey), r), 0.0);
 }
 
 #else
@@ -109,6 +149,7 @@ FaceLandmarkDetector::FaceLandmarkDetector(const std::string&) {
 }
 
 std::vector<FaceLandmarks> FaceLandmarkDetector::detect(const cv::Mat&, int) const { return {}; }
+std::vector<FaceLandmarks> FaceLandmarkDetector::detectIn(const cv::Mat&, const cv::Rect&, double) const { return {}; }
 FaceLandmarks FaceLandmarkDetector::fit(const cv::Mat&, const cv::Rect&) const { return {}; }
 
 #endif

@@ -38,8 +38,9 @@ class FaceLandmarkDetector {
   // Debian's 68-point model, /usr/share/dlib/shape_predictor_68_face_landmarks.dat.
   static std::string defaultModelFile();
 
-  // Loads the shape predictor (about a second); FileError naming the file when it cannot be
-  // read, std::runtime_error when GazeLab was built without dlib.
+  // Loads the shape predictor (about a second, once per file in a process: every detector of
+  // the file shares it); FileError naming the file when it cannot be read, std::runtime_error
+  // when GazeLab was built without dlib.
   explicit FaceLandmarkDetector(const std::string& model_file = defaultModelFile());
   ~FaceLandmarkDetector();
   FaceLandmarkDetector(const FaceLandmarkDetector&) = delete;
@@ -48,6 +49,10 @@ class FaceLandmarkDetector {
   // Every face found in an 8-bit BGR or grey image, the surest first. `upsample`: times the
   // image is doubled first (each finds faces half as large, at four times the cost).
   std::vector<FaceLandmarks> detect(const cv::Mat& image, int upsample = 0) const;
+  // The faces within `region` of the image, searched at `scale` (the region resized by it: a
+  // face must be 80 px wide there for the detector, so a face of width w wants 90 / w), the
+  // surest first, in the image's pixels.
+  std::vector<FaceLandmarks> detectIn(const cv::Mat& image, const cv::Rect& region, double scale) const;
   // The landmarks of the face in `box` (the last frame's, when tracking), without the detector.
   FaceLandmarks fit(const cv::Mat& image, const cv::Rect& box) const;
 

@@ -134,6 +134,38 @@ GazeTracker::GazeTracker(const ChromaChart& chart, const RgbdCalibration& kinect
     head_config_ = std::make_unique<ActiveHeadConfig>(*head);
     head_calibration_ = ActiveHeadCalibration::nominal(*head);
   }
+  if (options.dlib_faces && FaceLandmarkDetector::available()) {
+    try {
+      dlib_ = std::make_unique<FaceLandmarkDetector>();
+    } catch (const std::exception&) {  // no model installed: skin colour alone, as without dlib
+    }
+  }
+}
+
+std::optional<FaceLandmarks> GazeTracker::dlibFace(const cv::Mat& color, const std::optional<SkinFace>& skin, TimestampNs stamp) {
+  if (!dlib_) return std::nullopt;
+  // A face is searched for at 120 px wide: the detector's window is 80 px, and a face close to it
+  // is missed now and then.
+  auto near = [&](const cv::Rect& box, double grow) {
+    const cv::Rect region(box.x - cvRound(grow * box.width), box.y - cvRound(grow * box.height), cvRound((1 + 2 * grow) * box.width),
+                          cvRound((1 + 2 * grow) * box.height));
+    return dlib_->detectIn(color, region, std::clamp(120.0 / std::max(box.width, 1), 0.2, 3.0));
+  };
+  std::vector<FaceLandmarks> found;
+  const bool tracking = dlib_stamp_ && stamp >= *dlib_stamp_ && toSeconds(stamp - *dlib_stamp_) <= options_.dlib_hold_s;
+  if (tracking) {
+    found = near(dlib_box_, 0.5);
+  } else if (dlib_frames_since_search_ < 0 || ++dlib_frames_since_search_ >= options_.dlib_search_frames) {
+    dlib_frames_since_search_ = 0;
+    // In turn: near the skin-colour face, and over the whole image at half size (faces of 160 px
+    // and more: a skin-coloured patch elsewhere, hair, may have drawn the skin face away).
+    dlib_whole_image_ = !dlib_whole_image_ || !skin;
+    found = dlib_whole_image_ ? dlib_->detectIn(color, cv::Rect(0, 0, color.cols, color.rows), 0.5) : near(skin->box, 0.6);
+  }
+  if (found.empty()) return std::nullopt;
+  dlib_box_ = found.front().box;
+  dlib_stamp_ = stamp;
+  return found.front();
 }
 
 GazeTracker::~GazeTracker() = default;
@@ -148,7 +180,17 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
     return s;
   }
   // The face being followed keeps its place against larger skin-coloured patches (a poster).
-  const std::optional<SkinFace> face = skin_chart_.detector(frame.stamp).detect(frame.color, followed_face_.box(frame.stamp));
+  std::optional<SkinFace> face = skin_chart_.detector(frame.stamp).detect(frame.color, followed_face_.box(frame.stamp));
+  const std::optional<FaceLandmarks> landmarks = dlibFace(frame.color, face, frame.stamp);
+  if (landmarks) {  // dlib's face stands for the skin patch, and its landmarks give the features
+    SkinFace f;
+    f.box = landmarks->box;
+    f.centre = cv::Point2d(f.box.x + 0.5 * f.box.width, f.box.y + 0.5 * f.box.height);
+    f.fill = 1;
+    f.followed = true;
+    face = f;
+    s.landmarks.assign(landmarks->points.begin(), landmarks->points.end());
+  }
   if (!face) {
     s.reason = "no face (no face-shaped skin patch)";
     return s;
@@ -159,7 +201,7 @@ GazeSample GazeTracker::process(const RgbdFrame& frame, const ActiveHeadFrames* 
     s.reason = "the face is cut by the image edge";
     return s;
   }
-  const FaceFeatures features = findFaceFeatures(frame.color, face->box, options_.features);
+  const FaceFeatures features = landmarks ? featuresFromLandmarks(frame.color, *landmarks) : findFaceFeatures(frame.color, face->box, options_.features);
   followed_face_.update(*face, features.found, frame.stamp);
   if (features.found) {
     skin_chart_.eyesSeen(frame.color, features, frame.stamp);

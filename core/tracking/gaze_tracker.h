@@ -1,6 +1,8 @@
 #pragma once
-// The tracking pipeline on the Kinect (seed 000 §3, §6): the face by skin colour, its eyes and
-// mouth, their 3D points from the registered depth, the head pose from those points, and the
+// The tracking pipeline on the Kinect (seed 000 §3, §6): the face from dlib's detector and its
+// 68 landmarks wherever they find it (real faces: searched near the last face every frame, and
+// every 15th frame while there is none, in turn near the skin-colour face and over the whole
+// image), else by skin colour; its eyes and mouth, their 3D points from the registered depth, the head pose from those points, and the
 // gaze of each eye from a geometric eyeball model: the eyeball's centre sits behind the eye
 // opening along the head's forward axis, and the iris centre seen in the image lies on the
 // eyeball's sphere, so the eye looks along centre -> iris. The two eyes are combined; when
@@ -16,6 +18,7 @@
 #include "tracking/eye_axes.h"
 #include "tracking/eye_model_fit.h"
 #include "tracking/face_features.h"
+#include "tracking/face_landmarks.h"
 #include "tracking/iris_radius_estimate.h"
 #include "tracking/gaze_sample.h"
 #include "tracking/participant_skin_chart.h"
@@ -81,6 +84,10 @@ struct GazeTrackerOptions {
   double head_filter_m = 0.004;   // the same for the head's position
   ParticipantSkinChartOptions own_chart;  // the participant's own skin chart
   IrisRadiusEstimateOptions iris;         // the participant's iris radius, from the head's images
+  // dlib's face and landmarks on the Kinect's image, when GazeLab has dlib and its model.
+  bool dlib_faces = true;
+  int dlib_search_frames = 15;     // without a face of dlib's: look for one every this many frames (a search costs about 10 frames' tracking)
+  double dlib_hold_s = 0.5;        // how long dlib's last face is searched near
 };
 
 class GazeTracker {
@@ -107,6 +114,9 @@ class GazeTracker {
                                const Eigen::Vector3d& normal_lab, const std::array<Eigen::Vector3d, 2>& eye_surface_lab,
                                const Eigen::Matrix3d& head_lab, double iris_radius, IrisRadiusProbe* probe = nullptr) const;
 
+  // dlib's face in the Kinect's image: near its last one, else (on the search's schedule) near
+  // the skin-colour face and over the whole image; nothing without dlib or a face.
+  std::optional<FaceLandmarks> dlibFace(const cv::Mat& color, const std::optional<SkinFace>& skin, TimestampNs stamp);
   // The head pose from the Kinect's depth and eyes, filtered (into s), with the face's normal
   // and each eye's surface point (lab frame); false, with s.reason, without depth on the face.
   bool kinectHeadPose(const RgbdFrame& frame, const SkinFace& face, const FaceFeatures& features, GazeSample& s, Eigen::Vector3d& normal_lab,
@@ -130,6 +140,11 @@ class GazeTracker {
   void filterHeadPose(Pose& pose, TimestampNs stamp);
 
   GazeTrackerOptions options_;
+  std::unique_ptr<FaceLandmarkDetector> dlib_;
+  cv::Rect dlib_box_;
+  std::optional<TimestampNs> dlib_stamp_;  // dlib's last face
+  int dlib_frames_since_search_ = -1;      // -1: never searched
+  bool dlib_whole_image_ = false;          // the last search was the whole image's
   ParticipantSkinChart skin_chart_;
   IrisRadiusEstimate iris_;
   FollowedFace followed_face_;

@@ -5,7 +5,11 @@
 #include <map>
 #include <sstream>
 
+#include <cstdio>
+
 #include <gtest/gtest.h>
+
+#include "analysis/head_control_record.h"
 
 #include "config/key_value_file.h"
 #include "recording/session_reader.h"
@@ -36,11 +40,12 @@ ParticipantRecord participant(const std::string& id) {
   return p;
 }
 
-ProtocolRunSummary run(const std::string& protocol, const std::string& out, std::uint64_t seed, const std::function<bool()>& stop = {}) {
+ProtocolRunSummary run(const std::string& protocol, const std::string& out, std::uint64_t seed, const std::function<bool()>& stop = {},
+                       bool head_cameras = false) {
   ProtocolRunOptions o;
   o.seed = seed;
   o.out_dir = out;
-  o.head_cameras = false;  // the Kinect alone: faster, and the sequencer is what is tested
+  o.head_cameras = head_cameras;  // by default the Kinect alone: faster, and the sequencer is what is tested
   return runProtocol(LabConfig::load(defaultLabFilePath()), loadProtocol(protocolFilePath(protocol)), participant("P03"), o, {}, stop);
 }
 
@@ -130,6 +135,21 @@ TEST(ProtocolRun, ARefusedProtocolOrParticipantWritesNothing) {
   EXPECT_THROW(runProtocol(lab, loadProtocol(protocolFilePath("E2")), no_consent, o), std::invalid_argument);
   EXPECT_FALSE(fs::exists(dir));
   fs::remove(file);
+}
+
+// E4 (the participant walks between five floor spots) with the head following on its cameras:
+// every command the head's control sent over the whole session kept the head's limits, checked
+// from the session's own record.
+TEST(ProtocolRun, EveryHeadCommandOfAWalkingRunKeepsTheHeadsLimits) {
+  const std::string dir = tempDir("E4_limits");
+  ASSERT_EQ(run("E4", dir, 6, {}, true).status, "finished");
+  const HeadControlRecord control = readHeadControlRecord(dir);
+  EXPECT_GT(control.t.size(), 300u);
+  const std::vector<std::string> beyond = headCommandsBeyondLimits(control, LabConfig::load(defaultLabFilePath()).active_head);
+  std::printf("%zu head commands over %.1f s, %zu beyond the limits; the tracker drove %.0f%% of the time\n", control.t.size(), control.t.back(),
+              beyond.size(), 100 * control.seconds[static_cast<int>(HeadController::Tracker)] / control.t.back());
+  EXPECT_TRUE(beyond.empty()) << "the first: " << (beyond.empty() ? std::string() : beyond.front());
+  fs::remove_all(dir);
 }
 
 // Each protocol end to end: every step ends, and inside each fixation window the simulated
