@@ -439,383 +439,561 @@
     </message>
 </context>
 <context>
+    <name>gazelab::HeadPanel</name>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="21"/>
+        <source>Driven by: nobody yet</source>
+        <translation>Piloté par : personne pour l&apos;instant</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="33"/>
+        <source>Pan</source>
+        <translation>Panoramique</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="33"/>
+        <source>Tilt</source>
+        <translation>Inclinaison</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="33"/>
+        <source>Left vergence</source>
+        <translation>Vergence gauche</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="33"/>
+        <source>Right vergence</source>
+        <translation>Vergence droite</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="43"/>
+        <source>Hold to turn the joint at %1 deg/s (within its limits)</source>
+        <translation>Maintenir pour tourner l&apos;articulation à %1 °/s (dans ses limites)</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="57"/>
+        <source>Left lens</source>
+        <translation>Objectif gauche</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="57"/>
+        <source>Right lens</source>
+        <translation>Objectif droit</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="67"/>
+        <source>Stop all motors (Esc)</source>
+        <translation>Arrêter tous les moteurs (Échap)</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="70"/>
+        <source>Re-arm</source>
+        <translation>Réarmer</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="79"/>
+        <source>The face&apos;s distance</source>
+        <translation>Distance du visage</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="79"/>
+        <source>m</source>
+        <translation>m</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="79"/>
+        <source>distance</source>
+        <translation>distance</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="80"/>
+        <source>Zoom, left (blue) and right (green)</source>
+        <translation>Zoom, gauche (bleu) et droit (vert)</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="80"/>
+        <source>0 wide .. 1 tele</source>
+        <translation>0 grand angle .. 1 télé</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="80"/>
+        <source>left</source>
+        <translation>gauche</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="80"/>
+        <source>right</source>
+        <translation>droit</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="81"/>
+        <source>Vergence</source>
+        <translation>Vergence</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="81"/>
+        <source>deg</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="81"/>
+        <source>vergence</source>
+        <translation>vergence</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="140"/>
+        <source>zoom %1, focus %2</source>
+        <translation>zoom %1, mise au point %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="143"/>
+        <source>Stopped by the operator: re-arm to move again</source>
+        <translation>Arrêté par l&apos;opérateur : réarmer pour bouger de nouveau</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="144"/>
+        <source>Held (a fault or a stop): re-arm to move again</source>
+        <translation>Bloqué (un défaut ou un arrêt) : réarmer pour bouger de nouveau</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="145"/>
+        <source>Driven by: the operator&apos;s jog</source>
+        <translation>Piloté par : la commande manuelle de l&apos;opérateur</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="148"/>
+        <source>Driven by: the gaze tracker</source>
+        <translation>Piloté par : le suivi du regard</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="149"/>
+        <source>Driven by: the skin-colour follower</source>
+        <translation>Piloté par : le suivi de la couleur de peau</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="150"/>
+        <source>Driven by: nobody (no face)</source>
+        <translation>Piloté par : personne (aucun visage)</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="152"/>
+        <source> (halted: no frames)</source>
+        <translation> (immobilisée : aucune image)</translation>
+    </message>
+    <message>
+        <location filename="../ui/lab/head_panel.cc" line="154"/>
+        <source>Driven by: nobody (the face following is off)</source>
+        <translation>Piloté par : personne (le suivi du visage est désactivé)</translation>
+    </message>
+</context>
+<context>
     <name>gazelab::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cc" line="52"/>
+        <location filename="../ui/main_window.cc" line="55"/>
         <source>GazeLab — %1</source>
         <translation>GazeLab — %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="67"/>
+        <location filename="../ui/main_window.cc" line="70"/>
         <source>Kinect colour: waiting for frames</source>
         <translation>Kinect couleur : en attente d&apos;images</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="68"/>
+        <location filename="../ui/main_window.cc" line="71"/>
         <source>Kinect depth: waiting for frames</source>
         <translation>Kinect profondeur : en attente d&apos;images</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="69"/>
+        <location filename="../ui/main_window.cc" line="72"/>
         <source>Active head, left camera</source>
         <translation>Tête active, caméra gauche</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="70"/>
+        <location filename="../ui/main_window.cc" line="73"/>
         <source>Active head, right camera</source>
         <translation>Tête active, caméra droite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="71"/>
+        <location filename="../ui/main_window.cc" line="74"/>
         <source>Baxter&apos;s head camera</source>
         <translation>Caméra de tête de Baxter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="72"/>
+        <location filename="../ui/main_window.cc" line="75"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="73"/>
+        <location filename="../ui/main_window.cc" line="76"/>
         <source>&amp;Reload lab</source>
         <translation>&amp;Recharger le laboratoire</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="75"/>
+        <location filename="../ui/main_window.cc" line="78"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="77"/>
+        <location filename="../ui/main_window.cc" line="80"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="79"/>
+        <location filename="../ui/main_window.cc" line="82"/>
         <source>Kinect colour</source>
         <translation>Kinect couleur</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="80"/>
+        <location filename="../ui/main_window.cc" line="83"/>
         <source>Kinect depth</source>
         <translation>Kinect profondeur</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="81"/>
+        <location filename="../ui/main_window.cc" line="84"/>
         <source>Active head left</source>
         <translation>Tête active, gauche</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="82"/>
+        <location filename="../ui/main_window.cc" line="85"/>
         <source>Active head right</source>
         <translation>Tête active, droite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="83"/>
+        <location filename="../ui/main_window.cc" line="86"/>
         <source>Baxter head camera</source>
         <translation>Caméra de tête de Baxter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="88"/>
+        <location filename="../ui/main_window.cc" line="91"/>
         <source>Kinect factory calibration</source>
         <translation>Étalonnage d’usine de la Kinect</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="94"/>
+        <location filename="../ui/main_window.cc" line="97"/>
         <source>RGB-D calibration %1 (the lab file&apos;s)</source>
         <translation>Calibration RGB-D %1 (celle du fichier de laboratoire)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="99"/>
+        <location filename="../ui/main_window.cc" line="102"/>
         <source>RGB-D calibration %1</source>
         <translation>Étalonnage RGB-D %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="102"/>
+        <location filename="../ui/main_window.cc" line="105"/>
         <source>Kinect factory calibration (%1 cannot be read: %2)</source>
         <translation>Étalonnage d’usine de la Kinect (%1 illisible : %2)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="111"/>
+        <location filename="../ui/main_window.cc" line="114"/>
         <source>Gaze</source>
         <translation>Regard</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="117"/>
+        <location filename="../ui/main_window.cc" line="120"/>
         <source>Device</source>
         <translation>Appareil</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="117"/>
+        <location filename="../ui/main_window.cc" line="120"/>
         <source>Connected</source>
         <translation>Connecté</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="117"/>
+        <location filename="../ui/main_window.cc" line="120"/>
         <source>Fault</source>
         <translation>Défaut</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="117"/>
+        <location filename="../ui/main_window.cc" line="120"/>
         <source>Backend</source>
         <translation>Pilote</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="117"/>
+        <location filename="../ui/main_window.cc" line="120"/>
         <source>Rate (Hz)</source>
         <translation>Fréquence (Hz)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="122"/>
+        <location filename="../ui/main_window.cc" line="125"/>
         <source>Re-arm the head</source>
         <translation>Réarmer la tête</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="123"/>
+        <location filename="../ui/main_window.cc" line="126"/>
         <source>The active head is held after a fault or a stop: let it move again</source>
         <translation>La tête active est retenue après une panne ou un arrêt : la laisser bouger de nouveau</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="131"/>
+        <location filename="../ui/main_window.cc" line="134"/>
         <source>Devices</source>
         <translation>Appareils</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="137"/>
+        <location filename="../ui/main_window.cc" line="140"/>
+        <source>Active head</source>
+        <translation>Tête active</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="147"/>
+        <source>Safety</source>
+        <translation>Sécurité</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="150"/>
+        <source>Stop all motors (Esc)</source>
+        <translation>Arrêter tous les moteurs (Échap)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="152"/>
+        <source>Halts the active head and the robot at once; the head stays held until it is re-armed</source>
+        <translation>Arrête aussitôt la tête active et le robot ; la tête reste bloquée jusqu&apos;à ce qu&apos;elle soit réarmée</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="156"/>
+        <source>Re-arm</source>
+        <translation>Réarmer</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="166"/>
         <source>Experiment</source>
         <translation>Expérience</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="152"/>
+        <location filename="../ui/main_window.cc" line="181"/>
         <source>No gaze profile for %1: the live gaze is not corrected.</source>
         <translation>Aucun profil de regard pour %1 : le regard en direct n&apos;est pas corrigé.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="156"/>
+        <location filename="../ui/main_window.cc" line="185"/>
         <source>Gaze profile %1 applied to the live gaze.</source>
         <translation>Profil de regard %1 appliqué au regard en direct.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="158"/>
+        <location filename="../ui/main_window.cc" line="187"/>
         <source>The gaze profile %1 cannot be read (%2): the live gaze is not corrected.</source>
         <translation>Le profil de regard %1 est illisible (%2) : le regard en direct n&apos;est pas corrigé.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="170"/>
+        <location filename="../ui/main_window.cc" line="200"/>
         <source>&amp;Experiment</source>
         <translation>&amp;Expérience</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="171"/>
+        <location filename="../ui/main_window.cc" line="201"/>
         <source>&amp;Run a protocol…</source>
         <translation>&amp;Lancer un protocole…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="176"/>
+        <location filename="../ui/main_window.cc" line="206"/>
         <source>&amp;Attention in head-pose tracks…</source>
         <translation>&amp;Attention dans des pistes de pose de tête…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="177"/>
+        <location filename="../ui/main_window.cc" line="207"/>
         <source>&amp;Calibrate</source>
         <translation>&amp;Calibrage</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="179"/>
+        <location filename="../ui/main_window.cc" line="209"/>
         <source>1. Camera intrinsics: Kinect colour…</source>
         <translation>1. Paramètres intrinsèques : Kinect couleur…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="180"/>
+        <location filename="../ui/main_window.cc" line="210"/>
         <source>2. Kinect colour and depth (RGB-D)…</source>
         <translation>2. Kinect couleur et profondeur (RGB-D)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="181"/>
+        <location filename="../ui/main_window.cc" line="211"/>
         <source>3. Robot–camera (marker on Baxter&apos;s hand)…</source>
         <translation>3. Robot–caméra (marqueur sur la main de Baxter)…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="182"/>
+        <location filename="../ui/main_window.cc" line="212"/>
         <source>Camera intrinsics: active head left…</source>
         <translation>Paramètres intrinsèques : tête active, gauche…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="183"/>
+        <location filename="../ui/main_window.cc" line="213"/>
         <source>Camera intrinsics: active head right…</source>
         <translation>Paramètres intrinsèques : tête active, droite…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="184"/>
+        <location filename="../ui/main_window.cc" line="214"/>
         <source>Active head stereo pair…</source>
         <translation>Paire stéréo de la tête active…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="185"/>
+        <location filename="../ui/main_window.cc" line="215"/>
         <source>Active head zoom-lens tables…</source>
         <translation>Tables de zoom de la tête active…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="188"/>
+        <location filename="../ui/main_window.cc" line="218"/>
         <source>&amp;Participant</source>
         <translation>&amp;Participant</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="189"/>
+        <location filename="../ui/main_window.cc" line="219"/>
         <source>&amp;Gaze calibration…</source>
         <translation>Étalonnage du &amp;regard…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="190"/>
+        <location filename="../ui/main_window.cc" line="220"/>
         <source>&amp;Settings</source>
         <translation>&amp;Réglages</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="191"/>
+        <location filename="../ui/main_window.cc" line="221"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="193"/>
+        <location filename="../ui/main_window.cc" line="223"/>
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="203"/>
+        <location filename="../ui/main_window.cc" line="233"/>
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="203"/>
+        <location filename="../ui/main_window.cc" line="233"/>
         <source>The new language takes effect the next time GazeLab starts.</source>
         <translation>La nouvelle langue prendra effet au prochain démarrage de GazeLab.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="206"/>
+        <location filename="../ui/main_window.cc" line="236"/>
         <source>&amp;Attention model</source>
         <translation>Modèle d’&amp;attention</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="215"/>
+        <location filename="../ui/main_window.cc" line="245"/>
         <source>Baseline (fixed reference)</source>
         <translation>Référence (direction fixe)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="216"/>
+        <location filename="../ui/main_window.cc" line="246"/>
         <source>G1 (the reference follows the body)</source>
         <translation>G1 (la référence suit le corps)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="217"/>
+        <location filename="../ui/main_window.cc" line="247"/>
         <source>G2 (G1 with the midline effect)</source>
         <translation>G2 (G1 avec l’effet de ligne médiane)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="218"/>
+        <location filename="../ui/main_window.cc" line="248"/>
         <source>G3 (G1 with gaze shifts)</source>
         <translation>G3 (G1 avec les changements de regard)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="227"/>
+        <location filename="../ui/main_window.cc" line="257"/>
         <source>Use the eyes where they are read</source>
         <translation>Utiliser les yeux quand ils sont lus</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="240"/>
+        <location filename="../ui/main_window.cc" line="270"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="241"/>
+        <location filename="../ui/main_window.cc" line="271"/>
         <source>&amp;About GazeLab</source>
         <translation>À &amp;propos de GazeLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="242"/>
+        <location filename="../ui/main_window.cc" line="272"/>
         <source>About GazeLab</source>
         <translation>À propos de GazeLab</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="243"/>
+        <location filename="../ui/main_window.cc" line="273"/>
         <source>GazeLab: a workstation for gaze experiments in human-robot interaction.
 Running on the simulated lab.</source>
         <translation>GazeLab : un poste de travail pour les expériences de regard en interaction humain-robot.
 Fonctionne sur le laboratoire simulé.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="252"/>
+        <location filename="../ui/main_window.cc" line="282"/>
         <source>Lab %1: Kinect %2, robot %3, active head %4</source>
         <translation>Laboratoire %1 : Kinect %2, robot %3, tête active %4</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="250"/>
+        <location filename="../ui/main_window.cc" line="280"/>
         <source>Simulated lab, seed %1</source>
         <translation>Laboratoire simulé, graine %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="292"/>
+        <location filename="../ui/main_window.cc" line="305"/>
+        <source>Every motor stopped: the head stays held until it is re-armed.</source>
+        <translation>Tous les moteurs sont arrêtés : la tête reste bloquée jusqu&apos;à ce qu&apos;elle soit réarmée.</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cc" line="328"/>
         <source>Robot–camera</source>
         <translation>Robot–caméra</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="299"/>
+        <location filename="../ui/main_window.cc" line="335"/>
         <source>Calibrate the Kinect&apos;s colour camera first (Calibrate ▸ 1 or 2).</source>
         <translation>Calibrez d&apos;abord la caméra couleur de la Kinect (Calibrage ▸ 1 ou 2).</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="305"/>
+        <location filename="../ui/main_window.cc" line="341"/>
         <source>The colour camera&apos;s calibration cannot be read:
 %1</source>
         <translation>Le calibrage de la caméra couleur ne peut pas être lu :
 %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="308"/>
+        <location filename="../ui/main_window.cc" line="344"/>
         <source>Colour camera: %1</source>
         <translation>Caméra couleur : %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="321"/>
+        <location filename="../ui/main_window.cc" line="357"/>
         <source>The lab reloads from %1 when asked again (File ▸ Reload lab) once the protocol has ended.</source>
         <translation>Le laboratoire se rechargera depuis %1 si on le redemande (Fichier ▸ Recharger le laboratoire) une fois le protocole terminé.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="362"/>
+        <location filename="../ui/main_window.cc" line="398"/>
         <source>Quit</source>
         <translation>Quitter</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="362"/>
+        <location filename="../ui/main_window.cc" line="398"/>
         <source>A protocol is running. Stop it (its session is kept up to now) and quit?</source>
         <translation>Un protocole est en cours. L&apos;arrêter (sa session est conservée jusqu&apos;ici) et quitter ?</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="411"/>
+        <location filename="../ui/main_window.cc" line="449"/>
         <source>The head cannot move yet: %1</source>
         <translation>La tête ne peut pas encore bouger : %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="417"/>
+        <location filename="../ui/main_window.cc" line="455"/>
         <source>yes</source>
         <translation>oui</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="417"/>
+        <location filename="../ui/main_window.cc" line="455"/>
         <source>no</source>
         <translation>non</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="418"/>
+        <location filename="../ui/main_window.cc" line="456"/>
         <source>none</source>
         <translation>aucun</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="426"/>
+        <location filename="../ui/main_window.cc" line="464"/>
         <source>lab time %1 s · frame %2 · looking at: %3</source>
         <translation>temps du labo %1 s · image %2 · regarde : %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cc" line="429"/>
+        <location filename="../ui/main_window.cc" line="467"/>
         <source>(in flight)</source>
         <translation>(en mouvement)</translation>
     </message>
@@ -1032,127 +1210,127 @@ Fonctionne sur le laboratoire simulé.</translation>
         <translation>%1 pour %2, graine %3, dans %4</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="347"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="349"/>
         <source>Paused: the robot is stopped. Resume (P) starts this step again.</source>
         <translation>En pause : le robot est arrêté. Reprendre (P) recommence cette étape.</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="350"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="352"/>
         <source> (%1 s)</source>
         <translation> (%1 s)</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="352"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="354"/>
         <source>Running: %1</source>
         <translation>En cours : %1</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="354"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="356"/>
         <source>Fixation on %1: press Space when the participant has held it</source>
         <translation>Fixation sur %1 : appuyez sur Espace quand le participant l&apos;a tenue</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="355"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="357"/>
         <source>The participant answers: press Space when they have finished</source>
         <translation>Le participant répond : appuyez sur Espace quand il a fini</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="356"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="358"/>
         <source>Walking to %1: press Space when the participant has arrived</source>
         <translation>Marche vers %1 : appuyez sur Espace quand le participant est arrivé</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="359"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="361"/>
         <source>%1 on %2</source>
         <translation>%1 sur %2</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="360"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="362"/>
         <source>Place the objects: %1; then press Space</source>
         <translation>Placez les objets : %1 ; puis appuyez sur Espace</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="362"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="364"/>
         <source>Waiting for the operator</source>
         <translation>En attente de l&apos;opérateur</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="362"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="364"/>
         <source>: press Space</source>
         <translation> : appuyez sur Espace</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="366"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="368"/>
         <source>Annotate with the keys %1; Space ends the step</source>
         <translation>Annotez avec les touches %1 ; Espace termine l&apos;étape</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="386"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="388"/>
         <source>step %1 of %2 · %3 s · total %4 s · %5 frames</source>
         <translation>étape %1 sur %2 · %3 s · total %4 s · %5 images</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="404"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="406"/>
         <source>The robot&apos;s sentences are spoken aloud (espeak-ng).</source>
         <translation>Les phrases du robot sont dites à voix haute (espeak-ng).</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="405"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="407"/>
         <source>The robot&apos;s sentences are not spoken aloud (espeak-ng is not installed, or the run is not in real time).</source>
         <translation>Les phrases du robot ne sont pas dites à voix haute (espeak-ng n&apos;est pas installé, ou le déroulé n&apos;est pas en temps réel).</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="415"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="417"/>
         <source>%1 finished: %2 steps, %3 frames; the session is in %4</source>
         <translation>%1 terminé : %2 étapes, %3 images ; la session est dans %4</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="421"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="423"/>
         <source>The protocol could not start: %1</source>
         <translation>Le protocole n&apos;a pas pu démarrer : %1</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="423"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="425"/>
         <source>%1 aborted at step %2 (%3); the session up to then is in %4</source>
         <translation>%1 interrompu à l&apos;étape %2 (%3) ; la session jusque-là est dans %4</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="444"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="446"/>
         <source>Attention: %1 (%2%)</source>
         <translation>Attention : %1 (%2 %)</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="446"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="448"/>
         <source>the asked target</source>
         <translation>la cible demandée</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="447"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="449"/>
         <source>not the asked target (%1)</source>
         <translation>pas la cible demandée (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="455"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="457"/>
         <source>Live gaze: none (%1)</source>
         <translation>Regard en direct : aucun (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="456"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="458"/>
         <source>Live gaze on %1</source>
         <translation>Regard en direct sur %1</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="456"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="458"/>
         <source>no target</source>
         <translation>aucune cible</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="459"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="461"/>
         <source>%1 held: accepted</source>
         <translation>%1 tenue : acceptée</translation>
     </message>
     <message>
-        <location filename="../ui/experiment/sequencer_panel.cc" line="462"/>
+        <location filename="../ui/experiment/sequencer_panel.cc" line="464"/>
         <source> · holding %1 for %2 s</source>
         <translation> · tient %1 depuis %2 s</translation>
     </message>
