@@ -117,7 +117,7 @@ set_tests_properties(app.cli.SimRecordsASession PROPERTIES TIMEOUT 300 FIXTURES_
 # Seed 000 Fig. 9's run as an operator records and plots it: the person walks in, out to 3 m and
 # back, turns and sits; the hand-overs are events; the three plots are written; the tracker
 # drives the head most of the run and the skin-colour follower some of it (beyond the Kinect's
-# eyes' reach). The run's centring is measured against the truth in HeadControlLoop.FollowsAPersonWalkingToAndFromTheHeadAsFig9.
+# eyes' reach). The run's centring is measured against the truth in HeadControlLoop/Fig9.
 add_test(NAME app.cli.SimWalkThenPlotHead
   COMMAND sh -c "set -e; rm -rf \"$1\"; \"$0\" sim walk --seed 1 --out \"$1/session\" > /dev/null; grep -q control_handover \"$1/session/streams/events.csv\"; \"$0\" plot head \"$1/session\" --out \"$1/plots\"; test -s \"$1/plots/head_distance.png\"; test -s \"$1/plots/head_zoom.png\"; test -s \"$1/plots/head_vergence.png\"; echo all three plots written"
           $<TARGET_FILE:gazelab-cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_walk)

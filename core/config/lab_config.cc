@@ -184,9 +184,9 @@ LabConfig fromDocument(const KeyValueDocument& doc) {
   lab.source_file = path;
 
   static const std::vector<std::string> kKnown = {"lab", "room", "table", "marker", "object", "spot", "screen",
-                                                  "distractor", "robot", "kinect", "active_head", "participant", "calibrations"};
+                                                  "distractor", "robot", "kinect", "active_head", "head_control", "participant", "calibrations"};
   static const std::vector<std::string> kSingle = {"lab", "room", "table", "screen", "distractor", "robot",
-                                                   "kinect", "active_head", "participant", "calibrations"};
+                                                   "kinect", "active_head", "head_control", "participant", "calibrations"};
   std::map<std::string, int> count;
   for (const Section& s : doc.sections()) {
     if (std::find(kKnown.begin(), kKnown.end(), s.type) == kKnown.end()) {
@@ -333,6 +333,18 @@ LabConfig fromDocument(const KeyValueDocument& doc) {
       c.stereo = readCalibrationPath(r, "stereo", path);
       c.zoom_left = readCalibrationPath(r, "zoom_left", path);
       c.zoom_right = readCalibrationPath(r, "zoom_right", path);
+    } else if (s.type == "head_control") {
+      HeadControlConfig& c = lab.head_control;
+      c.handover_s = r.number("handover_ms", c.handover_s * 1000, 10, 1000) / 1000;
+      c.watchdog_s = r.number("watchdog_ms", c.watchdog_s * 1000, 20, 2000) / 1000;
+      c.zoom_mode = r.word("zoom_mode", {"continuous", "table"}, c.zoom_mode);
+      Eigen::VectorXd fallback(5);
+      for (int i = 0; i < 5; ++i) fallback(i) = c.zoom_positions[static_cast<size_t>(i)];
+      const Eigen::VectorXd z = r.numbers("zoom_positions", 5, fallback);
+      for (int i = 0; i < 5; ++i) c.zoom_positions[static_cast<size_t>(i)] = z(i);
+      if ((z.array() < 0).any() || (z.array() > 1).any() || !std::is_sorted(z.data(), z.data() + 5) || std::adjacent_find(z.data(), z.data() + 5) != z.data() + 5)
+        r.fail("zoom_positions", "five zoom settings within 0..1, increasing, are needed");
+      c.face_width_px = r.number("face_width_px", c.face_width_px, 20, 2000);
     } else if (s.type == "participant") {
       ParticipantConfig& p = lab.participant;
       p.mode = r.word("mode", {"seated", "walking"}, p.mode);

@@ -137,6 +137,15 @@ struct ActiveHeadConfig {
   double focus_spread = 0.03;     // relative spread of the true focus law around nominal
 };
 
+// How the live loop drives the active head ([head_control], docs/head-control.md).
+struct HeadControlConfig {
+  double handover_s = 0.060;   // the tracker silent this long: the skin-colour follower takes the head
+  double watchdog_s = 0.100;   // no frame this long: the head halts
+  std::string zoom_mode = "continuous";  // or "table": the five zoom positions below
+  std::array<double, 5> zoom_positions{0.0, 0.25, 0.5, 0.75, 1.0};
+  double face_width_px = 150;  // the face's width the zoom keeps in the image
+};
+
 struct ParticipantConfig {
   std::string mode = "seated";  // seated or walking
   Eigen::Vector2d seat{1.55, 0.0};
@@ -204,6 +213,7 @@ struct LabConfig {
   ActiveHeadConfig active_head;
   LabCalibrationFiles calibrations;
   ParticipantConfig participant;
+  HeadControlConfig head_control;
 
   // Reads and validates a lab file; every problem found is thrown together as a FileError.
   static LabConfig load(const std::string& path);

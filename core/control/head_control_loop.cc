@@ -16,6 +16,20 @@ constexpr double kVelocityGapS = 0.2;  // tracker outputs farther apart: their d
 constexpr double kEyesBelowTop = 0.5;  // the eyes below a skin patch's top, in its widths
 }
 
+HeadControlOptions headControlOptions(const LabConfig& lab) {
+  const HeadControlConfig& c = lab.head_control;
+  HeadControlOptions o;
+  o.arbiter.handover_s = c.handover_s;
+  o.watchdog_s = c.watchdog_s;
+  o.lens.mode = c.zoom_mode == "table" ? ZoomMode::Table : ZoomMode::Continuous;
+  o.lens.table_zooms = c.zoom_positions;
+  o.lens.face_width_px = c.face_width_px;
+  return o;
+}
+
+HeadControlLoop::HeadControlLoop(const LabConfig& lab, const LabCalibrations& calibrations)
+    : HeadControlLoop(lab, calibrations, headControlOptions(lab)) {}
+
 HeadControlLoop::HeadControlLoop(const LabConfig& lab, const LabCalibrations& calibrations, const HeadControlOptions& options)
     : head_config_(lab.active_head),
       calibration_(calibrations.activeHead(lab.active_head)),

@@ -39,6 +39,8 @@ struct HeadControlOptions {
   LensControlOptions lens;
   double watchdog_s = 0.1;  // no frame this long: the head halts
 };
+// The options a lab file sets ([head_control]), the rest at their defaults.
+HeadControlOptions headControlOptions(const LabConfig& lab);
 
 // One control cycle, as the session's streams/head_control.csv records it.
 struct HeadControlCycle {
@@ -53,7 +55,9 @@ struct HeadControlCycle {
 
 class HeadControlLoop {
  public:
-  HeadControlLoop(const LabConfig& lab, const LabCalibrations& calibrations, const HeadControlOptions& options = {});
+  // With the lab file's options (headControlOptions), or with `options`.
+  HeadControlLoop(const LabConfig& lab, const LabCalibrations& calibrations);
+  HeadControlLoop(const LabConfig& lab, const LabCalibrations& calibrations, const HeadControlOptions& options);
   ~HeadControlLoop();
 
   // One cycle at `now`: the Kinect frame and the head's images that arrived since the last

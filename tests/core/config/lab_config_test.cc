@@ -86,6 +86,28 @@ TEST(LabConfig, BadValuesAreRefusedEachWithItsLine) {
   EXPECT_NE(all.find("[kinect] color_intrinsics: expected 4 numbers, got 3"), std::string::npos) << all;
 }
 
+// [head_control]: read into the lab, and each bad value refused with its line.
+TEST(LabConfig, HeadControlIsReadAndCheckedByKey) {
+  std::string text = edit(defaultLabText(), "handover_ms = 60", "handover_ms = 80");
+  text = edit(text, "zoom_mode = continuous", "zoom_mode = table");
+  text = edit(text, "zoom_positions = 0 0.25 0.5 0.75 1", "zoom_positions = 0.1 0.3 0.5 0.7 0.9");
+  const LabConfig lab = LabConfig::parse(text, "good.lab");
+  EXPECT_DOUBLE_EQ(lab.head_control.handover_s, 0.080);
+  EXPECT_EQ(lab.head_control.zoom_mode, "table");
+  EXPECT_DOUBLE_EQ(lab.head_control.zoom_positions[4], 0.9);
+  EXPECT_DOUBLE_EQ(LabConfig::load(defaultLabFilePath()).head_control.watchdog_s, 0.100);
+  text = edit(defaultLabText(), "zoom_positions = 0 0.25 0.5 0.75 1", "zoom_positions = 0 0.5 0.25 0.75 1");
+  text = edit(text, "zoom_mode = continuous", "zoom_mode = stepped");
+  text = edit(text, "watchdog_ms = 100", "watchdog_ms = 5");
+  const FileError e = refuse(text);
+  const std::string all = e.what();
+  EXPECT_EQ(e.issues().size(), 3u) << all;
+  EXPECT_NE(all.find(":" + std::to_string(lineOf(text, "zoom_positions = ")) + ": [head_control] zoom_positions: five zoom settings within 0..1, increasing"),
+            std::string::npos) << all;
+  EXPECT_NE(all.find("[head_control] zoom_mode: 'stepped' is not one of: continuous, table"), std::string::npos) << all;
+  EXPECT_NE(all.find("[head_control] watchdog_ms"), std::string::npos) << all;
+}
+
 TEST(LabConfig, StructuralProblemsAreRefused) {
   EXPECT_NE(std::string(refuse(defaultLabText() + "\n[teapot]\nspout = 1\n").what()).find("[teapot]: unknown section"), std::string::npos);
   EXPECT_NE(std::string(refuse(edit(defaultLabText(), "\\[marker m5\\]", "[marker m4]")).what()).find("name used twice"), std::string::npos);

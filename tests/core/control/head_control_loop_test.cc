@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <algorithm>
 #include <map>
 
 #include <gtest/gtest.h>
@@ -186,9 +187,16 @@ TEST(HeadControlLoop, TheWatchdogHaltsTheHeadAndALatchedHeadGetsNoCommands) {
 // Atienza & Zelinsky's Fig. 9 run (sim/walking_run.h): a person steps in to 0.5 m from the head,
 // back to 3 m and in again, turns to the screen and back, and sits down. The eyes stay within
 // 10% of the image's width of each camera's centre on at least 95% of the frames; the zoom and
-// the vergence follow the distance (zoomed in and verged less at 3 m than at 0.5 m).
-TEST(HeadControlLoop, FollowsAPersonWalkingToAndFromTheHeadAsFig9) {
-  const LabConfig lab = WalkingRun::lab(LabConfig::load(defaultLabFilePath()));
+// the vergence follow the distance (zoomed in and verged less at 3 m than at 0.5 m). In the
+// seed's table mode too, where the zoom rests only on its five positions.
+class Fig9 : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Fig9, FollowsAPersonWalkingToAndFromTheHead) {
+  LabConfig lab = WalkingRun::lab(LabConfig::load(defaultLabFilePath()));
+  lab.head_control.zoom_mode = GetParam();
+  const bool table = lab.head_control.zoom_mode == "table";
+  int zoom_resting = 0, zoom_on_table = 0;
+  double last_zoom = -1;
   ControlRun r(21, lab);
   WalkingRun walk(lab);
   const ActiveHeadConfig& hc = lab.active_head;
@@ -216,6 +224,11 @@ TEST(HeadControlLoop, FollowsAPersonWalkingToAndFromTheHeadAsFig9) {
         const SimLab& sim = *r.lab.sim();
         p.distance += (sim.participantState().cyclopeanEye(sim.participantTraits()) - hc.position).norm();
         p.zoom += c.zoom[0];
+        if (c.zoom[0] == last_zoom) {
+          ++zoom_resting;
+          zoom_on_table += std::count(lab.head_control.zoom_positions.begin(), lab.head_control.zoom_positions.end(), c.zoom[0]) > 0;
+        }
+        last_zoom = c.zoom[0];
         p.vergence += before.position[3] - before.position[2];
         if (t > 1.0) {  // after the head has found the face
           ++frames;
@@ -235,7 +248,11 @@ TEST(HeadControlLoop, FollowsAPersonWalkingToAndFromTheHeadAsFig9) {
   const Phase& far = phases["stepping back to 3 m"];
   EXPECT_GT(far.zoom / far.frames, near.zoom / near.frames);
   EXPECT_LT(far.vergence / far.frames, near.vergence / near.frames);
+  std::printf("%s zoom: at rest on %d cycles, %d of them on a table position\n", GetParam(), zoom_resting, zoom_on_table);
+  if (table) EXPECT_EQ(zoom_on_table, zoom_resting) << "in table mode the zoom rests on the table's positions alone";
 }
+
+INSTANTIATE_TEST_SUITE_P(HeadControlLoop, Fig9, ::testing::Values("continuous", "table"));
 
 }  // namespace
 }  // namespace gazelab
