@@ -382,8 +382,8 @@ StepResponse stepResponse(const std::vector<std::pair<double, double>>& trace, d
 int benchHead(const Args& a) {
   if (a.has("help")) {
     std::puts("usage: gazelab-cli bench head [--lab FILE] [--repeats R]\n"
-              "  the active head's control (control/head_servo.h, lens_control.h): each joint's step response on the\n"
-              "  simulated head (its velocity and acceleration limits, 30 Hz control cycles), under the tracker's 3D law\n"
+              "  the active head's control (control/head_servo.h, lens_control.h): each joint's step response on a head\n"
+              "  with the lab's velocity and acceleration limits (30 Hz control cycles), under the tracker's 3D law\n"
               "  and under the skin-colour follower's image law (Eq. 2, PI on gamma; the face projected by the simulated\n"
               "  cameras), and the zoom's; then the time of one control step (arbitration, four joints, zoom and focus,\n"
               "  the limits) against the 0.1 ms floor, the fastest of R runs of 100,000 steps.");
@@ -394,7 +394,7 @@ int benchHead(const Args& a) {
   const ActiveHeadCalibration calibration = ActiveHeadCalibration::nominal(hc);
   const double period = 1.0 / lab.kinect.frame_rate, seconds_run = 3.0;
   const Eigen::Vector3d seat(lab.participant.seat.x(), lab.participant.seat.y(), lab.participant.seat_eye_height);
-  std::printf("active head step responses: %.0f Hz control cycles on the simulated head (max %.1f rad/s, %.0f rad/s^2)\n", 1 / period,
+  std::printf("active head step responses: %.0f Hz control cycles on a head of the lab's limits (max %.1f rad/s, %.0f rad/s^2)\n", 1 / period,
               hc.max_velocity, hc.max_acceleration);
   std::printf("  %-44s %10s %10s %10s\n", "joint, law, step", "rise (s)", "overshoot", "settle (s)");
   // A face moves at once from `from` to `to`; the law (tracker or image) drives the head for 3 s.

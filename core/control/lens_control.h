@@ -22,7 +22,9 @@ const char* zoomModeName(ZoomMode m);  // "continuous", "table"
 struct LensControlOptions {
   ZoomMode mode = ZoomMode::Continuous;
   double face_width_px = 150.0;  // the face's width wanted in the image
-  double face_width_m = 0.15;    // a face's width, for the width a distance gives
+  // A face's skin patch across, cheek to cheek (what the skin-colour follower measures in px):
+  // for the width a distance gives. 13 cm: the simulated faces', and about an adult's.
+  double face_width_m = 0.13;
   double zoom_rate = 0.5;        // per second, at most
   // The zoom holds while the face's width is within this share of the one wanted, and the focus
   // while the face is within this many dioptres of the distance in focus (0.02 D blurs by 0.03 px
