@@ -12,6 +12,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QShortcut>
 #include <QToolBar>
 #include <QSettings>
@@ -139,7 +140,14 @@ MainWindow::MainWindow(const LabConfig& lab, std::uint64_t seed, QWidget* parent
   head_panel_ = new HeadPanel(*runner_, this);
   auto* head_dock = new QDockWidget(tr("Active head"), this);
   head_dock->setObjectName("dock_active_head");
-  head_dock->setWidget(head_panel_);
+  // In a scroll area: the dock may be shorter than the panel without holding the window taller.
+  auto* head_scroll = new QScrollArea;
+  head_scroll->setWidget(head_panel_);
+  head_scroll->setWidgetResizable(true);
+  head_scroll->setFrameShape(QFrame::NoFrame);
+  head_scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  head_scroll->setMinimumWidth(head_panel_->minimumSizeHint().width() + 20);
+  head_dock->setWidget(head_scroll);
   addDockWidget(Qt::BottomDockWidgetArea, head_dock);
   connect(head_panel_, &HeadPanel::stopRequested, this, &MainWindow::stopAllMotors);
   connect(head_panel_, &HeadPanel::rearmRequested, this, [this] { runner_->rearmHead(); });
