@@ -59,7 +59,7 @@ void HeadControlLoop::findSkinFaces(const ActiveHeadState& state, const ImageFra
     const SkinFaceDetector* own = kinect_skin_->headImageDetector(f->stamp);
     const auto face = (own ? *own : *head_skin_).detect(f->image);
     if (!face) continue;
-    // The servo's point is the eyes' level: about a third of the face's width below its top.
+    // The servo's point is the eyes' level (kEyesBelowTop).
     faces_[k] = HeadServo::FaceInImage{{face->centre.x, face->box.y + kEyesBelowTop * face->box.width},
                                        calibration_.camera(static_cast<int>(k), state.zoom[k], state.focus[k], head_config_)};
     face_width_px_[k] = face->box.width;
