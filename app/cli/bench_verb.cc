@@ -382,8 +382,8 @@ StepResponse stepResponse(const std::vector<std::pair<double, double>>& trace, d
 int benchHead(const Args& a) {
   if (a.has("help")) {
     std::puts("usage: gazelab-cli bench head [--lab FILE] [--repeats R]\n"
-              "  the active head's control (control/head_servo.h, lens_control.h): each joint's step response on a head\n"
-              "  with the lab's velocity and acceleration limits (30 Hz control cycles), under the tracker's 3D law\n"
+              "  the active head's control (control/head_servo.h, lens_control.h): each joint's step response on the\n"
+              "  simulated head (its velocity and acceleration limits, 30 Hz control cycles), under the tracker's 3D law\n"
               "  and under the skin-colour follower's image law (Eq. 2, PI on gamma; the face projected by the simulated\n"
               "  cameras), and the zoom's; then the time of one control step (arbitration, four joints, zoom and focus,\n"
               "  the limits) against the 0.1 ms floor, the fastest of R runs of 100,000 steps.");
@@ -394,29 +394,24 @@ int benchHead(const Args& a) {
   const ActiveHeadCalibration calibration = ActiveHeadCalibration::nominal(hc);
   const double period = 1.0 / lab.kinect.frame_rate, seconds_run = 3.0;
   const Eigen::Vector3d seat(lab.participant.seat.x(), lab.participant.seat.y(), lab.participant.seat_eye_height);
-  std::printf("active head step responses: %.0f Hz control cycles on a head of the lab's limits (max %.1f rad/s, %.0f rad/s^2)\n", 1 / period,
+  std::printf("active head step responses: %.0f Hz control cycles on the simulated head (max %.1f rad/s, %.0f rad/s^2)\n", 1 / period,
               hc.max_velocity, hc.max_acceleration);
   std::printf("  %-44s %10s %10s %10s\n", "joint, law, step", "rise (s)", "overshoot", "settle (s)");
   // A face moves at once from `from` to `to`; the law (tracker or image) drives the head for 3 s.
   auto run = [&](const char* name, const Eigen::Vector3d& from, const Eigen::Vector3d& to, bool image, int joint) {
+    // The simulated head's own dynamics (its speed and acceleration limits), driven at 30 Hz.
     SimLab sim(lab, 1);
-    ActiveHeadState st;
-    st.position = activeHeadLookAt(hc, from);
-    st.zoom = {0.5, 0.5};
-    st.focus = {0.5, 0.5};
-    sim.mountHeadOn(st);
-    ActiveHeadState measured = st;
+    sim.aimActiveHead(from, 0.5);
+    ActiveHead& head = sim.activeHead();
     HeadServo servo(hc);
     std::array<double, 4> last{};
     std::vector<std::pair<double, double>> trace;
-    // The head's own dynamics, integrated here at 1 ms within each cycle: the limits as the
-    // simulated head applies them (speed, then acceleration).
     for (double t = 0; t < seconds_run; t += period) {
+      const ActiveHeadState measured = head.state();
       std::array<double, 4> want{};
       if (image) {
         std::optional<HeadServo::FaceInImage> faces[2];
         for (int k = 0; k < 2; ++k) {
-          sim.mountHeadOn(measured);
           const CameraModel cam = sim.activeHeadCameraModel(k);
           if (const auto px = cam.project(sim.activeHeadCameraPose(k).inverse() * to)) faces[k] = HeadServo::FaceInImage{{px->x(), px->y()}, cam};
         }
@@ -425,13 +420,9 @@ int benchHead(const Args& a) {
         want = servo.towardsPoint(measured, to);
       }
       last = limitHeadVelocity(hc, measured.position, want, last, period);
-      for (int ms = 0; ms < static_cast<int>(std::lround(period * 1000)); ++ms)
-        for (size_t j = 0; j < 4; ++j) {
-          const double dv = std::clamp(last[j] - measured.velocity[j], -hc.max_acceleration * 1e-3, hc.max_acceleration * 1e-3);
-          measured.velocity[j] += dv;
-          measured.position[j] += measured.velocity[j] * 1e-3;
-        }
-      trace.emplace_back(t + period, measured.position[static_cast<size_t>(joint)]);
+      head.commandVelocity(last);
+      sim.step(period);
+      trace.emplace_back(t + period, head.state().position[static_cast<size_t>(joint)]);
     }
     const double q0 = activeHeadLookAt(hc, from)[static_cast<size_t>(joint)];
     const StepResponse r = stepResponse(trace, q0, trace.back().second);

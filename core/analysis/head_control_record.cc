@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "config/key_value_file.h"
+#include "devices/head_limits.h"
 #include "geometry/pose.h"
 #include "recording/session_reader.h"
 
@@ -90,8 +91,7 @@ HeadControlRecord readHeadControlRecord(const std::string& dir) {
 
 std::vector<std::string> headCommandsBeyondLimits(const HeadControlRecord& r, const ActiveHeadConfig& hc) {
   std::vector<std::string> out;
-  const Eigen::Vector2d range[4] = {hc.pan_limits, hc.tilt_limits, hc.vergence_limits, hc.vergence_limits};
-  const char* joint[4] = {"pan", "tilt", "left vergence", "right vergence"};
+  const std::array<Eigen::Vector2d, 4> range = headJointLimits(hc);
   auto say = [&](double t, const std::string& what) {
     char at[32];
     std::snprintf(at, sizeof at, "%.3f s: ", t);
@@ -104,12 +104,12 @@ std::vector<std::string> headCommandsBeyondLimits(const HeadControlRecord& r, co
     const double dt = i > 0 ? r.t[i] - r.t[i - 1] : 0.0;
     for (size_t j = 0; j < 4; ++j) {
       const double v = r.velocity[i][j];
-      if (std::abs(v) > hc.max_velocity + 1e-9) say(r.t[i], std::string(joint[j]) + " at " + std::to_string(v) + " rad/s, over the speed limit");
-      if (std::abs(v - last[j]) > hc.max_acceleration * dt + 1e-6) say(r.t[i], std::string(joint[j]) + " changed by more than one acceleration step");
+      if (std::abs(v) > hc.max_velocity + 1e-9) say(r.t[i], std::string(headJointName(j)) + " at " + std::to_string(v) + " rad/s, over the speed limit");
+      if (std::abs(v - last[j]) > hc.max_acceleration * dt + 1e-6) say(r.t[i], std::string(headJointName(j)) + " changed by more than one acceleration step");
       if (!r.position.empty()) {
         const double q = r.position[reading][j];
         const double room = v > 0 ? range[j].y() - q : q - range[j].x();
-        if (v * v > 2 * hc.max_acceleration * std::max(room, 0.0) + 1e-6) say(r.t[i], std::string(joint[j]) + " too fast to brake before its range ends");
+        if (v * v > 2 * hc.max_acceleration * std::max(room, 0.0) + 1e-6) say(r.t[i], std::string(headJointName(j)) + " too fast to brake before its range ends");
       }
     }
     last = r.velocity[i];

@@ -9,6 +9,11 @@ std::array<Eigen::Vector2d, 4> headJointLimits(const ActiveHeadConfig& head) {
   return {head.pan_limits, head.tilt_limits, head.vergence_limits, head.vergence_limits};
 }
 
+const char* headJointName(size_t joint) {
+  static const char* const kNames[4] = {"pan", "tilt", "left vergence", "right vergence"};
+  return joint < 4 ? kNames[joint] : "?";
+}
+
 std::array<double, 4> limitHeadVelocity(const ActiveHeadConfig& head, const std::array<double, 4>& q, const std::array<double, 4>& want,
                                         const std::array<double, 4>& last, double dt) {
   const std::array<Eigen::Vector2d, 4> limit = headJointLimits(head);

@@ -14,7 +14,9 @@ namespace gazelab {
 std::array<double, 4> limitHeadVelocity(const ActiveHeadConfig& head, const std::array<double, 4>& position, const std::array<double, 4>& want,
                                         const std::array<double, 4>& last, double dt);
 
-// Each joint's range, indexed by HeadJoint: pan, tilt, left and right vergence.
+// Each joint's range and name ("pan", "tilt", "left vergence", "right vergence"), indexed by
+// HeadJoint.
 std::array<Eigen::Vector2d, 4> headJointLimits(const ActiveHeadConfig& head);
+const char* headJointName(size_t joint);
 
 }  // namespace gazelab

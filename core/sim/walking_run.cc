@@ -13,12 +13,22 @@ LabConfig WalkingRun::lab(const LabConfig& base) {
   return lab;
 }
 
-WalkingRun::WalkingRun(const LabConfig& lab) : head_(lab.active_head.position.head<2>()) {
-  steps_ = {{0.0, "standing at 1.2 m"}, {1.0, "stepping in to 0.5 m"},   {3.5, "stepping back to 3 m"}, {9.0, "stepping in to 1.2 m"},
-            {13.0, "turned to the screen"}, {15.0, "looking at the head"}, {16.0, "sitting down"}};
+WalkingRun::WalkingRun(const LabConfig& lab) {
+  const Eigen::Vector2d head = lab.active_head.position.head<2>();
+  auto along = [head](double distance) { return Eigen::Vector2d(head + Eigen::Vector2d(distance, 0.0)); };  // before the head
+  steps_ = {{0.0, "standing at 1.2 m",
+             [](SimLab& sim) {
+               sim.setFreeViewing(false);
+               sim.setRobotReaching(false);
+               sim.setGazeGoal("active_head");
+             }},
+            {1.0, "stepping in to 0.5 m", [=](SimLab& sim) { sim.walkTo(along(0.5), true); }},
+            {3.5, "stepping back to 3 m", [=](SimLab& sim) { sim.walkTo(along(3.0), true); }},
+            {9.0, "stepping in to 1.2 m", [=](SimLab& sim) { sim.walkTo(along(1.2), true); }},
+            {13.0, "turned to the screen", [](SimLab& sim) { sim.setGazeGoal("screen"); }},
+            {15.0, "looking at the head", [](SimLab& sim) { sim.setGazeGoal("active_head"); }},
+            {16.0, "sitting down", [](SimLab& sim) { sim.setStanding(false); }}};
 }
-
-Eigen::Vector2d WalkingRun::along(double distance) const { return head_ + Eigen::Vector2d(distance, 0.0); }
 
 std::string WalkingRun::phase(double t) const {
   std::string p = steps_.front().phase;
@@ -28,22 +38,7 @@ std::string WalkingRun::phase(double t) const {
 }
 
 void WalkingRun::apply(SimLab& sim, double t) {
-  for (; next_ < steps_.size() && t >= steps_[next_].at; ++next_) {
-    switch (next_) {
-      case 0:
-        sim.setFreeViewing(false);
-        sim.setRobotReaching(false);
-        sim.setGazeGoal("active_head");
-        break;
-      case 1: sim.walkTo(along(0.5), true); break;
-      case 2: sim.walkTo(along(3.0), true); break;
-      case 3: sim.walkTo(along(1.2), true); break;
-      case 4: sim.setGazeGoal("screen"); break;
-      case 5: sim.setGazeGoal("active_head"); break;
-      case 6: sim.setStanding(false); break;
-      default: break;
-    }
-  }
+  for (; next_ < steps_.size() && t >= steps_[next_].at; ++next_) steps_[next_].start(sim);
 }
 
 }  // namespace gazelab

@@ -5,6 +5,7 @@
 // given one with its participant walking (standing at the start), the robot still, and free
 // viewing off. `apply` sets the participant's goals for lab time t (s from the start), and is to
 // be called before each advance; `phase` names what the person is doing then.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,9 +30,8 @@ class WalkingRun {
   struct Step {
     double at = 0;
     std::string phase;
+    std::function<void(SimLab&)> start;
   };
-  Eigen::Vector2d along(double distance) const;  // the point `distance` before the head
-  Eigen::Vector2d head_;
   std::vector<Step> steps_;
   size_t next_ = 0;
 };

@@ -27,7 +27,6 @@ constexpr std::uint16_t kOperatingMode = 11, kVelocityLimit = 44, kMaxPosition =
                         kGoalVelocity = 104, kProfileAcceleration = 108, kRealtimeTick = 120;
 constexpr std::uint8_t kVelocityMode = 1;
 constexpr double kReconnectS = 0.5, kCommandTimeoutS = 0.2, kLensAnswerS = 1.0, kInquiryS = 0.1;
-const char* const kJointNames[4] = {"pan", "tilt", "left vergence", "right vergence"};
 const char* const kCameraNames[2] = {"left", "right"};
 
 double secondsSince(std::chrono::steady_clock::time_point t) {
@@ -282,7 +281,7 @@ void SerialActiveHead::servoCycle(double dt) {
     if (e.kind == DynamixelError::Kind::Servo && (e.error & kAlertBit)) s.servo_in_error = e.id;
     std::string joint;
     for (int j = 0; j < 4; ++j)
-      if (sc.servo_ids[j] == e.id) joint = std::string(" (") + kJointNames[j] + ")";
+      if (sc.servo_ids[j] == e.id) joint = std::string(" (") + headJointName(static_cast<size_t>(j)) + ")";
     fault(e.kind == DynamixelError::Kind::Servo ? "device_fault" : "device_lost", e.what() + joint);
   }
 }
